@@ -1,0 +1,203 @@
+# Baseline science parameters of the axle-whine pipeline (SI units unless the key says otherwise).
+# Values are from the source's tables (see ../shared/spec/parameters.md); where the source gives
+# none, the comment says "chosen" and why. Study files in config/studies/ override this baseline.
+# Every key is described, with its unit and range, in workflow/schemas/config.schema.yaml.
+
+run:
+  # Studies expanded by `rule all`; each names config/studies/<study>.yaml.
+  studies: [ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational, ch6_design]
+
+# Gear set driving the system (key of gear_sets).
+gear_set: A
+
+gear_sets:
+  A:  # 10x43 hypoid, Tables 3.1, 4.1, 6.1
+    offset: 0.0318
+    backlash_mm: 0.1
+    # chosen: asymmetric hypoid pressure angles, 20 deg on the drive (pinion concave) side and
+    # 23 deg on the coast (pinion convex) side, typical of automotive hypoid sets.
+    pressure_angle_concave_deg: 20.0
+    pressure_angle_convex_deg: 23.0
+    pinion:
+      teeth: 10
+      spiral_angle: 0.803
+      pitch_angle: 0.295
+      pitch_radius: 0.048
+      face_width: 0.0522
+      hand: left
+    gear:
+      teeth: 43
+      spiral_angle: 0.591
+      pitch_angle: 1.269
+      pitch_radius: 0.168
+      face_width: 0.0478
+      hand: right
+  B:  # 14x45 hypoid, Table 7.1
+    # chosen: Table 7.1 gives equal spiral angles (0.48 rad) and pitch angles 0.3 + 1.3 rad whose
+    # sum exceeds pi/2 by the table's rounding; both hold only at (near-)zero offset, so the offset
+    # is 0 and the pitch angles are those of the 14/45 ratio, atan(14/45) and pi/2 - atan(14/45).
+    offset: 0.0
+    backlash_mm: 0.1
+    pressure_angle_concave_deg: 20.0
+    pressure_angle_convex_deg: 23.0
+    pinion:
+      teeth: 14
+      spiral_angle: 0.48
+      pitch_angle: 0.301580
+      # chosen: gear pitch radius 0.150 m, pinion radius from the ratio 14/45
+      pitch_radius: 0.046667
+      face_width: 0.06
+      hand: left
+    gear:
+      teeth: 45
+      spiral_angle: 0.48
+      pitch_angle: 1.269216
+      pitch_radius: 0.150
+      face_width: 0.04
+      hand: right
+
+# Operating point (Table 6.1): pinion torque and speed, drive (forward) or coast (reverse).
+operating:
+  torque: 350.0
+  speed_rpm: 3000.0
+  direction: drive
+
+# Lumped system, Table 6.1 (gear set A baseline).
+system:
+  driver_inertia: 2.613
+  load_inertia: 5.16
+  pinion:
+    mass: 24.71
+    polar_inertia: 0.0585
+    bending_inertia: 0.496
+    shaft_torsional_stiffness: 1.2e4
+    support:
+      # Diagonal lumped support stiffness of Table 6.1; the shaft-bearing stage replaces it by a
+      # full 5x5 matrix when support.model is shaft_bearing.
+      lateral: 8.8e9
+      axial: 1.0e9
+      # Table 6.1 value; section 6.4.2.4 of the source quotes 3.878e6 N m/rad for the same term
+      # (garbled unit label). The table value is the baseline; the ch6 bearing study scales it.
+      bending: 3.1e7
+  gear:
+    mass: 122.67
+    polar_inertia: 1.91
+    bending_inertia: 2.07
+    shaft_torsional_stiffness: 7.4e4
+    support:
+      lateral: 1.3e10
+      axial: 2.3e9
+      bending: 9.8e7
+  mesh_damping_ratio: 0.12
+  support_damping_ratio: 0.02
+  gyroscopic: true
+
+# Positions in the fixed frame (Y along the pinion axis, gear axis parallel to X at z = offset).
+# chosen: a typical overhung-pinion / straddled-gear layout for gear set A (source gives none).
+layout:
+  pinion_body_centre_y: 0.175
+  pinion_bearing_y: [0.235, 0.335]   # bearing 1 (head), bearing 2 (tail)
+  gear_body_centre_x: 0.03
+  gear_bearing_x: [-0.095, 0.125]    # bearing 3, bearing 4
+
+mesh:
+  # Mesh model: pitch_cone (eq 2.1-2.4 with the stiffness and TE below).
+  model: pitch_cone
+  # chosen: mean mesh stiffness of a passenger-car hypoid set near 350 N m, of the order LTCA
+  # gives for gear set A (the source's value is not tabulated).
+  stiffness: 2.0e8
+  # chosen: periodic translational unloaded TE along the line of action, as harmonics of the
+  # mesh frequency (peak amplitudes), typical of a lapped hypoid set under load.
+  te_harmonics:
+    - {order: 1, amplitude: 1.0e-6, phase: 0.0}
+    - {order: 2, amplitude: 0.3e-6, phase: 0.0}
+    - {order: 3, amplitude: 0.1e-6, phase: 0.0}
+  # chosen: relative mesh-stiffness variation per mesh harmonic (k_m(phi) = k_mean (1 + sum ...)).
+  stiffness_harmonics:
+    - {order: 1, amplitude: 0.10, phase: 0.0}
+
+dynamics:
+  frequency_max_hz: 2000.0
+  n_frequencies: 2000
+  # Gyroscopic matrix at the operating speed (fixed) or at the speed of each mesh frequency.
+  gyro_speed: fixed
+  nonlinear:
+    enabled: true
+    mesh_cycles: 100
+    settle_cycles: 60
+    steps_per_cycle: 256
+
+# Tapered roller bearings, Tables 4.2-4.3 (mm converted to m; angles in degrees in the key).
+bearings:
+  model: rigid_ring
+  axial_clearance_mm: 0.0
+  youngs_modulus: 2.08e11   # chosen: bearing steel
+  poisson_ratio: 0.3
+  pinion_head:
+    rollers: 16
+    roller_length: 0.019
+    roller_large_diameter: 0.01667
+    cup_angle_deg: 15.0
+    width: 0.022
+    outer_raceway_diameter: 0.110
+    inner_raceway_diameter: 0.050
+    cup_inner_diameter: 0.09036
+    thrust_centre_distance: 0.027
+  pinion_tail:
+    rollers: 24
+    roller_length: 0.0171
+    roller_large_diameter: 0.00784
+    cup_angle_deg: 12.86
+    width: 0.0182
+    outer_raceway_diameter: 0.080
+    inner_raceway_diameter: 0.050
+    cup_inner_diameter: 0.0679
+    thrust_centre_distance: 0.017
+  gear:
+    rollers: 28
+    roller_length: 0.0233
+    roller_large_diameter: 0.01323
+    cup_angle_deg: 23.31
+    width: 0.0263
+    outer_raceway_diameter: 0.145
+    inner_raceway_diameter: 0.095
+    cup_inner_diameter: 0.12493
+    thrust_centre_distance: 0.03311
+
+# Propeller shaft, Table 6.2.
+propeller_shaft:
+  sections:
+    - {length: 0.4, outer_radius: 0.025, wall_thickness: 0.0016, density: 7850.0, youngs_modulus: 2.1e11, poisson_ratio: 0.3}
+    # chosen: section 2 as a typical passenger-car steel tube, 76 mm OD, 2 mm wall, 0.8 m long.
+    - {length: 0.8, outer_radius: 0.038, wall_thickness: 0.002, density: 7850.0, youngs_modulus: 2.1e11, poisson_ratio: 0.3}
+  # chosen: universal-joint radial coupling stiffness and lever (pinion shaft end to pinion
+  # mass centre, from the layout: flange near y = 0.42 m, pinion centre at 0.175 m).
+  coupling_stiffness: 1.0e8
+  coupling_lever: 0.245
+  cutoff_hz: 4000.0
+
+# Parametric housing (parameters.md "Housing"): chosen grey cast iron and gear-set-A sizes.
+housing:
+  youngs_modulus: 1.1e11
+  poisson_ratio: 0.28
+  density: 7200.0
+  bowl_inner_radius: 0.20
+  bowl_length: 0.22
+  bowl_centre_x: 0.015
+  wall_thickness: 0.009
+  nose_outer_radius: 0.065
+  nose_length: 0.20
+  tube_outer_radius: 0.045
+  tube_length: 0.15
+  mesh_size: 0.008
+  modal_damping_ratio: 0.02   # chosen: cast-iron housing with joints
+  cutoff_hz: 2000.0
+
+# Air and the ISO 3745 measurement sphere.
+acoustics:
+  density: 1.21
+  sound_speed: 343.0
+  pressure: 101325.0
+  temperature_c: 20.0
+  sphere_radius: 1.0
+  elements_per_wavelength: 6

@@ -1,0 +1,1 @@
+"""Tapered roller bearing load-deflection, stiffness and the shaft-bearing system."""

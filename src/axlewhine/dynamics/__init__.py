@@ -1,0 +1,1 @@
+"""Lumped-parameter geared rotor dynamics (14 DOF): matrices, modes, forced and nonlinear response."""

@@ -1,0 +1,1 @@
+"""Finite-element helpers shared by stages: elasticity assembly, eigen-solution, Craig-Bampton."""

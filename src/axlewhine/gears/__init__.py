@@ -1,0 +1,1 @@
+"""Gear geometry and mesh models: pitch cone, tooth flanks, contact, condensation."""

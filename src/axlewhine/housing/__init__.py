@@ -1,0 +1,1 @@
+"""Parametric axle housing: geometry, modes, couplings and forced response."""

@@ -1,0 +1,1 @@
+"""Figures: one function per figure, saved as PNG, PDF and CSV data."""

@@ -1,0 +1,135 @@
+"""Linear elasticity on quadratic tetrahedra: DOF map, rigid-body modes, mass, patch test."""
+
+import gmsh
+import numpy as np
+import pytest
+
+from axlewhine.fem.elasticity import (
+    assemble_elasticity,
+    eliminate_dofs,
+    expand,
+    solve_static,
+    tet10_mesh_from_gmsh,
+)
+
+E, NU, RHO = 2.1e11, 0.3, 7850.0
+LX, LY, LZ = 0.2, 0.04, 0.03
+
+
+def box_mesh(size: float):
+    """A gmsh box [0, LX] x [0, LY] x [0, LZ] with quadratic tets and its two end faces named."""
+    gmsh.initialize()
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.model.add("box")
+        gmsh.model.occ.addBox(0, 0, 0, LX, LY, LZ)
+        gmsh.model.occ.synchronize()
+        faces = gmsh.model.getEntities(2)
+        for name, x in (("x0", 0.0), ("x1", LX)):
+            tags = [t for d, t in faces
+                    if abs(gmsh.model.occ.getCenterOfMass(d, t)[0] - x) < 1e-9]
+            gmsh.model.addPhysicalGroup(2, tags, name=name)
+        gmsh.model.addPhysicalGroup(3, [1], name="solid")
+        gmsh.option.setNumber("Mesh.MeshSizeMax", size)
+        gmsh.model.mesh.generate(3)
+        gmsh.model.mesh.setOrder(2)
+        return tet10_mesh_from_gmsh()
+    finally:
+        gmsh.finalize()
+
+
+@pytest.fixture(scope="module")
+def box():
+    tet = box_mesh(0.02)
+    return tet, assemble_elasticity(tet.points, tet.tetra10, E, NU, RHO, chunk_elements=300)
+
+
+def rigid_motions(points):
+    """Six rigid-body displacement fields (3 translations, 3 small rotations), (n_points*3, 6)."""
+    fields = []
+    for k in range(3):
+        u = np.zeros_like(points)
+        u[:, k] = 1.0
+        fields.append(u)
+    for axis in np.eye(3):
+        fields.append(np.cross(axis, points))
+    return fields
+
+
+def test_point_dofs_locate_points(box):
+    tet, model = box
+    locs = model.basis.doflocs
+    for k in range(3):
+        np.testing.assert_allclose(locs[:, model.point_dofs[:, k]].T, tet.points, atol=1e-12)
+    assert model.n_dofs == 3 * len(tet.points)
+    assert np.unique(model.point_dofs).size == model.n_dofs
+
+
+def test_rigid_motions_carry_no_strain_energy(box):
+    tet, model = box
+    for u_pts in rigid_motions(tet.points):
+        u = np.zeros(model.n_dofs)
+        u[model.point_dofs.ravel()] = u_pts.ravel()
+        energy = 0.5 * u @ (model.K @ u)
+        scale = 0.5 * E * LX * LY * LZ  # energy of a unit strain field, for scale
+        assert abs(energy) < 1e-10 * scale
+
+
+def test_mass_matrix_total_mass_and_inertia(box):
+    tet, model = box
+    u = np.zeros(model.n_dofs)
+    u[model.point_dofs[:, 0]] = 1.0
+    mass = RHO * LX * LY * LZ
+    assert u @ (model.M @ u) == pytest.approx(mass, rel=1e-12)
+    # rotation about z through the origin: integral of rho (x^2 + y^2)
+    w = np.zeros(model.n_dofs)
+    w[model.point_dofs.ravel()] = np.cross([0, 0, 1.0], tet.points).ravel()
+    j_z = RHO * LX * LY * LZ * (LX**2 + LY**2) / 3.0
+    assert w @ (model.M @ w) == pytest.approx(j_z, rel=1e-12)
+
+
+def test_patch_uniaxial_tension_exact(box):
+    """Prescribe the uniaxial-stress field on the end faces; the P2 solution is exact inside."""
+    tet, model = box
+    eps = 1e-4
+    x, y, z = tet.points.T
+    exact = np.zeros(model.n_dofs)
+    exact[model.point_dofs[:, 0]] = eps * x
+    exact[model.point_dofs[:, 1]] = -NU * eps * y
+    exact[model.point_dofs[:, 2]] = -NU * eps * z
+    ends = np.concatenate([tet.groups["x0"], tet.groups["x1"]])
+    fixed = model.point_dofs[ends, 0]
+    # remove the lateral rigid motions with a minimal set of point constraints (the exact field
+    # is zero there): y, z at the origin corner, z at (0, LY, 0), y at (0, 0, LZ)
+    def at(p):
+        return int(np.argmin(np.linalg.norm(tet.points - p, axis=1)))
+    o, py, pz = at([0, 0, 0]), at([0, LY, 0]), at([0, 0, LZ])
+    fixed = np.concatenate([fixed, model.point_dofs[o, 1:], [model.point_dofs[py, 2]],
+                            [model.point_dofs[pz, 1]]])
+    u = solve_static(model.K, np.zeros(model.n_dofs), fixed, exact[fixed])
+    np.testing.assert_allclose(u, exact, atol=1e-12 * eps * LX + 1e-9 * eps * LX)
+    # the reaction on the x1 face is the axial force E eps A
+    reaction = (model.K @ u)[model.point_dofs[tet.groups["x1"], 0]].sum()
+    assert reaction == pytest.approx(E * eps * LY * LZ, rel=1e-9)
+
+
+def test_elimination_round_trip(box):
+    tet, model = box
+    fixed = model.point_dofs[tet.groups["x0"]].ravel()
+    (K_ff, M_ff), free = eliminate_dofs((model.K, model.M), fixed)
+    assert K_ff.shape == (model.n_dofs - fixed.size,) * 2
+    v = np.arange(free.size, dtype=float)
+    full = expand(v, free, model.n_dofs)
+    assert np.all(full[fixed] == 0.0)
+    np.testing.assert_array_equal(full[free], v)
+
+
+def test_bad_input_names_parameter():
+    pts = np.zeros((10, 3))
+    tets = np.arange(10)[None, :]
+    with pytest.raises(ValueError, match="youngs_modulus"):
+        assemble_elasticity(pts, tets, -1.0, 0.3, 7850.0)
+    with pytest.raises(ValueError, match="poisson_ratio"):
+        assemble_elasticity(pts, tets, 1.0, 0.5, 7850.0)
+    with pytest.raises(ValueError, match="tetra10"):
+        assemble_elasticity(pts, tets[:, :4], 1.0, 0.3, 7850.0)

@@ -4,6 +4,7 @@ import gmsh
 import numpy as np
 import pytest
 
+from axlewhine.fem.eigen import modes_to_cutoff
 from axlewhine.fem.elasticity import (
     assemble_elasticity,
     eliminate_dofs,
@@ -16,20 +17,21 @@ E, NU, RHO = 2.1e11, 0.3, 7850.0
 LX, LY, LZ = 0.2, 0.04, 0.03
 
 
-def box_mesh(size: float):
-    """A gmsh box [0, LX] x [0, LY] x [0, LZ] with quadratic tets and its two end faces named."""
+def box_mesh(size: float, lx: float = LX, ly: float = LY, lz: float = LZ):
+    """A gmsh box [0, lx] x [0, ly] x [0, lz] with quadratic tets and its two end faces named."""
     gmsh.initialize()
     try:
         gmsh.option.setNumber("General.Terminal", 0)
         gmsh.model.add("box")
-        gmsh.model.occ.addBox(0, 0, 0, LX, LY, LZ)
+        gmsh.model.occ.addBox(0, 0, 0, lx, ly, lz)
         gmsh.model.occ.synchronize()
         faces = gmsh.model.getEntities(2)
-        for name, x in (("x0", 0.0), ("x1", LX)):
+        for name, x in (("x0", 0.0), ("x1", lx)):
             tags = [t for d, t in faces
                     if abs(gmsh.model.occ.getCenterOfMass(d, t)[0] - x) < 1e-9]
             gmsh.model.addPhysicalGroup(2, tags, name=name)
         gmsh.model.addPhysicalGroup(3, [1], name="solid")
+        gmsh.option.setNumber("Mesh.MeshSizeMin", size)
         gmsh.option.setNumber("Mesh.MeshSizeMax", size)
         gmsh.model.mesh.generate(3)
         gmsh.model.mesh.setOrder(2)
@@ -133,3 +135,39 @@ def test_bad_input_names_parameter():
         assemble_elasticity(pts, tets, 1.0, 0.5, 7850.0)
     with pytest.raises(ValueError, match="tetra10"):
         assemble_elasticity(pts, tets[:, :4], 1.0, 0.3, 7850.0)
+
+
+def test_clamped_bar_axial_modes_converge_at_rate_four():
+    """nu = 0 bar, axially clamped at x = 0, lateral DOFs held: u = sin((2k-1) pi x / 2L) is an
+    exact 3-D solution with f_k = (2k - 1) c / (4 L); P2 eigenvalue errors fall as h^4."""
+    length, c = 0.5, np.sqrt(E / RHO)
+    sizes = np.array([0.1, 0.07, 0.05, 0.035])
+    errors = []
+    for size in sizes:
+        tet = box_mesh(size, length, 0.02, 0.02)
+        model = assemble_elasticity(tet.points, tet.tetra10, E, 0.0, RHO)
+        fixed = np.concatenate([model.point_dofs[:, 1], model.point_dofs[:, 2],
+                                model.point_dofs[tet.groups["x0"], 0]])
+        (K, M), _ = eliminate_dofs((model.K, model.M), fixed)
+        f = modes_to_cutoff(K, M, n_modes=3).frequencies_hz
+        errors.append(f[2] / (5 * c / (4 * length)) - 1.0)
+    errors = np.array(errors)
+    assert np.all(errors > 0)  # consistent mass, conforming elements: upper bounds
+    assert errors[-1] < 2e-5
+    slope = np.polyfit(np.log(sizes), np.log(2 * errors), 1)[0]
+    assert 3.5 < slope < 6.0, f"eigenvalue convergence rate {slope:.2f}, theory 4"
+
+
+def test_cantilever_bending_modes_vs_euler_bernoulli():
+    """Slender cantilever (L/h = 30): first bending modes in both planes within 1 % of
+    Euler-Bernoulli, f = beta^2 / (2 pi L^2) sqrt(E I / (rho A))."""
+    length, b, h = 0.3, 0.02, 0.01
+    tet = box_mesh(0.01, length, b, h)
+    model = assemble_elasticity(tet.points, tet.tetra10, E, NU, RHO)
+    (K, M), _ = eliminate_dofs((model.K, model.M), model.point_dofs[tet.groups["x0"]].ravel())
+    f = modes_to_cutoff(K, M, cutoff_hz=700.0).frequencies_hz
+    beta1, beta2 = 1.8751040687, 4.6940911330
+    f_z1 = beta1**2 / (2 * np.pi * length**2) * np.sqrt(E * h**2 / (12 * RHO))
+    expected = np.array([f_z1, f_z1 * b / h, f_z1 * (beta2 / beta1) ** 2])  # z1, y1, z2
+    assert f.size == 3
+    np.testing.assert_allclose(f, expected, rtol=0.01)

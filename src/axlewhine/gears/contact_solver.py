@@ -1,0 +1,176 @@
+"""Influence-coefficient contact solve with torque balance (open-models.md section 1).
+
+For potential contact cells i with unloaded separation s_i, arm lambda_i (rigid approach of cell i
+per radian of pinion rotation) and compliance C (pinion + gear far field + near field), find the
+cell forces f and the rigid pinion rotation dtheta with
+
+    g_i = s_i - lambda_i dtheta + sum_j C_ij f_j >= 0,   f_i >= 0,   g_i f_i = 0,
+    sum_i lambda_i f_i = T.
+
+These are the optimality conditions of the convex quadratic programme
+min 1/2 f^T C f + s^T f subject to f >= 0 and lambda^T f = T, with dtheta the multiplier of the
+torque constraint and g the multipliers of f >= 0. It is solved by a primal active-set method
+(Lawson-Hanson type, with the torque equality kept in every sub-problem), which terminates in a
+finite number of steps for a symmetric positive definite C.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+
+@dataclass(frozen=True)
+class ContactSolution:
+    """Solution of one contact problem.
+
+    Attributes
+    ----------
+    forces : numpy.ndarray
+        (N,) cell normal forces f_i >= 0 [N].
+    gaps : numpy.ndarray
+        (N,) loaded gaps g_i >= 0 [m] (zero on loaded cells).
+    rotation : float
+        Rigid pinion approach dtheta [rad] (the loaded angular TE as a pinion rotation).
+    unloaded_rotation : float
+        Rigid pinion rotation at first contact, min_i s_i / lambda_i [rad].
+    iterations : int
+        Active-set changes used.
+    torque_residual : float
+        |sum_i lambda_i f_i - T| / T [-].
+    """
+
+    forces: np.ndarray
+    gaps: np.ndarray
+    rotation: float
+    unloaded_rotation: float
+    iterations: int
+    torque_residual: float
+
+    @property
+    def loaded(self) -> np.ndarray:
+        """Boolean mask of the cells carrying force."""
+        return self.forces > 0.0
+
+
+def solve_contact(
+    separation: np.ndarray,
+    arm: np.ndarray,
+    compliance: np.ndarray,
+    torque: float,
+    gap_tol: float = 1.0e-12,
+    max_iter: int | None = None,
+) -> ContactSolution:
+    """Solve the loaded contact problem of one roll angle.
+
+    Parameters
+    ----------
+    separation : numpy.ndarray
+        (N,) unloaded separations s_i along the cell normals [m].
+    arm : numpy.ndarray
+        (N,) arms lambda_i > 0 [m/rad]: rigid normal approach of cell i per radian of pinion rotation.
+    compliance : numpy.ndarray
+        (N, N) symmetric positive definite compliance C [m/N].
+    torque : float
+        Pinion torque T > 0 [N m].
+    gap_tol : float, optional
+        Accepted gap violation on unloaded cells and complementarity residual on loaded
+        cells [m]; 1e-12 m (1 pm), six orders below the micrometre deflections of tooth contact.
+    max_iter : int, optional
+        Maximum number of active-set changes (default 10 N + 50).
+
+    Returns
+    -------
+    ContactSolution
+
+    Raises
+    ------
+    ValueError
+        On bad shapes, non-positive arms or torque, or a non-symmetric compliance.
+    RuntimeError
+        If the active set does not converge within ``max_iter`` changes or the converged
+        solution violates the conditions above by more than ``gap_tol``.
+    """
+    s = np.asarray(separation, dtype=float).ravel()
+    lam = np.asarray(arm, dtype=float).ravel()
+    c = np.asarray(compliance, dtype=float)
+    n = s.size
+    if lam.shape != (n,) or c.shape != (n, n):
+        raise ValueError(
+            f"arm shape {lam.shape}, compliance shape {c.shape}: expected ({n},) and ({n}, {n}) "
+            "to match separation"
+        )
+    if n == 0:
+        raise ValueError("separation is empty: expected at least one potential contact cell")
+    if not np.all(np.isfinite(s)) or not np.all(np.isfinite(c)):
+        raise ValueError("separation or compliance holds non-finite values: expected finite numbers")
+    if np.any(lam <= 0.0):
+        raise ValueError(f"arm min = {lam.min()!r} m/rad: expected positive arms")
+    if not np.isfinite(torque) or torque <= 0.0:
+        raise ValueError(f"torque = {torque!r} N m: expected a finite positive pinion torque")
+    if not np.allclose(c, c.T, rtol=1e-8, atol=1e-12 * np.abs(c).max()):
+        raise ValueError("compliance is not symmetric: expected C_ij = C_ji (Maxwell-Betti)")
+    max_iter = 10 * n + 50 if max_iter is None else int(max_iter)
+
+    first = int(np.argmin(s / lam))
+    theta0 = float(s[first] / lam[first])
+    active = [first]
+    f = np.zeros(n)
+    f[first] = torque / lam[first]
+    theta = theta0
+
+    def subproblem(idx: list[int]) -> tuple[np.ndarray, float]:
+        k = len(idx)
+        a = np.zeros((k + 1, k + 1))
+        a[:k, :k] = c[np.ix_(idx, idx)]
+        a[:k, k] = -lam[idx]
+        a[k, :k] = lam[idx]
+        rhs = np.concatenate([-s[idx], [torque]])
+        sol = scipy.linalg.solve(a, rhs, assume_a="gen")
+        return sol[:k], float(sol[k])
+
+    for iteration in range(max_iter):
+        while True:
+            z, theta = subproblem(active)
+            if np.all(z > 0.0):
+                break
+            fa = f[active]
+            neg = z <= 0.0
+            alpha = np.min(fa[neg] / (fa[neg] - z[neg]))
+            fa = fa + alpha * (z - fa)
+            keep = fa > 1e-14 * np.max(fa)
+            f[active] = np.where(keep, fa, 0.0)
+            active = [i for i, k in zip(active, keep) if k]
+        f[:] = 0.0
+        f[active] = z
+        g = s - lam * theta + c @ f
+        g_free = np.where(f > 0.0, np.inf, g)
+        worst = int(np.argmin(g_free))
+        if g_free[worst] >= -gap_tol:
+            break
+        active.append(worst)
+    else:
+        raise RuntimeError(
+            f"contact active set did not converge in max_iter = {max_iter} changes "
+            f"({len(active)} loaded of {n} cells, worst gap {g_free[worst]:.3e} m)"
+        )
+
+    residual = abs(float(lam @ f) - torque) / torque
+    loaded_gap = np.abs(g[f > 0.0]).max()
+    if loaded_gap > gap_tol or np.min(g) < -gap_tol or residual > 1e-9:
+        raise RuntimeError(
+            f"contact solution violates its conditions: max |g| on loaded cells "
+            f"{loaded_gap:.3e} m, min gap {g.min():.3e} m (gap_tol = {gap_tol:.1e} m), "
+            f"torque residual {residual:.3e} (expected <= 1e-9)"
+        )
+    g = np.where(f > 0.0, 0.0, g)
+    return ContactSolution(
+        forces=f,
+        gaps=g,
+        rotation=theta,
+        unloaded_rotation=theta0,
+        iterations=iteration + 1,
+        torque_residual=residual,
+    )

@@ -1,0 +1,84 @@
+"""Linear time-invariant forced response of the geared rotor to a TE harmonic (eq 5.13)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .lumped import GEAR_SUPPORT, PINION_SUPPORT, GearedRotor
+
+
+@dataclass(frozen=True)
+class ForcedResponse:
+    """Complex amplitudes per excitation frequency (convention x(t) = Re(X e^{i w t})).
+
+    Attributes
+    ----------
+    frequency_hz : ndarray (nf,)
+        Excitation frequency [Hz].
+    displacement : ndarray (nf, 14)
+        Generalised displacements [m, rad].
+    dte : ndarray (nf,)
+        Dynamic transmission error h . x [m].
+    dmf : ndarray (nf,)
+        Dynamic mesh force k_m (delta - eps0) + c_m (delta' - eps0') [N].
+    pinion_support, gear_support : ndarray (nf, 5)
+        Lumped support forces (x, y, z) [N] and moments (th_x, th_z) [N m] on the ground.
+    """
+
+    frequency_hz: np.ndarray
+    displacement: np.ndarray
+    dte: np.ndarray
+    dmf: np.ndarray
+    pinion_support: np.ndarray
+    gear_support: np.ndarray
+
+
+def dynamic_stiffness(rotor: GearedRotor, omega: np.ndarray, spin: np.ndarray) -> np.ndarray:
+    """K - w^2 M + i w (C + Omega G) per frequency, shape (nf, 14, 14).
+
+    Parameters
+    ----------
+    omega : ndarray (nf,)
+        Excitation circular frequency [rad/s].
+    spin : ndarray (nf,)
+        Pinion speed Omega at each frequency [rad/s].
+    """
+    w = omega[:, None, None]
+    return (rotor.K[None] - w ** 2 * rotor.M[None]
+            + 1j * w * (rotor.C[None] + spin[:, None, None] * rotor.G[None]))
+
+
+def te_response(rotor: GearedRotor, frequency_hz: np.ndarray, te_amplitude: complex | np.ndarray,
+                spin: np.ndarray | None = None) -> ForcedResponse:
+    """Steady-state response to eps0(t) = Re(E e^{i w t}) at each frequency, vectorised.
+
+    Parameters
+    ----------
+    rotor : GearedRotor
+    frequency_hz : ndarray (nf,)
+        Excitation frequencies [Hz].
+    te_amplitude : complex or ndarray (nf,)
+        Complex TE amplitude E along the line of action [m].
+    spin : ndarray (nf,), optional
+        Pinion speed for the gyroscopic term at each frequency [rad/s]; default the rotor's
+        operating speed at every frequency.
+    """
+    f = np.asarray(frequency_hz, float)
+    omega = 2 * np.pi * f
+    spin = np.full_like(omega, rotor.spin_speed) if spin is None else np.asarray(spin, float)
+    e = np.broadcast_to(np.asarray(te_amplitude, complex), f.shape)
+    k_dyn = rotor.k_mesh + 1j * omega * rotor.c_mesh
+    rhs = (k_dyn * e)[:, None] * rotor.h[None, :]
+    x = np.linalg.solve(dynamic_stiffness(rotor, omega, spin), rhs[..., None])[..., 0]
+    dte = x @ rotor.h
+    sup_p = np.ix_(PINION_SUPPORT, PINION_SUPPORT)
+    sup_g = np.ix_(GEAR_SUPPORT, GEAR_SUPPORT)
+
+    def support(sub, dofs):
+        z = rotor.K_structure[sub][None] + 1j * omega[:, None, None] * rotor.C_structure[sub][None]
+        return np.einsum("fij,fj->fi", z, x[:, dofs])
+
+    return ForcedResponse(f, x, dte, k_dyn * (dte - e), support(sup_p, PINION_SUPPORT),
+                          support(sup_g, GEAR_SUPPORT))

@@ -1,0 +1,88 @@
+"""Modal analysis of the geared rotor: undamped and gyroscopic modes, modal strain energy."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import eig, eigh
+
+from .lumped import GEAR, GEAR_SUPPORT, PINION, PINION_SUPPORT, SPIN, GearedRotor
+
+#: The seven strain-energy groups of the ch6 study.
+ENERGY_GROUPS = ("pinion_translational", "gear_translational", "pinion_torsional",
+                 "gear_torsional", "pinion_bending", "gear_bending", "mesh")
+
+
+@dataclass(frozen=True)
+class Modes:
+    """Natural frequencies and mode shapes.
+
+    Attributes
+    ----------
+    frequencies_hz : ndarray (n,)
+        Natural frequencies [Hz], ascending.
+    shapes : ndarray (14, n)
+        Mode shapes as columns (mass-normalised for undamped modes; complex for gyroscopic).
+    """
+
+    frequencies_hz: np.ndarray
+    shapes: np.ndarray
+
+
+def undamped_modes(rotor: GearedRotor) -> Modes:
+    """Real modes of K phi = w^2 M phi (no damping, no gyroscopics), mass-normalised."""
+    w2, phi = eigh(rotor.K, rotor.M)
+    return Modes(np.sqrt(np.clip(w2, 0.0, None)) / (2 * np.pi), phi)
+
+
+def gyroscopic_modes(rotor: GearedRotor, speed: float | None = None) -> Modes:
+    """Undamped gyroscopic modes at pinion speed ``speed`` [rad/s] (default the rotor's).
+
+    State-space eigenproblem of M x'' + Omega G x' + K x = 0; returns the eigenvalues with
+    non-negative imaginary part (one per mode, frequencies |Im s| / 2 pi) and the
+    displacement part of their eigenvectors.
+    """
+    omega = rotor.spin_speed if speed is None else speed
+    n = rotor.M.shape[0]
+    a = np.block([[np.zeros((n, n)), np.eye(n)],
+                  [-np.linalg.solve(rotor.M, rotor.K), -np.linalg.solve(rotor.M, omega * rotor.G)]])
+    s, v = eig(a)
+    keep = s.imag >= -1e-9 * max(1.0, np.abs(s).max())
+    s, v = s[keep], v[:n, keep]
+    order = np.argsort(np.abs(s.imag))
+    freqs = np.abs(s.imag[order]) / (2 * np.pi)
+    return Modes(freqs[:n], v[:, order][:, :n])
+
+
+def strain_energy_split(rotor: GearedRotor, shape: np.ndarray) -> dict[str, float]:
+    """Fractions of a mode's strain energy in the seven groups of the ch6 study.
+
+    Each element's energy 1/2 phi^T K_e phi is split by rows, 1/2 sum_{i in group} phi_i (K_e phi)_i,
+    so the groups add up exactly to the total; translational rows of a support go to the
+    translational group, tilt rows to bending, torsional shaft springs to torsional. A rigid-body
+    mode gives NaN fractions.
+
+    Parameters
+    ----------
+    rotor : GearedRotor
+    shape : ndarray (14,)
+        Real mode shape.
+    """
+    phi = np.real(shape)
+    energy = dict.fromkeys(ENERGY_GROUPS, 0.0)
+    k_s = rotor.K_structure
+    for name, block, sup in (("pinion", PINION, PINION_SUPPORT), ("gear", GEAR, GEAR_SUPPORT)):
+        sub = np.ix_(sup, sup)
+        rows = k_s[sub] @ phi[sup]
+        energy[f"{name}_translational"] += 0.5 * float(phi[sup[:3]] @ rows[:3])
+        energy[f"{name}_bending"] += 0.5 * float(phi[sup[3:]] @ rows[3:])
+        twin = 0 if name == "pinion" else 13
+        k_t = -k_s[twin, block[SPIN]]
+        energy[f"{name}_torsional"] += 0.5 * k_t * float(phi[twin] - phi[block[SPIN]]) ** 2
+    energy["mesh"] = 0.5 * rotor.k_mesh * float(rotor.h @ phi) ** 2
+    total = sum(energy.values())
+    scale = 0.5 * float(np.abs(phi) @ np.abs(rotor.K) @ np.abs(phi))
+    if total <= 1e-9 * scale:   # a rigid-body mode stores no strain energy
+        return dict.fromkeys(ENERGY_GROUPS, float("nan"))
+    return {key: value / total for key, value in energy.items()}

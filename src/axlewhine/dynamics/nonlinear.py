@@ -1,0 +1,221 @@
+"""Nonlinear time-varying response: backlash and periodic mesh stiffness (eq 3.5), in time.
+
+Newmark average acceleration (trapezoidal rule): unconditionally stable, no numerical damping,
+and exactly energy-conserving for the linear undamped (also gyroscopic) system. The mesh force
+enters only through delta = h . x, so each step reduces to one scalar equation in delta, solved
+by Newton on the piecewise-linear force (no event detection for the dead zone).
+
+Backlash: ``backlash`` is half the total backlash b_c of eq 3.5. Eq 3.5 switches the damping
+force on at the contact boundary, which makes the mesh force jump there; here the damping is
+ramped in over a penetration ``damping_ramp`` so that the force is continuous, a documented
+regularisation (the limit ``damping_ramp -> 0`` is eq 3.5).
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .excitation import MeshExcitation
+from .lumped import GEAR_SUPPORT, PINION_SUPPORT, GearedRotor
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class TimeResponse:
+    """Sampled time response.
+
+    Attributes
+    ----------
+    time : ndarray (nt,)
+        Time [s].
+    displacement, velocity : ndarray (nt, 14)
+        Generalised displacements [m, rad] and velocities.
+    dte : ndarray (nt,)
+        Dynamic transmission error [m].
+    dmf : ndarray (nt,)
+        Mesh force [N].
+    pinion_support, gear_support : ndarray (nt, 5)
+        Lumped support forces and moments on the ground [N, N m].
+    newton_iterations : int
+        Total Newton iterations over the run.
+    wall_time : float
+        Integration cost [s].
+    """
+
+    time: np.ndarray
+    displacement: np.ndarray
+    velocity: np.ndarray
+    dte: np.ndarray
+    dmf: np.ndarray
+    pinion_support: np.ndarray
+    gear_support: np.ndarray
+    newton_iterations: int
+    wall_time: float
+
+
+@dataclass(frozen=True)
+class MeshLaw:
+    """Backlash mesh-force law of eq 3.5 with a continuous damping ramp.
+
+    Attributes
+    ----------
+    backlash : float
+        Half the total backlash b_c [m] (0 with ``linear``).
+    damping_ramp : float
+        Penetration over which the mesh damping is switched on [m].
+    linear : bool
+        No separation: F = k (u) + c u' for every u (eq 5.13).
+    """
+
+    backlash: float = 0.0
+    damping_ramp: float = 1e-8
+    linear: bool = False
+
+    def __post_init__(self):
+        if self.backlash < 0.0:
+            raise ValueError(f"backlash = {self.backlash} m: expected >= 0")
+        if not self.linear and not self.damping_ramp > 0.0:
+            raise ValueError(f"damping_ramp = {self.damping_ramp} m: expected > 0")
+
+    def force(self, u: float, u_dot: float, k: float, c: float) -> tuple[float, float, float]:
+        """Mesh force and its partial derivatives with respect to u and u'.
+
+        Parameters
+        ----------
+        u : float
+            Relative mesh deflection delta - eps0 [m].
+        u_dot : float
+            Its rate [m/s].
+        k, c : float
+            Mesh stiffness [N/m] and damping [N s/m].
+        """
+        if self.linear:
+            return k * u + c * u_dot, k, c
+        b = self.backlash
+        if abs(u) <= b:
+            return 0.0, 0.0, 0.0
+        pen = u - b if u > 0 else u + b
+        r = min(abs(pen) / self.damping_ramp, 1.0)
+        dr = (np.sign(pen) / self.damping_ramp) if r < 1.0 else 0.0
+        return k * pen + c * r * u_dot, k + c * dr * u_dot, c * r
+
+
+def integrate(rotor: GearedRotor, excitation: MeshExcitation, law: MeshLaw, mesh_cycles: int,
+              steps_per_cycle: int, x0: np.ndarray | None = None, v0: np.ndarray | None = None,
+              load: bool = True, tol: float = 1e-12, max_iter: int = 50) -> TimeResponse:
+    """Integrate M x'' + (C_s + Omega G) x' + K_s x + h F_m = F_static in time.
+
+    Parameters
+    ----------
+    rotor : GearedRotor
+        Model; its mean speed Omega sets the mesh frequency N_p Omega / 2 pi.
+    excitation : MeshExcitation
+        k_m(theta), eps0(theta) over the mesh phase theta = w_mesh t.
+    law : MeshLaw
+        Mesh-force law (backlash, damping ramp, or linear).
+    mesh_cycles : int
+        Number of mesh cycles to integrate.
+    steps_per_cycle : int
+        Time steps per mesh cycle.
+    x0, v0 : ndarray (14,), optional
+        Initial state; default the static equilibrium under the mean load, at rest.
+    load : bool
+        Apply the static torques T_D, T_L.
+    tol : float
+        Newton tolerance on delta, relative to max(|delta|, 1e-9 m) [-].
+    max_iter : int
+        Newton iteration cap; a step that does not converge raises RuntimeError.
+    """
+    t_start = time.perf_counter()
+    if steps_per_cycle < 8:
+        raise ValueError(f"steps_per_cycle = {steps_per_cycle}: expected >= 8")
+    w_mesh = excitation.pinion_teeth * rotor.spin_speed
+    dt = 2 * np.pi / w_mesh / steps_per_cycle
+    n_steps = int(mesh_cycles) * steps_per_cycle
+    m, h = rotor.M, rotor.h
+    d = rotor.C_structure + rotor.spin_speed * rotor.G
+    k_s = rotor.K_structure
+    f_static = rotor.static_load if load else np.zeros_like(h)
+    c_m = rotor.c_mesh
+    s_inv = np.linalg.inv(4 / dt ** 2 * m + 2 / dt * d + k_s)
+    b_vec = s_inv @ h
+    w = float(h @ b_vec)
+
+    def mesh_state(i):
+        theta = w_mesh * i * dt
+        return (float(excitation.stiffness(theta)), float(excitation.te(theta)),
+                float(excitation.te_slope(theta)) * w_mesh)
+
+    if x0 is None:
+        x0 = static_equilibrium(rotor, law, f_static)
+    x = np.array(x0, float)
+    v = np.zeros_like(x) if v0 is None else np.array(v0, float)
+    k, e, e_dot = mesh_state(0)
+    f_m = law.force(h @ x - e, h @ v - e_dot, k, c_m * np.sqrt(k / rotor.k_mesh))[0]
+    a = np.linalg.solve(m, f_static - d @ v - k_s @ x - h * f_m)
+
+    xs = np.empty((n_steps + 1, x.size))
+    vs = np.empty_like(xs)
+    fm = np.empty(n_steps + 1)
+    xs[0], vs[0], fm[0] = x, v, f_m
+    iterations = 0
+    report = max(n_steps // 10, 1)
+    for i in range(1, n_steps + 1):
+        k, e, e_dot = mesh_state(i)
+        c = c_m * np.sqrt(k / rotor.k_mesh)   # eq 6.20 at the instantaneous stiffness
+        rhs = f_static + m @ (4 / dt ** 2 * (x + dt * v) + a) + d @ (2 / dt * x + v)
+        a_vec = s_inv @ rhs
+        d0 = float(h @ a_vec)
+        delta_n, delta_dot_n = float(h @ x), float(h @ v)
+        delta = d0
+        for it in range(max_iter):
+            delta_dot = 2 / dt * (delta - delta_n) - delta_dot_n
+            f, df_du, df_dv = law.force(delta - e, delta_dot - e_dot, k, c)
+            res = delta - d0 + w * f
+            jac = 1.0 + w * (df_du + df_dv * 2 / dt)
+            step = res / jac
+            delta -= step
+            if abs(step) <= tol * max(abs(delta), 1e-9):
+                break
+        else:
+            raise RuntimeError(f"mesh-force Newton did not converge at step {i} (t = {i * dt:.6e} s) "
+                               f"in {max_iter} iterations; residual {res:.3e} m")
+        iterations += it + 1
+        delta_dot = 2 / dt * (delta - delta_n) - delta_dot_n
+        f = law.force(delta - e, delta_dot - e_dot, k, c)[0]
+        x_new = a_vec - b_vec * f
+        a = 4 / dt ** 2 * (x_new - x - dt * v) - a
+        v = 2 / dt * (x_new - x) - v
+        x = x_new
+        xs[i], vs[i], fm[i] = x, v, f
+        if i % report == 0:
+            log.info("nonlinear mesh: step %d / %d (%.0f %%)", i, n_steps, 100 * i / n_steps)
+    return _response(rotor, np.arange(n_steps + 1) * dt, xs, vs, fm, iterations,
+                     time.perf_counter() - t_start)
+
+
+def static_equilibrium(rotor: GearedRotor, law: MeshLaw, f_static: np.ndarray) -> np.ndarray:
+    """Static deflection under the mean mesh stiffness, no TE, in contact on the drive side.
+
+    The free rotation of the drivetrain is removed by the minimum-norm solution.
+    """
+    k = rotor.K
+    rhs = f_static + (0.0 if law.linear else rotor.k_mesh * law.backlash) * rotor.h
+    return np.linalg.lstsq(k, rhs, rcond=None)[0]
+
+
+def _response(rotor, t, xs, vs, fm, iterations, wall):
+    sup_p = np.ix_(PINION_SUPPORT, PINION_SUPPORT)
+    sup_g = np.ix_(GEAR_SUPPORT, GEAR_SUPPORT)
+    k, c = rotor.K_structure, rotor.C_structure
+    return TimeResponse(
+        time=t, displacement=xs, velocity=vs, dte=xs @ rotor.h, dmf=fm,
+        pinion_support=xs[:, PINION_SUPPORT] @ k[sup_p].T + vs[:, PINION_SUPPORT] @ c[sup_p].T,
+        gear_support=xs[:, GEAR_SUPPORT] @ k[sup_g].T + vs[:, GEAR_SUPPORT] @ c[sup_g].T,
+        newton_iterations=iterations, wall_time=wall,
+    )

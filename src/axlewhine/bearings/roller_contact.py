@@ -1,0 +1,166 @@
+"""Roller-raceway line contact: sliced load-deflection law and Hertz stresses.
+
+Load-deflection: Palmgren's empirical line-contact law for steel (Harris & Kotzalas, *Rolling
+Bearing Analysis*, 5th ed., 2006, eq 7.2), delta = 3.84e-5 Q^0.9 / l^0.8 (mm, N) per contact,
+i.e. Q = K_c delta^(10/9) with K_c = 8.06e4 l^(8/9) N/mm^(10/9). The inner and outer contacts of
+a roller carry the same load in series, so the roller law is Q = K_n delta^(10/9) with
+K_n = K_c 2^(-10/9). A roller cut into slices of width w carries q_s = K_n (w / l) delta_s^(10/9)
+per slice (Harris' slicing), which sums to the roller law for a uniform deflection. Other
+materials scale K_n with the plane-strain modulus E / (1 - nu^2) relative to Palmgren's steel.
+
+Stresses: Hertz line contact of a slice (Johnson, *Contact Mechanics*, 1985, section 4.3), with
+the subsurface stresses on the symmetry axis of McEwen (Johnson eq 4.75) for the von Mises peak.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+from scipy.optimize import minimize_scalar
+
+#: Palmgren's line-contact constant [mm N^-0.9 mm^0.8] for steel.
+PALMGREN_CONSTANT = 3.84e-5
+#: Reference steel of Palmgren's constant: Young's modulus [Pa] and Poisson ratio [-].
+PALMGREN_YOUNGS_MODULUS = 2.07e11
+PALMGREN_POISSON_RATIO = 0.3
+#: Load-deflection exponent of a line contact.
+LINE_EXPONENT = 10.0 / 9.0
+
+
+def roller_stiffness(roller_length: float, youngs_modulus: float, poisson_ratio: float) -> float:
+    """Roller load-deflection constant K_n of Q = K_n delta^(10/9), both contacts in series.
+
+    Parameters
+    ----------
+    roller_length : float
+        Effective contact length l [m].
+    youngs_modulus : float
+        Young's modulus of rollers and rings [Pa].
+    poisson_ratio : float
+        Poisson ratio [-].
+
+    Returns
+    -------
+    float
+        K_n [N m^(-10/9)].
+    """
+    if not roller_length > 0.0:
+        raise ValueError(f"roller_length = {roller_length!r} m: expected > 0")
+    if not youngs_modulus > 0.0:
+        raise ValueError(f"youngs_modulus = {youngs_modulus!r} Pa: expected > 0")
+    contact_mm = (1.0 / PALMGREN_CONSTANT) ** LINE_EXPONENT * (roller_length * 1e3) ** (8.0 / 9.0)
+    contact_si = contact_mm * 1e3**LINE_EXPONENT
+    modulus_ratio = (youngs_modulus / (1.0 - poisson_ratio**2)) / (
+        PALMGREN_YOUNGS_MODULUS / (1.0 - PALMGREN_POISSON_RATIO**2))
+    return float(contact_si * 2.0 ** (-LINE_EXPONENT) * modulus_ratio)
+
+
+def slice_load(deflection: np.ndarray, stiffness: np.ndarray,
+               compliance: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Load, tangent stiffness and stored energy of slices with contact and ring in series.
+
+    Each slice is the nonlinear contact spring q = k x^(10/9) in series with a linear ring
+    spring of compliance c, so delta = x + c q. For c = 0 this is the rigid-ring law; otherwise
+    x solves x + c k x^(10/9) = delta by Newton from x = delta (monotone: the left side is convex).
+
+    Parameters
+    ----------
+    deflection : ndarray
+        Slice approach delta [m]; a negative value is a gap (no load).
+    stiffness : ndarray
+        Slice contact constant k [N m^(-10/9)], broadcastable to ``deflection``.
+    compliance : ndarray
+        Slice ring compliance c [m/N] (0 for rigid rings), broadcastable to ``deflection``.
+
+    Returns
+    -------
+    load : ndarray
+        Slice load q [N].
+    tangent : ndarray
+        dq/d delta [N/m].
+    energy : ndarray
+        Stored energy, the integral of q over delta [J].
+    """
+    delta = np.maximum(deflection, 0.0)
+    k = np.broadcast_to(stiffness, delta.shape)
+    c = np.broadcast_to(compliance, delta.shape)
+    x = delta.copy()
+    flexible = np.any(c > 0.0)
+    if flexible:
+        for _ in range(60):
+            g = x + c * k * x**LINE_EXPONENT - delta
+            dg = 1.0 + LINE_EXPONENT * c * k * x ** (LINE_EXPONENT - 1.0)
+            step = g / dg
+            x = np.maximum(x - step, 0.0)
+            if np.all(np.abs(step) <= 1e-15 * np.maximum(delta, 1e-12)):
+                break
+        else:
+            raise RuntimeError("slice_load: ring-contact series law did not converge in 60 steps")
+    load = k * x**LINE_EXPONENT
+    contact_tangent = LINE_EXPONENT * k * x ** (LINE_EXPONENT - 1.0)
+    with np.errstate(divide="ignore"):
+        tangent = np.where(contact_tangent > 0.0,
+                           contact_tangent / (1.0 + c * contact_tangent), 0.0)
+    energy = k * x ** (LINE_EXPONENT + 1.0) / (LINE_EXPONENT + 1.0) + 0.5 * c * load**2
+    return load, tangent, energy
+
+
+def hertz_line_contact(load_per_length: np.ndarray, effective_radius: np.ndarray,
+                       youngs_modulus: float, poisson_ratio: float) -> tuple[np.ndarray, np.ndarray]:
+    """Peak pressure and half-width of a Hertz line contact between two like bodies.
+
+    Parameters
+    ----------
+    load_per_length : ndarray
+        Normal load per unit length q [N/m].
+    effective_radius : ndarray
+        R' = (1/R1 + 1/R2)^-1 (a concave body has a negative radius) [m].
+    youngs_modulus : float
+        Young's modulus of both bodies [Pa].
+    poisson_ratio : float
+        Poisson ratio of both bodies [-].
+
+    Returns
+    -------
+    peak_pressure : ndarray
+        p0 = sqrt(q E* / (pi R')) [Pa], E* = E / (2 (1 - nu^2)).
+    half_width : ndarray
+        b = sqrt(4 q R' / (pi E*)) [m].
+    """
+    if np.any(np.asarray(effective_radius) <= 0.0):
+        raise ValueError(f"effective_radius = {effective_radius!r} m: expected > 0")
+    e_star = youngs_modulus / (2.0 * (1.0 - poisson_ratio**2))
+    q = np.maximum(load_per_length, 0.0)
+    return np.sqrt(q * e_star / (np.pi * effective_radius)), np.sqrt(
+        4.0 * q * effective_radius / (np.pi * e_star))
+
+
+def _axis_von_mises(depth: float, poisson_ratio: float) -> float:
+    """Von Mises stress / p0 on the symmetry axis at depth z/b (McEwen, plane strain)."""
+    root = np.sqrt(1.0 + depth**2)
+    sx = -((1.0 + 2.0 * depth**2) / root - 2.0 * depth)
+    sz = -1.0 / root
+    sy = poisson_ratio * (sx + sz)
+    return float(np.sqrt(0.5 * ((sx - sy) ** 2 + (sy - sz) ** 2 + (sz - sx) ** 2)))
+
+
+@lru_cache(maxsize=16)
+def von_mises_peak(poisson_ratio: float) -> tuple[float, float]:
+    """Maximum subsurface von Mises stress of a Hertz line contact.
+
+    Parameters
+    ----------
+    poisson_ratio : float
+        Poisson ratio [-].
+
+    Returns
+    -------
+    ratio : float
+        max sigma_vM / p0 [-] (about 0.56 at nu = 0.3).
+    depth : float
+        Depth of the maximum over the half-width, z/b [-] (about 0.70 at nu = 0.3).
+    """
+    res = minimize_scalar(lambda z: -_axis_von_mises(z, poisson_ratio), bounds=(0.05, 3.0),
+                          method="bounded", options={"xatol": 1e-10})
+    return float(-res.fun), float(res.x)

@@ -46,6 +46,55 @@ def box():
     return tet, assemble_elasticity(tet.points, tet.tetra10, E, NU, RHO, chunk_elements=300)
 
 
+def test_stiffness_equals_vector_element_form(box):
+    """The Navier block assembly equals scikit-fem's vector-element elasticity form."""
+    from skfem import Basis, ElementTetP2, ElementVector, asm
+    from skfem.models.elasticity import lame_parameters, linear_elasticity
+
+    tet, model = box
+    vb = Basis(model.basis.mesh, ElementVector(ElementTetP2()), intorder=2)
+    K_ref = asm(linear_elasticity(*lame_parameters(E, NU)), vb)
+    # vector-basis DOF of scalar node s, component c
+    n_vert = model.basis.mesh.nvertices
+    scalar = np.arange(model.n_dofs // 3)
+    vec = np.where(scalar[:, None] < n_vert,
+                   vb.nodal_dofs[:, np.minimum(scalar, n_vert - 1)].T,
+                   vb.edge_dofs[:, np.maximum(scalar - n_vert, 0)].T).ravel()
+    diff = model.K - K_ref[vec][:, vec]
+    assert abs(diff).max() < 1e-10 * abs(model.K).max()
+
+
+def test_curved_cylinder_mass_isoparametric():
+    """Curved 10-node tets (gmsh default) use the isoparametric map: the volume of a cylinder
+    converges far faster than with straight-sided tets."""
+    from axlewhine.fem.elasticity import skfem_mesh
+    from skfem import MeshTet2
+
+    radius, length = 0.05, 0.1
+    for linear in (0, 1):
+        gmsh.initialize()
+        try:
+            gmsh.option.setNumber("General.Terminal", 0)
+            gmsh.model.occ.addCylinder(0, 0, 0, 0, 0, length, radius)
+            gmsh.model.occ.synchronize()
+            gmsh.option.setNumber("Mesh.MeshSizeMax", 0.03)
+            gmsh.option.setNumber("Mesh.SecondOrderLinear", linear)
+            gmsh.model.mesh.generate(3)
+            gmsh.model.mesh.setOrder(2)
+            tet = tet10_mesh_from_gmsh()
+        finally:
+            gmsh.finalize()
+        assert isinstance(skfem_mesh(tet.points, tet.tetra10), MeshTet2) == (linear == 0)
+        model = assemble_elasticity(tet.points, tet.tetra10, E, NU, RHO)
+        u = np.zeros(model.n_dofs)
+        u[model.point_dofs[:, 2]] = 1.0
+        error = u @ (model.M @ u) / (RHO * np.pi * radius**2 * length) - 1.0
+        if linear:
+            assert -0.1 < error < -1e-3  # inscribed polyhedron
+        else:
+            assert abs(error) < 1e-3
+
+
 def rigid_motions(points):
     """Six rigid-body displacement fields (3 translations, 3 small rotations), (n_points*3, 6)."""
     fields = []
@@ -61,8 +110,8 @@ def rigid_motions(points):
 def test_point_dofs_locate_points(box):
     tet, model = box
     locs = model.basis.doflocs
-    for k in range(3):
-        np.testing.assert_allclose(locs[:, model.point_dofs[:, k]].T, tet.points, atol=1e-12)
+    np.testing.assert_allclose(locs[:, model.point_dofs[:, 0] // 3].T, tet.points, atol=1e-12)
+    np.testing.assert_array_equal(model.point_dofs % 3, np.broadcast_to([0, 1, 2], tet.points.shape))
     assert model.n_dofs == 3 * len(tet.points)
     assert np.unique(model.point_dofs).size == model.n_dofs
 

@@ -21,9 +21,8 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.spatial import cKDTree
-from skfem import Basis, BilinearForm, ElementTetP2, ElementVector, MeshTet2, asm
-from skfem.helpers import dot
-from skfem.models.elasticity import lame_parameters, linear_elasticity
+from skfem import Basis, BilinearForm, ElementTetP2, MeshTet1, MeshTet2, asm
+from skfem.models.elasticity import lame_parameters
 
 # gmsh 10-node tetrahedron node order -> meshio/VTK order (gmsh swaps the last two edge nodes).
 GMSH_TO_VTK_TET10 = np.array([0, 1, 2, 3, 4, 5, 6, 7, 9, 8])
@@ -55,6 +54,9 @@ class TetMesh:
 class ElasticModel:
     """Assembled linear-elastic FE model.
 
+    DOFs are interleaved by scalar P2 node: DOF ``3 * node + c`` is displacement component
+    c (0 = x, 1 = y, 2 = z) of the scalar basis node ``node``.
+
     Attributes
     ----------
     K : scipy.sparse.csr_matrix, shape (n_dofs, n_dofs)
@@ -65,7 +67,8 @@ class ElasticModel:
         Global DOF indices of the (x, y, z) displacement of each input mesh point; -1 for points
         that belong to no tetrahedron.
     basis : skfem.Basis
-        Vector P2 basis, for post-processing (interpolation, stresses) with scikit-fem.
+        Scalar P2 basis; interpolate component c of a displacement vector u with
+        ``basis.interpolate(u[c::3])``.
     """
 
     K: sp.csr_matrix
@@ -79,8 +82,12 @@ class ElasticModel:
         return self.K.shape[0]
 
 
-def skfem_mesh(points: np.ndarray, tetra10: np.ndarray) -> MeshTet2:
-    """Build the scikit-fem quadratic tetrahedral mesh (curved edges kept) from meshio arrays.
+def skfem_mesh(points: np.ndarray, tetra10: np.ndarray) -> MeshTet1 | MeshTet2:
+    """Build the scikit-fem tetrahedral mesh for P2 elements from meshio arrays.
+
+    Straight-edged input (every edge node at its edge midpoint, e.g. gmsh with
+    ``Mesh.SecondOrderLinear = 1``) gives an affine :class:`skfem.MeshTet1`, which assembles
+    several times faster; curved edges give an isoparametric :class:`skfem.MeshTet2`.
 
     Parameters
     ----------
@@ -91,7 +98,7 @@ def skfem_mesh(points: np.ndarray, tetra10: np.ndarray) -> MeshTet2:
 
     Returns
     -------
-    skfem.MeshTet2
+    skfem.MeshTet1 or skfem.MeshTet2
     """
     points = np.asarray(points, dtype=float)
     tetra10 = np.asarray(tetra10)
@@ -101,37 +108,35 @@ def skfem_mesh(points: np.ndarray, tetra10: np.ndarray) -> MeshTet2:
         raise ValueError(f"tetra10: expected shape (n_elements, 10), got {tetra10.shape}")
     if tetra10.size == 0 or tetra10.min() < 0 or tetra10.max() >= len(points):
         raise ValueError("tetra10: expected a non-empty connectivity indexing into points")
+    ends = np.array([[0, 1], [1, 2], [0, 2], [0, 3], [1, 3], [2, 3]])
+    mid = 0.5 * (points[tetra10[:, ends[:, 0]]] + points[tetra10[:, ends[:, 1]]])
+    if np.abs(mid - points[tetra10[:, 4:]]).max() <= 1e-9 * np.ptp(points, axis=0).max():
+        vertices, t = np.unique(tetra10[:, :4], return_inverse=True)
+        return MeshTet1(points[vertices].T.copy(), t.reshape(-1, 4).T.copy())
     return MeshTet2(points.T.copy(), tetra10.T.copy())
 
 
 def _point_dofs(basis: Basis, points: np.ndarray, used: np.ndarray) -> np.ndarray:
-    """Map each used input point to its three vector DOFs by matching DOF locations."""
-    mesh = basis.mesh
-    n_vertices = mesh.nvertices
-    scalar_locs = mesh.doflocs.T
-    tree = cKDTree(scalar_locs)
-    dist, scalar = tree.query(points[used])
+    """Map each used input point to its three interleaved DOFs by matching node locations."""
+    tree = cKDTree(basis.doflocs.T)
+    dist, node = tree.query(points[used])
     size = np.ptp(points, axis=0).max()
     if dist.size and dist.max() > 1e-9 * size:
         raise RuntimeError(
             f"point/DOF matching failed: largest distance {dist.max():.3e} m exceeds "
             f"{1e-9 * size:.3e} m (unexpected tetra10 node order?)"
         )
-    vector = np.where(
-        (scalar < n_vertices)[None, :],
-        basis.nodal_dofs[:, np.minimum(scalar, n_vertices - 1)],
-        basis.edge_dofs[:, np.maximum(scalar - n_vertices, 0)],
-    )
     out = np.full((len(points), 3), -1, dtype=np.int64)
-    out[used] = vector.T
+    out[used] = 3 * node[:, None] + np.arange(3)
     return out
 
 
-def _chunked_assembly(form: BilinearForm, mesh: MeshTet2, element, chunk: int) -> sp.csr_matrix:
-    """Assemble a bilinear form over element chunks to bound the COO memory."""
+def _assemble_chunked(form: BilinearForm, mesh, intorder: int, chunk: int) -> sp.csr_matrix:
+    """Assemble a scalar P2 bilinear form over element chunks to bound the COO memory."""
     total = None
     for start in range(0, mesh.nelements, chunk):
-        part = Basis(mesh, element, elements=np.arange(start, min(start + chunk, mesh.nelements)))
+        part = Basis(mesh, ElementTetP2(), intorder=intorder,
+                     elements=np.arange(start, min(start + chunk, mesh.nelements)))
         A = asm(form, part).tocsr()
         total = A if total is None else total + A
     return total
@@ -144,9 +149,14 @@ def assemble_elasticity(
     poisson_ratio: float,
     density: float,
     *,
-    chunk_elements: int = 20000,
+    chunk_elements: int = 50000,
 ) -> ElasticModel:
     """Assemble stiffness and consistent mass of an isotropic linear-elastic solid.
+
+    The 3x3 blocks of K are built from the six scalar matrices G_ab = int d_a phi_i d_b phi_j:
+    K_ab = lambda G_ab + mu G_ba + delta_ab mu sum_c G_cc (Navier's form of
+    lambda div u div v + 2 mu eps(u):eps(v)), which is an order of magnitude faster in
+    scikit-fem than the vector-element form and gives the same matrix.
 
     Parameters
     ----------
@@ -176,16 +186,25 @@ def assemble_elasticity(
     if chunk_elements < 1:
         raise ValueError(f"chunk_elements: expected >= 1, got {chunk_elements}")
     mesh = skfem_mesh(points, tetra10)
-    element = ElementVector(ElementTetP2())
-    basis = Basis(mesh, element)
     lam, mu = lame_parameters(youngs_modulus, poisson_ratio)
-
-    @BilinearForm
-    def mass(u, v, w):
-        return density * dot(u, v)
-
-    K = _chunked_assembly(linear_elasticity(lam, mu), mesh, element, chunk_elements)
-    M = _chunked_assembly(mass, mesh, element, chunk_elements)
+    # gradients of P2 on affine tets are linear: order 2 integrates G_ab exactly
+    k_order = 4 if isinstance(mesh, MeshTet2) else 2
+    G = {}
+    for a in range(3):
+        for b in range(a, 3):
+            form = BilinearForm(lambda u, v, w, a=a, b=b: v.grad[a] * u.grad[b])
+            G[a, b] = _assemble_chunked(form, mesh, k_order, chunk_elements)
+            G[b, a] = G[a, b].T.tocsr()
+    laplace = G[0, 0] + G[1, 1] + G[2, 2]
+    unit = np.eye(3)
+    K = sum(sp.kron(lam * G[a, b] + mu * G[b, a] + (mu * laplace if a == b else 0),
+                    sp.csr_matrix(unit[[a]].T @ unit[[b]]), format="csr")
+            for a in range(3) for b in range(3))
+    mass = _assemble_chunked(BilinearForm(lambda u, v, w: density * u * v), mesh, 4,
+                             chunk_elements)
+    M = sp.kron(mass, sp.identity(3), format="csr")
+    K = (0.5 * (K + K.T)).tocsr()
+    basis = Basis(mesh, ElementTetP2(), intorder=1)
     used = np.zeros(len(points), dtype=bool)
     used[np.asarray(tetra10).ravel()] = True
     return ElasticModel(K=K, M=M, point_dofs=_point_dofs(basis, np.asarray(points, float), used),

@@ -142,9 +142,14 @@ def _directions(mb: MountedBearing, cage_angle: float) -> np.ndarray:
                      np.broadcast_to(ca * s, shape), arm * s, -arm * c])
 
 
-def _slices(mb: MountedBearing, q: np.ndarray, cage_angle: float):
+def _approach(mb: MountedBearing, q: np.ndarray, cage_angle: float):
+    """Slice directions a (5, Z, S) and slice approaches delta = a . q - g (Z, S) [m]."""
     a = _directions(mb, cage_angle)
-    delta = np.tensordot(np.asarray(q, dtype=float), a, axes=1) - mb._gap[None, :]
+    return a, np.tensordot(np.asarray(q, dtype=float), a, axes=1) - mb._gap[None, :]
+
+
+def _slices(mb: MountedBearing, q: np.ndarray, cage_angle: float):
+    a, delta = _approach(mb, q, cage_angle)
     load, tangent, energy = slice_load(delta, mb.slice_stiffness, mb.slice_compliance)
     return a, load, tangent, energy
 
@@ -191,7 +196,7 @@ def bearing_response(mb: MountedBearing, q: np.ndarray, cage_angle: float = 0.0)
 
 
 def central_difference_stiffness(mb: MountedBearing, q0: np.ndarray, cage_angle: float = 0.0,
-                                 step: float = 1e-8) -> np.ndarray:
+                                 step: float | None = None) -> np.ndarray:
     """5x5 stiffness by second-order central differences (eq 4.3), one DOF at a time.
 
     Parameters
@@ -202,17 +207,24 @@ def central_difference_stiffness(mb: MountedBearing, q0: np.ndarray, cage_angle:
         Operating displacement [m, rad].
     cage_angle : float
         Cage angle [rad].
-    step : float
-        Translation perturbation [m]; rotations use step / cup raceway radius [rad].
+    step : float, optional
+        Translation perturbation [m]; rotations use step / cup raceway radius [rad]. By default
+        a tenth of the smallest positive slice approach, within [1e-11, 1e-8] m: the slice law's
+        tangent grows as delta^(1/9) from contact onset, so a difference straddling the onset of
+        a barely touching slice is inaccurate.
 
     Returns
     -------
     ndarray, shape (5, 5)
         K[:, j] = (F(q0 + h e_j) - F(q0 - h e_j)) / (2 h) [N/m, N/rad, N m/rad].
     """
+    q0 = np.asarray(q0, dtype=float)
+    if step is None:
+        _, delta = _approach(mb, q0, cage_angle)
+        touching = delta[delta > 0.0]
+        step = float(np.clip(0.1 * touching.min(), 1e-11, 1e-8)) if touching.size else 1e-8
     if not step > 0.0:
         raise ValueError(f"step = {step!r} m: expected > 0")
-    q0 = np.asarray(q0, dtype=float)
     steps = np.array([step] * 3 + [step / mb.length_scale] * 2)
     k = np.empty((5, 5))
     for j, h in enumerate(steps):

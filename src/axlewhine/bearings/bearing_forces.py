@@ -1,0 +1,67 @@
+"""Dynamic bearing forces at the real bearings from the 14-DOF response (DBF).
+
+The shaft-bearing model gives, per bearing k, the linear map B_k (6 x 5) from the body-centre
+displacement (x, y, z, th_x, th_z) to the force and moment the shaft puts on that bearing
+(Fx horizontal, Fy axial, Fz vertical, Mx, My = 0, Mz, body axes). Dynamic bearing forces
+follow from complex displacement spectra as F_k(omega) = B_k q_body(omega).
+
+14-DOF order: {theta_D, x_p, y_p, z_p, th_px, th_py, th_pz, x_g, y_g, z_g, th_gx, th_gy, th_gz,
+theta_L}; the spin rotations th_py, th_gy carry no bearing force.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: Columns of the pinion and gear body-centre DOFs (x, y, z, th_x, th_z) in the 14-DOF vector.
+PINION_COLUMNS = np.array([1, 2, 3, 4, 6])
+GEAR_COLUMNS = np.array([7, 8, 9, 10, 12])
+
+
+def dynamic_bearing_forces(force_maps: np.ndarray, body_displacement: np.ndarray) -> np.ndarray:
+    """Forces at the real bearings for (complex) body-centre displacement spectra.
+
+    Parameters
+    ----------
+    force_maps : ndarray, shape (k, 6, 5)
+        B_k of each bearing of the body [N/m, N/rad, N m/m, N m/rad].
+    body_displacement : ndarray, shape (n, 5)
+        Body-centre displacements (x, y, z, th_x, th_z) per frequency [m, rad].
+
+    Returns
+    -------
+    ndarray, shape (n, k, 6)
+        (Fx, Fy, Fz, Mx, My, Mz) at each bearing per frequency [N, N m].
+    """
+    maps = np.asarray(force_maps)
+    q = np.asarray(body_displacement)
+    if maps.ndim != 3 or maps.shape[1:] != (6, 5):
+        raise ValueError(f"force_maps shape {maps.shape}: expected (k, 6, 5)")
+    if q.ndim != 2 or q.shape[1] != 5:
+        raise ValueError(f"body_displacement shape {q.shape}: expected (n, 5)")
+    return np.einsum("kij,nj->nki", maps, q)
+
+
+def system_bearing_forces(response: np.ndarray, pinion_maps: np.ndarray,
+                          gear_maps: np.ndarray) -> np.ndarray:
+    """Forces at bearings 1-4 from 14-DOF response spectra.
+
+    Parameters
+    ----------
+    response : ndarray, shape (n, 14)
+        Complex 14-DOF displacement spectra [m, rad].
+    pinion_maps : ndarray, shape (2, 6, 5)
+        B_1, B_2 (pinion head, tail).
+    gear_maps : ndarray, shape (2, 6, 5)
+        B_3, B_4 (gear bearings).
+
+    Returns
+    -------
+    ndarray, shape (n, 4, 6)
+        (Fx, Fy, Fz, Mx, My, Mz) in each body's axes at bearings 1, 2, 3, 4 [N, N m].
+    """
+    x = np.asarray(response)
+    if x.ndim != 2 or x.shape[1] != 14:
+        raise ValueError(f"response shape {x.shape}: expected (n, 14)")
+    return np.concatenate([dynamic_bearing_forces(pinion_maps, x[:, PINION_COLUMNS]),
+                           dynamic_bearing_forces(gear_maps, x[:, GEAR_COLUMNS])], axis=1)

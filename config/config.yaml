@@ -70,24 +70,24 @@ system:
     mass: 24.71
     polar_inertia: 0.0585
     bending_inertia: 0.496
-    shaft_torsional_stiffness: 1.2e4
+    shaft_torsional_stiffness: 1.2e+4
     support:
       # Diagonal lumped support stiffness of Table 6.1; the shaft-bearing stage replaces it by a
       # full 5x5 matrix when support.model is shaft_bearing.
-      lateral: 8.8e9
-      axial: 1.0e9
-      # Table 6.1 value; section 6.4.2.4 of the source quotes 3.878e6 N m/rad for the same term
+      lateral: 8.8e+9
+      axial: 1.0e+9
+      # Table 6.1 value; section 6.4.2.4 of the source quotes 3.878e+6 N m/rad for the same term
       # (garbled unit label). The table value is the baseline; the ch6 bearing study scales it.
-      bending: 3.1e7
+      bending: 3.1e+7
   gear:
     mass: 122.67
     polar_inertia: 1.91
     bending_inertia: 2.07
-    shaft_torsional_stiffness: 7.4e4
+    shaft_torsional_stiffness: 7.4e+4
     support:
-      lateral: 1.3e10
-      axial: 2.3e9
-      bending: 9.8e7
+      lateral: 1.3e+10
+      axial: 2.3e+9
+      bending: 9.8e+7
   mesh_damping_ratio: 0.12
   support_damping_ratio: 0.02
   gyroscopic: true
@@ -105,7 +105,7 @@ mesh:
   model: pitch_cone
   # chosen: mean mesh stiffness of a passenger-car hypoid set near 350 N m, of the order LTCA
   # gives for gear set A (the source's value is not tabulated).
-  stiffness: 2.0e8
+  stiffness: 2.0e+8
   # chosen: periodic translational unloaded TE along the line of action, as harmonics of the
   # mesh frequency (peak amplitudes), typical of a lapped hypoid set under load.
   te_harmonics:
@@ -122,7 +122,6 @@ dynamics:
   # Gyroscopic matrix at the operating speed (fixed) or at the speed of each mesh frequency.
   gyro_speed: fixed
   nonlinear:
-    enabled: true
     mesh_cycles: 100
     settle_cycles: 60
     steps_per_cycle: 256
@@ -131,7 +130,7 @@ dynamics:
 bearings:
   model: rigid_ring
   axial_clearance_mm: 0.0
-  youngs_modulus: 2.08e11   # chosen: bearing steel
+  youngs_modulus: 2.08e+11   # chosen: bearing steel
   poisson_ratio: 0.3
   pinion_head:
     rollers: 16
@@ -167,18 +166,18 @@ bearings:
 # Propeller shaft, Table 6.2.
 propeller_shaft:
   sections:
-    - {length: 0.4, outer_radius: 0.025, wall_thickness: 0.0016, density: 7850.0, youngs_modulus: 2.1e11, poisson_ratio: 0.3}
+    - {length: 0.4, outer_radius: 0.025, wall_thickness: 0.0016, density: 7850.0, youngs_modulus: 2.1e+11, poisson_ratio: 0.3}
     # chosen: section 2 as a typical passenger-car steel tube, 76 mm OD, 2 mm wall, 0.8 m long.
-    - {length: 0.8, outer_radius: 0.038, wall_thickness: 0.002, density: 7850.0, youngs_modulus: 2.1e11, poisson_ratio: 0.3}
+    - {length: 0.8, outer_radius: 0.038, wall_thickness: 0.002, density: 7850.0, youngs_modulus: 2.1e+11, poisson_ratio: 0.3}
   # chosen: universal-joint radial coupling stiffness and lever (pinion shaft end to pinion
   # mass centre, from the layout: flange near y = 0.42 m, pinion centre at 0.175 m).
-  coupling_stiffness: 1.0e8
+  coupling_stiffness: 1.0e+8
   coupling_lever: 0.245
   cutoff_hz: 4000.0
 
 # Parametric housing (parameters.md "Housing"): chosen grey cast iron and gear-set-A sizes.
 housing:
-  youngs_modulus: 1.1e11
+  youngs_modulus: 1.1e+11
   poisson_ratio: 0.28
   density: 7200.0
   bowl_inner_radius: 0.20

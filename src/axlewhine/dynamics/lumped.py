@@ -21,6 +21,8 @@ SUPPORTED = np.array([0, 1, 2, 3, 5])
 PINION_SUPPORT = PINION[SUPPORTED]
 GEAR_SUPPORT = GEAR[SUPPORTED]
 SPIN = 4  # th_y within a body block
+#: Names of the lumped support force components (forces on x, y, z, moments on th_x, th_z).
+SUPPORT_COMPONENTS = ("Fx", "Fy", "Fz", "Mx", "Mz")
 
 
 @dataclass(frozen=True)

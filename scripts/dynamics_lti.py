@@ -1,0 +1,56 @@
+"""LTI forced response of one case: DTE, DMF and support forces per TE harmonic vs mesh frequency."""
+
+import logging
+import time
+
+import numpy as np
+import pandas as pd
+
+from axlewhine import io, runlog
+from axlewhine.dynamics import system
+from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
+from axlewhine.dynamics.forced import te_response
+from axlewhine.dynamics.spectra import rms_of_harmonics
+
+log = logging.getLogger("dynamics_lti")
+
+
+def main(params: dict, table_path: str, npz_path: str, csv_path: str) -> None:
+    """Sweep the mesh frequency; harmonic n of the TE excites at n times the mesh frequency."""
+    rotor, excitation = system.rotor(params, io.read_mesh_table(table_path))
+    dyn = params["dynamics"]
+    teeth = excitation.pinion_teeth
+    f_mesh = np.linspace(0.0, dyn["frequency_max_hz"], dyn["n_frequencies"] + 1)[1:]
+    orders = excitation.orders[np.abs(excitation.te_harmonics) > 0]
+    t0 = time.perf_counter()
+    results = {}
+    for n in orders:
+        f_exc = n * f_mesh
+        spin = (2 * np.pi * f_mesh / teeth if dyn["gyro_speed"] == "tracking"
+                else np.full_like(f_mesh, rotor.spin_speed))
+        results[n] = te_response(rotor, f_exc, excitation.te_harmonics[n - 1], spin)
+    log.info("LTI sweep: %d orders x %d frequencies in %.3f s", len(orders), f_mesh.size,
+             time.perf_counter() - t0)
+
+    def stack(field):
+        return np.stack([getattr(results[n], field) for n in orders])
+
+    io.write_npz(npz_path, mesh_frequency_hz=f_mesh, orders=orders, dte=stack("dte"),
+                 dmf=stack("dmf"), displacement=stack("displacement"),
+                 pinion_support=stack("pinion_support"), gear_support=stack("gear_support"))
+    cols = {"mesh_frequency_hz": f_mesh, "pinion_speed_rpm": f_mesh / teeth * 60}
+    for n in orders:
+        r = results[n]
+        cols[f"dte_order{n}_m"] = np.abs(r.dte)
+        cols[f"dmf_order{n}_N"] = np.abs(r.dmf)
+        for body, forces in (("pinion", r.pinion_support), ("gear", r.gear_support)):
+            for j, comp in enumerate(SUPPORT_COMPONENTS):
+                cols[f"{body}_{comp}_order{n}"] = np.abs(forces[:, j])
+    cols["dmf_total_rms_N"] = rms_of_harmonics(stack("dmf"))
+    io.write_csv(csv_path, pd.DataFrame(cols))
+
+
+if __name__ == "__main__":
+    runlog.configure(snakemake.log[0])  # noqa: F821
+    main(snakemake.params.case, snakemake.input.table, snakemake.output.npz,  # noqa: F821
+         snakemake.output.csv)  # noqa: F821

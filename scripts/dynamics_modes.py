@@ -1,0 +1,35 @@
+"""Modal analysis of one case: undamped and gyroscopic modes, shapes, strain-energy split."""
+
+import logging
+
+import numpy as np
+import pandas as pd
+
+from axlewhine import io, runlog
+from axlewhine.dynamics import system
+from axlewhine.dynamics.lumped import LABELS
+from axlewhine.dynamics.modal import gyroscopic_modes, strain_energy_split, undamped_modes
+
+log = logging.getLogger("dynamics_modes")
+
+
+def main(params: dict, table_path: str, output: str) -> None:
+    """Write one row per mode: frequencies, the shape (max |.| = 1) and the energy fractions."""
+    rotor, _ = system.rotor(params, io.read_mesh_table(table_path))
+    modes = undamped_modes(rotor)
+    gyro = gyroscopic_modes(rotor)
+    shapes = modes.shapes / np.abs(modes.shapes).max(axis=0)
+    rows = []
+    for i, f in enumerate(modes.frequencies_hz):
+        row = {"mode": i + 1, "frequency_hz": f, "gyroscopic_frequency_hz": gyro.frequencies_hz[i]}
+        row.update({f"shape_{label}": shapes[j, i] for j, label in enumerate(LABELS)})
+        row.update({f"energy_{g}": e for g, e in strain_energy_split(rotor, modes.shapes[:, i]).items()})
+        rows.append(row)
+    frame = pd.DataFrame(rows)
+    io.write_csv(output, frame)
+    log.info("modes [Hz]: %s", np.round(modes.frequencies_hz, 1))
+
+
+if __name__ == "__main__":
+    runlog.configure(snakemake.log[0])  # noqa: F821
+    main(snakemake.params.case, snakemake.input.table, snakemake.output[0])  # noqa: F821

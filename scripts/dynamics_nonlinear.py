@@ -1,0 +1,52 @@
+"""Nonlinear time-varying response of one case at its operating speed (backlash, k_m(t), eps0(t))."""
+
+import logging
+
+import numpy as np
+import pandas as pd
+
+from axlewhine import io, runlog
+from axlewhine.dynamics import system
+from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
+from axlewhine.dynamics.nonlinear import MeshLaw, integrate
+from axlewhine.dynamics.spectra import amplitude_spectrum
+
+log = logging.getLogger("dynamics_nonlinear")
+
+
+def main(params: dict, table_path: str, npz_path: str, csv_path: str) -> None:
+    """Integrate to a steady state; keep the cycles after the transient and their spectra."""
+    rotor, excitation = system.rotor(params, io.read_mesh_table(table_path))
+    nl = params["dynamics"]["nonlinear"]
+    if nl["settle_cycles"] >= nl["mesh_cycles"]:
+        raise ValueError(f"dynamics.nonlinear.settle_cycles = {nl['settle_cycles']} must be below "
+                         f"mesh_cycles = {nl['mesh_cycles']}")
+    backlash = 0.5 * system.gear_set(params)["backlash_mm"] * 1e-3   # b_c is half the backlash
+    resp = integrate(rotor, excitation, MeshLaw(backlash=backlash), nl["mesh_cycles"],
+                     nl["steps_per_cycle"])
+    log.info("integrated %d mesh cycles in %.2f s (%d Newton iterations)", nl["mesh_cycles"],
+             resp.wall_time, resp.newton_iterations)
+    keep = slice(nl["settle_cycles"] * nl["steps_per_cycle"], -1)   # whole cycles, end excluded
+    t = resp.time[keep]
+    io.write_npz(npz_path, time=t, dte=resp.dte[keep], dmf=resp.dmf[keep],
+                 pinion_support=resp.pinion_support[keep], gear_support=resp.gear_support[keep],
+                 displacement=resp.displacement[keep], wall_time=resp.wall_time)
+    dt = t[1] - t[0]
+    freq, dmf = amplitude_spectrum(resp.dmf[keep], dt)
+    _, dte = amplitude_spectrum(resp.dte[keep], dt)
+    _, sp = amplitude_spectrum(resp.pinion_support[keep], dt)
+    _, sg = amplitude_spectrum(resp.gear_support[keep], dt)
+    cols = {"frequency_hz": freq, "dmf_N": dmf, "dte_m": dte}
+    for j, comp in enumerate(SUPPORT_COMPONENTS):
+        cols[f"pinion_{comp}"], cols[f"gear_{comp}"] = sp[:, j], sg[:, j]
+    frame = pd.DataFrame(cols)
+    io.write_csv(csv_path, frame[frame.frequency_hz <= 4.0 * 1e3 + 1e-9])
+    contact_loss = float(np.mean(np.abs(resp.dte[keep] - excitation.te(
+        excitation.pinion_teeth * rotor.spin_speed * t)) < backlash))
+    log.info("mean DMF %.1f N, fraction of time out of contact %.4f", resp.dmf[keep].mean(), contact_loss)
+
+
+if __name__ == "__main__":
+    runlog.configure(snakemake.log[0])  # noqa: F821
+    main(snakemake.params.case, snakemake.input.table, snakemake.output.npz,  # noqa: F821
+         snakemake.output.csv)  # noqa: F821

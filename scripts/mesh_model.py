@@ -1,0 +1,37 @@
+"""Mesh model of one case: the condensed mesh table and a summary of the mean mesh geometry."""
+
+import logging
+
+import numpy as np
+
+from axlewhine import io, runlog
+from axlewhine.dynamics import system
+from axlewhine.gears.frames import mesh_vector
+
+log = logging.getLogger("mesh_model")
+
+
+def main(params: dict, table_path: str, summary_path: str) -> None:
+    """Write the mesh table (CSV) and the mesh summary (JSON) of the case's mesh model."""
+    mesh, body = system.pitch_cone(params)
+    table = system.mesh_table(params)
+    h_p, h_g = mesh_vector(body.r_pinion, body.l_pinion), mesh_vector(body.r_gear, body.l_gear)
+    summary = {
+        "model": params["mesh"]["model"],
+        "mesh_point_fixed_m": mesh.point, "line_of_action_fixed": mesh.line_of_action,
+        "pinion_radius_m": mesh.pinion_radius, "gear_radius_m": mesh.gear_radius,
+        "loaded_flank": mesh.flank, "pressure_angle_rad": mesh.pressure_angle,
+        "h_pinion": h_p, "h_gear": h_g, "kinematic_ratio": abs(h_g[4] / h_p[4]),
+        "mean_mesh_stiffness_N_per_m": float(np.mean(table.k_m)),
+        "mean_mesh_force_N": params["operating"]["torque"] / abs(h_p[4]),
+        "mesh_frequency_hz": system.mesh_frequency(params),
+    }
+    io.write_mesh_table(table_path, table)
+    io.write_json(summary_path, summary)
+    log.info("mesh point %s m, L %s, ratio %.4f", mesh.point, mesh.line_of_action,
+             summary["kinematic_ratio"])
+
+
+if __name__ == "__main__":
+    runlog.configure(snakemake.log[0])  # noqa: F821
+    main(snakemake.params.case, snakemake.output.table, snakemake.output.summary)  # noqa: F821

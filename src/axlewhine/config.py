@@ -1,0 +1,161 @@
+"""Configuration: baseline, study cases as overrides, merging and validation.
+
+A study file ``config/studies/<study>.yaml`` holds a description, optional ``common`` overrides
+applied to every case, and named ``cases``, each a dictionary of overrides of the baseline.
+Every override key must exist in the baseline, and every merged case must satisfy the schema,
+so a misspelt key or a negative mass stops the workflow before any job starts.
+"""
+
+from __future__ import annotations
+
+import copy
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+NAME = re.compile(r"^[a-z0-9_]+$")
+
+
+class ConfigError(ValueError):
+    """A configuration error; the message names the key, the value and what was expected."""
+
+
+@dataclass(frozen=True)
+class Study:
+    """A named study: its description and its cases (override dictionaries).
+
+    Attributes
+    ----------
+    name : str
+        Study name (file stem).
+    description : str
+        What the study shows.
+    cases : dict
+        Case name -> overrides of the baseline (``common`` already merged in).
+    """
+
+    name: str
+    description: str
+    cases: dict
+
+
+def load_yaml(path: str | Path) -> dict:
+    """Read a YAML mapping, naming the file in any error."""
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"configuration file {path} does not exist")
+    with open(path) as fh:
+        data = yaml.safe_load(fh)
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: expected a mapping at the top level, got {type(data).__name__}")
+    return data
+
+
+def merge(base: dict, overrides: dict, where: str = "", _path: str = "") -> dict:
+    """Deep-merge ``overrides`` into a copy of ``base``; unknown keys are errors.
+
+    Parameters
+    ----------
+    base : dict
+        Baseline parameters.
+    overrides : dict
+        Nested overrides; a mapping merges key by key, any other value replaces.
+    where : str
+        What the overrides come from, for the error message.
+    """
+    out = copy.deepcopy(base)
+    for key, value in overrides.items():
+        path = f"{_path}.{key}" if _path else str(key)
+        if key not in base:
+            raise ConfigError(f"{where}: unknown key '{path}' (not in the baseline config; "
+                              f"expected one of {sorted(base)})")
+        if isinstance(base[key], dict):
+            if not isinstance(value, dict):
+                raise ConfigError(f"{where}: key '{path}' = {value!r}: expected a mapping")
+            out[key] = merge(base[key], value, where, path)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def validate(params: dict, schema: dict, where: str = "config") -> None:
+    """Validate against the JSON schema; raise ConfigError naming the key path of every error."""
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(params), key=lambda e: list(e.absolute_path))
+    if errors:
+        lines = []
+        for e in errors:
+            key = ".".join(str(p) for p in e.absolute_path) or "<top level>"
+            lines.append(f"  key '{key}': {e.message}")
+        raise ConfigError(f"{where}: invalid configuration\n" + "\n".join(lines))
+
+
+def load_study(path: str | Path) -> Study:
+    """Read a study file and merge its ``common`` overrides into every case."""
+    path = Path(path)
+    data = load_yaml(path)
+    unknown = set(data) - {"description", "common", "cases"}
+    if unknown:
+        raise ConfigError(f"{path}: unknown top-level keys {sorted(unknown)} "
+                          "(expected description, common, cases)")
+    cases = data.get("cases")
+    if not isinstance(cases, dict) or not cases:
+        raise ConfigError(f"{path}: key 'cases' must be a non-empty mapping of case name -> overrides")
+    common = data.get("common") or {}
+    merged = {}
+    for name, overrides in cases.items():
+        if not NAME.match(str(name)):
+            raise ConfigError(f"{path}: case name '{name}' must match {NAME.pattern}")
+        merged[name] = _merge_overrides(common, overrides or {})
+    return Study(path.stem, str(data.get("description", "")), merged)
+
+
+def _merge_overrides(common: dict, overrides: dict) -> dict:
+    """Combine two override dictionaries (case values win)."""
+    out = copy.deepcopy(common)
+    for key, value in overrides.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = _merge_overrides(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def load_studies(config: dict, study_dir: str | Path) -> dict[str, Study]:
+    """Load the studies listed in ``config['run']['studies']``."""
+    study_dir = Path(study_dir)
+    studies = {}
+    for name in config["run"]["studies"]:
+        path = study_dir / f"{name}.yaml"
+        if not path.is_file():
+            available = sorted(p.stem for p in study_dir.glob("*.yaml"))
+            raise ConfigError(f"config key 'run.studies': unknown study '{name}' "
+                              f"(no {path}; available: {available})")
+        studies[name] = load_study(path)
+    return studies
+
+
+def case_params(config: dict, study: Study, case: str, schema: dict) -> dict:
+    """Merged, validated parameters of one case.
+
+    Parameters
+    ----------
+    config : dict
+        Baseline configuration (``run`` excluded from the result).
+    study : Study
+    case : str
+        Case name; an unknown case is an error naming the study's cases.
+    schema : dict
+        JSON schema of the configuration.
+    """
+    if case not in study.cases:
+        raise ConfigError(f"study '{study.name}': unknown case '{case}' "
+                          f"(expected one of {sorted(study.cases)})")
+    where = f"study '{study.name}', case '{case}'"
+    params = merge(config, study.cases[case], where)
+    validate(params, schema, where)
+    params.pop("run")
+    return params

@@ -1,0 +1,87 @@
+"""Build the mesh model and the geared rotor of one study case from its merged parameters."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..gears.frames import BodyMesh, mesh_vector, to_body_frames
+from ..gears.mesh_table import MeshTable, excitation_from_table, pitch_cone_table
+from ..gears.pitch_cone import PitchConeMesh, pitch_cone_mesh
+from .excitation import MeshExcitation, harmonics_from_entries
+from .lumped import Body, GearedRotor, build_rotor, diagonal_support
+
+#: Mesh harmonics carried from the mesh table into the dynamics.
+N_HARMONICS = 8
+
+
+def gear_set(params: dict) -> dict:
+    """Blank data of the case's gear set."""
+    return params["gear_sets"][params["gear_set"]]
+
+
+def spin_speed(params: dict) -> float:
+    """Pinion speed Omega [rad/s]."""
+    return params["operating"]["speed_rpm"] * np.pi / 30.0
+
+
+def mesh_frequency(params: dict) -> float:
+    """Mesh frequency N_p Omega / 2 pi [Hz]."""
+    return gear_set(params)["pinion"]["teeth"] * params["operating"]["speed_rpm"] / 60.0
+
+
+def pitch_cone(params: dict) -> tuple[PitchConeMesh, BodyMesh]:
+    """Pitch-cone mesh point and line of action in the fixed and the body frames."""
+    gs = gear_set(params)
+    mesh = pitch_cone_mesh(
+        gs["offset"], gs["gear"]["pitch_radius"], gs["pinion"]["pitch_angle"],
+        gs["gear"]["pitch_angle"], gs["pinion"]["spiral_angle"],
+        np.radians(gs["pressure_angle_concave_deg"]), np.radians(gs["pressure_angle_convex_deg"]),
+        gs["pinion"]["hand"], params["operating"]["direction"])
+    lay = params["layout"]
+    body = to_body_frames(mesh.point, mesh.line_of_action, lay["pinion_body_centre_y"],
+                          lay["gear_body_centre_x"], gs["offset"])
+    return mesh, body
+
+
+def configured_excitation(params: dict) -> MeshExcitation:
+    """Mesh stiffness and TE harmonics given in config (for models without their own)."""
+    m = params["mesh"]
+    return MeshExcitation(gear_set(params)["pinion"]["teeth"], m["stiffness"],
+                          harmonics_from_entries(m["stiffness_harmonics"]),
+                          harmonics_from_entries(m["te_harmonics"]))
+
+
+def mesh_table(params: dict) -> MeshTable:
+    """The condensed mesh table of the case's mesh model."""
+    model = params["mesh"]["model"]
+    if model != "pitch_cone":
+        raise ValueError(f"mesh.model = {model!r}: this stage builds 'pitch_cone' tables; other "
+                         "models come from the contact stage")
+    _, body = pitch_cone(params)
+    h_p = mesh_vector(body.r_pinion, body.l_pinion)
+    force = params["operating"]["torque"] / abs(h_p[4])
+    return pitch_cone_table(body, configured_excitation(params), force)
+
+
+def body(params: dict, name: str) -> Body:
+    """Pinion or gear body from the system parameters."""
+    b = params["system"][name]
+    s = b["support"]
+    return Body(b["mass"], b["polar_inertia"], b["bending_inertia"],
+                diagonal_support(s["lateral"], s["axial"], s["bending"]),
+                b["shaft_torsional_stiffness"])
+
+
+def rotor(params: dict, table: MeshTable) -> tuple[GearedRotor, MeshExcitation]:
+    """The 14-DOF rotor and its mesh excitation from the case parameters and mesh table."""
+    teeth = gear_set(params)["pinion"]["teeth"]
+    h_p, h_g, excitation = excitation_from_table(table, teeth, N_HARMONICS)
+    s = params["system"]
+    torque = params["operating"]["torque"]
+    # torque acts in the direction that loads the flank: positive spin arm in drive
+    signed_torque = torque * np.sign(h_p[4])
+    model = build_rotor(body(params, "pinion"), body(params, "gear"), s["driver_inertia"],
+                        s["load_inertia"], h_p, h_g, excitation.k_mean, s["mesh_damping_ratio"],
+                        s["support_damping_ratio"], spin_speed(params), signed_torque,
+                        gyroscopic=s["gyroscopic"])
+    return model, excitation

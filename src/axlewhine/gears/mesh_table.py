@@ -1,0 +1,121 @@
+"""The condensed mesh table: mesh point, line of action, k_m, eps0, e_L per roll angle.
+
+One row per pinion roll angle over one mesh cycle and per tooth pair (pair = -1 for the
+single-point condensation of all pairs). Every mesh model (pitch cone, unloaded TCA, LTCA)
+writes this table, and the dynamics stage reads only this table, so the mesh model is a case
+choice.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..dynamics.excitation import MeshExcitation, harmonics_from_samples
+from .frames import BodyMesh, mesh_vector
+
+#: Pair index of single-point rows.
+SINGLE_POINT = -1
+
+
+@dataclass(frozen=True)
+class MeshTable:
+    """Columns of the condensed mesh table (n rows).
+
+    Attributes
+    ----------
+    roll_angle : ndarray (n,)
+        Pinion roll angle [rad], over one mesh cycle 2 pi / N_p, endpoint excluded.
+    pair : ndarray (n,) int
+        Tooth pair index, -1 for single-point rows.
+    r_pinion, l_pinion, r_gear, l_gear : ndarray (n, 3)
+        Mesh point [m] and unit line of action in the pinion and gear frames.
+    k_m : ndarray (n,)
+        Mesh stiffness [N/m] (NaN where the model has none).
+    eps0 : ndarray (n,)
+        Unloaded translational TE along the line of action [m].
+    e_L : ndarray (n,)
+        Loaded translational TE [m] (NaN where the model has none).
+    """
+
+    roll_angle: np.ndarray
+    pair: np.ndarray
+    r_pinion: np.ndarray
+    l_pinion: np.ndarray
+    r_gear: np.ndarray
+    l_gear: np.ndarray
+    k_m: np.ndarray
+    eps0: np.ndarray
+    e_L: np.ndarray
+
+    def rows(self, pair: int = SINGLE_POINT) -> "MeshTable":
+        """The rows of one pair (default the single-point condensation), sorted by roll angle."""
+        sel = np.flatnonzero(self.pair == pair)
+        if sel.size == 0:
+            raise ValueError(f"mesh table has no rows for pair {pair} (pairs: {np.unique(self.pair)})")
+        sel = sel[np.argsort(self.roll_angle[sel])]
+        return MeshTable(*(getattr(self, f)[sel] for f in self.__dataclass_fields__))
+
+
+def pitch_cone_table(body: BodyMesh, excitation: MeshExcitation, mesh_force: float,
+                     n_samples: int = 64) -> MeshTable:
+    """Mesh table of the pitch-cone model: a fixed mesh point, k_m and eps0 from harmonics.
+
+    Parameters
+    ----------
+    body : BodyMesh
+        Mean mesh point and line of action in both body frames.
+    excitation : MeshExcitation
+        Mesh stiffness and TE harmonics (the pitch cone gives neither; they come from config).
+    mesh_force : float
+        Mean mesh force [N], for the loaded TE e_L = eps0 + F / k_m (eq 2.10).
+    n_samples : int
+        Roll angles per mesh cycle.
+    """
+    theta = 2 * np.pi * np.arange(n_samples) / n_samples
+    k = excitation.stiffness(theta)
+    eps0 = excitation.te(theta)
+    fixed = [np.repeat(np.asarray(v, float)[None], n_samples, axis=0)
+             for v in (body.r_pinion, body.l_pinion, body.r_gear, body.l_gear)]
+    return MeshTable(theta / excitation.pinion_teeth, np.full(n_samples, SINGLE_POINT), *fixed,
+                     k, eps0, eps0 + mesh_force / k)
+
+
+def excitation_from_table(table: MeshTable, pinion_teeth: int,
+                          n_harmonics: int) -> tuple[np.ndarray, np.ndarray, MeshExcitation]:
+    """Mean mesh vectors and the periodic excitation of the single-point rows.
+
+    Parameters
+    ----------
+    table : MeshTable
+    pinion_teeth : int
+        N_p: mesh cycles per pinion revolution.
+    n_harmonics : int
+        Mesh harmonics kept for k_m and eps0.
+
+    Returns
+    -------
+    h_pinion, h_gear : ndarray (6,)
+        Mesh vectors at the mean mesh point and line of action [-, m].
+    excitation : MeshExcitation
+    """
+    t = table.rows()
+    phase = t.roll_angle * pinion_teeth
+    spacing = np.diff(np.concatenate([phase, [phase[0] + 2 * np.pi]]))
+    if not np.allclose(spacing, spacing[0], rtol=1e-6):
+        raise ValueError("mesh table roll angles must be equally spaced over one mesh cycle "
+                         f"of 2 pi / {pinion_teeth} rad")
+    if np.isnan(t.k_m).any():
+        raise ValueError("mesh table has no mesh stiffness (k_m is NaN): an unloaded model "
+                         "needs the stiffness from config or the loaded contact stage")
+
+    def mean_unit(v):
+        m = v.mean(axis=0)
+        return m / np.linalg.norm(m)
+
+    h_p = mesh_vector(t.r_pinion.mean(axis=0), mean_unit(t.l_pinion))
+    h_g = mesh_vector(t.r_gear.mean(axis=0), mean_unit(t.l_gear))
+    k_mean, k_h = harmonics_from_samples(t.k_m, n_harmonics)
+    _, e_h = harmonics_from_samples(t.eps0, n_harmonics)
+    return h_p, h_g, MeshExcitation(pinion_teeth, k_mean, k_h / k_mean, e_h)

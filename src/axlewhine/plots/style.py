@@ -1,0 +1,36 @@
+"""Shared figure style and saving: PNG and PDF, with the plotted data beside them as CSV."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from .. import io  # noqa: E402
+
+STYLE = {
+    "figure.dpi": 150, "savefig.dpi": 200, "font.size": 9, "axes.grid": True,
+    "grid.alpha": 0.3, "axes.spines.top": False, "axes.spines.right": False,
+    "legend.frameon": False, "lines.linewidth": 1.2,
+}
+
+
+def figure(nrows: int = 1, ncols: int = 1, width: float = 6.5, height: float = 3.5, **kw):
+    """A new figure in the house style (sizes in inches, for a journal column pair)."""
+    with plt.rc_context(STYLE):
+        return plt.subplots(nrows, ncols, figsize=(width, height), constrained_layout=True,
+                            squeeze=False, **kw)
+
+
+def save(fig, png_path: str | Path, data: pd.DataFrame) -> None:
+    """Save ``fig`` as PNG and PDF (same stem) and ``data`` as CSV beside them, atomically."""
+    png = Path(png_path)
+    for path in (png, png.with_suffix(".pdf")):
+        with io.atomic_path(path) as tmp:
+            fig.savefig(tmp, format=path.suffix[1:])
+    io.write_csv(png.with_suffix(".csv"), data)
+    plt.close(fig)

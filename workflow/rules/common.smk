@@ -1,0 +1,57 @@
+# Helpers shared by all rule files: the study/case table, wildcard constraints, case parameters.
+from axlewhine.config import ConfigError, case_params, load_studies, load_yaml
+
+SCHEMA = load_yaml(workflow.source_path("../schemas/config.schema.yaml"))
+STUDIES = load_studies(config, "config/studies")
+# Every case is merged and validated here, before any job starts.
+CASES = {
+    name: {c: case_params(config, study, c, SCHEMA) for c in study.cases}
+    for name, study in STUDIES.items()
+}
+
+
+wildcard_constraints:
+    study="|".join(STUDIES),
+    case="[a-z0-9_]+",
+
+
+def case_of(wildcards):
+    """Merged parameters of the case named by the wildcards; an unknown case is an error."""
+    cases = CASES[wildcards.study]
+    if wildcards.case not in cases:
+        raise ConfigError(
+            f"study '{wildcards.study}': unknown case '{wildcards.case}' "
+            f"(expected one of {sorted(cases)})"
+        )
+    return cases[wildcards.case]
+
+
+def sections(*keys):
+    """Params function: only these top-level sections of the case, so that an edit elsewhere
+    does not rerun the job."""
+
+    def select(wildcards):
+        case = case_of(wildcards)
+        return {k: case[k] for k in keys}
+
+    return select
+
+
+def case_files(pattern):
+    """Input function: ``pattern`` (with {study} and {case}) for every case of the study."""
+
+    def expand_cases(wildcards):
+        return [
+            pattern.format(study=wildcards.study, case=c) for c in CASES[wildcards.study]
+        ]
+
+    return expand_cases
+
+
+def all_targets():
+    """Every study's figures and every case's parameter record."""
+    targets = []
+    for study, cases in CASES.items():
+        targets += [f"results/{study}/{c}/params.json" for c in cases]
+        targets += study_figures(study)
+    return targets

@@ -1,0 +1,78 @@
+# The mesh model and the 14-DOF geared rotor dynamics of every case.
+
+MESH_KEYS = ("gear_set", "gear_sets", "operating", "layout", "mesh")
+DYNAMICS_KEYS = ("gear_set", "gear_sets", "operating", "system", "dynamics")
+
+
+rule case_params:
+    output:
+        "results/{study}/{case}/params.json",
+    params:
+        case=case_of,
+    log:
+        "results/{study}/{case}/logs/case_params.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/case_params.tsv"
+    script:
+        "../../scripts/case_params.py"
+
+
+rule mesh_model:
+    output:
+        table="results/{study}/{case}/mesh/mesh_table.csv",
+        summary="results/{study}/{case}/mesh/mesh_summary.json",
+    params:
+        case=sections(*MESH_KEYS),
+    log:
+        "results/{study}/{case}/logs/mesh_model.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/mesh_model.tsv"
+    script:
+        "../../scripts/mesh_model.py"
+
+
+rule dynamics_modes:
+    input:
+        table=rules.mesh_model.output.table,
+    output:
+        "results/{study}/{case}/dynamics/modes.csv",
+    params:
+        case=sections(*DYNAMICS_KEYS),
+    log:
+        "results/{study}/{case}/logs/dynamics_modes.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/dynamics_modes.tsv"
+    script:
+        "../../scripts/dynamics_modes.py"
+
+
+rule dynamics_lti:
+    input:
+        table=rules.mesh_model.output.table,
+    output:
+        npz="results/{study}/{case}/dynamics/lti_response.npz",
+        csv="results/{study}/{case}/dynamics/lti_response.csv",
+    params:
+        case=sections(*DYNAMICS_KEYS),
+    log:
+        "results/{study}/{case}/logs/dynamics_lti.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/dynamics_lti.tsv"
+    script:
+        "../../scripts/dynamics_lti.py"
+
+
+rule dynamics_nonlinear:
+    input:
+        table=rules.mesh_model.output.table,
+    output:
+        npz="results/{study}/{case}/dynamics/nonlinear_response.npz",
+        csv="results/{study}/{case}/dynamics/nonlinear_spectrum.csv",
+    params:
+        case=sections(*DYNAMICS_KEYS),
+    log:
+        "results/{study}/{case}/logs/dynamics_nonlinear.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/dynamics_nonlinear.tsv"
+    script:
+        "../../scripts/dynamics_nonlinear.py"

@@ -1,0 +1,256 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Configuration of the axle-whine pipeline. SI units unless the key names its unit. Every key has
+  a description, a unit ("-" for dimensionless) and a range. A study case is a set of overrides of
+  this baseline; the merged parameters of every case are validated against this schema too.
+type: object
+additionalProperties: false
+required: [run, gear_set, gear_sets, operating, system, layout, mesh, dynamics, bearings,
+           propeller_shaft, housing, acoustics]
+
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  angle: {type: number, minimum: -3.1416, maximum: 3.1416}
+  harmonic:
+    type: object
+    additionalProperties: false
+    required: [order, amplitude, phase]
+    properties:
+      order: {type: integer, minimum: 1, maximum: 20, description: harmonic order of the mesh frequency, unit: "-"}
+      amplitude: {type: number, minimum: 0, description: peak amplitude, unit: "m (TE) or - (relative stiffness)"}
+      phase: {$ref: "#/$defs/angle", description: phase of the harmonic, unit: rad}
+  gear_member:
+    type: object
+    additionalProperties: false
+    required: [teeth, spiral_angle, pitch_angle, pitch_radius, face_width, hand]
+    properties:
+      teeth: {type: integer, minimum: 3, maximum: 200, description: number of teeth, unit: "-"}
+      spiral_angle: {type: number, minimum: 0, maximum: 1.2, description: mean spiral angle, unit: rad}
+      pitch_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1.5708, description: pitch cone angle, unit: rad}
+      pitch_radius: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: mean pitch radius, unit: m}
+      face_width: {type: number, exclusiveMinimum: 0, maximum: 0.3, description: face width, unit: m}
+      hand: {enum: [left, right], description: hand of spiral, unit: "-"}
+  gear_set:
+    type: object
+    additionalProperties: false
+    required: [offset, backlash_mm, pressure_angle_concave_deg, pressure_angle_convex_deg, pinion, gear]
+    properties:
+      offset: {type: number, minimum: 0, maximum: 0.2, description: "hypoid offset E (gear axis above the pinion axis)", unit: m}
+      backlash_mm: {type: number, minimum: 0, maximum: 2, description: "total circumferential backlash; the model uses half of it (b_c of eq 3.5)", unit: mm}
+      pressure_angle_concave_deg: {type: number, exclusiveMinimum: 0, maximum: 40, description: pressure angle of the pinion concave flank, unit: deg}
+      pressure_angle_convex_deg: {type: number, exclusiveMinimum: 0, maximum: 40, description: pressure angle of the pinion convex flank, unit: deg}
+      pinion: {$ref: "#/$defs/gear_member", description: pinion blank data}
+      gear: {$ref: "#/$defs/gear_member", description: gear (ring gear) blank data}
+  support:
+    type: object
+    additionalProperties: false
+    required: [lateral, axial, bending]
+    properties:
+      lateral: {type: number, exclusiveMinimum: 0, maximum: 1.0e+13, description: lumped support stiffness in the body x and z directions, unit: N/m}
+      axial: {type: number, exclusiveMinimum: 0, maximum: 1.0e+13, description: lumped support stiffness along the spin axis, unit: N/m}
+      bending: {type: number, exclusiveMinimum: 0, maximum: 1.0e+11, description: lumped tilt (bending) support stiffness about x and z, unit: N m/rad}
+  body:
+    type: object
+    additionalProperties: false
+    required: [mass, polar_inertia, bending_inertia, shaft_torsional_stiffness, support]
+    properties:
+      mass: {type: number, exclusiveMinimum: 0, maximum: 1000, description: body mass, unit: kg}
+      polar_inertia: {type: number, exclusiveMinimum: 0, maximum: 100, description: moment of inertia about the spin axis, unit: kg m^2}
+      bending_inertia: {type: number, exclusiveMinimum: 0, maximum: 100, description: diametral moment of inertia, unit: kg m^2}
+      shaft_torsional_stiffness: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9, description: "torsional shaft spring to the driver (pinion, k_pyr) or the load (gear, k_gyr)", unit: N m/rad}
+      support: {$ref: "#/$defs/support", description: diagonal lumped support stiffness (Table 6.1)}
+  bearing:
+    type: object
+    additionalProperties: false
+    required: [rollers, roller_length, roller_large_diameter, cup_angle_deg, width,
+               outer_raceway_diameter, inner_raceway_diameter, cup_inner_diameter, thrust_centre_distance]
+    properties:
+      rollers: {type: integer, minimum: 3, maximum: 200, description: number of rollers, unit: "-"}
+      roller_length: {type: number, exclusiveMinimum: 0, maximum: 0.2, description: roller length, unit: m}
+      roller_large_diameter: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: roller large-end diameter, unit: m}
+      cup_angle_deg: {type: number, minimum: 0, maximum: 45, description: cup (contact) angle, unit: deg}
+      width: {type: number, exclusiveMinimum: 0, maximum: 0.2, description: bearing width, unit: m}
+      outer_raceway_diameter: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: outer diameter of the cup, unit: m}
+      inner_raceway_diameter: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: bore diameter of the cone, unit: m}
+      cup_inner_diameter: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: inner (raceway) diameter of the cup, unit: m}
+      thrust_centre_distance: {type: number, minimum: 0, maximum: 0.2, description: distance of the effective load (thrust) centre, unit: m}
+  shaft_section:
+    type: object
+    additionalProperties: false
+    required: [length, outer_radius, wall_thickness, density, youngs_modulus, poisson_ratio]
+    properties:
+      length: {type: number, exclusiveMinimum: 0, maximum: 5, description: section length, unit: m}
+      outer_radius: {type: number, exclusiveMinimum: 0, maximum: 0.2, description: tube outer radius, unit: m}
+      wall_thickness: {type: number, exclusiveMinimum: 0, maximum: 0.2, description: tube wall thickness, unit: m}
+      density: {type: number, exclusiveMinimum: 0, maximum: 20000, description: density, unit: kg/m^3}
+      youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: Young's modulus, unit: Pa}
+      poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: Poisson's ratio, unit: "-"}
+
+properties:
+  run:
+    type: object
+    additionalProperties: false
+    required: [studies]
+    description: what `rule all` runs
+    properties:
+      studies:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, pattern: "^[a-z0-9_]+$"}
+        description: studies to expand, each config/studies/<name>.yaml
+        unit: "-"
+  gear_set: {enum: [A, B], description: gear set of the system (key of gear_sets), unit: "-"}
+  gear_sets:
+    type: object
+    additionalProperties: false
+    required: [A, B]
+    description: blank data of the gear sets (parameters.md)
+    properties:
+      A: {$ref: "#/$defs/gear_set", description: "10x43 hypoid, Tables 3.1, 4.1, 6.1"}
+      B: {$ref: "#/$defs/gear_set", description: "14x45 hypoid, Table 7.1"}
+  operating:
+    type: object
+    additionalProperties: false
+    required: [torque, speed_rpm, direction]
+    description: operating point
+    properties:
+      torque: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, description: pinion input torque, unit: N m}
+      speed_rpm: {type: number, exclusiveMinimum: 0, maximum: 20000, description: pinion speed, unit: rpm}
+      direction: {enum: [drive, coast], description: forward (drive) or reverse (coast) loading, unit: "-"}
+  system:
+    type: object
+    additionalProperties: false
+    required: [driver_inertia, load_inertia, pinion, gear, mesh_damping_ratio, support_damping_ratio, gyroscopic]
+    description: lumped system parameters (Table 6.1)
+    properties:
+      driver_inertia: {type: number, exclusiveMinimum: 0, maximum: 1000, description: torsional inertia of the driver (engine side), unit: kg m^2}
+      load_inertia: {type: number, exclusiveMinimum: 0, maximum: 1000, description: torsional inertia of the load (wheels), unit: kg m^2}
+      pinion: {$ref: "#/$defs/body", description: pinion body}
+      gear: {$ref: "#/$defs/body", description: gear body}
+      mesh_damping_ratio: {type: number, minimum: 0, maximum: 1, description: "mesh damping ratio xi (eq 6.20)", unit: "-"}
+      support_damping_ratio: {type: number, minimum: 0, maximum: 1, description: damping ratio of supports and torsional shafts, unit: "-"}
+      gyroscopic: {type: boolean, description: include the gyroscopic matrix (eq 6.14), unit: "-"}
+  layout:
+    type: object
+    additionalProperties: false
+    required: [pinion_body_centre_y, pinion_bearing_y, gear_body_centre_x, gear_bearing_x]
+    description: positions in the fixed frame (Y along the pinion axis, gear axis parallel to X at z = offset)
+    properties:
+      pinion_body_centre_y: {type: number, minimum: -1, maximum: 1, description: pinion body centre on the pinion axis, unit: m}
+      pinion_bearing_y:
+        type: array
+        items: {type: number, minimum: -1, maximum: 2}
+        minItems: 2
+        maxItems: 2
+        description: "centres of bearing 1 (head) and 2 (tail) on the pinion axis, both behind the pinion head"
+        unit: m
+      gear_body_centre_x: {type: number, minimum: -1, maximum: 1, description: gear body centre on the gear axis, unit: m}
+      gear_bearing_x:
+        type: array
+        items: {type: number, minimum: -1, maximum: 1}
+        minItems: 2
+        maxItems: 2
+        description: centres of bearings 3 and 4 on the gear axis, either side of the gear
+        unit: m
+  mesh:
+    type: object
+    additionalProperties: false
+    required: [model, stiffness, te_harmonics, stiffness_harmonics]
+    description: mesh model and its excitation
+    properties:
+      model: {enum: [pitch_cone], description: "mesh model: pitch_cone (eq 2.1-2.4)", unit: "-"}
+      stiffness: {type: number, exclusiveMinimum: 0, maximum: 1.0e+11, description: mean mesh stiffness k_m, unit: N/m}
+      te_harmonics:
+        type: array
+        items: {$ref: "#/$defs/harmonic"}
+        maxItems: 20
+        description: unloaded translational TE along the line of action, by mesh harmonic
+        unit: m
+      stiffness_harmonics:
+        type: array
+        items: {$ref: "#/$defs/harmonic"}
+        maxItems: 20
+        description: "relative mesh-stiffness variation by mesh harmonic, k_m (1 + sum a_n cos(n theta + phi_n))"
+        unit: "-"
+  dynamics:
+    type: object
+    additionalProperties: false
+    required: [frequency_max_hz, n_frequencies, gyro_speed, nonlinear]
+    description: numerical settings of the dynamics stage
+    properties:
+      frequency_max_hz: {type: number, exclusiveMinimum: 0, maximum: 20000, description: upper end of the mesh-frequency sweep, unit: Hz}
+      n_frequencies: {type: integer, minimum: 10, maximum: 100000, description: number of frequencies of the sweep, unit: "-"}
+      gyro_speed: {enum: [fixed, tracking], description: "gyroscopic matrix at the operating speed (fixed) or at the speed of each mesh frequency (tracking)", unit: "-"}
+      nonlinear:
+        type: object
+        additionalProperties: false
+        required: [mesh_cycles, settle_cycles, steps_per_cycle]
+        description: time integration of eq 3.5 at the operating speed
+        properties:
+          mesh_cycles: {type: integer, minimum: 2, maximum: 100000, description: mesh cycles integrated, unit: "-"}
+          settle_cycles: {type: integer, minimum: 0, maximum: 100000, description: leading mesh cycles discarded as transient (fewer than mesh_cycles), unit: "-"}
+          steps_per_cycle: {type: integer, minimum: 16, maximum: 100000, description: time steps per mesh cycle, unit: "-"}
+  bearings:
+    type: object
+    additionalProperties: false
+    required: [model, axial_clearance_mm, youngs_modulus, poisson_ratio, pinion_head, pinion_tail, gear]
+    description: tapered roller bearings (Tables 4.2-4.3)
+    properties:
+      model: {enum: [rigid_ring, flexible_ring], description: bearing load-deflection model, unit: "-"}
+      axial_clearance_mm: {type: number, minimum: -1, maximum: 1, description: "axial internal clearance (negative = preload)", unit: mm}
+      youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: Young's modulus of rollers and rings, unit: Pa}
+      poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: Poisson's ratio of rollers and rings, unit: "-"}
+      pinion_head: {$ref: "#/$defs/bearing", description: "pinion head bearing (bearing 1)"}
+      pinion_tail: {$ref: "#/$defs/bearing", description: "pinion tail bearing (bearing 2)"}
+      gear: {$ref: "#/$defs/bearing", description: "each differential bearing (bearings 3 and 4)"}
+  propeller_shaft:
+    type: object
+    additionalProperties: false
+    required: [sections, coupling_stiffness, coupling_lever, cutoff_hz]
+    description: propeller shaft (Table 6.2)
+    properties:
+      sections:
+        type: array
+        items: {$ref: "#/$defs/shaft_section"}
+        minItems: 1
+        maxItems: 10
+        description: hollow sections from the pinion end
+        unit: "-"
+      coupling_stiffness: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: "universal-joint radial coupling stiffness K_coup (eq 6.26)", unit: N/m}
+      coupling_lever: {type: number, minimum: 0, maximum: 2, description: "distance L from the pinion shaft end to the pinion mass centre (eq 6.26)", unit: m}
+      cutoff_hz: {type: number, exclusiveMinimum: 0, maximum: 100000, description: Craig-Bampton cut-off of fixed-interface modes, unit: Hz}
+  housing:
+    type: object
+    additionalProperties: false
+    required: [youngs_modulus, poisson_ratio, density, bowl_inner_radius, bowl_length, bowl_centre_x,
+               wall_thickness, nose_outer_radius, nose_length, tube_outer_radius, tube_length,
+               mesh_size, modal_damping_ratio, cutoff_hz]
+    description: parametric axle housing (parameters.md "Housing")
+    properties:
+      youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: Young's modulus, unit: Pa}
+      poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: Poisson's ratio, unit: "-"}
+      density: {type: number, exclusiveMinimum: 0, maximum: 20000, description: density, unit: kg/m^3}
+      bowl_inner_radius: {type: number, exclusiveMinimum: 0, maximum: 1, description: inner radius of the ring-gear bowl, unit: m}
+      bowl_length: {type: number, exclusiveMinimum: 0, maximum: 1, description: axial length of the bowl, unit: m}
+      bowl_centre_x: {type: number, minimum: -1, maximum: 1, description: bowl centre on the gear axis, unit: m}
+      wall_thickness: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: wall thickness, unit: m}
+      nose_outer_radius: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: outer radius of the pinion nose, unit: m}
+      nose_length: {type: number, exclusiveMinimum: 0, maximum: 1, description: pinion nose length from the bowl, unit: m}
+      tube_outer_radius: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: outer radius of the axle-tube stubs, unit: m}
+      tube_length: {type: number, exclusiveMinimum: 0, maximum: 1, description: length of each axle-tube stub, unit: m}
+      mesh_size: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: target element size of the solid mesh, unit: m}
+      modal_damping_ratio: {type: number, minimum: 0, maximum: 1, description: modal damping ratio of the housing, unit: "-"}
+      cutoff_hz: {type: number, exclusiveMinimum: 0, maximum: 100000, description: highest housing mode kept, unit: Hz}
+  acoustics:
+    type: object
+    additionalProperties: false
+    required: [density, sound_speed, pressure, temperature_c, sphere_radius, elements_per_wavelength]
+    description: air and the ISO 3745 measurement sphere
+    properties:
+      density: {type: number, exclusiveMinimum: 0, maximum: 10, description: air density, unit: kg/m^3}
+      sound_speed: {type: number, exclusiveMinimum: 0, maximum: 2000, description: speed of sound, unit: m/s}
+      pressure: {type: number, exclusiveMinimum: 0, maximum: 2.0e+5, description: barometric pressure B, unit: Pa}
+      temperature_c: {type: number, minimum: -50, maximum: 60, description: air temperature, unit: degC}
+      sphere_radius: {type: number, exclusiveMinimum: 0, maximum: 20, description: radius of the ISO 3745 microphone sphere, unit: m}
+      elements_per_wavelength: {type: number, minimum: 3, maximum: 50, description: minimum BEM elements per acoustic wavelength, unit: "-"}

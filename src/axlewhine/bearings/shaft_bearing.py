@@ -218,7 +218,7 @@ def _cage_angles(model: ShaftBearingModel, cage_angle: float | Sequence[float]) 
 
 
 def solve_shaft_bearing(model: ShaftBearingModel, load: np.ndarray,
-                        cage_angle: float | Sequence[float] = 0.0, tol: float = 1e-12,
+                        cage_angle: float | Sequence[float] = 0.0, tol: float = 1e-11,
                         max_iter: int = 80, start: np.ndarray | None = None
                         ) -> ShaftBearingSolution:
     """Static equilibrium of the shaft on its bearings, and K_SB and B_k at it.

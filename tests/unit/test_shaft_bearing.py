@@ -1,0 +1,181 @@
+"""Shaft-bearing system: equilibrium of recovered bearing forces, K_SB properties, limits."""
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from axlewhine.bearings.axle_layout import (
+    GEAR_CARRIER,
+    PINION_SHAFT,
+    body_mesh_loads,
+    gear_layout,
+    layout_model,
+    pinion_layout,
+)
+from axlewhine.bearings.bearing_forces import dynamic_bearing_forces, system_bearing_forces
+from axlewhine.bearings.geometry import bearing_from_mapping
+from axlewhine.bearings.misalignment import mesh_misalignments
+from axlewhine.bearings.preload_study import preload_case
+from axlewhine.bearings.shaft_bearing import (
+    point_load,
+    resultant_about_centre,
+    solve_shaft_bearing,
+)
+
+CONFIG = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
+LAYOUT = CONFIG["layout"]
+# Gear set A drive-side pitch-cone mesh point and line of action (axlewhine.gears.pitch_cone).
+R = np.array([0.04837088, 0.16432842, -0.00313092])
+L = np.array([0.48055095, -0.54741224, -0.68513548])
+L = L / np.linalg.norm(L)
+LOADS = body_mesh_loads(R, L, 320.0, LAYOUT["pinion_body_centre_y"],
+                        LAYOUT["gear_body_centre_x"], CONFIG["gear_sets"]["A"]["offset"])
+
+
+def _bearing(name):
+    return bearing_from_mapping(CONFIG["bearings"][name], 2.08e11, 0.3, 5e-6, 10)
+
+
+PINION = pinion_layout(_bearing("pinion_head"), _bearing("pinion_tail"),
+                       LAYOUT["pinion_body_centre_y"], LAYOUT["pinion_bearing_y"], PINION_SHAFT,
+                       2.1e11, 0.3)
+GEAR = gear_layout(_bearing("gear"), LAYOUT["gear_body_centre_x"], LAYOUT["gear_bearing_x"],
+                   GEAR_CARRIER, 2.1e11, 0.3)
+BODIES = {"pinion": (PINION, LOADS.pinion_point, LOADS.pinion_force),
+          "gear": (GEAR, LOADS.gear_point, LOADS.gear_force)}
+
+
+def _solve(body, model="rigid_ring", end_play=0.0, layout=None, tol=1e-11):
+    lay, point, force = BODIES[body]
+    sb = layout_model(layout or lay, model, end_play, 1.1e11, 0.28, point[1])
+    return sb, solve_shaft_bearing(sb, point_load(sb, point, force), tol=tol), point, force
+
+
+def test_mesh_load_magnitude_and_torque():
+    """|F| = T / |lambda_py| and the moment about the pinion axis opposes the driving torque."""
+    arm = L @ np.cross([0.0, 1.0, 0.0], LOADS.pinion_point)
+    assert np.linalg.norm(LOADS.pinion_force) == pytest.approx(320.0 / abs(arm), rel=1e-12)
+    assert np.cross(LOADS.pinion_point, LOADS.pinion_force)[1] == pytest.approx(-320.0, rel=1e-12)
+
+
+@pytest.mark.parametrize("body", ["pinion", "gear"])
+@pytest.mark.parametrize("model", ["rigid_ring", "flexible_ring"])
+def test_static_bearing_loads_balance_the_mesh_load(body, model):
+    sb, sol, point, force = _solve(body, model)
+    applied = np.concatenate([force, np.cross(point, force)])[[0, 1, 2, 3, 5]]
+    resultant = resultant_about_centre(sb, sol.bearing_loads)
+    assert np.abs(resultant - applied).max() <= 1e-9 * np.abs(applied).max()
+    assert 2 <= sol.iterations <= 40
+
+
+@pytest.mark.parametrize("body", ["pinion", "gear"])
+def test_support_stiffness_symmetric_positive_definite_and_maps_balance(body):
+    sb, sol, _, _ = _solve(body)
+    k = sol.support_stiffness
+    assert np.abs(k - k.T).max() <= 1e-9 * np.abs(k).max()
+    assert np.linalg.eigvalsh(k).min() > 0.0
+    # overhung pinion / straddled gear: lateral-tilt coupling is present (eq 6.23-6.24 remark)
+    coupling = abs(k[0, 4]) / np.sqrt(k[0, 0] * k[4, 4])
+    assert coupling > (0.3 if body == "pinion" else 0.0)
+    # dynamic bearing forces for any body motion balance the lumped support force K_SB q
+    rng = np.random.default_rng(3)
+    q = rng.normal(size=(4, 5)) * np.array([1e-6, 1e-6, 1e-6, 1e-5, 1e-5]) * (1 + 1j)
+    forces = dynamic_bearing_forces(sol.force_maps, q)            # (n, k, 6)
+    resultant = resultant_about_centre(sb, np.moveaxis(forces, 0, -1))
+    expected = k @ q.T
+    assert np.abs(resultant - expected).max() <= 1e-9 * np.abs(expected).max()
+
+
+def test_support_stiffness_equals_unit_load_cases():
+    """eq 6.23-6.24: five unit loads at the centre, K_SB = F_SB Delta_SB^-1."""
+    sb, sol, _, _ = _solve("pinion")
+    free = sb.free_dofs
+    h = sb.shaft_stiffness.copy()
+    for node, kb in zip(sb.bearing_nodes, sol.bearing_stiffness):
+        idx = 6 * node + np.array([0, 1, 2, 3, 5])
+        h[np.ix_(idx, idx)] += kb
+    h = h[np.ix_(free, free)]
+    centre = [list(free).index(6 * sb.centre_node + d) for d in (0, 1, 2, 3, 5)]
+    f = np.zeros((free.size, 5))
+    f[centre, np.arange(5)] = 1.0
+    delta = np.linalg.solve(h, f)[centre]
+    k_unit = np.linalg.inv(delta)
+    assert np.abs(k_unit - sol.support_stiffness).max() <= 1e-6 * np.abs(k_unit).max()
+
+
+def test_rigid_shaft_limit_is_the_bearing_stiffness_moved_to_the_centre():
+    """E -> infinity: K_SB -> sum T_k^T K_k T_k (u_k = t + th x (0, y_k, 0)), error ~ 1/E."""
+    factors, errors = np.array([1e3, 1e4, 1e5]), []
+    for factor in factors:
+        stiff = replace(PINION, youngs_modulus=2.1e11 * factor)
+        sb, sol, _, _ = _solve("pinion", layout=stiff, tol=1e-8)   # roundoff floor of a stiff shaft
+        expected = np.zeros((5, 5))
+        for node, kb in zip(sb.bearing_nodes, sol.bearing_stiffness):
+            y = sb.nodes[node]
+            t = np.eye(5)
+            t[0, 4], t[2, 3] = -y, y
+            expected += t.T @ kb @ t
+        errors.append(np.abs(sol.support_stiffness - expected).max() / np.abs(expected).max())
+    assert np.polyfit(np.log(factors), np.log(errors), 1)[0] == pytest.approx(-1.0, abs=0.05)
+    assert errors[-1] < 3e-4
+
+
+def test_flexible_ring_support_is_softer_and_preload_stiffens():
+    _, rigid, _, _ = _solve("pinion")
+    _, flex, _, _ = _solve("pinion", "flexible_ring")
+    assert np.all(np.diag(flex.support_stiffness) < np.diag(rigid.support_stiffness))
+    kyy = [_solve("pinion", end_play=c)[1].support_stiffness[1, 1]
+           for c in (2e-5, 0.0, -2e-5, -5e-5, -1e-4)]
+    assert np.all(np.diff(kyy) > 0.0)
+
+
+def test_preload_case_contact_stress_falls_then_rises():
+    """ch4: max contact stress falls with moderate preload and rises again at -0.1 mm."""
+    stress = []
+    for c in (2e-5, -2e-5, -1e-4):
+        case = preload_case(PINION, LOADS.pinion_point, LOADS.pinion_force, c, "rigid_ring",
+                            1.1e11, 0.28, periods=1, steps_per_period=3)
+        assert len(case.steps) == 3 * 2 and list(case.summary["bearing"]) == [1, 2]
+        stress.append(case.summary["max_pressure"].max())
+    assert stress[1] < stress[0] and stress[2] > 1.1 * stress[0]
+
+
+def test_system_bearing_forces_pick_the_body_columns():
+    _, sp, _, _ = _solve("pinion")
+    _, sg, _, _ = _solve("gear")
+    x = np.zeros((2, 14), dtype=complex)
+    x[:, 1:7] = [1e-6, 2e-6, -1e-6, 1e-5, 3.0, -2e-5]       # th_py (3.0) must not matter
+    x[:, 7:13] = [-1e-6, 1e-6, 2e-6, 2e-5, -7.0, 1e-5]
+    f = system_bearing_forces(x, sp.force_maps, sg.force_maps)
+    assert f.shape == (2, 4, 6)
+    q_p = np.array([1e-6, 2e-6, -1e-6, 1e-5, -2e-5])
+    assert np.allclose(f[0, 0], sp.force_maps[0] @ q_p, rtol=1e-12)
+    assert np.all(f[:, :, 4] == 0.0)
+
+
+def test_misalignments_of_simple_motions():
+    zero = np.zeros(6)
+    m = mesh_misalignments(np.array([0, 0, 1e-5, 0, 0, 0.0]), zero)
+    assert (m.delta_e, m.delta_h, m.delta_q, m.delta_sigma) == (-1e-5, 0.0, 0.0, 0.0)
+    # gear moving along its own axis (+Y_g = +X_f) is a gear axial shift
+    assert mesh_misalignments(zero, np.array([0, 2e-5, 0, 0, 0, 0.0])).delta_q == 2e-5
+    # first-order shaft-angle change against the exact angle of the rotated axes
+    th_p, th_g = 1e-4, -3e-5
+    m = mesh_misalignments(np.array([0, 0, 0, 0, 0, th_p]), np.array([0, 0, 0, 0, 0, th_g]))
+    y_p = np.array([-np.sin(th_p), np.cos(th_p), 0.0])
+    x_g = np.array([np.cos(th_g), np.sin(th_g), 0.0])
+    assert m.delta_sigma == pytest.approx(np.arccos(y_p @ x_g) - np.pi / 2, rel=1e-6)
+
+
+def test_bad_input_is_reported():
+    lay, point, force = BODIES["pinion"]
+    sb = layout_model(lay, "rigid_ring", 0.0, 1.1e11, 0.28, point[1])
+    with pytest.raises(RuntimeError, match="no convergence"):
+        solve_shaft_bearing(sb, point_load(sb, point, force), max_iter=1)
+    with pytest.raises(ValueError, match="load shape"):
+        solve_shaft_bearing(sb, np.zeros(5))
+    with pytest.raises(ValueError, match="on the shaft"):
+        layout_model(lay, "rigid_ring", 0.0, 1.1e11, 0.28, 1.0)

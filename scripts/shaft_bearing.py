@@ -1,0 +1,65 @@
+"""Shaft-bearing model of one case: lumped K_SB per body, bearing-force maps, static loads."""
+
+import logging
+
+import numpy as np
+
+from axlewhine import io, runlog
+from axlewhine.bearings.axle_layout import body_mesh_loads, layout_model, layouts_from_params
+from axlewhine.bearings.misalignment import mesh_misalignments
+from axlewhine.bearings.shaft_bearing import point_load, resultant_about_centre, solve_shaft_bearing
+
+log = logging.getLogger("shaft_bearing")
+
+
+def main(params: dict, mesh_summary_path: str, npz_path: str, summary_path: str) -> None:
+    """Solve both shaft-bearing systems; write K_SB, B_k, static loads (NPZ) and a JSON summary.
+
+    NPZ arrays: ``support_stiffness_pinion``, ``support_stiffness_gear`` (5 x 5, DOFs
+    x, y, z, th_x, th_z at the body centre); ``force_maps`` (4, 6, 5), B_k of bearings 1-4;
+    ``static_bearing_loads`` (4, 6) and ``bearing_stiffness`` (4, 5, 5) at the static state;
+    ``iterations`` (2,).
+    """
+    mesh = io.read_json(mesh_summary_path)
+    lay = params["layout"]
+    loads = body_mesh_loads(np.array(mesh["mesh_point_fixed_m"]),
+                            np.array(mesh["line_of_action_fixed"]), params["operating"]["torque"],
+                            lay["pinion_body_centre_y"], lay["gear_body_centre_x"],
+                            params["gear_sets"][params["gear_set"]]["offset"])
+    b, h, sbp = params["bearings"], params["housing"], params["shaft_bearing"]
+    out, summary, axis_motion = {}, {"model": b["model"]}, {}
+    for body, layout, point, force in zip(("pinion", "gear"), layouts_from_params(params),
+                                          (loads.pinion_point, loads.gear_point),
+                                          (loads.pinion_force, loads.gear_force)):
+        model = layout_model(layout, b["model"], 1e-3 * b["axial_clearance_mm"],
+                             h["youngs_modulus"], h["poisson_ratio"], float(point[1]))
+        sol = solve_shaft_bearing(model, point_load(model, point, force),
+                                  tol=sbp["tolerance"], max_iter=sbp["max_iterations"])
+        applied = np.concatenate([force, np.cross(point, force)])[[0, 1, 2, 3, 5]]
+        imbalance = resultant_about_centre(model, sol.bearing_loads) - applied
+        out[body] = sol
+        axis_motion[body] = sol.displacement[model.load_node]
+        summary[body] = {"iterations": sol.iterations,
+                         "support_stiffness_diagonal": np.diag(sol.support_stiffness),
+                         "static_bearing_loads_N": sol.bearing_loads[:, :3],
+                         "equilibrium_residual_relative":
+                             float(np.abs(imbalance).max() / np.abs(applied).max())}
+        log.info("%s: %d iterations, K_SB diagonal %s", body, sol.iterations,
+                 np.diag(sol.support_stiffness))
+    mis = mesh_misalignments(axis_motion["pinion"], axis_motion["gear"])
+    summary["misalignment"] = {"delta_e_m": mis.delta_e, "delta_h_m": mis.delta_h,
+                               "delta_q_m": mis.delta_q, "delta_sigma_rad": mis.delta_sigma}
+    p, g = out["pinion"], out["gear"]
+    io.write_npz(npz_path, support_stiffness_pinion=p.support_stiffness,
+                 support_stiffness_gear=g.support_stiffness,
+                 force_maps=np.concatenate([p.force_maps, g.force_maps]),
+                 static_bearing_loads=np.concatenate([p.bearing_loads, g.bearing_loads]),
+                 bearing_stiffness=np.concatenate([p.bearing_stiffness, g.bearing_stiffness]),
+                 iterations=np.array([p.iterations, g.iterations]))
+    io.write_json(summary_path, summary)
+
+
+if __name__ == "__main__":
+    runlog.configure(snakemake.log[0])  # noqa: F821
+    main(snakemake.params.case, snakemake.input.mesh_summary,  # noqa: F821
+         snakemake.output.npz, snakemake.output.summary)  # noqa: F821

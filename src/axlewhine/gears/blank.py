@@ -1,0 +1,264 @@
+"""Hypoid blank data and the derived cone geometry used to cut and mesh the tooth flanks.
+
+Fixed frame f (shared by all stages): the pinion spins about +Y_f through the origin, the gear axis
+runs through (0, 0, E) along ``a_g = (sin S, cos S, 0)`` (S the shaft angle; S = pi/2 puts it along
++X_f as in the project layout) and the gear turns about ``-a_g`` when the pinion turns about +Y_f.
+Blank coordinates of a flank point: cone distance ``L`` (along the pitch-cone generator from the
+apex) and height ``h`` above the pitch cone (positive toward the tooth tip).
+
+Choices where the source is silent (documented defaults, proposed as config keys):
+working depth 1.7 mean normal modules, gear addendum 0.22 of the working depth (hypoid gears carry
+a short gear addendum; Gleason's ``c1 = 0.21 + 0.29 (N1/N2)^2`` gives 0.226 for 10x43), face-milled
+cutter radius 0.1143 m (a 9-inch cutter), face-hobbed cutter radius 0.088 m with 5 blade groups.
+Face-milled teeth have tapered depth (all cones through the apex, depth proportional to ``L``),
+face-hobbed teeth uniform depth.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from axlewhine.gears.pitch_cone import mesh_point
+
+METHODS = ("face_milled", "face_hobbed")
+
+
+@dataclass(frozen=True)
+class HypoidBlank:
+    """Blank data of a hypoid (or spiral bevel) pair and the cutting choices of its gear.
+
+    Attributes
+    ----------
+    pinion_teeth, gear_teeth : int
+        Tooth numbers N1, N2.
+    offset : float
+        Hypoid offset E [m] (gear axis above the pinion axis), >= 0.
+    gear_pitch_radius : float
+        Gear mean pitch radius R_G [m].
+    pinion_pitch_angle, gear_pitch_angle : float
+        Pitch angles [rad].
+    gear_spiral_angle : float
+        Gear mean spiral angle [rad] (the pinion's follows from the conjugate pinion).
+    pinion_face_width, gear_face_width : float
+        Face widths [m].
+    pressure_angle_concave, pressure_angle_convex : float
+        Pressure angles of the pinion concave and convex flanks [rad] (the mating gear flanks,
+        convex and concave, carry the same angles).
+    method : {"face_milled", "face_hobbed"}
+        Gear cutting method.
+    cutter_radius : float
+        Cutter (blade) radius at the mean point [m].
+    blade_groups : int
+        Blade groups of the face-hobbing cutter (unused for face milling).
+    working_depth : float
+        Working depth at the mean point [m].
+    gear_addendum : float
+        Gear addendum at the mean point [m].
+    shaft_angle : float
+        Shaft angle S [rad] (pi/2 for the axle layout).
+    """
+
+    pinion_teeth: int
+    gear_teeth: int
+    offset: float
+    gear_pitch_radius: float
+    pinion_pitch_angle: float
+    gear_pitch_angle: float
+    gear_spiral_angle: float
+    pinion_face_width: float
+    gear_face_width: float
+    pressure_angle_concave: float
+    pressure_angle_convex: float
+    method: str = "face_milled"
+    cutter_radius: float = 0.1143
+    blade_groups: int = 5
+    working_depth: float = 0.011
+    gear_addendum: float = 0.0024
+    shaft_angle: float = np.pi / 2
+
+    def __post_init__(self) -> None:
+        positive = ("gear_pitch_radius", "pinion_face_width", "gear_face_width", "cutter_radius",
+                    "working_depth", "gear_addendum")
+        for name in positive:
+            if not getattr(self, name) > 0.0:
+                raise ValueError(f"{name} = {getattr(self, name)}: expected > 0 (SI units)")
+        if self.pinion_teeth < 1 or self.gear_teeth < 1:
+            raise ValueError(f"tooth numbers {self.pinion_teeth}, {self.gear_teeth}: expected >= 1")
+        if self.offset < 0.0:
+            raise ValueError(f"offset = {self.offset} m: expected >= 0")
+        if self.method not in METHODS:
+            raise ValueError(f"method = {self.method!r}: expected one of {METHODS}")
+        if self.gear_addendum >= self.working_depth:
+            raise ValueError(f"gear_addendum = {self.gear_addendum} m: expected below the working "
+                             f"depth {self.working_depth} m")
+        for name in ("pressure_angle_concave", "pressure_angle_convex"):
+            if not 0.0 < getattr(self, name) < np.pi / 2:
+                raise ValueError(f"{name} = {getattr(self, name)} rad: expected in (0, pi/2)")
+        if self.offset > 0.0 and abs(self.shaft_angle - np.pi / 2) > 1e-12:
+            raise ValueError(f"shaft_angle = {self.shaft_angle} rad with offset {self.offset} m: "
+                             "offset pairs are supported at pi/2 only")
+        if self.offset == 0.0 and abs(self.pinion_pitch_angle + self.gear_pitch_angle
+                                      - self.shaft_angle) > 1e-5:
+            raise ValueError(f"pitch angles {self.pinion_pitch_angle} + {self.gear_pitch_angle} "
+                             f"rad with zero offset: expected their sum = shaft angle "
+                             f"{self.shaft_angle} rad (within 1e-5)")
+        if self.method == "face_hobbed" and self.blade_groups < 1:
+            raise ValueError(f"blade_groups = {self.blade_groups}: expected >= 1 for face hobbing")
+
+    @property
+    def ratio(self) -> float:
+        """Gear turns per pinion turn, N1/N2 [-]."""
+        return self.pinion_teeth / self.gear_teeth
+
+    @property
+    def gear_axis(self) -> np.ndarray:
+        """Unit gear axis a_g in the fixed frame (the gear turns about -a_g)."""
+        return np.array([np.sin(self.shaft_angle), np.cos(self.shaft_angle), 0.0])
+
+    @property
+    def gear_axis_point(self) -> np.ndarray:
+        """Point (0, 0, E) of the gear axis [m]."""
+        return np.array([0.0, 0.0, self.offset])
+
+    @property
+    def mean_normal_module(self) -> float:
+        """Mean normal module of the gear, 2 R_G cos(beta_G) / N2 [m]."""
+        return 2.0 * self.gear_pitch_radius * np.cos(self.gear_spiral_angle) / self.gear_teeth
+
+    @property
+    def mean_point(self) -> np.ndarray:
+        """Mean point R of the pitch cones in the fixed frame [m] (eq 2.2; apex at 0 if E = 0)."""
+        if self.offset > 0.0:
+            return mesh_point(self.offset, self.gear_pitch_radius, self.pinion_pitch_angle,
+                              self.gear_pitch_angle)
+        cone = self.gear_pitch_radius / np.sin(self.gear_pitch_angle)
+        g_p = self.pinion_pitch_angle
+        return cone * np.array([np.sin(g_p), np.cos(g_p), 0.0])
+
+    @property
+    def pitch_plane_normal(self) -> np.ndarray:
+        """Unit normal c of the pitch plane at R, pointing from the pinion toward the gear.
+
+        For an offset pair the plane of both bodies' velocities at R (eq 2.4's plane of the
+        relative motion); at zero offset the common tangent plane of the pitch cones, whose apexes
+        are at the crossing point of the axes. Pressure angles are measured from this plane.
+        """
+        rm = self.mean_point
+        radial = np.array([rm[0], 0.0, rm[2]])
+        if self.offset > 0.0:
+            c = np.cross(self.sliding_velocity(rm) + self.ratio * np.cross(
+                -self.gear_axis, rm - self.gear_axis_point), np.cross(-self.gear_axis,
+                                                                      rm - self.gear_axis_point))
+        else:
+            g_p = self.pinion_pitch_angle
+            c = np.cos(g_p) * radial / np.linalg.norm(radial) - np.sin(g_p) * np.array([0, 1.0, 0])
+        c = c / np.linalg.norm(c)
+        return c if c @ radial > 0.0 else -c
+
+    def gear_cone(self) -> "Cone":
+        """Gear pitch cone: apex where the pitch plane meets the gear axis, normal -c at R."""
+        return self._tangent_cone(self.gear_axis_point, self.gear_axis, -1.0)
+
+    def pinion_cone(self) -> "Cone":
+        """Pinion pitch cone: apex where the pitch plane meets the pinion axis, normal c at R."""
+        return self._tangent_cone(np.zeros(3), np.array([0.0, 1.0, 0.0]), 1.0)
+
+    def _tangent_cone(self, axis_point: np.ndarray, axis: np.ndarray, sign: float) -> "Cone":
+        """Cone through R tangent to the pitch plane, outward normal ``sign * c`` at R.
+
+        With the rounded table angles of an offset pair the cone angles differ slightly from the
+        tabulated pitch angles (and the gear's may exceed pi/2: an internal-type cone).
+        """
+        rm, c = self.mean_point, self.pitch_plane_normal
+        apex = axis_point + ((rm - axis_point) @ c) / (axis @ c) * axis
+        d = rm - apex
+        for direction in (axis, -axis):
+            angle = np.arccos(np.clip(d @ direction / np.linalg.norm(d), -1.0, 1.0))
+            radial = d - (d @ direction) * direction
+            normal = np.cos(angle) * radial / np.linalg.norm(radial) - np.sin(angle) * direction
+            if normal @ c * sign > 0.0:
+                return Cone(apex=apex, axis=direction, angle=float(angle),
+                            mean_cone_distance=float(np.linalg.norm(d)))
+        raise RuntimeError("no pitch cone tangent to the pitch plane at R")
+
+    def sliding_velocity(self, point: np.ndarray) -> np.ndarray:
+        """Relative velocity v12 = v_pinion - v_gear per unit pinion speed at points [m/rad]."""
+        point = np.asarray(point, float)
+        v_p = np.cross([0.0, 1.0, 0.0], point)
+        v_g = self.ratio * np.cross(-self.gear_axis, point - self.gear_axis_point)
+        return v_p - v_g
+
+    def depth_scale(self, cone_distance: np.ndarray, mean_cone_distance: float) -> np.ndarray:
+        """Tooth depth relative to the mean point: L / A_m (tapered) or 1 (uniform) [-]."""
+        if self.method == "face_milled":
+            return np.asarray(cone_distance) / mean_cone_distance
+        return np.ones_like(np.asarray(cone_distance, float))
+
+    @classmethod
+    def from_gear_set(cls, gear_set: dict, method: str = "face_milled",
+                      cutter_radius: float | None = None, blade_groups: int = 5,
+                      working_depth_factor: float = 1.7,
+                      gear_addendum_fraction: float = 0.22) -> "HypoidBlank":
+        """Blank from a ``gear_sets.<name>`` config section (SI units, angles in rad/deg keys).
+
+        Parameters
+        ----------
+        gear_set : dict
+            The config section (offset, pressure_angle_*_deg, pinion, gear).
+        method : {"face_milled", "face_hobbed"}
+            Gear cutting method.
+        cutter_radius : float, optional
+            Cutter radius [m]; 0.1143 (face milled) or 0.088 (face hobbed) if None.
+        blade_groups : int
+            Face-hobbing blade groups [-].
+        working_depth_factor : float
+            Working depth in mean normal modules [-].
+        gear_addendum_fraction : float
+            Gear addendum as a fraction of the working depth [-].
+        """
+        p, g = gear_set["pinion"], gear_set["gear"]
+        if cutter_radius is None:
+            cutter_radius = 0.1143 if method == "face_milled" else 0.088
+        m_n = 2.0 * g["pitch_radius"] * np.cos(g["spiral_angle"]) / g["teeth"]
+        depth = working_depth_factor * m_n
+        return cls(
+            pinion_teeth=int(p["teeth"]), gear_teeth=int(g["teeth"]), offset=gear_set["offset"],
+            gear_pitch_radius=g["pitch_radius"], pinion_pitch_angle=p["pitch_angle"],
+            gear_pitch_angle=g["pitch_angle"], gear_spiral_angle=g["spiral_angle"],
+            pinion_face_width=p["face_width"], gear_face_width=g["face_width"],
+            pressure_angle_concave=np.radians(gear_set["pressure_angle_concave_deg"]),
+            pressure_angle_convex=np.radians(gear_set["pressure_angle_convex_deg"]),
+            method=method, cutter_radius=cutter_radius, blade_groups=blade_groups,
+            working_depth=depth, gear_addendum=gear_addendum_fraction * depth)
+
+
+@dataclass(frozen=True)
+class Cone:
+    """A pitch cone: apex, unit axis, half angle, and the mean point's cone distance.
+
+    Attributes
+    ----------
+    apex : ndarray, shape (3,)
+        Apex [m].
+    axis : ndarray, shape (3,)
+        Unit axis from the apex into the cone.
+    angle : float
+        Half angle (pitch angle) [rad].
+    mean_cone_distance : float
+        Cone distance A_m of the mean point [m].
+    """
+
+    apex: np.ndarray
+    axis: np.ndarray
+    angle: float
+    mean_cone_distance: float
+
+    def blank_coordinates(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Cone distance L and height h above the pitch cone of points [m] (body at rest)."""
+        d = np.asarray(points) - self.apex
+        axial = d @ self.axis
+        radial = np.linalg.norm(d - axial[..., None] * self.axis, axis=-1)
+        c, s = np.cos(self.angle), np.sin(self.angle)
+        return axial * c + radial * s, radial * c - axial * s

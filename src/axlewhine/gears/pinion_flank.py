@@ -1,0 +1,198 @@
+"""Pinion flank as the conjugate envelope of the gear flank, ease-off and assembly errors.
+
+Relative motion of the offset axes (fixed frame): the pinion turns ``phi1`` about +Y_f, the gear
+``phi2 = (N1/N2) phi1`` about ``u = -a_g`` through (0, 0, E). A gear flank point (rest position
+``G0 + rho``, normal ``nu``) meets the pinion when the equation of meshing ``n . v12 = 0`` holds,
+with ``v12 = e_y x r - (N1/N2) u x (r - G0)``. Written with Rodrigues' formula it is
+``c1 cos(phi2) + c2 sin(phi2) + c0 = 0`` and is solved in closed form; the pinion point is the
+contact point turned back by ``-phi1`` (Litvin & Fuentes, ch. 6: envelope to a family of surfaces).
+
+Ease-off (pinion material removed along the normal, as a function of the pinion blank coordinates
+``xi = L - A_m`` and ``eta = h``): ``delta = c_l xi^2 + c_p eta^2 + c_b xi eta``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from axlewhine.gears.blank import HypoidBlank
+from axlewhine.gears.flank_grid import FlankGrid, blank_targets, solve_blank_points
+from axlewhine.gears.gear_flank import (RIGHT_HAND, GearGenerator, _nearest_root, gear_generator,
+                                        parameter_spans, rotate)
+
+E_Y = np.array([0.0, 1.0, 0.0])
+#: Fraction of the gear addendum that reaches the pinion flank (chosen: the last 15 % of the gear
+#: tooth is taken by the tip edge break, which keeps the pinion grid off the undercut fold).
+GEAR_TIP_REACH = 0.85
+
+
+@dataclass(frozen=True)
+class EaseOff:
+    """Pinion ease-off ``delta = c_l xi^2 + c_p eta^2 + c_b xi eta`` [m].
+
+    Attributes
+    ----------
+    lengthwise : float
+        Lengthwise crowning coefficient c_l [1/m] (>= 0).
+    profile : float
+        Profile crowning coefficient c_p [1/m] (>= 0).
+    bias : float
+        Bias (twist) coefficient c_b [1/m].
+    """
+
+    lengthwise: float = 0.0
+    profile: float = 0.0
+    bias: float = 0.0
+
+    def __post_init__(self) -> None:
+        for name in ("lengthwise", "profile"):
+            if getattr(self, name) < 0.0:
+                raise ValueError(f"ease-off {name} crowning = {getattr(self, name)} 1/m: "
+                                 "expected >= 0 (material removed)")
+
+    def __call__(self, xi: np.ndarray, eta: np.ndarray) -> np.ndarray:
+        """Material removed normal to the flank [m] at lengthwise xi and height eta [m]."""
+        return self.lengthwise * xi ** 2 + self.profile * eta ** 2 + self.bias * xi * eta
+
+    def gradient(self, xi: np.ndarray, eta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Derivatives d delta / d xi and d delta / d eta [-]."""
+        return (2.0 * self.lengthwise * xi + self.bias * eta,
+                2.0 * self.profile * eta + self.bias * xi)
+
+
+@dataclass(frozen=True)
+class Misalignment:
+    """Assembly errors of the pair (Gleason's V-H-G-Sigma checks).
+
+    Attributes
+    ----------
+    offset : float
+        Delta E, gear axis moved along +Z_f (offset increase) [m].
+    pinion_axial : float
+        Delta H, pinion moved along +Y_f, out of mesh (mounting distance increase) [m].
+    gear_axial : float
+        Delta Q (Gleason G), gear moved along +a_g, out of mesh [m].
+    shaft_angle : float
+        Delta Sigma, shaft angle increase [rad] (gear turned about Z_f through (0, 0, E)).
+    """
+
+    offset: float = 0.0
+    pinion_axial: float = 0.0
+    gear_axial: float = 0.0
+    shaft_angle: float = 0.0
+
+
+def pinion_side_to_gear(side: str) -> str:
+    """Gear flank mating a pinion flank: concave <-> convex."""
+    if side not in ("concave", "convex"):
+        raise ValueError(f"pinion flank side = {side!r}: expected 'concave' or 'convex'")
+    return "convex" if side == "concave" else "concave"
+
+
+@dataclass(frozen=True)
+class PinionGenerator:
+    """Conjugate pinion flank of one gear flank in the relative motion of the offset axes.
+
+    Attributes
+    ----------
+    gear : GearGenerator
+        Generator of the mating gear flank.
+    ratio : float
+        N1/N2 [-].
+    gear_axis_point : ndarray, shape (3,)
+        (0, 0, E) [m].
+    spin : ndarray, shape (3,)
+        Gear rotation axis u = -a_g.
+    """
+
+    gear: GearGenerator
+    ratio: float
+    gear_axis_point: np.ndarray
+    spin: np.ndarray
+
+    def contact_angle(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Gear rotation phi2 [rad] at which gear points meet the pinion; the gear point, normal."""
+        r, nu = self.gear.surface(params)
+        rho = r - self.gear_axis_point
+        u, w2 = self.spin, self.ratio
+        q = np.cross(E_Y, self.gear_axis_point)
+        m0 = np.cross(rho, nu)
+        u_nu, u_m0 = nu @ u, m0 @ u
+        c0 = (q @ u) * u_nu + (E_Y @ u) * u_m0 - w2 * np.sum(nu * np.cross(u, rho), axis=-1)
+        c1 = nu @ q - (q @ u) * u_nu + m0 @ E_Y - (E_Y @ u) * u_m0
+        c2 = np.cross(u, nu) @ q + np.cross(u, m0) @ E_Y
+        return _nearest_root(c1, c2, c0), rho, nu
+
+    def surface(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Pinion flank points [m] and unit normals out of the pinion, pinion at rest."""
+        phi2, rho, nu = self.contact_angle(params)
+        r = self.gear_axis_point + rotate(rho, self.spin, phi2)
+        n = rotate(nu, self.spin, phi2)
+        phi1 = phi2 / self.ratio
+        return rotate(r, E_Y, -phi1), -rotate(n, E_Y, -phi1)
+
+    def points(self, params: np.ndarray) -> np.ndarray:
+        """Pinion flank points only [m]."""
+        return self.surface(params)[0]
+
+
+def pinion_generator(blank: HypoidBlank, side: str, hand: float = RIGHT_HAND) -> PinionGenerator:
+    """Generator of the pinion flank ``side`` conjugate to its mating gear flank.
+
+    Parameters
+    ----------
+    blank : HypoidBlank
+        Blank data.
+    side : {"concave", "convex"}
+        Pinion flank.
+    hand : float
+        Spiral direction sign of the gear at zero offset (see ``gear_generator``).
+    """
+    gear = gear_generator(blank, pinion_side_to_gear(side), hand)
+    return PinionGenerator(gear=gear, ratio=blank.ratio, gear_axis_point=blank.gear_axis_point,
+                           spin=-blank.gear_axis)
+
+
+def pinion_flank_grid(blank: HypoidBlank, side: str, n_l: int = 21, n_h: int = 11,
+                      hand: float = RIGHT_HAND) -> FlankGrid:
+    """Conjugate pinion flank grid over the active flank (gear tip reach to pinion tip).
+
+    Parameters
+    ----------
+    blank : HypoidBlank
+        Blank data.
+    side : {"concave", "convex"}
+        Pinion flank.
+    n_l, n_h : int
+        Grid points lengthwise and in profile.
+    hand : float
+        Spiral direction sign of the gear at zero offset.
+    """
+    gen = pinion_generator(blank, side, hand)
+    cone = blank.pinion_cone()
+    cd, ht = blank_targets(cone, blank.pinion_face_width, -GEAR_TIP_REACH * blank.gear_addendum,
+                           blank.working_depth - blank.gear_addendum,
+                           lambda x: blank.depth_scale(x, cone.mean_cone_distance), n_l, n_h)
+    params = solve_blank_points(gen.points, cone, cd, ht, *parameter_spans(blank))
+    pts, nrm = gen.surface(params)
+    return FlankGrid(points=pts, normals=nrm, cone_distance=cd, height=ht, params=params,
+                     member="pinion", side=side)
+
+
+def meshing_residual(blank: HypoidBlank, points: np.ndarray, normals: np.ndarray,
+                     phi1: np.ndarray) -> np.ndarray:
+    """``n . v12`` [m/rad] of pinion points (rest) turned to roll angle phi1, per unit speed.
+
+    Parameters
+    ----------
+    blank : HypoidBlank
+        Blank data.
+    points, normals : ndarray, shape (..., 3)
+        Pinion points [m] and unit normals at rest.
+    phi1 : ndarray, shape (...)
+        Pinion roll angle [rad].
+    """
+    r, n = rotate(points, E_Y, phi1), rotate(normals, E_Y, phi1)
+    return np.sum(n * blank.sliding_velocity(r), axis=-1)

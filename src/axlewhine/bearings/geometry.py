@@ -26,13 +26,6 @@ from dataclasses import dataclass
 import numpy as np
 
 
-def _positive(name: str, value: float) -> float:
-    value = float(value)
-    if not np.isfinite(value) or value <= 0.0:
-        raise ValueError(f"{name} = {value!r}: expected a finite positive number")
-    return value
-
-
 @dataclass(frozen=True)
 class TaperedRollerBearing:
     """Geometry and material of one single-row tapered roller bearing.
@@ -89,7 +82,8 @@ class TaperedRollerBearing:
         for name in ("roller_length", "roller_large_diameter", "width", "outer_raceway_diameter",
                      "inner_raceway_diameter", "cup_inner_diameter", "thrust_centre_distance",
                      "youngs_modulus"):
-            _positive(name, getattr(self, name))
+            if not 0.0 < getattr(self, name) < np.inf:
+                raise ValueError(f"{name} = {getattr(self, name)!r}: expected finite and > 0")
         if not 0.0 <= self.cup_angle < np.pi / 4:
             raise ValueError(f"cup_angle = {self.cup_angle!r} rad: expected in [0, pi/4)")
         if not 0.0 <= self.crown_drop < self.roller_large_diameter / 10:

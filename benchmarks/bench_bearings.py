@@ -14,7 +14,13 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from axlewhine.bearings.axle_layout import body_mesh_loads, layout_model, layouts_from_params
+from axlewhine.bearings.axle_layout import (
+    GEAR_CARRIER,
+    PINION_SHAFT,
+    body_mesh_loads,
+    layout_model,
+    layouts_from_params,
+)
 from axlewhine.bearings.preload_study import preload_study
 from axlewhine.bearings.shaft_bearing import point_load, solve_shaft_bearing
 from axlewhine.bearings.tapered_roller import (
@@ -29,11 +35,7 @@ PROPOSED = {
     "bearings": {"crown_drop_mm": 0.005, "slices": 10},
     "shaft_bearing": {
         "youngs_modulus": 2.1e11, "poisson_ratio": 0.3,
-        "pinion_shaft": [[0.130, 0.200, 0.075, 0.0], [0.200, 0.250, 0.050, 0.0],
-                         [0.250, 0.320, 0.042, 0.0], [0.320, 0.350, 0.050, 0.0],
-                         [0.350, 0.420, 0.040, 0.0]],
-        "gear_carrier": [[-0.120, -0.075, 0.095, 0.050], [-0.075, 0.105, 0.160, 0.120],
-                         [0.105, 0.150, 0.095, 0.050]],
+        "pinion_shaft": PINION_SHAFT, "gear_carrier": GEAR_CARRIER,
     },
 }
 TORQUE = 320.0          # N m, the chapter-4 load

@@ -20,6 +20,7 @@ from axlewhine.bearings.geometry import bearing_from_mapping
 from axlewhine.bearings.misalignment import mesh_misalignments
 from axlewhine.bearings.preload_study import preload_case
 from axlewhine.bearings.shaft_bearing import (
+    axial_transfer,
     point_load,
     resultant_about_centre,
     solve_shaft_bearing,
@@ -114,9 +115,7 @@ def test_rigid_shaft_limit_is_the_bearing_stiffness_moved_to_the_centre():
         sb, sol, _, _ = _solve("pinion", layout=stiff, tol=1e-8)   # roundoff floor of a stiff shaft
         expected = np.zeros((5, 5))
         for node, kb in zip(sb.bearing_nodes, sol.bearing_stiffness):
-            y = sb.nodes[node]
-            t = np.eye(5)
-            t[0, 4], t[2, 3] = -y, y
+            t = axial_transfer(sb.nodes[node] - sb.nodes[sb.centre_node])
             expected += t.T @ kb @ t
         errors.append(np.abs(sol.support_stiffness - expected).max() / np.abs(expected).max())
     assert np.polyfit(np.log(factors), np.log(errors), 1)[0] == pytest.approx(-1.0, abs=0.05)

@@ -310,6 +310,26 @@ def solve_shaft_bearing(model: ShaftBearingModel, load: np.ndarray,
     )
 
 
+def axial_transfer(offset: float) -> np.ndarray:
+    """Rigid map T from (x, y, z, th_x, th_z) at a point to the same DOFs ``offset`` further on y.
+
+    u(y0 + offset) = t + th x (0, offset, 0): u_x = x - offset th_z, u_z = z + offset th_x, so a
+    stiffness K at the far point acts as T^T K T at the first point.
+
+    Parameters
+    ----------
+    offset : float
+        Axial distance from the reference point to the far point [m].
+
+    Returns
+    -------
+    ndarray, shape (5, 5)
+    """
+    t = np.eye(5)
+    t[0, 4], t[2, 3] = -offset, offset
+    return t
+
+
 def _pad_moment(a: np.ndarray) -> np.ndarray:
     """Insert the zero spin-moment row: (Fx, Fy, Fz, Mx, Mz) -> (Fx, Fy, Fz, Mx, 0, Mz)."""
     return np.insert(a, 4, 0.0, axis=1)

@@ -110,7 +110,7 @@ def _sparse_interior(K_II, M_II, K_IB, omega_c2: float, n_max: int | None):
     n_i = K_II.shape[0]
     _log.info("Craig-Bampton: sparse LU of K_II (%d interior DOF)", n_i)
     try:
-        lu = spla.splu(K_II.tocsc(), permc_spec="MMD_AT_PLUS_A")
+        lu = spla.splu(K_II.tocsc(), permc_spec="COLAMD")
     except RuntimeError as exc:
         raise RuntimeError(f"sparse LU of K_II failed ({exc}): the boundary DOFs must restrain "
                            "all rigid-body motion") from exc

@@ -1,15 +1,21 @@
 # Axle gear whine: from gear blank data and bearing geometry to radiated sound power.
 # Full reproduction: `snakemake --cores 2`; a tiny end-to-end run: add
 # `--configfile config/test/config.yaml`. See README.md.
-from snakemake.utils import min_version, validate
+import os
+
+from snakemake.utils import min_version
+
+from axlewhine.config import load_yaml, validate
 
 min_version("9.0")
 
 
-configfile: "config/config.yaml"
+configfile: os.path.join(workflow.basedir, "config/config.yaml")
 
 
-validate(config, "workflow/schemas/config.schema.yaml")
+# Stops before any job with a message naming every wrong key (dotted path, value, expectation).
+SCHEMA = load_yaml(os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml"))
+validate(config, SCHEMA, "config")
 
 
 include: "workflow/rules/common.smk"

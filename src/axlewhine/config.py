@@ -159,3 +159,39 @@ def case_params(config: dict, study: Study, case: str, schema: dict) -> dict:
     validate(params, schema, where)
     params.pop("run")
     return params
+
+
+def key_table(schema: dict) -> str:
+    """Markdown table of every leaf key of the schema: dotted key, unit, range, description."""
+    defs = schema.get("$defs", {})
+    rows = []
+
+    def resolve(node):
+        while "$ref" in node:
+            node = {**defs[node["$ref"].rsplit("/", 1)[-1]],
+                    **{k: v for k, v in node.items() if k != "$ref"}}
+        return node
+
+    def bounds(node):
+        lo = node.get("minimum", node.get("exclusiveMinimum"))
+        hi = node.get("maximum", node.get("exclusiveMaximum"))
+        if "enum" in node:
+            return " / ".join(str(v) for v in node["enum"])
+        return "" if lo is None and hi is None else f"{'' if lo is None else lo} .. {'' if hi is None else hi}"
+
+    def walk(node, path):
+        node = resolve(node)
+        if node.get("type") == "array" and "properties" in resolve(node.get("items", {})):
+            walk(node["items"], f"{path}[]")
+            return
+        props = node.get("properties")
+        if props is None:
+            item = resolve(node.get("items", {}))
+            rng = bounds(item) if node.get("type") == "array" else bounds(node)
+            rows.append(f"| `{path}` | {node.get('unit', '')} | {rng} | {node.get('description', '')} |")
+            return
+        for key, sub in props.items():
+            walk(sub, f"{path}.{key}" if path else key)
+
+    walk(schema, "")
+    return "\n".join(["| key | unit | range | description |", "| --- | --- | --- | --- |", *rows])

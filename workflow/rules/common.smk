@@ -1,8 +1,13 @@
-# Helpers shared by all rule files: the study/case table, wildcard constraints, case parameters.
-from axlewhine.config import ConfigError, case_params, load_studies, load_yaml
+# Shared helpers: the table of studies and cases, wildcard constraints, case parameters.
+import os
 
-SCHEMA = load_yaml(workflow.source_path("../schemas/config.schema.yaml"))
-STUDIES = load_studies(config, "config/studies")
+from axlewhine.config import ConfigError, case_params, load_studies
+
+#: Apptainer images per stage family (build them as containers/README.md says; used with
+#: `--sdm apptainer`, ignored otherwise).
+CONTAINERS = {"core": "containers/core.sif"}
+
+STUDIES = load_studies(config, os.path.join(workflow.basedir, "config/studies"))
 # Every case is merged and validated here, before any job starts.
 CASES = {
     name: {c: case_params(config, study, c, SCHEMA) for c in study.cases}
@@ -46,6 +51,21 @@ def case_files(pattern):
         ]
 
     return expand_cases
+
+
+DYNAMICS_FIGURES = (
+    "modal_frequencies",
+    "mode_shapes",
+    "strain_energy",
+    "dte_dmf",
+    "support_forces",
+    "nonlinear_dmf",
+)
+
+
+def study_figures(study):
+    """PNG paths of a study's figures (PDF and CSV are written beside them)."""
+    return [f"results/{study}/figures/{name}.png" for name in DYNAMICS_FIGURES]
 
 
 def all_targets():

@@ -9,6 +9,8 @@ rule case_params:
         "results/{study}/{case}/params.json",
     params:
         case=case_of,
+    container:
+        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/case_params.log",
     benchmark:
@@ -23,6 +25,8 @@ rule mesh_model:
         summary="results/{study}/{case}/mesh/mesh_summary.json",
     params:
         case=sections(*MESH_KEYS),
+    container:
+        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/mesh_model.log",
     benchmark:
@@ -38,6 +42,8 @@ rule dynamics_modes:
         "results/{study}/{case}/dynamics/modes.csv",
     params:
         case=sections(*DYNAMICS_KEYS),
+    container:
+        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/dynamics_modes.log",
     benchmark:
@@ -54,6 +60,8 @@ rule dynamics_lti:
         csv="results/{study}/{case}/dynamics/lti_response.csv",
     params:
         case=sections(*DYNAMICS_KEYS),
+    container:
+        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/dynamics_lti.log",
     benchmark:
@@ -70,6 +78,8 @@ rule dynamics_nonlinear:
         csv="results/{study}/{case}/dynamics/nonlinear_spectrum.csv",
     params:
         case=sections(*DYNAMICS_KEYS),
+    container:
+        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/dynamics_nonlinear.log",
     benchmark:

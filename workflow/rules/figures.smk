@@ -1,20 +1,5 @@
 # Figures of every study, registered for `snakemake --report` with their captions.
 
-DYNAMICS_FIGURES = (
-    "modal_frequencies",
-    "mode_shapes",
-    "strain_energy",
-    "dte_dmf",
-    "support_forces",
-    "nonlinear_dmf",
-)
-
-
-def study_figures(study):
-    """PNG paths of a study's figures (PDF and CSV are written beside them)."""
-    return [f"results/{study}/figures/{name}.png" for name in DYNAMICS_FIGURES]
-
-
 rule dynamics_figures:
     input:
         modes=case_files("results/{study}/{case}/dynamics/modes.csv"),
@@ -35,6 +20,8 @@ rule dynamics_figures:
         csv=[f"results/{{study}}/figures/{name}.csv" for name in DYNAMICS_FIGURES],
     params:
         cases=lambda w: list(CASES[w.study]),
+    container:
+        CONTAINERS["core"]
     log:
         "results/{study}/logs/dynamics_figures.log",
     benchmark:

@@ -1,0 +1,74 @@
+"""The Snakemake workflow: every study resolves, lint is clean, bad config stops early, and the
+test configuration runs end to end."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile")]
+ALL_STUDIES = sorted(p.stem for p in (ROOT / "config/studies").glob("*.yaml"))
+
+
+def run(args, workdir, check=True):
+    proc = subprocess.run([*SNAKEMAKE, "-d", str(workdir), *args], capture_output=True,
+                          text=True, cwd=ROOT, timeout=1200)
+    if check and proc.returncode != 0:
+        raise AssertionError(proc.stdout[-3000:] + proc.stderr[-3000:])
+    return proc
+
+
+def config_file(tmp_path, overrides):
+    path = tmp_path / "override.yaml"
+    path.write_text(yaml.safe_dump(overrides))
+    return str(path)
+
+
+def test_dry_run_resolves_every_study(tmp_path):
+    cfg = config_file(tmp_path, {"run": {"studies": ALL_STUDIES}})
+    out = run(["-n", "--configfile", cfg], tmp_path / "wd").stdout
+    for study in ALL_STUDIES:
+        assert f"results/{study}/figures/dte_dmf.png" in out
+
+
+def test_lint_is_clean(tmp_path):
+    proc = run(["--lint"], tmp_path / "wd")
+    assert "Congratulations, your workflow is in a good condition" in proc.stdout + proc.stderr
+    assert "Lints for" not in proc.stdout + proc.stderr
+
+
+@pytest.mark.parametrize("overrides,message", [
+    ({"system": {"pinion": {"mass": -1.0}}}, "system.pinion.mass"),
+    ({"run": {"studies": ["no_such_study"]}}, "unknown study 'no_such_study'"),
+    ({"dynamics": {"n_frequencies": "many"}}, "dynamics.n_frequencies"),
+])
+def test_bad_config_stops_before_any_job_naming_the_key(tmp_path, overrides, message):
+    proc = run(["-n", "--configfile", config_file(tmp_path, overrides)], tmp_path / "wd",
+               check=False)
+    assert proc.returncode != 0
+    assert message in proc.stdout + proc.stderr
+    assert not (tmp_path / "wd" / "results").exists()
+
+
+def test_test_config_runs_end_to_end(tmp_path):
+    wd = tmp_path / "wd"
+    run(["--cores", "2", "--configfile", str(ROOT / "config/test/config.yaml")], wd)
+    results = wd / "results" / "ch6_pinion_inertia"
+    for name in ("modal_frequencies", "mode_shapes", "strain_energy", "dte_dmf",
+                 "support_forces", "nonlinear_dmf"):
+        for ext in ("png", "pdf", "csv"):
+            assert (results / "figures" / f"{name}.{ext}").stat().st_size > 0
+    modes = pd.read_csv(results / "inertia_0p5" / "dynamics" / "modes.csv")
+    assert modes["frequency_hz"].iloc[0] < 1e-3 and modes["frequency_hz"].iloc[1] > 1.0
+    lti = pd.read_csv(results / "inertia_0p5" / "dynamics" / "lti_response.csv")
+    assert np.isfinite(lti["dmf_order1_N"]).all() and (lti["dmf_order1_N"] > 0).all()
+    params = yaml.safe_load((results / "inertia_0p25" / "params.json").read_text())
+    assert params["system"]["pinion"]["bending_inertia"] == 0.25
+    # nothing is left to do: a second run is a no-op
+    again = run(["-n", "--configfile", str(ROOT / "config/test/config.yaml")], wd)
+    assert "Nothing to be done" in again.stdout + again.stderr

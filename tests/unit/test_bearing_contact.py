@@ -1,9 +1,15 @@
-"""Roller slice law (rigid and ring in series), Hertz line contact, ring-bending compliance."""
+"""Roller slice law, Hertz line contact, ring bending on the seat (Hetenyi influence)."""
 
 import numpy as np
 import pytest
 
-from axlewhine.bearings.flexible_ring import winkler_point_compliance
+from scipy.integrate import quad
+
+from axlewhine.bearings.flexible_ring import (
+    foundation_beta,
+    hetenyi_influence,
+    ring_influence_matrix,
+)
 from axlewhine.bearings.roller_contact import hertz_line_contact, roller_stiffness, slice_load
 
 
@@ -19,27 +25,11 @@ def test_roller_stiffness_reproduces_palmgren_deflection():
 
 def test_rigid_slice_law_load_tangent_energy():
     delta = np.array([-1e-6, 0.0, 1e-6, 5e-6])
-    q, kt, e = slice_load(delta, 1e11, 0.0)
+    q, kt, e = slice_load(delta, 1e11)
     assert np.allclose(q, 1e11 * np.maximum(delta, 0) ** (10 / 9), rtol=1e-14, atol=0)
     assert q[0] == 0.0 and kt[0] == 0.0 and e[0] == 0.0
     assert kt[3] == pytest.approx(10 / 9 * q[3] / delta[3], rel=1e-12)
     assert e[3] == pytest.approx(9 / 19 * q[3] * delta[3], rel=1e-12)
-
-
-def test_series_ring_law_is_consistent():
-    """delta = x + c q with q = k x^(10/9); tangent = 1/(1/k_c + c); dE/d delta = q."""
-    k, c = 5e10, 2e-8
-    delta = np.linspace(1e-7, 2e-5, 7)
-    q, kt, e = slice_load(delta, k, c)
-    x = (q / k) ** 0.9
-    assert np.allclose(x + c * q, delta, rtol=1e-12, atol=0)
-    h = 1e-11
-    qp, _, ep = slice_load(delta + h, k, c)
-    qm, _, em = slice_load(delta - h, k, c)
-    assert np.allclose((qp - qm) / (2 * h), kt, rtol=1e-5)
-    assert np.allclose((ep - em) / (2 * h), q, rtol=1e-6)
-    q_rigid, kt_rigid, _ = slice_load(delta, k, 0.0)
-    assert np.all(q < q_rigid) and np.all(kt < kt_rigid)
 
 
 def test_hertz_line_contact_relations():
@@ -55,13 +45,34 @@ def test_hertz_line_contact_relations():
     assert slope == pytest.approx(0.5, abs=1e-12)
 
 
-def test_winkler_compliance_scaling_laws():
-    """beta/(2k): slope -3/4 in the foundation modulus and -3/4 in the ring thickness."""
-    ks = np.array([1e10, 3e10, 1e11])
-    c = [winkler_point_compliance(0.008, 0.02, 2.08e11, k) for k in ks]
-    assert np.polyfit(np.log(ks), np.log(c), 1)[0] == pytest.approx(-0.75, abs=1e-12)
-    hs = np.array([0.003, 0.006, 0.012])
-    c = [winkler_point_compliance(h, 0.02, 2.08e11, 3e10) for h in hs]
-    assert np.polyfit(np.log(hs), np.log(c), 1)[0] == pytest.approx(-0.75, abs=1e-12)
+def test_point_compliance_scaling_laws():
+    """w0/P = beta/(2k): log-log slope -3/4 in the foundation modulus and in the ring thickness."""
+    def w0(h, k):
+        return hetenyi_influence(np.array(0.0), foundation_beta(h, 0.02, 2.08e11, k), k)
+
+    ks, hs = np.array([1e10, 3e10, 1e11]), np.array([0.003, 0.006, 0.012])
+    assert np.polyfit(np.log(ks), np.log([w0(0.008, k) for k in ks]), 1)[0] == pytest.approx(
+        -0.75, abs=1e-12)
+    assert np.polyfit(np.log(hs), np.log([w0(h, 3e10) for h in hs]), 1)[0] == pytest.approx(
+        -0.75, abs=1e-12)
     with pytest.raises(ValueError, match="thickness"):
-        winkler_point_compliance(-0.001, 0.02, 2.08e11, 3e10)
+        foundation_beta(-0.001, 0.02, 2.08e11, 3e10)
+
+
+def test_foundation_carries_the_whole_load():
+    """Equilibrium of the beam on its foundation: integral of k_f w(x) dx equals P."""
+    beta, k = 70.0, 3e10
+    half, _ = quad(lambda x: hetenyi_influence(np.array(x), beta, k), 0.0, 40.0 / beta,
+                   epsabs=0.0, epsrel=1e-12, limit=200)
+    assert 2.0 * k * half == pytest.approx(1.0, rel=1e-9)
+
+
+def test_ring_matrix_uniform_load_limit_and_symmetry():
+    """Many equal roller loads act as a uniform pressure: row sum -> Z / (2 pi R k_f)."""
+    radius, z, h, width, e, k = 0.045, 400, 0.01, 0.022, 2.08e11, 3e10
+    c = ring_influence_matrix(radius, z, h, width, e, k)
+    assert np.allclose(c, c.T, rtol=0, atol=1e-15 * c.max())
+    assert np.allclose(c.sum(axis=1), z / (2 * np.pi * radius * k), rtol=1e-4)
+    c16 = ring_influence_matrix(radius, 16, h, width, e, k)
+    assert np.linalg.eigvalsh(c16).min() > 0.0
+    assert np.allclose(np.roll(c16[0], 3), c16[3], rtol=1e-12)      # circulant

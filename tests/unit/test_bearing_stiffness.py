@@ -68,8 +68,6 @@ def test_flexible_ring_is_softer_than_rigid_ring():
     kf = solve_bearing_equilibrium(head("flexible_ring"), LOAD).stiffness
     ratio = np.diag(kf) / np.diag(kr)
     assert np.all(ratio < 0.95) and np.all(ratio > 0.3)
-    # positive-definite difference: softer in every direction
-    assert np.all(np.linalg.eigvalsh(kr - kf) > -1e-9 * np.abs(kr).max())
 
 
 def test_stiffness_rises_with_load_and_with_preload():

@@ -1,27 +1,27 @@
 """Ring-bending compliance of the bearing rings on their seats (the flexible-ring model).
 
-Open counterpart of the source's finite-element/contact-mechanics bearing result: each roller
-load bends the cup and the cone locally. Each ring is modelled as a straight beam of the ring's
-cross-section (width B, radial thickness h, E I = E B h^3 / 12) bending radially on a Winkler
-foundation formed by its seat; the deflection under a point load P is (Hetenyi, *Beams on Elastic
-Foundation*, 1946)
+Open counterpart of the source's finite-element/contact-mechanics bearing result: the roller
+loads bend the cup and the cone. Each ring is modelled as a beam of the ring's cross-section
+(width B, radial thickness h, E I = E B h^3 / 12) bending radially on a Winkler foundation formed
+by its seat, unrolled along the raceway circle of radius R. A point load P at arc position 0
+deflects it by (Hetenyi, *Beams on Elastic Foundation*, 1946, ch. 2)
 
-    w0 = P beta / (2 k_f),   beta = (k_f / (4 E I))^(1/4),
+    w(x) = P beta / (2 k_f) exp(-beta |x|) (cos beta|x| + sin beta|x|),
+    beta = (k_f / (4 E I))^(1/4),
 
-so the local ring compliance under one roller is beta / (2 k_f). The foundation modulus k_f
-(force per unit circumferential length per unit radial deflection) is the Lame radial
-stiffness of the seat under a uniform pressure on the width B:
+so the rollers interact through the ring: roller i's load deflects the ring under roller j by
+G(x_ij) Q_i, with x_ij the arc distance, plus the image load around the ring at 2 pi R - x_ij
+(beta R is 3 to 12 for the bearings of Table 4.2, so further images are below 1e-8). The
+foundation modulus k_f (force per unit circumferential length per unit radial deflection) is the
+Lame radial stiffness of the seat under a uniform pressure on the width B:
 
 - cup in the housing bore, a hole in a large body: u = p R (1 + nu_h) / E_h, k_f = E_h B / (R (1 + nu_h));
 - cone on a solid shaft: u = p R (1 - nu_s) / E_s, k_f = E_s B / (R (1 - nu_s)).
 
-Cup and cone compliances add (in series) and the sum acts per roller in series with the
-roller's Palmgren contact law; over the slices of a roller it is spread uniformly (each slice
-carries l / w times the roller compliance), so a tilted roller also sees the ring bending.
-Neglected (documented limits): the interaction of neighbouring roller loads through the ring
-(the roller pitch is about 1.2/beta to 1.5/beta for the bearings of Table 4.2, so a neighbour
-adds up to about a third of a roller's own ring deflection where both are loaded) and the ring
-curvature (beta R is 3 to 20); both make the model a lower bound of the ring softening.
+Cup and cone deflections add along the roller normal, so the roller-level ring compliance
+matrix is C = C_cup + C_cone (Z x Z, circulant, symmetric positive definite). Neglected
+(documented limits): ring curvature in the bending law (beta R >= 3), twisting of the ring
+cross-section (the ring deflection is uniform along a roller) and the axial ring compliance.
 """
 
 from __future__ import annotations
@@ -31,9 +31,15 @@ import numpy as np
 from axlewhine.bearings.geometry import TaperedRollerBearing
 
 
-def winkler_point_compliance(thickness: float, width: float, youngs_modulus: float,
-                             foundation_modulus: float) -> float:
-    """Deflection per unit point load of a beam on a Winkler foundation.
+def _check_positive(**values: float) -> None:
+    for name, value in values.items():
+        if not value > 0.0:
+            raise ValueError(f"{name} = {value!r}: expected > 0")
+
+
+def foundation_beta(thickness: float, width: float, youngs_modulus: float,
+                    foundation_modulus: float) -> float:
+    """Hetenyi's characteristic wavenumber beta = (k_f / (4 E I))^(1/4) of a ring on its seat.
 
     Parameters
     ----------
@@ -49,21 +55,66 @@ def winkler_point_compliance(thickness: float, width: float, youngs_modulus: flo
     Returns
     -------
     float
-        w0 / P = beta / (2 k_f) [m/N].
+        beta [1/m].
     """
-    for name, value in (("thickness", thickness), ("width", width),
-                        ("youngs_modulus", youngs_modulus),
-                        ("foundation_modulus", foundation_modulus)):
-        if not value > 0.0:
-            raise ValueError(f"{name} = {value!r}: expected > 0")
+    _check_positive(thickness=thickness, width=width, youngs_modulus=youngs_modulus,
+                    foundation_modulus=foundation_modulus)
     bending = youngs_modulus * width * thickness**3 / 12.0
-    beta = (foundation_modulus / (4.0 * bending)) ** 0.25
-    return float(beta / (2.0 * foundation_modulus))
+    return float((foundation_modulus / (4.0 * bending)) ** 0.25)
 
 
-def ring_compliance(bearing: TaperedRollerBearing, housing_youngs_modulus: float,
-                    housing_poisson_ratio: float) -> float:
-    """Cup plus cone bending compliance under one roller load [m/N].
+def hetenyi_influence(distance: np.ndarray, beta: float, foundation_modulus: float) -> np.ndarray:
+    """Deflection per unit point load of an infinite beam on a Winkler foundation.
+
+    Parameters
+    ----------
+    distance : ndarray
+        Distance from the load [m].
+    beta : float
+        Characteristic wavenumber [1/m].
+    foundation_modulus : float
+        Foundation modulus k_f [N/m^2].
+
+    Returns
+    -------
+    ndarray
+        w / P [m/N]; beta / (2 k_f) under the load.
+    """
+    x = beta * np.abs(distance)
+    return beta / (2.0 * foundation_modulus) * np.exp(-x) * (np.cos(x) + np.sin(x))
+
+
+def ring_influence_matrix(radius: float, rollers: int, thickness: float, width: float,
+                          youngs_modulus: float, foundation_modulus: float) -> np.ndarray:
+    """Ring deflection under each roller per unit load at each roller, with the ring image.
+
+    Parameters
+    ----------
+    radius : float
+        Raceway radius R [m].
+    rollers : int
+        Number of equally spaced rollers Z [-].
+    thickness, width, youngs_modulus, foundation_modulus : float
+        As in :func:`foundation_beta` [m, m, Pa, N/m^2].
+
+    Returns
+    -------
+    ndarray, shape (Z, Z)
+        C_ij [m/N], symmetric circulant.
+    """
+    _check_positive(radius=radius)
+    beta = foundation_beta(thickness, width, youngs_modulus, foundation_modulus)
+    index = np.arange(rollers)
+    steps = np.abs(index[:, None] - index[None, :])
+    arc = 2.0 * np.pi * radius * np.minimum(steps, rollers - steps) / rollers
+    circumference = 2.0 * np.pi * radius
+    return (hetenyi_influence(arc, beta, foundation_modulus)
+            + hetenyi_influence(circumference - arc, beta, foundation_modulus))
+
+
+def ring_compliance_matrix(bearing: TaperedRollerBearing, housing_youngs_modulus: float,
+                           housing_poisson_ratio: float) -> np.ndarray:
+    """Cup plus cone ring compliance between the rollers of a bearing.
 
     Parameters
     ----------
@@ -76,19 +127,18 @@ def ring_compliance(bearing: TaperedRollerBearing, housing_youngs_modulus: float
 
     Returns
     -------
-    float
-        Compliance along the roller normal [m/N].
+    ndarray, shape (Z, Z)
+        C = C_cup + C_cone along the roller normals [m/N].
     """
     if not -1.0 < housing_poisson_ratio < 0.5:
         raise ValueError(f"housing_poisson_ratio = {housing_poisson_ratio!r}: expected in (-1, 0.5)")
-    if not housing_youngs_modulus > 0.0:
-        raise ValueError(f"housing_youngs_modulus = {housing_youngs_modulus!r} Pa: expected > 0")
-    width = bearing.width
+    _check_positive(housing_youngs_modulus=housing_youngs_modulus)
+    b, width = bearing, bearing.width
     bore_seat = housing_youngs_modulus * width / (
-        0.5 * bearing.outer_raceway_diameter * (1.0 + housing_poisson_ratio))
-    shaft_seat = bearing.youngs_modulus * width / (
-        0.5 * bearing.inner_raceway_diameter * (1.0 - bearing.poisson_ratio))
-    cup = winkler_point_compliance(bearing.cup_thickness, width, bearing.youngs_modulus, bore_seat)
-    cone = winkler_point_compliance(bearing.cone_thickness, width, bearing.youngs_modulus,
-                                    shaft_seat)
+        0.5 * b.outer_raceway_diameter * (1.0 + housing_poisson_ratio))
+    shaft_seat = b.youngs_modulus * width / (0.5 * b.inner_raceway_diameter * (1.0 - b.poisson_ratio))
+    cup = ring_influence_matrix(b.cup_raceway_radius, b.rollers, b.cup_thickness, width,
+                                b.youngs_modulus, bore_seat)
+    cone = ring_influence_matrix(b.cone_raceway_radius, b.rollers, b.cone_thickness, width,
+                                 b.youngs_modulus, shaft_seat)
     return cup + cone

@@ -56,54 +56,29 @@ def roller_stiffness(roller_length: float, youngs_modulus: float, poisson_ratio:
     return float(contact_si * 2.0 ** (-LINE_EXPONENT) * modulus_ratio)
 
 
-def slice_load(deflection: np.ndarray, stiffness: np.ndarray,
-               compliance: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Load, tangent stiffness and stored energy of slices with contact and ring in series.
-
-    Each slice is the nonlinear contact spring q = k x^(10/9) in series with a linear ring
-    spring of compliance c, so delta = x + c q. For c = 0 this is the rigid-ring law; otherwise
-    x solves x + c k x^(10/9) = delta by Newton from x = delta (monotone: the left side is convex).
+def slice_load(deflection: np.ndarray,
+               stiffness: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Load, tangent stiffness and stored energy of compression-only slices q = k delta^(10/9).
 
     Parameters
     ----------
     deflection : ndarray
         Slice approach delta [m]; a negative value is a gap (no load).
-    stiffness : ndarray
-        Slice contact constant k [N m^(-10/9)], broadcastable to ``deflection``.
-    compliance : ndarray
-        Slice ring compliance c [m/N] (0 for rigid rings), broadcastable to ``deflection``.
+    stiffness : float
+        Slice contact constant k [N m^(-10/9)].
 
     Returns
     -------
     load : ndarray
         Slice load q [N].
     tangent : ndarray
-        dq/d delta [N/m].
+        dq/d delta = (10/9) q / delta [N/m] (0 out of contact).
     energy : ndarray
-        Stored energy, the integral of q over delta [J].
+        Stored energy, the integral of q over delta, (9/19) q delta [J].
     """
     delta = np.maximum(deflection, 0.0)
-    k = np.broadcast_to(stiffness, delta.shape)
-    c = np.broadcast_to(compliance, delta.shape)
-    x = delta.copy()
-    flexible = np.any(c > 0.0)
-    if flexible:
-        for _ in range(60):
-            g = x + c * k * x**LINE_EXPONENT - delta
-            dg = 1.0 + LINE_EXPONENT * c * k * x ** (LINE_EXPONENT - 1.0)
-            step = g / dg
-            x = np.maximum(x - step, 0.0)
-            if np.all(np.abs(step) <= 1e-15 * np.maximum(delta, 1e-12)):
-                break
-        else:
-            raise RuntimeError("slice_load: ring-contact series law did not converge in 60 steps")
-    load = k * x**LINE_EXPONENT
-    contact_tangent = LINE_EXPONENT * k * x ** (LINE_EXPONENT - 1.0)
-    with np.errstate(divide="ignore"):
-        tangent = np.where(contact_tangent > 0.0,
-                           contact_tangent / (1.0 + c * contact_tangent), 0.0)
-    energy = k * x ** (LINE_EXPONENT + 1.0) / (LINE_EXPONENT + 1.0) + 0.5 * c * load**2
-    return load, tangent, energy
+    root = stiffness * delta ** (LINE_EXPONENT - 1.0)
+    return root * delta, LINE_EXPONENT * root, root * delta**2 / (LINE_EXPONENT + 1.0)
 
 
 def hertz_line_contact(load_per_length: np.ndarray, effective_radius: np.ndarray,

@@ -20,6 +20,11 @@ with the gap g = crown(u) + c_ax sin(alpha) (c_ax the bearing's axial internal c
 negative = preload). ``thrust_sense`` s = +1 means the cup takes the inner-ring thrust along +y.
 The force the inner ring puts on the bearing is F = sum q_s a and the tangent stiffness
 K = sum (dq_s/d delta) a a^T: symmetric by construction, the analytic Jacobian.
+
+Flexible-ring model: the rings bend under the roller loads (:mod:`axlewhine.bearings.
+flexible_ring`), w = C Q with C the Z x Z ring compliance between rollers, and every slice of
+roller j approaches by delta - w_j. For each q the ring deflection is solved (convex energy,
+Newton) and condensed out of the stiffness, K = K_qq - K_qw K_ww^-1 K_wq.
 """
 
 from __future__ import annotations
@@ -30,7 +35,7 @@ import numpy as np
 import pandas as pd
 
 from axlewhine.bearings.energy_newton import minimise_energy
-from axlewhine.bearings.flexible_ring import ring_compliance
+from axlewhine.bearings.flexible_ring import ring_compliance_matrix
 from axlewhine.bearings.geometry import TaperedRollerBearing
 from axlewhine.bearings.roller_contact import (
     hertz_line_contact,
@@ -61,8 +66,9 @@ class MountedBearing:
         Axial internal clearance of this bearing [m]; negative = preload.
     slice_stiffness : float
         Contact constant per slice [N m^(-10/9)].
-    slice_compliance : float
-        Ring compliance per slice [m/N] (0 for the rigid-ring model).
+    ring_stiffness : ndarray, shape (Z, Z), or None
+        Inverse of the ring compliance matrix between the rollers [N/m] (flexible-ring model);
+        None for rigid rings.
     """
 
     bearing: TaperedRollerBearing
@@ -70,7 +76,7 @@ class MountedBearing:
     thrust_sense: int
     axial_clearance: float
     slice_stiffness: float
-    slice_compliance: float
+    ring_stiffness: np.ndarray | None
     _arm: np.ndarray = field(repr=False)
     _gap: np.ndarray = field(repr=False)
 
@@ -117,12 +123,13 @@ def mount_bearing(bearing: TaperedRollerBearing, model: str, thrust_sense: int,
     arm = thrust_sense * (b.load_centre_offset * np.cos(alpha) - b.cup_raceway_radius
                           * np.sin(alpha) + u)
     k_slice = roller_stiffness(b.roller_length, b.youngs_modulus, b.poisson_ratio) / b.slices
-    compliance = 0.0
+    ring = None
     if model == "flexible_ring":
-        compliance = ring_compliance(b, housing_youngs_modulus, housing_poisson_ratio) * b.slices
+        ring = np.linalg.inv(ring_compliance_matrix(b, housing_youngs_modulus,
+                                                    housing_poisson_ratio))
     return MountedBearing(bearing=b, model=model, thrust_sense=int(thrust_sense),
                           axial_clearance=float(axial_clearance), slice_stiffness=k_slice,
-                          slice_compliance=compliance, _arm=arm,
+                          ring_stiffness=ring, _arm=arm,
                           _gap=b.crown() + axial_clearance * np.sin(alpha))
 
 
@@ -148,10 +155,34 @@ def _approach(mb: MountedBearing, q: np.ndarray, cage_angle: float):
     return a, np.tensordot(np.asarray(q, dtype=float), a, axes=1) - mb._gap[None, :]
 
 
+def _ring_deflection(mb: MountedBearing, delta: np.ndarray) -> np.ndarray:
+    """Ring deflection w under each roller: minimum of contact + ring energy at fixed q.
+
+    With slice approaches delta - w_j, the ring equilibrium C^-1 w = Q(w) is the minimum of the
+    convex energy sum E_c(delta - w) + w^T C^-1 w / 2, found by Newton from w = 0.
+    """
+    kr, k = mb.ring_stiffness, mb.slice_stiffness
+
+    def evaluate(w):
+        load, tangent, energy = slice_load(delta - w[:, None], k)
+        return (energy.sum() + 0.5 * w @ kr @ w, kr @ w - load.sum(axis=1),
+                kr + np.diag(tangent.sum(axis=1)))
+
+    scale = max(slice_load(delta, k)[0].sum(axis=1).max(), 1e-6)
+    n = mb.bearing.rollers
+    return minimise_energy(evaluate, np.zeros(n), np.full(n, scale), 1e-12, 50,
+                           "flexible-ring deflection").x
+
+
 def _slices(mb: MountedBearing, q: np.ndarray, cage_angle: float):
+    """Slice directions, loads and tangents, the stored energy and the ring deflection."""
     a, delta = _approach(mb, q, cage_angle)
-    load, tangent, energy = slice_load(delta, mb.slice_stiffness, mb.slice_compliance)
-    return a, load, tangent, energy
+    if mb.ring_stiffness is None:
+        load, tangent, energy = slice_load(delta, mb.slice_stiffness)
+        return a, load, tangent, float(energy.sum()), None
+    w = _ring_deflection(mb, delta)
+    load, tangent, energy = slice_load(delta - w[:, None], mb.slice_stiffness)
+    return a, load, tangent, float(energy.sum() + 0.5 * w @ mb.ring_stiffness @ w), w
 
 
 @dataclass(frozen=True)
@@ -189,10 +220,15 @@ def bearing_response(mb: MountedBearing, q: np.ndarray, cage_angle: float = 0.0)
     -------
     BearingResponse
     """
-    a, load, tangent, energy = _slices(mb, q, cage_angle)
+    a, load, tangent, energy, ring = _slices(mb, q, cage_angle)
     force = np.einsum("izs,zs->i", a, load)
     stiffness = np.einsum("izs,jzs,zs->ij", a, a, tangent)
-    return BearingResponse(force=force, stiffness=stiffness, energy=float(energy.sum()))
+    if ring is not None:
+        # condense the ring deflections: K = K_qq - K_qw (K_ww)^-1 K_wq
+        coupling = np.einsum("izs,zs->iz", a, tangent)
+        k_ww = mb.ring_stiffness + np.diag(tangent.sum(axis=1))
+        stiffness -= coupling @ np.linalg.solve(k_ww, coupling.T)
+    return BearingResponse(force=force, stiffness=stiffness, energy=energy)
 
 
 def central_difference_stiffness(mb: MountedBearing, q0: np.ndarray, cage_angle: float = 0.0,
@@ -355,7 +391,7 @@ def roller_stress(mb: MountedBearing, q: np.ndarray, cage_angle: float = 0.0) ->
     RollerStress
     """
     b = mb.bearing
-    _, load, _, _ = _slices(mb, q, cage_angle)
+    _, load, _, _, _ = _slices(mb, q, cage_angle)
     u = b.slice_positions()
     gamma, alpha, alpha_i = b.roller_half_angle, b.cup_angle, b.cone_angle
     roller = (b.roller_mean_radius - u * np.tan(gamma)) / np.cos(gamma)

@@ -3,9 +3,13 @@
 import numpy as np
 import pytest
 
-from axlewhine.gears.condensation import (
-    TABLE_COLUMNS, body_frames, condense, harmonics, mesh_state, mesh_table, resultant,
-)
+from axlewhine.gears.condensation import condense, mesh_state, mesh_table, resultant
+from axlewhine.io import mesh_table_frame
+
+COLUMNS = [
+    "roll_angle", "pair", "Rp_x", "Rp_y", "Rp_z", "Lp_x", "Lp_y", "Lp_z",
+    "Rg_x", "Rg_y", "Rg_z", "Lg_x", "Lg_y", "Lg_z", "k_m", "eps0", "e_L",
+]
 
 RNG = np.random.default_rng(11)
 
@@ -94,24 +98,12 @@ def test_stiffness_of_parallel_springs():
     assert off.point == pytest.approx(r[1]) and off.eps0 == pytest.approx(1e-6)
 
 
-def test_harmonics_of_known_signal():
-    phi = np.arange(21) / 21
-    v = 3.0 + 0.5 * np.cos(2 * np.pi * phi + 0.3) + 0.2 * np.cos(2 * 2 * np.pi * phi - 1.0)
-    mean, amp, phase = harmonics(v, [1, 2, 3])
-    assert mean == pytest.approx(3.0, rel=1e-13)
-    assert amp == pytest.approx([0.5, 0.2, 0.0], abs=1e-13)
-    assert phase[:2] == pytest.approx([0.3, -1.0], abs=1e-12)
-    with pytest.raises(ValueError, match="orders"):
-        harmonics(v, [11])
-
-
 def test_table_frames_put_pitch_point_on_both_pitch_radii():
     """Gear set A pitch-cone point: 0.048 m from the pinion axis, 0.168 m from the gear axis."""
-    frames = body_frames(0.175, 0.03, 0.0318)
     point = np.array([0.04837, 0.16433, -0.00313])
     st = mesh_state(point[None], [[0.0, 0.0, -1.0]], [100.0], [0.0], [0.05], 1e-4)
-    table = mesh_table([0.0], [(st, {0: st})], frames)
-    assert list(table.columns) == TABLE_COLUMNS
+    table = mesh_table_frame(mesh_table([0.0], [(st, {0: st})], 0.175, 0.03, 0.0318))
+    assert list(table.columns) == COLUMNS
     assert table["pair"].tolist() == [-1, 0]
     row = table.iloc[0]
     assert np.hypot(row.Rp_x, row.Rp_z) == pytest.approx(0.0485, abs=2e-4)

@@ -8,7 +8,7 @@ coefficients of its Table 9.1; mesh stiffness c_gamma_alpha = c' (0.75 eps_alpha
 import numpy as np
 import pytest
 
-from axlewhine.gears.condensation import harmonics
+from axlewhine.dynamics.excitation import harmonics_from_samples
 from axlewhine.gears.hertz import contact_modulus
 from axlewhine.gears.ltca import loaded_tca, torque_sweep
 from axlewhine.gears.spur_limit import SpurGear, SpurPair
@@ -99,7 +99,8 @@ def test_periodic_over_one_mesh_cycle(teeth, cycle):
         assert {p - 1: s.k_m for p, s in res[i].pairs.items()} == pytest.approx(
             {p: s.k_m for p, s in r.pairs.items()}, rel=1e-9
         )
-    mean, amp, _ = harmonics([r.single.e_L for r in res], [1, 2, 3])
+    mean, h = harmonics_from_samples([r.single.e_L for r in res], 3)
+    amp = np.abs(h)
     assert amp[0] > amp[1] > 0.0
     assert 0.0 < amp[0] < mean
 

@@ -2,7 +2,8 @@
 
 Single-point mesh model: all cells of all tooth pairs condensed at once. Multi-point mesh model:
 each tooth pair condensed on its own, one (R, L, k_m, eps0) set per pair; the net mesh force is
-the sum over pairs. The table returned by :func:`mesh_table` is what the dynamics stage reads.
+the sum over pairs. :func:`mesh_table` gives the :class:`~axlewhine.gears.mesh_table.MeshTable`
+the dynamics stage reads (its harmonics: ``axlewhine.dynamics.excitation.harmonics_from_samples``).
 """
 
 from __future__ import annotations
@@ -10,15 +11,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import pandas as pd
+
+from axlewhine.gears.frames import to_body_frames
+from axlewhine.gears.mesh_table import SINGLE_POINT, MeshTable
 
 SPIN_AXIS = np.array([0.0, 1.0, 0.0])  # y is the spin axis of every body frame
-TABLE_COLUMNS = [
-    "roll_angle", "pair",
-    "Rp_x", "Rp_y", "Rp_z", "Lp_x", "Lp_y", "Lp_z",
-    "Rg_x", "Rg_y", "Rg_z", "Lg_x", "Lg_y", "Lg_z",
-    "k_m", "eps0", "e_L",
-]
 
 
 @dataclass(frozen=True)
@@ -214,97 +211,50 @@ def condense(
     return single, pairs
 
 
-def body_frames(pinion_body_centre_y: float, gear_body_centre_x: float, offset: float):
-    """Origins and rotations of the pinion and gear body frames in the fixed frame.
+def mesh_table(
+    roll_angles: np.ndarray,
+    states: list[tuple[MeshState, dict[int, MeshState]]],
+    pinion_centre_y: float,
+    gear_centre_x: float,
+    offset: float,
+) -> MeshTable:
+    """Mesh table for the dynamics stage, one row per roll angle and tooth pair.
 
-    Pinion: fixed axes, origin (0, y_pc, 0). Gear: X_g = -Y_f, Y_g = X_f, Z_g = Z_f, origin
-    (x_gc, 0, E).
+    ``axlewhine.io.mesh_table_frame`` turns it into the DataFrame with the documented columns
+    (roll_angle, pair, Rp_*, Lp_*, Rg_*, Lg_*, k_m, eps0, e_L).
 
     Parameters
     ----------
-    pinion_body_centre_y : float
+    roll_angles : numpy.ndarray
+        (K,) pinion roll angles [rad], over one mesh cycle, end point excluded.
+    states : list
+        K results of :func:`condense`, points and directions in the fixed frame.
+    pinion_centre_y : float
         layout.pinion_body_centre_y [m].
-    gear_body_centre_x : float
+    gear_centre_x : float
         layout.gear_body_centre_x [m].
     offset : float
         Hypoid offset E [m].
 
     Returns
     -------
-    dict
-        ``{"pinion": (origin, rotation), "gear": (origin, rotation)}``; rows of ``rotation`` are the
-        body axes in fixed coordinates, so x_body = rotation @ (x_f - origin).
-    """
-    gear_rot = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
-    return {
-        "pinion": (np.array([0.0, pinion_body_centre_y, 0.0]), np.eye(3)),
-        "gear": (np.array([gear_body_centre_x, 0.0, offset]), gear_rot),
-    }
-
-
-def mesh_table(
-    roll_angles: np.ndarray,
-    states: list[tuple[MeshState, dict[int, MeshState]]],
-    frames: dict,
-) -> pd.DataFrame:
-    """Table of the mesh model for the dynamics stage, one row per roll angle and tooth pair.
-
-    Parameters
-    ----------
-    roll_angles : numpy.ndarray
-        (K,) pinion roll angles [rad].
-    states : list
-        K results of :func:`condense`, with points and directions in the fixed frame.
-    frames : dict
-        Output of :func:`body_frames`.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns :data:`TABLE_COLUMNS`; single-point rows have ``pair = -1``, multi-point rows the
-        pair label (>= 0 expected for multi-point labels).
+    MeshTable
+        Single-point rows with ``pair = -1``, multi-point rows with the pair labels (>= 0).
     """
     if len(roll_angles) != len(states):
         raise ValueError(f"{len(roll_angles)} roll angles but {len(states)} states: expected equal")
-    (op, rp), (og, rg) = frames["pinion"], frames["gear"]
-    rows = []
-    for phi, (single, pairs) in zip(roll_angles, states):
-        if -1 in pairs:
-            raise ValueError("pair label -1 is reserved for the single-point rows")
-        for label, st in [(-1, single), *pairs.items()]:
-            rows.append(
-                [float(phi), label, *(rp @ (st.point - op)), *(rp @ st.direction),
-                 *(rg @ (st.point - og)), *(rg @ st.direction), st.k_m, st.eps0, st.e_L]
-            )
-    table = pd.DataFrame(rows, columns=TABLE_COLUMNS)
-    return table.astype({"pair": int})
-
-
-def harmonics(values: np.ndarray, orders: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
-    """Mean and mesh harmonics of a quantity sampled uniformly over one mesh cycle.
-
-    ``values[k]`` is the value at roll angle phi_0 + k * cycle / K (end point excluded), and
-    v(phi) = mean + sum_n A_n cos(n 2 pi (phi - phi_0) / cycle + phase_n), the convention of the
-    config's ``mesh.te_harmonics`` (peak amplitudes).
-
-    Parameters
-    ----------
-    values : numpy.ndarray
-        (K,) samples [any unit].
-    orders : numpy.ndarray
-        Mesh orders n >= 1, below K / 2.
-
-    Returns
-    -------
-    mean : float
-    amplitudes : numpy.ndarray
-        Peak amplitudes A_n [unit of values].
-    phases : numpy.ndarray
-        Phases [rad].
-    """
-    v = np.asarray(values, dtype=float).ravel()
-    orders = np.asarray(orders, dtype=int).ravel()
-    if np.any(orders < 1) or np.any(2 * orders >= v.size):
-        raise ValueError(f"orders = {orders.tolist()}: expected 1 <= n < {v.size / 2} for {v.size} samples")
-    spec = np.fft.rfft(v) / v.size
-    return float(spec[0].real), 2.0 * np.abs(spec[orders]), np.angle(spec[orders])
+    phi, pair, point, direction, k_m, eps0, e_l = [], [], [], [], [], [], []
+    for angle, (single, pairs) in zip(roll_angles, states):
+        if SINGLE_POINT in pairs:
+            raise ValueError(f"pair label {SINGLE_POINT} is reserved for the single-point rows")
+        for label, st in [(SINGLE_POINT, single), *pairs.items()]:
+            phi.append(float(angle))
+            pair.append(label)
+            point.append(st.point)
+            direction.append(st.direction)
+            k_m.append(st.k_m)
+            eps0.append(st.eps0)
+            e_l.append(st.e_L)
+    body = to_body_frames(np.array(point), np.array(direction), pinion_centre_y, gear_centre_x, offset)
+    return MeshTable(np.array(phi), np.array(pair, dtype=int), body.r_pinion, body.l_pinion,
+                     body.r_gear, body.l_gear, np.array(k_m), np.array(eps0), np.array(e_l))

@@ -27,8 +27,7 @@ from pathlib import Path
 
 import numpy as np
 from scipy.spatial import cKDTree
-from skfem import ElementTetP2, ElementVector, FacetBasis, Functional, LinearForm, asm
-from skfem.helpers import dot
+from skfem import ElementTetP2, FacetBasis, Functional, LinearForm, asm
 
 from axlewhine.fem.elasticity import assemble_elasticity, solve_static, tet10_mesh_from_gmsh
 from axlewhine.gears.hertz import halfspace_compliance
@@ -288,13 +287,14 @@ def tooth_compliance(
     bfacets = mesh.boundary_facets()
     dist, _ = flank_tree.query(mesh.p[:, mesh.facets[:, bfacets]].reshape(3, -1).T)
     on_flank = bfacets[np.all(dist.reshape(3, -1) < 1e-9 * b, axis=0)]
-    fbasis = FacetBasis(mesh, ElementVector(ElementTetP2()), facets=on_flank, intorder=4)
+    # Scalar P2 facet basis on the model's mesh; model DOF 3 * node + c is component c at node.
+    fbasis = FacetBasis(mesh, ElementTetP2(), facets=on_flank, intorder=4)
     xq = np.asarray(fbasis.global_coordinates())  # (3, n_facets, n_qp)
     s_q = np.interp(np.hypot(xq[0], xq[1]), table_radius, table_arc)
 
     @LinearForm
     def pressure(v, w):
-        return -w.p * dot(w.n, v)
+        return -w.p * w.n[w.c] * v
 
     @Functional
     def load_area(w):
@@ -306,7 +306,9 @@ def tooth_compliance(
         for j in range(n_face):
             p = (in_s & (np.abs(xq[2] - face[j]) <= dw / 2.0)).astype(float)
             # Unit total force: the indicator's area is integrated by the same quadrature.
-            loads[:, i * n_face + j] = asm(pressure, fbasis, p=p) / asm(load_area, fbasis, p=p)
+            area = asm(load_area, fbasis, p=p)
+            for c in range(3):
+                loads[c::3, i * n_face + j] = asm(pressure, fbasis, p=p, c=c) / area
     fixed = model.point_dofs[tet.groups["clamp"]].ravel()
     u = solve_static(model.K, loads, fixed)
     # Work-conjugate compliance: pressure-weighted mean normal deflection of patch k under patch j.

@@ -6,8 +6,9 @@ motion is the static constraint modes plus fixed-interface normal modes kept up 
     u_I = Φ_C x_B + Φ_N η,   Φ_C = -K_II⁻¹ K_IB,   (K_II - ω² M_II) Φ_N = 0,
 
 so u = T [x_B; η] and the reduced matrices are Tᵀ M T, Tᵀ K T, Tᵀ G T. The same function
-serves the propeller shaft (a few hundred DOF, dense) and the housing (1e5-3e5 DOF, sparse:
-one sparse LU of K_II, reused as the shift-invert operator of the Lanczos eigensolver).
+serves the propeller shaft (a few hundred DOF, dense LAPACK) and the housing (1e5-3e5 DOF,
+sparse: one factorization of K_II for the constraint modes, PARDISO when installed, and the
+shift-invert Lanczos of :func:`axlewhine.fem.eigen.modes_to_cutoff` for the normal modes).
 """
 
 from __future__ import annotations
@@ -18,16 +19,16 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
+
+from axlewhine.fem.eigen import modes_to_cutoff, spd_solver
 
 __all__ = ["CraigBamptonModel", "craig_bampton"]
 
 _log = logging.getLogger(__name__)
 
-#: Interior sizes up to this use dense LAPACK (Cholesky, eigh); larger ones sparse LU + Lanczos.
+#: Interior sizes up to this use dense LAPACK (Cholesky, eigh); larger ones the sparse
+#: factorization and shift-invert Lanczos of :mod:`axlewhine.fem.eigen`.
 DENSE_INTERIOR_LIMIT = 2000
-#: First Lanczos request when the number of modes below the cut-off is unknown.
-_FIRST_MODE_REQUEST = 24
 
 
 @dataclass(frozen=True)
@@ -105,35 +106,25 @@ def _dense_interior(K_II, M_II, K_IB, omega_c2: float, n_max: int | None):
     return phi_c, lam[keep], phi[:, keep]
 
 
-def _sparse_interior(K_II, M_II, K_IB, omega_c2: float, n_max: int | None):
-    """Static constraint modes (sparse LU) and fixed-interface modes (shift-invert Lanczos)."""
+def _sparse_interior(K_II, M_II, K_IB, cutoff_hz: float | None, n_max: int | None):
+    """Static constraint modes and fixed-interface modes by sparse factorization + Lanczos."""
     n_i = K_II.shape[0]
-    _log.info("Craig-Bampton: sparse LU of K_II (%d interior DOF)", n_i)
+    _log.info("Craig-Bampton: constraint modes of %d interior DOF", n_i)
+    K_IB = np.asarray(K_IB.toarray(), dtype=float)
     try:
-        lu = spla.splu(K_II.tocsc(), permc_spec="COLAMD")
+        phi_c = -spd_solver(K_II)(K_IB)
     except RuntimeError as exc:
-        raise RuntimeError(f"sparse LU of K_II failed ({exc}): the boundary DOFs must restrain "
-                           "all rigid-body motion") from exc
-    phi_c = -lu.solve(np.asarray(K_IB.toarray(), dtype=float))
+        raise RuntimeError(f"factorization of K_II failed ({exc}): the boundary DOFs must "
+                           "restrain all rigid-body motion") from exc
+    residual = np.abs(K_II @ phi_c + K_IB).max()
+    if not residual <= 1e-6 * np.abs(K_IB).max():
+        raise RuntimeError(f"K_II solve residual {residual:.3e} vs max |K_IB| "
+                           f"{np.abs(K_IB).max():.3e}: K_II is singular, the boundary DOFs must "
+                           "restrain all rigid-body motion")
     if n_max == 0:
         return phi_c, np.zeros(0), np.zeros((n_i, 0))
-    op_inv = spla.LinearOperator((n_i, n_i), matvec=lu.solve, dtype=float)
-    k = n_max if n_max is not None else _FIRST_MODE_REQUEST
-    k_limit = n_i - 2
-    while True:
-        k = min(k, k_limit)
-        _log.info("Craig-Bampton: Lanczos for %d fixed-interface modes", k)
-        lam, phi = spla.eigsh(K_II, k=k, M=M_II, sigma=0.0, which="LM", OPinv=op_inv)
-        order = np.argsort(lam)
-        lam, phi = lam[order], phi[:, order]
-        if n_max is not None or lam[-1] > omega_c2 or k >= k_limit:
-            break
-        k *= 2
-    if lam[0] < -1e-8 * abs(lam).max():
-        raise RuntimeError(f"K_II has a negative eigenvalue {lam[0]:.3e}: stiffness not "
-                           "positive definite")
-    keep = lam <= omega_c2
-    return phi_c, lam[keep], phi[:, keep]
+    modes = modes_to_cutoff(K_II, M_II, cutoff_hz=cutoff_hz, n_modes=n_max)
+    return phi_c, modes.omega_squared, modes.shapes
 
 
 def craig_bampton(M, K, boundary_dofs, *, cutoff_hz: float | None = None,
@@ -208,7 +199,8 @@ def craig_bampton(M, K, boundary_dofs, *, cutoff_hz: float | None = None,
         phi_c, lam, phi_n = _dense_interior(dense(K_II), dense(M_II), dense(K_IB), omega_c2, n_max)
     else:
         to_sp = (lambda A: A) if sparse_in else sp.csr_array
-        phi_c, lam, phi_n = _sparse_interior(to_sp(K_II), to_sp(M_II), to_sp(K_IB), omega_c2, n_max)
+        phi_c, lam, phi_n = _sparse_interior(to_sp(K_II), to_sp(M_II), to_sp(K_IB), cutoff_hz,
+                                             n_max)
 
     n_b, n_m = b.size, lam.size
     T = np.zeros((n, n_b + n_m))

@@ -220,3 +220,25 @@ def test_cantilever_bending_modes_vs_euler_bernoulli():
     expected = np.array([f_z1, f_z1 * b / h, f_z1 * (beta2 / beta1) ** 2])  # z1, y1, z2
     assert f.size == 3
     np.testing.assert_allclose(f, expected, rtol=0.01)
+
+
+def test_cutoff_search_backends_and_inertia_count(monkeypatch):
+    """PARDISO (with the Sylvester inertia count) and SuperLU (with mode doubling) find the
+    same modes below a cut-off that needs more than the first Lanczos request."""
+    import axlewhine.fem.eigen as eigen
+
+    tet = box_mesh(0.01, 0.3, 0.02, 0.01)
+    model = assemble_elasticity(tet.points, tet.tetra10, E, NU, RHO)
+    (K, M), _ = eliminate_dofs((model.K, model.M), model.point_dofs[tet.groups["x0"]].ravel())
+    if eigen._pardiso() is not None:
+        fast = eigen.modes_to_cutoff(K, M, cutoff_hz=10000.0)
+        assert eigen.count_modes_below(K, M, 10000.0) == fast.frequencies_hz.size
+    else:
+        fast = None
+    monkeypatch.setattr(eigen, "_pardiso", lambda: None)
+    slow = eigen.modes_to_cutoff(K, M, cutoff_hz=10000.0, initial_modes=4)
+    assert slow.frequencies_hz.size == 14  # 4 -> 8 -> 16 requests
+    assert slow.frequencies_hz[-1] < 10000.0
+    np.testing.assert_allclose(slow.shapes.T @ (M @ slow.shapes), np.eye(14), atol=1e-9)
+    if fast is not None:
+        np.testing.assert_allclose(fast.frequencies_hz, slow.frequencies_hz, rtol=1e-9)

@@ -1,6 +1,6 @@
 """Sparse generalized eigen-solution K phi = omega^2 M phi to a frequency cut-off.
 
-Shift-invert Lanczos (ARPACK through scipy) with one sparse LU factorization of K - sigma M,
+Shift-invert Lanczos (ARPACK through scipy) with one sparse factorization of K - sigma M,
 reused while the number of requested modes is doubled until the cut-off is passed. The shift sits
 below zero so free (rigid-body) structures factorize too.
 """
@@ -39,23 +39,97 @@ class Modes:
         return (2.0 * np.pi * self.frequencies_hz) ** 2
 
 
-def shift_invert_operator(A: sp.spmatrix) -> spla.LinearOperator:
-    """LinearOperator applying A^-1 through one sparse LU factorization (SuperLU).
+def _pardiso():
+    """The optional ``pypardiso`` module, or None."""
+    try:
+        import pypardiso
+    except ImportError:
+        return None
+    return pypardiso
+
+
+def count_modes_below(K: sp.spmatrix, M: sp.spmatrix, cutoff_hz: float) -> int | None:
+    """Number of eigenvalues omega^2 < (2 pi cutoff_hz)^2 by Sylvester's law of inertia.
+
+    The negative pivots of an LDL^T factorization of K - omega_c^2 M (PARDISO, symmetric
+    indefinite) count the modes below the cut-off exactly, so one Lanczos run suffices.
+
+    Parameters
+    ----------
+    K, M : sparse matrices, (n, n)
+        Stiffness (N/m) and mass (kg).
+    cutoff_hz : float
+        Cut-off frequency (Hz).
+
+    Returns
+    -------
+    int or None
+        The count, or None when ``pypardiso`` is not installed.
+    """
+    pypardiso = _pardiso()
+    if pypardiso is None:
+        return None
+    shifted = sp.triu(sp.csr_matrix(K) - (2.0 * np.pi * cutoff_hz) ** 2 * sp.csr_matrix(M),
+                      format="csr")
+    shifted.sort_indices()
+    pardiso = pypardiso.PyPardisoSolver(mtype=-2)
+    pardiso.factorize(shifted)
+    count = int(pardiso.get_iparm(23))
+    pardiso.free_memory(everything=True)
+    return count
+
+
+def spd_solver(A: sp.spmatrix):
+    """Factorize a sparse symmetric positive definite matrix once; return ``solve(b)``.
+
+    Uses Intel MKL PARDISO through ``pypardiso`` (symmetric positive definite mode, METIS
+    ordering, multi-threaded) when it is installed, else SuperLU with a symmetric ordering.
 
     Parameters
     ----------
     A : sparse matrix, (n, n)
-        Non-singular matrix, typically K - sigma M (N/m).
+        Symmetric positive definite, e.g. K - sigma M with sigma < 0 (N/m).
+
+    Returns
+    -------
+    callable
+        ``solve(b)`` for b of shape (n,) or (n, k).
+    """
+    t0 = time.perf_counter()
+    pypardiso = _pardiso()
+    if pypardiso is not None:
+        upper = sp.triu(sp.csr_matrix(A), format="csr")
+        upper.sort_indices()
+        pardiso = pypardiso.PyPardisoSolver(mtype=2)
+        pardiso.factorize(upper)
+
+        def solve(b):
+            x = pardiso.solve(upper, np.asarray(b, dtype=float))
+            return x.reshape(np.shape(b))
+        backend = "PARDISO"
+    else:
+        lu = spla.splu(sp.csc_matrix(A), permc_spec="MMD_AT_PLUS_A",
+                       options={"SymmetricMode": True})
+        solve = lu.solve
+        backend = "SuperLU"
+    log.info("%s factorization of %d DOFs in %.1f s", backend, A.shape[0],
+             time.perf_counter() - t0)
+    return solve
+
+
+def shift_invert_operator(A: sp.spmatrix) -> spla.LinearOperator:
+    """LinearOperator applying A^-1 for A symmetric positive definite (see :func:`spd_solver`).
+
+    Parameters
+    ----------
+    A : sparse matrix, (n, n)
+        Typically K - sigma M with sigma below the spectrum (N/m).
 
     Returns
     -------
     scipy.sparse.linalg.LinearOperator
     """
-    t0 = time.perf_counter()
-    lu = spla.splu(sp.csc_matrix(A), permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True})
-    log.info("LU of %d DOFs in %.1f s (nnz L+U = %d)", A.shape[0], time.perf_counter() - t0,
-             lu.L.nnz + lu.U.nnz)
-    return spla.LinearOperator(A.shape, matvec=lu.solve, dtype=float)
+    return spla.LinearOperator(A.shape, matvec=spd_solver(A), dtype=float)
 
 
 def modes_to_cutoff(
@@ -81,7 +155,8 @@ def modes_to_cutoff(
         Magnitude of the negative spectral shift sigma = -(2 pi shift_hz)^2 (Hz); default a tenth
         of the cut-off, or 1 Hz with ``n_modes`` only.
     initial_modes : int, optional
-        First number of modes requested when searching a cut-off; doubled until passed.
+        First number of modes requested when searching a cut-off without an inertia count
+        (no ``pypardiso``); doubled until passed.
 
     Returns
     -------
@@ -103,6 +178,11 @@ def modes_to_cutoff(
     M = sp.csr_matrix(M)
     op = shift_invert_operator(K - sigma * M)
     k = n_modes if cutoff_hz is None else min(n_modes or initial_modes, initial_modes, n - 1)
+    if cutoff_hz is not None:
+        below = count_modes_below(K, M, cutoff_hz)
+        if below is not None:
+            k = min(below + 2, n_modes or n - 1, n - 1)
+            log.info("%d modes below %.1f Hz (inertia count)", below, cutoff_hz)
     k_max = n_modes or n - 1
     while True:
         t0 = time.perf_counter()

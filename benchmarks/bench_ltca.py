@@ -1,0 +1,61 @@
+"""Benchmark of the loaded tooth contact analysis (issue 5).
+
+Targets on 2 cores: influence matrices of one gear geometry (pinion + gear tooth FE) < 300 s;
+LTCA of one torque over one mesh cycle (21 roll angles) < 60 s once the matrices are cached.
+Geometry: the spur-gear limit set of the unit tests (20/40 teeth, module 4 mm, 20 mm face) at the
+production FE settings. Writes benchmarks/results/bench_ltca.json.
+"""
+
+import json
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from axlewhine.gears.hertz import contact_modulus
+from axlewhine.gears.ltca import loaded_tca
+from axlewhine.gears.spur_limit import SpurGear, SpurPair
+from axlewhine.gears.tooth_compliance import tooth_compliance
+
+ROOT = Path(__file__).resolve().parents[1]
+E, NU = 2.06e11, 0.3
+
+
+def main():
+    alpha = np.radians(20.0)
+    pair = SpurPair(SpurGear(20, 4e-3, alpha, 0.02, 0.01), SpurGear(40, 4e-3, alpha, 0.02, 0.01))
+    ranges = pair.flank_radii()
+    with tempfile.TemporaryDirectory() as cache:
+        start = time.perf_counter()
+        teeth = [tooth_compliance(g.section(), r, 6, 8, E, NU, 3e-3, 1.5e-3, cache_dir=cache)
+                 for g, r in zip((pair.pinion, pair.gear), ranges)]
+        t_matrices = time.perf_counter() - start
+        start = time.perf_counter()
+        cached = [tooth_compliance(g.section(), r, 6, 8, E, NU, 3e-3, 1.5e-3, cache_dir=cache)
+                  for g, r in zip((pair.pinion, pair.gear), ranges)]
+        t_cache = time.perf_counter() - start
+    phis = np.arange(21) / 21 * pair.mesh_cycle
+    start = time.perf_counter()
+    res = loaded_tca(lambda p: pair.contact_cells(p, 16, 9, 0.4e-3), phis, *cached,
+                     contact_modulus(E, NU, E, NU), 200.0, progress=False)
+    t_ltca = time.perf_counter() - start
+    k = np.array([r.single.k_m for r in res])
+    result = {
+        "geometry": "spur limit 20/40, m 4 mm, b 20 mm",
+        "influence_matrices_s": {"value": t_matrices, "target": 300.0,
+                                 "dofs": [t.n_dofs for t in teeth], "load_cases": 48},
+        "cache_load_s": t_cache,
+        "ltca_21_roll_angles_s": {"value": t_ltca, "target": 60.0,
+                                  "cells_per_roll_angle_max": max(r.cells.separation.size for r in res),
+                                  "active_set_iterations_max": max(r.solution.iterations for r in res)},
+        "mean_mesh_stiffness_N_per_mm_um": float(k.mean() / 0.02 / 1e9),
+    }
+    out = ROOT / "benchmarks/results/bench_ltca.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=2))
+    print(json.dumps(result, indent=2))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,15 +1,9 @@
-"""Roller slice law, Hertz line contact, ring bending on the seat (Hetenyi influence)."""
+"""Roller slice law, Hertz line contact, curved ring bending on its seat."""
 
 import numpy as np
 import pytest
 
-from scipy.integrate import quad
-
-from axlewhine.bearings.flexible_ring import (
-    foundation_beta,
-    hetenyi_influence,
-    ring_influence_matrix,
-)
+from axlewhine.bearings.flexible_ring import ring_influence_matrix
 from axlewhine.bearings.roller_contact import hertz_line_contact, roller_stiffness, slice_load
 
 
@@ -45,34 +39,29 @@ def test_hertz_line_contact_relations():
     assert slope == pytest.approx(0.5, abs=1e-12)
 
 
-def test_point_compliance_scaling_laws():
-    """w0/P = beta/(2k): log-log slope -3/4 in the foundation modulus and in the ring thickness."""
-    def w0(h, k):
-        return hetenyi_influence(np.array(0.0), foundation_beta(h, 0.02, 2.08e11, k), k)
-
-    ks, hs = np.array([1e10, 3e10, 1e11]), np.array([0.003, 0.006, 0.012])
-    assert np.polyfit(np.log(ks), np.log([w0(0.008, k) for k in ks]), 1)[0] == pytest.approx(
-        -0.75, abs=1e-12)
-    assert np.polyfit(np.log(hs), np.log([w0(h, 3e10) for h in hs]), 1)[0] == pytest.approx(
-        -0.75, abs=1e-12)
-    with pytest.raises(ValueError, match="thickness"):
-        foundation_beta(-0.001, 0.02, 2.08e11, 3e10)
+def test_large_radius_ring_tends_to_hetenyi_beam():
+    """R -> infinity: point compliance -> beta / (2 k_f) (Hetenyi 1946), error ~ 1/(beta R)^2."""
+    h, width, e, k = 0.008, 0.02, 2.08e11, 3e10
+    beta = (k / (4 * e * width * h**3 / 12)) ** 0.25
+    radii = np.array([0.3, 0.6, 1.2])
+    err = [abs(ring_influence_matrix(r, 3, h, width, e, k, harmonics=200000)[0, 0]
+               / (beta / (2 * k)) - 1.0) for r in radii]
+    assert err[-1] < 5e-5
+    assert np.polyfit(np.log(radii), np.log(err), 1)[0] == pytest.approx(-2.0, abs=0.3)
 
 
-def test_foundation_carries_the_whole_load():
-    """Equilibrium of the beam on its foundation: integral of k_f w(x) dx equals P."""
-    beta, k = 70.0, 3e10
-    half, _ = quad(lambda x: hetenyi_influence(np.array(x), beta, k), 0.0, 40.0 / beta,
-                   epsabs=0.0, epsrel=1e-12, limit=200)
-    assert 2.0 * k * half == pytest.approx(1.0, rel=1e-9)
-
-
-def test_ring_matrix_uniform_load_limit_and_symmetry():
-    """Many equal roller loads act as a uniform pressure: row sum -> Z / (2 pi R k_f)."""
-    radius, z, h, width, e, k = 0.045, 400, 0.01, 0.022, 2.08e11, 3e10
+def test_ring_matrix_uniform_expansion_and_symmetry():
+    """Equal loads on many rollers: w = p / (k_f + E A / R^2), p = Z P / (2 pi R) (Lame + hoop)."""
+    radius, z, h, width, e, k = 0.05, 720, 0.01, 0.022, 2.08e11, 3e10
     c = ring_influence_matrix(radius, z, h, width, e, k)
-    assert np.allclose(c, c.T, rtol=0, atol=1e-15 * c.max())
-    assert np.allclose(c.sum(axis=1), z / (2 * np.pi * radius * k), rtol=1e-4)
+    expected = z / (2 * np.pi * radius) / (k + e * width * h / radius**2)
+    assert np.allclose(c.sum(axis=1), expected, rtol=1e-4)
     c16 = ring_influence_matrix(radius, 16, h, width, e, k)
+    assert np.allclose(c16, c16.T, rtol=0, atol=1e-12 * c16.max())
     assert np.linalg.eigvalsh(c16).min() > 0.0
     assert np.allclose(np.roll(c16[0], 3), c16[3], rtol=1e-12)      # circulant
+    # series converged at the default number of harmonics
+    fine = ring_influence_matrix(radius, 16, h, width, e, k, harmonics=40000)
+    assert np.allclose(c16, fine, rtol=1e-8, atol=1e-8 * fine.max())
+    with pytest.raises(ValueError, match="thickness"):
+        ring_influence_matrix(radius, 16, -h, width, e, k)

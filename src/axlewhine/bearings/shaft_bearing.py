@@ -274,7 +274,7 @@ def solve_shaft_bearing(model: ShaftBearingModel, load: np.ndarray,
         for mb, idx, cage in zip(model.bearings, bdofs, cages):
             sense = mb.thrust_sense * np.sin(mb.bearing.cup_angle)
             q_seed = np.zeros(5)
-            q_seed[1] = (5e-6 + mb._gap.max()) / sense if sense != 0.0 else 0.0
+            q_seed[1] = (5e-6 + mb.largest_gap) / sense if sense != 0.0 else 0.0
             seed[np.ix_(idx, idx)] += bearing_response(mb, q_seed, cage).stiffness
         u0 = np.linalg.solve(seed, f)
     else:

@@ -81,6 +81,11 @@ class MountedBearing:
     _gap: np.ndarray = field(repr=False)
 
     @property
+    def largest_gap(self) -> float:
+        """Largest slice gap (crown plus clearance) at zero displacement [m]."""
+        return float(self._gap.max())
+
+    @property
     def length_scale(self) -> float:
         """Cup raceway radius, the length that makes moments comparable to forces [m]."""
         return self.bearing.cup_raceway_radius
@@ -334,7 +339,7 @@ def solve_bearing_equilibrium(mb: MountedBearing, load: np.ndarray, cage_angle: 
     k_roller = mb.slice_stiffness * b.slices
     approach = (np.hypot(axial, np.linalg.norm(load[[0, 2]])) / (b.rollers * k_roller * sin_a)) ** 0.9
     x0 = np.zeros(5)
-    x0[1] = mb.thrust_sense * (approach + mb._gap.max()) / sin_a
+    x0[1] = mb.thrust_sense * (approach + mb.largest_gap) / sin_a
     scale = np.linalg.norm(load[:3]) + np.linalg.norm(load[3:]) / mb.length_scale
     residual_scale = scale * np.array([1.0, 1.0, 1.0, mb.length_scale, mb.length_scale])
 

@@ -106,11 +106,10 @@ def solve_blank_points(surface: Callable[[np.ndarray], np.ndarray], cone: Cone,
                          indexing="ij")
     coarse = np.stack([zz, tt], axis=-1)
     lc, hc = cone.blank_coordinates(surface(coarse))
-    keep = _unfolded(hc, int(np.argmin(np.abs(zz[:, 0]))))
+    keep = _unfolded(hc, int(np.argmin(np.abs(zz[:, 0])))) & np.isfinite(hc)
     coarse, lc, hc = coarse[keep], lc[keep], hc[keep]
     target = np.stack([np.ravel(cone_distance), np.ravel(height)], axis=-1)
-    guess = np.stack([griddata((lc, hc), coarse[:, k], target, method="linear")
-                      for k in range(2)], axis=-1)
+    guess = griddata((lc, hc), coarse, target, method="linear")
     if np.isnan(guess).any():
         raise ValueError("flank grid: blank coordinates outside the generated surface "
                          f"(parameter sweep z in {z_range} m, theta = +-{theta_span} rad); "
@@ -142,6 +141,9 @@ def newton_blank_points(surface: Callable[[np.ndarray], np.ndarray], cone: Cone,
     x = np.array(guess, float)
     for _ in range(max_iter):
         res, jac = _residual_and_jacobian(surface, cone, x, target)
+        if not np.isfinite(res).all():
+            raise RuntimeError("flank grid Newton left the generated surface (no contact "
+                               "solution); expected the active flank inside the cutter's reach")
         if np.max(np.abs(res)) < tol:
             return x
         x = x - np.linalg.solve(jac, res[..., None])[..., 0]

@@ -44,9 +44,13 @@ def rotate(v: np.ndarray, axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
     angle : ndarray, shape (...)
         Right-handed rotation angle [rad].
     """
-    c, s = np.cos(angle)[..., None], np.sin(angle)[..., None]
-    axis = np.broadcast_to(axis, np.shape(v))
-    return v * c + np.cross(axis, v) * s + axis * np.sum(axis * v, axis=-1)[..., None] * (1.0 - c)
+    c, s = np.cos(angle), np.sin(angle)
+    ax, ay, az = (np.asarray(axis)[..., k] for k in range(3))
+    vx, vy, vz = v[..., 0], v[..., 1], v[..., 2]
+    dot = (ax * vx + ay * vy + az * vz) * (1.0 - c)
+    return np.stack([vx * c + (ay * vz - az * vy) * s + ax * dot,
+                     vy * c + (az * vx - ax * vz) * s + ay * dot,
+                     vz * c + (ax * vy - ay * vx) * s + az * dot], axis=-1)
 
 
 @dataclass(frozen=True)
@@ -124,12 +128,11 @@ E_Z = np.array([0.0, 0.0, 1.0])
 
 
 def _nearest_root(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
-    """Root of ``a cos q + b sin q + c = 0`` nearest to q = 0 [rad]."""
+    """Root of ``a cos q + b sin q + c = 0`` nearest to q = 0 [rad]; NaN where none exists
+    (surface points that never come into contact)."""
     rho = np.hypot(a, b)
-    if np.any(np.abs(c) > rho):
-        raise RuntimeError("equation of meshing has no solution for some surface points "
-                           f"(|c| / rho up to {np.max(np.abs(c) / rho):.3f}, expected <= 1)")
-    q0, dq = np.arctan2(b, a), np.arccos(-c / rho)
+    with np.errstate(invalid="ignore"):
+        q0, dq = np.arctan2(b, a), np.arccos(-c / rho)
     roots = np.stack([q0 + dq, q0 - dq])
     roots = (roots + np.pi) % (2.0 * np.pi) - np.pi
     pick = np.argmin(np.abs(roots), axis=0)

@@ -71,9 +71,10 @@ class Misalignment:
     offset : float
         Delta E, gear axis moved along +Z_f (offset increase) [m].
     pinion_axial : float
-        Delta H, pinion moved along +Y_f, out of mesh (mounting distance increase) [m].
+        Delta H, pinion moved along +Y_f [m]. With the eq 2.2 mean point the pinion apex lies
+        beyond R at +y, so +Y_f moves the pinion into mesh (mounting distance decrease).
     gear_axial : float
-        Delta Q (Gleason G), gear moved along +a_g, out of mesh [m].
+        Delta Q (Gleason G), gear moved along +a_g [m].
     shaft_angle : float
         Delta Sigma, shaft angle increase [rad] (gear turned about Z_f through (0, 0, E)).
     """

@@ -1,0 +1,341 @@
+"""Unloaded tooth contact analysis (TCA) of a hypoid pair over a mesh cycle (eq 2.5).
+
+For each pinion roll angle phi1 and each tooth pair k in reach, the pinion flank cells (the
+pinion flank grid) are placed at ``phi1 + 2 pi k / N1`` and the gear at the kinematic angle
+``(N1/N2)(phi1 + 2 pi k / N1) + Delta`` (assembly errors included). The separation of a cell is
+the distance along its normal to the gear flank (a ray cast onto the generated gear surface)
+plus the pinion ease-off. Per unit gear rotation it closes by the cell's gear arm
+``lambda = n . (u x (r - G0))``, so the gear rotation at which the first cell touches is
+``Delta = max_k max_i (-s_i / lambda_i)``. The contact point is then refined continuously on the
+flank (Newton on the angular separation, i.e. surface tangency of the two flanks) and Delta
+updated until the touching cell's separation is below 1e-13 m. Angular unloaded TE (eq 2.5):
+``Delta phi2(phi1) = Delta(phi1) - Delta(0)`` (phi1* = 0 is the mean-point roll angle).
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from axlewhine.gears.blank import HypoidBlank
+from axlewhine.gears.flank_grid import FlankGrid, newton_blank_points
+from axlewhine.gears.gear_flank import RIGHT_HAND, gear_flank_grid, rotate
+from axlewhine.gears.pinion_flank import (E_Y, GEAR_TIP_REACH, EaseOff, Misalignment,
+                                          PinionGenerator,
+                                          pinion_flank_grid, pinion_generator, pinion_side_to_gear)
+
+LOG = logging.getLogger(__name__)
+E_Z = np.array([0.0, 0.0, 1.0])
+#: Marking-compound film thickness for the bearing pattern [m] (0.00025 in).
+MARKING_COMPOUND = 6.35e-6
+#: Separation at the refined contact point accepted as touching [m].
+CONTACT_TOL = 1e-13
+#: Pairs refined: grid estimate within this gear rotation of the best pair's [rad].
+CANDIDATE_WINDOW = 5e-4
+#: Finite-difference steps of the contact refinement in (cone distance, height) [m].
+REFINE_STEPS = np.array([2e-4, 1e-4])
+
+
+@dataclass(frozen=True)
+class TcaResult:
+    """Unloaded TCA over a set of pinion roll angles.
+
+    Attributes
+    ----------
+    roll_angle : ndarray, shape (n,)
+        Pinion roll angles phi1 [rad].
+    transmission_error : ndarray, shape (n,)
+        Angular unloaded TE of the gear, eq 2.5 [rad].
+    pair : ndarray, shape (n,)
+        Index k of the tooth pair in contact.
+    contact_point, contact_normal : ndarray, shape (n, 3)
+        Contact point [m] and unit normal (from the pinion into the gear), fixed frame.
+    contact_blank : ndarray, shape (n, 2)
+        Contact point on the pinion flank: cone distance and height [m] (the contact path).
+    gear_arm : ndarray, shape (n,)
+        Gear arm ``L . (u x (R - G0))`` of the contact normal [m].
+    ellipse_axes : ndarray, shape (n, 2)
+        Semi-axes (major, minor) of the instantaneous bearing ellipse for the marking compound,
+        in pinion blank coordinates [m] (capped at the flank size for line contact).
+    ellipse_angle : ndarray, shape (n,)
+        Angle of the major axis from the lengthwise (cone-distance) direction [rad].
+    separation : ndarray, shape (n, n_pairs, n_l, n_h)
+        Separation field of the pinion cells of every pair [m] (NaN off the gear flank).
+    pattern : ndarray, shape (n_l, n_h)
+        Cells within the marking-compound thickness at some roll angle (bearing pattern).
+    pairs : ndarray, shape (n_pairs,)
+        Tooth-pair indices.
+    pinion : FlankGrid
+        Pinion flank grid (the potential contact cells).
+    """
+
+    roll_angle: np.ndarray
+    transmission_error: np.ndarray
+    pair: np.ndarray
+    contact_point: np.ndarray
+    contact_normal: np.ndarray
+    contact_blank: np.ndarray
+    gear_arm: np.ndarray
+    ellipse_axes: np.ndarray
+    ellipse_angle: np.ndarray
+    separation: np.ndarray
+    pattern: np.ndarray
+    pairs: np.ndarray
+    pinion: FlankGrid
+
+
+class _Mesh:
+    """Positions, gear-flank ray casts and separations of pinion points (internal)."""
+
+    def __init__(self, blank: HypoidBlank, pinion: PinionGenerator, ease: EaseOff,
+                 mis: Misalignment, gear_side: str, hand: float):
+        self.blank, self.pinion, self.ease, self.mis = blank, pinion, ease, mis
+        self.gear = pinion.gear
+        self.g0 = blank.gear_axis_point
+        self.u = -blank.gear_axis
+        self.pcone, self.gcone = blank.pinion_cone(), blank.gear_cone()
+        grid = gear_flank_grid(blank, gear_side, 31, 15, hand)
+        self.tree = cKDTree(grid.points.reshape(-1, 3))
+        self.tree_params = grid.params.reshape(-1, 2)
+        a_m = self.gcone.mean_cone_distance
+        self.gear_l = (a_m - blank.gear_face_width / 2, a_m + blank.gear_face_width / 2)
+        self.gear_h = (-(blank.working_depth - blank.gear_addendum), blank.gear_addendum)
+        rot = -mis.shaft_angle
+        self.gear_shift = mis.offset * E_Z + mis.gear_axial * rotate(blank.gear_axis, E_Z, rot)
+
+    def to_gear_rest(self, x: np.ndarray, phi2: np.ndarray, vector: bool) -> np.ndarray:
+        """Fixed-frame points (or vectors) in the gear's rest coordinates."""
+        if not vector:
+            x = x - self.g0 - self.gear_shift
+        x = rotate(x, E_Z, np.full(x.shape[:-1], self.mis.shaft_angle))
+        x = rotate(x, self.u, -phi2)
+        return x if vector else x + self.g0
+
+    def pinion_fixed(self, p: np.ndarray, phi1: np.ndarray, vector: bool) -> np.ndarray:
+        """Pinion rest points (or vectors) in the fixed frame at roll angle phi1."""
+        x = rotate(p, E_Y, phi1)
+        return x if vector else x + self.mis.pinion_axial * E_Y
+
+    def ease_off(self, p: np.ndarray) -> np.ndarray:
+        """Pinion ease-off at rest points [m]."""
+        cd, h = self.pcone.blank_coordinates(p)
+        return self.ease(cd - self.pcone.mean_cone_distance, h)
+
+    def gap(self, p: np.ndarray, n: np.ndarray, phi1: np.ndarray, delta: np.ndarray,
+            guess: np.ndarray | None = None):
+        """Separation s (ease-off included) [m], gear arm [m], validity, gear-flank params.
+
+        p, n: pinion rest points and normals (..., 3); phi1, delta broadcast over the leading axes.
+        """
+        phi2 = self.blank.ratio * phi1 + delta
+        q = self.to_gear_rest(self.pinion_fixed(p, phi1, False), phi2, False)
+        m = self.to_gear_rest(self.pinion_fixed(n, phi1, True), phi2, True)
+        if guess is None:
+            guess = self.tree_params[self.tree.query(q.reshape(-1, 3))[1]].reshape(q.shape[:-1] + (2,))
+        x, t, ok = self._ray_cast(q, m, guess)
+        hit = self.gear.points(x)
+        lam = np.sum(m * np.cross(self.u, hit - self.g0), axis=-1)
+        cd, h = self.gcone.blank_coordinates(hit)
+        scale = self.blank.depth_scale(cd, self.gcone.mean_cone_distance)
+        inside = ((cd >= self.gear_l[0] - 1e-9) & (cd <= self.gear_l[1] + 1e-9)
+                  & (h >= self.gear_h[0] * scale - 1e-9) & (h <= self.gear_h[1] * scale + 1e-9))
+        return t + self.ease_off(p), lam, ok & inside & (lam > 0.0), x
+
+    def _ray_cast(self, q, m, guess, max_iter: int = 12):
+        """Solve gear(x) = q + t m for (x, t) by Newton with finite-difference tangents."""
+        x = np.array(guess, float)
+        t = np.sum((self.gear.points(x) - q) * m, axis=-1)
+        steps = (1e-7, 1e-6)
+        for _ in range(max_iter):
+            r = self.gear.points(x)
+            res = r - q - t[..., None] * m
+            if np.max(np.abs(res)) < 1e-14:
+                break
+            jac = np.empty(res.shape + (3,))
+            for k in range(2):
+                dx = np.zeros(2)
+                dx[k] = steps[k]
+                jac[..., k] = (self.gear.points(x + dx) - r) / steps[k]
+            jac[..., 2] = -m
+            step = np.linalg.solve(jac, -res[..., None])[..., 0]
+            step = np.where(np.isfinite(step), step, 0.0)
+            step[..., 0] = np.clip(step[..., 0], -2e-3, 2e-3)
+            step[..., 1] = np.clip(step[..., 1], -0.05, 0.05)
+            x, t = x + step[..., :2], t + step[..., 2]
+        r, n_g = self.gear.surface(x)
+        res = r - q - t[..., None] * m
+        # distance along the ray to the tangent plane at the hit: removes the in-plane residual
+        t = t + np.sum(res * n_g, axis=-1) / np.sum(m * n_g, axis=-1)
+        return x, t, np.max(np.abs(res), axis=-1) < 1e-10
+
+
+def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndarray | None = None,
+                 ease_off: EaseOff = EaseOff(), misalignment: Misalignment = Misalignment(),
+                 pairs: tuple[int, ...] = (-2, -1, 0, 1, 2), n_l: int = 21, n_h: int = 11,
+                 compound: float = MARKING_COMPOUND, hand: float = RIGHT_HAND) -> TcaResult:
+    """Unloaded TCA of the loaded pinion flank ``side`` over the given pinion roll angles.
+
+    Parameters
+    ----------
+    blank : HypoidBlank
+        Blank data.
+    side : {"concave", "convex"}
+        Loaded pinion flank (concave in forward drive of the left-hand pinion).
+    roll_angles : ndarray, optional
+        Pinion roll angles [rad]; one mesh cycle ``[-pi/N1, pi/N1]`` in 21 steps if None.
+    ease_off : EaseOff
+        Pinion ease-off.
+    misalignment : Misalignment
+        Assembly errors.
+    pairs : tuple of int
+        Tooth-pair indices in reach.
+    n_l, n_h : int
+        Pinion contact-cell grid, lengthwise and in profile.
+    compound : float
+        Marking-compound thickness for the bearing pattern [m], > 0.
+    hand : float
+        Gear spiral sign at zero offset (see ``gear_generator``).
+    """
+    if compound <= 0.0:
+        raise ValueError(f"marking compound thickness = {compound} m: expected > 0")
+    if roll_angles is None:
+        roll_angles = np.linspace(-np.pi, np.pi, 21) / blank.pinion_teeth
+    start = time.perf_counter()
+    pgen = pinion_generator(blank, side, hand)
+    grid = pinion_flank_grid(blank, side, n_l, n_h, hand)
+    mesh = _Mesh(blank, pgen, ease_off, misalignment, pinion_side_to_gear(side), hand)
+    phis = np.append(np.asarray(roll_angles, float), 0.0)
+    pairs_a = np.asarray(pairs)
+    shift = 2.0 * np.pi * pairs_a / blank.pinion_teeth
+    phi_eff = (phis[:, None] + shift[None, :])[..., None]          # (n, P, 1)
+    cells_p = grid.points.reshape(1, 1, -1, 3)
+    cells_n = grid.normals.reshape(1, 1, -1, 3)
+    s, lam, ok, _ = mesh.gap(cells_p, cells_n, phi_eff, np.zeros_like(phi_eff))
+    ang = np.where(ok, -s / np.where(ok, lam, 1.0), -np.inf)       # gear rotation to touch
+    cell = ang.argmax(axis=2)                                      # best cell of every pair
+    delta = np.take_along_axis(ang, cell[..., None], axis=2)[..., 0]
+    live = np.isfinite(delta)
+    if not live.any(axis=1).all():
+        raise RuntimeError("unloaded TCA: no pinion cell meets the gear flank at some roll angles;"
+                           " expected the tooth pairs in reach to overlap the gear flank")
+    # pairs whose grid estimate is within reach of the best one (refining can raise a pair's
+    # estimate by the grid's sampling error only, O(curvature x spacing^2))
+    live &= delta >= delta.max(axis=1, keepdims=True) - CANDIDATE_WINDOW
+    roll_i, pair_i = np.nonzero(live)
+    cell, delta = cell[live], delta[live]
+    lh = np.stack([grid.cone_distance.ravel()[cell], grid.height.ravel()[cell]], axis=-1)
+    params = grid.params.reshape(-1, 2)[cell]
+    refine = _Refiner(mesh, pgen, blank, phis[roll_i] + shift[pair_i])
+    edge = np.zeros(len(delta), bool)    # stencil off a flank edge: keep the grid estimate
+    for _ in range(8):
+        lh, params, a, hess, tangents, _ = refine.step(lh, params, delta)
+        edge |= ~np.isfinite(a)
+        a = np.where(edge, 0.0, a)
+        delta = delta - a
+        if np.max(np.abs(a)) * blank.gear_pitch_radius < CONTACT_TOL:
+            break
+    # the pair that touches first holds the gear back (largest gear rotation)
+    full = np.full((len(phis), len(pairs_a)), -np.inf)
+    full[roll_i, pair_i] = delta
+    k_best = full.argmax(axis=1)
+    pick = np.array([np.nonzero((roll_i == i) & (pair_i == k))[0][0]
+                     for i, k in enumerate(k_best)])
+    if np.max(np.abs(a[pick])) * blank.gear_pitch_radius > CONTACT_TOL:
+        raise RuntimeError(f"unloaded TCA contact refinement did not converge: angular separation "
+                           f"{np.max(np.abs(a[pick])):.3e} rad, expected < {CONTACT_TOL} m / R_G")
+    delta, lh, params, hess, tangents = (delta[pick], lh[pick], params[pick], hess[pick],
+                                         tangents[pick])
+    phi_c = phis + shift[k_best]
+    p_rest, n_rest = pgen.surface(params)
+    n_eased = _eased_normal(mesh, p_rest, n_rest, tangents, lh)
+    point = mesh.pinion_fixed(p_rest - mesh.ease_off(p_rest)[..., None] * n_rest, phi_c, False)
+    normal = mesh.pinion_fixed(n_eased, phi_c, True)
+    arm = np.sum(normal * np.cross(-blank.gear_axis, point - blank.gear_axis_point), axis=-1)
+    s_fin, _, ok_fin, _ = mesh.gap(cells_p, cells_n, phi_eff,
+                                   np.broadcast_to(delta[:, None, None], phi_eff.shape))
+    sep = np.where(ok_fin, s_fin, np.nan).reshape(len(phis), len(pairs_a), n_l, n_h)
+    axes, angle = _ellipse(hess * arm[:, None, None], compound, grid)
+    te = delta - delta[-1]
+    LOG.info("unloaded TCA: %d roll angles x %d pairs in %.2f s", len(phis) - 1, len(pairs_a),
+             time.perf_counter() - start)
+    n = len(phis) - 1
+    return TcaResult(
+        roll_angle=phis[:n], transmission_error=te[:n], pair=pairs_a[k_best][:n],
+        contact_point=point[:n], contact_normal=normal[:n], contact_blank=lh[:n],
+        gear_arm=arm[:n], ellipse_axes=axes[:n], ellipse_angle=angle[:n], separation=sep[:n],
+        pattern=np.any(sep[:n] <= compound, axis=(0, 1)), pairs=pairs_a, pinion=grid)
+
+
+class _Refiner:
+    """Newton on the angular separation over the pinion flank (surface tangency), vectorized."""
+
+    def __init__(self, mesh: _Mesh, pgen: PinionGenerator, blank: HypoidBlank, phi: np.ndarray):
+        self.mesh, self.pgen, self.blank, self.phi = mesh, pgen, blank, phi
+        a_m = mesh.pcone.mean_cone_distance
+        self.l_bounds = (a_m - blank.pinion_face_width / 2, a_m + blank.pinion_face_width / 2)
+        self.h_bounds = (-GEAR_TIP_REACH * blank.gear_addendum,
+                         blank.working_depth - blank.gear_addendum)
+        offs = np.array([[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [-1, -1], [1, -1],
+                         [-1, 1]], float)
+        self.offsets = offs * REFINE_STEPS
+
+    def clip(self, lh: np.ndarray) -> np.ndarray:
+        cd = np.clip(lh[..., 0], *self.l_bounds)
+        scale = self.blank.depth_scale(cd, self.mesh.pcone.mean_cone_distance)
+        h = np.clip(lh[..., 1], self.h_bounds[0] * scale, self.h_bounds[1] * scale)
+        return np.stack([cd, h], axis=-1)
+
+    def step(self, lh, params, delta, iterations: int = 6):
+        """Newton steps on the angular gap at fixed delta (trust region 0.5 mm, valley directions
+        of line contact left alone); return point, params, angular gap, Hessian, tangents."""
+        hl, hh = REFINE_STEPS
+        for it in range(iterations + 1):
+            pts = lh[:, None, :] + self.offsets[None]                   # (n, 9, 2)
+            guess = np.broadcast_to(params[:, None, :], pts.shape)
+            prm = newton_blank_points(self.pgen.points, self.mesh.pcone, pts.reshape(-1, 2),
+                                      guess.reshape(-1, 2), tol=1e-12).reshape(pts.shape)
+            p, n = self.pgen.surface(prm)
+            s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None], delta[:, None])
+            a = np.where(ok, s / np.where(ok, lam, 1.0), np.nan)
+            params = prm[:, 0]
+            g = np.stack([(a[:, 1] - a[:, 2]) / (2 * hl), (a[:, 3] - a[:, 4]) / (2 * hh)], -1)
+            h11 = (a[:, 1] - 2 * a[:, 0] + a[:, 2]) / hl ** 2
+            h22 = (a[:, 3] - 2 * a[:, 0] + a[:, 4]) / hh ** 2
+            h12 = (a[:, 5] + a[:, 6] - a[:, 7] - a[:, 8]) / (4 * hl * hh)
+            hess = np.stack([np.stack([h11, h12], -1), np.stack([h12, h22], -1)], -2)
+            if it == iterations:
+                break
+            bad = ~np.isfinite(hess).all(axis=(-1, -2)) | ~np.isfinite(g).all(axis=-1)
+            hs = np.where(bad[:, None, None], np.eye(2), hess)
+            move = -(np.linalg.pinv(hs, rcond=1e-3) @ np.where(bad[:, None], 0.0, g)[..., None])[..., 0]
+            size = np.linalg.norm(move, axis=-1, keepdims=True)
+            move = move * np.minimum(1.0, 5e-4 / np.maximum(size, 1e-300))
+            lh = self.clip(lh + move)
+        tangents = np.stack([(p[:, 1] - p[:, 2]) / (2 * hl), (p[:, 3] - p[:, 4]) / (2 * hh)], -1)
+        return lh, params, a[:, 0], hess, tangents, p[:, 0]
+
+
+def _eased_normal(mesh: _Mesh, p: np.ndarray, n: np.ndarray, tangents: np.ndarray,
+                  lh: np.ndarray) -> np.ndarray:
+    """Normal of the eased pinion flank: n minus the surface gradient of the ease-off."""
+    cd, h = lh[..., 0] - mesh.pcone.mean_cone_distance, lh[..., 1]
+    grad = np.stack(mesh.ease.gradient(cd, h), axis=-1)                    # d delta / d(L, h)
+    metric = np.swapaxes(tangents, -1, -2) @ tangents
+    coef = np.linalg.solve(metric, grad[..., None])
+    out = n - (tangents @ coef)[..., 0]
+    return out / np.linalg.norm(out, axis=-1, keepdims=True)
+
+
+def _ellipse(hess: np.ndarray, compound: float, grid: FlankGrid) -> tuple[np.ndarray, np.ndarray]:
+    """Semi-axes and major-axis angle of ``0.5 x^T H x <= compound`` in blank coordinates."""
+    w, v = np.linalg.eigh(hess)
+    cap = np.hypot(np.ptp(grid.cone_distance), np.ptp(grid.height))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        axes = np.where(w > 0, np.sqrt(2.0 * compound / np.where(w > 0, w, 1.0)), np.inf)
+    axes = np.minimum(axes, cap)
+    major = v[..., :, 0]                                 # smallest curvature: longest axis
+    return axes, np.arctan2(major[..., 1], major[..., 0])

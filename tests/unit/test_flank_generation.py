@@ -1,0 +1,103 @@
+"""Gear and conjugate pinion flanks: unit normals, equation of meshing, limits."""
+
+import numpy as np
+import pytest
+import yaml
+
+from axlewhine.gears.blank import HypoidBlank
+from axlewhine.gears.gear_flank import gear_flank_grid, gear_generator
+from axlewhine.gears.pinion_flank import meshing_residual, pinion_flank_grid, pinion_generator
+from axlewhine.gears.pitch_cone import pitch_cone_mesh
+
+with open("config/config.yaml") as fh:
+    GEAR_SETS = yaml.safe_load(fh)["gear_sets"]
+
+
+def blank(name="A", method="face_milled"):
+    return HypoidBlank.from_gear_set(GEAR_SETS[name], method=method)
+
+
+def fd_normals(grid):
+    """Normals of the grid from central differences of its points (independent of the model)."""
+    p = grid.points
+    n = np.cross(p[2:, 1:-1] - p[:-2, 1:-1], p[1:-1, 2:] - p[1:-1, :-2])
+    return n / np.linalg.norm(n, axis=-1, keepdims=True)
+
+
+@pytest.mark.parametrize("name,method", [("A", "face_milled"), ("A", "face_hobbed"),
+                                         ("B", "face_milled"), ("B", "face_hobbed")])
+def test_normals_are_unit_and_normal_to_the_flank(name, method):
+    b = blank(name, method)
+    for grid in (gear_flank_grid(b, "convex"), pinion_flank_grid(b, "concave")):
+        assert np.abs(np.linalg.norm(grid.normals, axis=-1) - 1.0).max() < 1e-14
+        dots = np.abs(np.sum(fd_normals(grid) * grid.normals[1:-1, 1:-1], axis=-1))
+        assert np.abs(dots - 1.0).max() < 1e-5        # O(h^2) of the grid spacing
+
+
+@pytest.mark.parametrize("name,side", [("A", "concave"), ("B", "concave"), ("B", "convex")])
+def test_equation_of_meshing_holds_at_every_pinion_point(name, side):
+    b = blank(name)
+    grid = pinion_flank_grid(b, side)
+    phi2, _, _ = pinion_generator(b, side).contact_angle(grid.params)
+    phi1 = phi2 / b.ratio
+    v = np.linalg.norm(b.sliding_velocity(grid.points), axis=-1).max()
+    assert np.abs(meshing_residual(b, grid.points, grid.normals, phi1)).max() < 1e-14 * max(v, 1)
+    # with normals from the pinion points alone (the envelope is tangent to the gear flank)
+    gen = pinion_generator(b, side)
+    d = [np.array([1e-6, 0.0]), np.array([0.0, 1e-6])]
+    tang = [gen.points(grid.params + h) - gen.points(grid.params - h) for h in d]
+    n = np.cross(*tang)
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    assert np.abs(meshing_residual(b, grid.points, n, phi1)).max() < 1e-9
+
+
+@pytest.mark.parametrize("direction,side", [("drive", "convex"), ("coast", "concave")])
+def test_gear_flank_at_mean_point_matches_pitch_cone_line_of_action(direction, side):
+    g = GEAR_SETS["A"]
+    pc = pitch_cone_mesh(g["offset"], g["gear"]["pitch_radius"], g["pinion"]["pitch_angle"],
+                         g["gear"]["pitch_angle"], g["pinion"]["spiral_angle"],
+                         np.radians(g["pressure_angle_concave_deg"]),
+                         np.radians(g["pressure_angle_convex_deg"]), "left", direction)
+    r, n = gear_generator(blank(), side).surface(np.zeros((1, 2)))
+    np.testing.assert_allclose(r[0], pc.point, atol=1e-12)
+    # line of action from the pinion into the gear = -(gear outward normal); the rounded table
+    # spiral angles differ from the exact-ratio sliding direction by ~4.5 deg
+    assert np.degrees(np.arccos(-n[0] @ pc.line_of_action)) < 5.0
+
+
+def test_spiral_bevel_limit_rolls_at_the_mean_point():
+    """E = 0 (gear set B): no sliding at R, both apexes at the axes' crossing, R on the pinion."""
+    b = blank("B")
+    assert np.linalg.norm(b.sliding_velocity(b.mean_point)) < 1e-5   # table angles: sum 3e-7 off
+    np.testing.assert_allclose(b.pinion_cone().apex, 0.0, atol=1e-7)
+    np.testing.assert_allclose(b.gear_cone().apex, 0.0, atol=1e-6)
+    r, n = pinion_generator(b, "concave").surface(np.zeros((1, 2)))
+    np.testing.assert_allclose(r[0], b.mean_point, atol=2e-6)
+
+
+def spur_blank(method="face_milled"):
+    """Zero spiral, near-cylindrical blanks (cone distance 40 m), straight cutter: a spur pair.
+
+    Short gear addendum (long-addendum pinion) so that the 10-tooth pinion is not undercut."""
+    n1, n2, r_g, cone = 10, 43, 0.168, 40.0
+    g_g, g_p = np.arcsin(r_g / cone), np.arcsin(r_g * n1 / n2 / cone)
+    return HypoidBlank(pinion_teeth=n1, gear_teeth=n2, offset=0.0, gear_pitch_radius=r_g,
+                       pinion_pitch_angle=g_p, gear_pitch_angle=g_g, gear_spiral_angle=0.0,
+                       pinion_face_width=0.03, gear_face_width=0.03,
+                       pressure_angle_concave=np.radians(20.0),
+                       pressure_angle_convex=np.radians(20.0), method=method,
+                       cutter_radius=1.0e4, working_depth=0.009, gear_addendum=0.002,
+                       shaft_angle=g_g + g_p)
+
+
+def test_spur_limit_pinion_profile_is_an_involute_of_the_base_circle():
+    b = spur_blank()
+    grid = pinion_flank_grid(b, "concave", n_l=5, n_h=9)
+    r_p = b.gear_pitch_radius * b.ratio
+    # every flank normal is tangent to the base circle r_b = r_p cos(alpha) about the pinion axis
+    p, n = grid.points, grid.normals
+    n_t = n - n[..., 1:2] * np.array([0.0, 1.0, 0.0])
+    arm = np.abs(np.cross(p, n_t)[..., 1]) / np.linalg.norm(n_t, axis=-1)
+    np.testing.assert_allclose(arm, r_p * np.cos(np.radians(20.0)), rtol=2e-3)
+    # straight teeth: normals do not turn along the face width
+    assert np.abs(n[0] - n[-1]).max() < 2e-3

@@ -1,0 +1,80 @@
+"""Unloaded TCA: conjugate limit, ease-off TE, pitch-cone agreement, misalignment, table."""
+
+import numpy as np
+import pytest
+import yaml
+
+from axlewhine.gears.blank import HypoidBlank
+from axlewhine.gears.pinion_flank import EaseOff, Misalignment
+from axlewhine.gears.pitch_cone import pitch_cone_mesh
+from axlewhine.gears.tca import unloaded_tca
+from axlewhine.gears.tca_mesh import TABLE_COLUMNS, tca_mesh_table
+
+with open("config/config.yaml") as fh:
+    CFG = yaml.safe_load(fh)
+ROLLS = np.linspace(-np.pi, np.pi, 9) / 10
+EASE = EaseOff(lengthwise=0.05, profile=0.4)
+
+
+def blank(name="A", method="face_milled"):
+    return HypoidBlank.from_gear_set(CFG["gear_sets"][name], method=method)
+
+
+@pytest.fixture(scope="module")
+def eased():
+    return unloaded_tca(blank(), roll_angles=ROLLS, ease_off=EASE, n_l=15, n_h=9)
+
+
+@pytest.mark.parametrize("name,method", [("A", "face_milled"), ("A", "face_hobbed"),
+                                         ("B", "face_milled")])
+def test_conjugate_flanks_have_zero_te_and_line_contact(name, method):
+    b = blank(name, method)
+    rolls = np.linspace(-np.pi, np.pi, 5) / b.pinion_teeth
+    r = unloaded_tca(b, roll_angles=rolls, n_l=15, n_h=9)
+    assert np.abs(r.transmission_error).max() < 1e-9
+    # line contact: the marking-compound region is as long as the flank allows
+    cap = np.hypot(np.ptp(r.pinion.cone_distance), np.ptp(r.pinion.height))
+    assert np.all(r.ellipse_axes[:, 0] > 0.5 * cap)
+
+
+def test_ease_off_gives_parabolic_te_following_the_crowning(eased):
+    te = eased.transmission_error
+    inner = np.abs(ROLLS) < 0.25       # same pair, away from the hand-over
+    fit = np.polyfit(ROLLS[inner], te[inner], 2)
+    resid = te[inner] - np.polyval(fit, ROLLS[inner])
+    assert fit[0] < 0 and np.abs(resid).max() < 0.02 * np.ptp(te[inner])
+    double = unloaded_tca(blank(), roll_angles=ROLLS[inner],
+                          ease_off=EaseOff(2 * EASE.lengthwise, 2 * EASE.profile), n_l=15, n_h=9)
+    ratio = double.transmission_error / np.where(te[inner] == 0, np.nan, te[inner])
+    np.testing.assert_allclose(ratio[np.isfinite(ratio)], 2.0, rtol=0.03)
+
+
+def test_mean_contact_point_agrees_with_pitch_cone(eased):
+    g = CFG["gear_sets"]["A"]
+    pc = pitch_cone_mesh(g["offset"], g["gear"]["pitch_radius"], g["pinion"]["pitch_angle"],
+                         g["gear"]["pitch_angle"], g["pinion"]["spiral_angle"],
+                         np.radians(g["pressure_angle_concave_deg"]),
+                         np.radians(g["pressure_angle_convex_deg"]), "left", "drive")
+    i = np.argmin(np.abs(ROLLS))
+    assert np.linalg.norm(eased.contact_point[i] - pc.point) < 3e-3
+    assert np.degrees(np.arccos(eased.contact_normal[i] @ pc.line_of_action)) < 5.0
+
+
+def test_pinion_axial_shift_moves_the_contact_toward_the_pinion_tip():
+    """Pinion withdrawn out of mesh along its axis: shallower engagement, contact nearer the
+    pinion top (and deeper, toward the root, when pushed into mesh), as in Gleason's H check."""
+    b = blank()
+    out = -np.sign(b.pitch_plane_normal[1])      # axial direction that moves the pinion away
+    h = [unloaded_tca(b, roll_angles=np.array([0.0]), ease_off=EASE, n_l=15, n_h=9,
+                      misalignment=Misalignment(pinion_axial=d)).contact_blank[0, 1]
+         for d in (-1e-4 * out, 0.0, 1e-4 * out)]
+    assert h[2] - h[1] > 2e-5 and h[1] - h[0] > 2e-5
+
+
+def test_mesh_table_format(eased):
+    table = tca_mesh_table(eased, 0.175, 0.03, CFG["gear_sets"]["A"]["offset"])
+    assert list(table.columns) == TABLE_COLUMNS and len(table) == len(ROLLS)
+    lp = table[["Lp_x", "Lp_y", "Lp_z"]].to_numpy()
+    np.testing.assert_allclose(np.linalg.norm(lp, axis=1), 1.0, atol=1e-12)
+    assert table["k_m"].isna().all() and table["e_L"].isna().all()
+    assert (table["eps0"] >= -1e-15).all()      # eased pinion: gear lags, eps0 >= 0

@@ -3,7 +3,9 @@
 The limit is the check of the loaded tooth contact analysis against what spur gears are known to
 do: single/double tooth contact steps in k_m and a mesh stiffness per unit face width of the order
 of ISO 6336-1's c_gamma. Standard basic rack (ISO 53): addendum 1.0 m, dedendum 1.25 m, no
-profile shift, no backlash in the reference position.
+profile shift, no backlash in the reference position. :func:`virtual_spur_gear` gives the virtual
+cylindrical gear of a bevel or hypoid member's mean normal section (Tredgold; ISO 10300-1
+annex A), whose tooth stands in for the hypoid tooth in the FE compliance model.
 
 Frame (a body frame of the pinion): the pinion spins about +y through the origin, the gear axis
 is parallel to y through (0, 0, a) with a the centre distance; the transverse plane is x-z. The
@@ -44,6 +46,12 @@ class SpurGear:
         Face width b [m].
     rim_depth : float
         Radial depth of the rim segment modelled below the root circle [m].
+    addendum : float, optional
+        Addendum coefficient h_a* [-] (1.0 on the ISO 53 rack).
+    dedendum : float, optional
+        Dedendum coefficient h_f* [-] (1.25 on the ISO 53 rack).
+    profile_shift : float, optional
+        Profile shift coefficient x [-].
     """
 
     teeth: int
@@ -51,11 +59,14 @@ class SpurGear:
     pressure_angle: float
     face_width: float
     rim_depth: float
+    addendum: float = 1.0
+    dedendum: float = 1.25
+    profile_shift: float = 0.0
 
     def __post_init__(self):
         if int(self.teeth) < 12:
             raise ValueError(f"teeth = {self.teeth!r}: expected at least 12 (no undercut)")
-        for name in ("module", "face_width", "rim_depth"):
+        for name in ("module", "face_width", "rim_depth", "addendum", "dedendum"):
             _positive(name, getattr(self, name))
         if not 0.0 < self.pressure_angle < np.pi / 4:
             raise ValueError(f"pressure_angle = {self.pressure_angle!r} rad: expected in (0, pi/4)")
@@ -72,25 +83,30 @@ class SpurGear:
 
     @property
     def tip_radius(self) -> float:
-        """Tip radius r + m [m]."""
-        return self.pitch_radius + self.module
+        """Tip radius r + (h_a* + x) m [m]."""
+        return self.pitch_radius + (self.addendum + self.profile_shift) * self.module
 
     @property
     def root_radius(self) -> float:
-        """Root radius r - 1.25 m [m]."""
-        return self.pitch_radius - 1.25 * self.module
+        """Root radius r - (h_f* - x) m [m]."""
+        return self.pitch_radius - (self.dedendum - self.profile_shift) * self.module
 
     def half_thickness_angle(self, radius: np.ndarray) -> np.ndarray:
         """Half tooth-thickness angle at a radius on the involute [rad].
 
-        psi(rho) = pi / (2 z) + inv(alpha) - inv(alpha_rho), inv(a) = tan a - a, cos alpha_rho = r_b / rho.
+        psi(rho) = (pi / 2 + 2 x tan alpha) / z + inv(alpha) - inv(alpha_rho), inv(a) = tan a - a,
+        cos alpha_rho = r_b / rho.
         """
         rho = np.asarray(radius, dtype=float)
         if np.any(rho < self.base_radius * (1 - 1e-12)):
             raise ValueError(f"radius min = {rho.min()!r} m: expected >= base radius {self.base_radius} m")
         a_rho = np.arccos(np.minimum(self.base_radius / rho, 1.0))
         inv = lambda a: np.tan(a) - a  # noqa: E731
-        return np.pi / (2.0 * self.teeth) + inv(self.pressure_angle) - inv(a_rho)
+        thickness = np.pi / 2.0 + 2.0 * self.profile_shift * np.tan(self.pressure_angle)
+        psi = thickness / self.teeth + inv(self.pressure_angle) - inv(a_rho)
+        if np.any(psi <= 0.0):
+            raise ValueError(f"radius max = {rho.max()!r} m: the tooth is pointed there (psi <= 0)")
+        return psi
 
     def flank(self, radius: np.ndarray) -> np.ndarray:
         """Points of the loaded (right, +x) involute flank in the tooth frame (tooth axis +y) [m].
@@ -138,9 +154,11 @@ class SpurGear:
         polar = lambda r, a: np.column_stack([r * np.sin(a), r * np.cos(a)])  # noqa: E731
         flank = self.flank(np.linspace(r_form, ra, n_flank))
         psi_a = float(self.half_thickness_angle(ra))
-        right_root = [polar(rf, np.linspace(half, psi_f, n_arc))]
-        if r_form > rf:
-            right_root.append(polar(np.linspace(rf, r_form, 3)[1:-1], np.full(1, psi_f)))
+        if r_form > rf:  # root arc, then radially up to the involute start at the base circle
+            right_root = [polar(rf, np.linspace(half, psi_f, n_arc)),
+                          polar(np.linspace(rf, r_form, 3)[1:-1], np.full(1, psi_f))]
+        else:  # the involute starts on the root circle
+            right_root = [polar(rf, np.linspace(half, psi_f, n_arc)[:-1])]
         right = np.vstack([polar(r_in, np.array([half])), *right_root, flank])
         tip = polar(ra, np.linspace(psi_a, -psi_a, n_arc)[1:-1])
         left = right[::-1] * [-1.0, 1.0]
@@ -151,6 +169,60 @@ class SpurGear:
         n_left_end = n_right + len(tip) + n_right - 1  # index of (r_in, -half)
         clamped = np.concatenate([[0, n_left_end - 1], np.arange(n_left_end, len(outline))])
         return ToothSection(outline, flank_idx, clamped, self.face_width)
+
+
+def virtual_spur_gear(
+    teeth: int,
+    pitch_angle: float,
+    spiral_angle: float,
+    normal_module: float,
+    face_width: float,
+    pressure_angle: float,
+    addendum: float,
+    dedendum: float,
+    rim_depth: float,
+) -> SpurGear:
+    """Virtual spur gear of the mean normal section of a bevel or hypoid member.
+
+    Virtual tooth number z_vn = z / (cos(delta) cos^3(beta_m)) (Tredgold's approximation with the normal-section
+    curvature, ISO 10300-1 annex A). The member's addendum and dedendum are carried by a profile
+    shift x = h_a / m_n - 1 and a dedendum coefficient h_f* = h_f / m_n + x.
+
+    Parameters
+    ----------
+    teeth : int
+        Number of teeth z of the member.
+    pitch_angle : float
+        Pitch angle delta [rad].
+    spiral_angle : float
+        Mean spiral angle beta_m [rad].
+    normal_module : float
+        Mean normal module m_n [m] (common to both members of a pair).
+    face_width : float
+        Face width [m].
+    pressure_angle : float
+        Normal pressure angle of the loaded flank [rad].
+    addendum, dedendum : float
+        Mean addendum and dedendum of the member [m].
+    rim_depth : float
+        Rim depth below the root circle of the FE segment [m].
+
+    Returns
+    -------
+    SpurGear
+        The virtual gear (tooth number rounded to the nearest integer, at least 12).
+    """
+    for name, val in (("pitch_angle", pitch_angle), ("spiral_angle", spiral_angle)):
+        if not 0.0 <= val < np.pi / 2:
+            raise ValueError(f"{name} = {val!r} rad: expected in [0, pi/2)")
+    module = _positive("normal_module", normal_module)
+    z_vn = teeth / (np.cos(pitch_angle) * np.cos(spiral_angle) ** 3)
+    shift = _positive("addendum", addendum) / module - 1.0
+    return SpurGear(
+        teeth=max(12, int(round(z_vn))), module=module, pressure_angle=pressure_angle,
+        face_width=face_width, rim_depth=rim_depth, addendum=1.0,
+        dedendum=_positive("dedendum", dedendum) / module + shift, profile_shift=shift,
+    )
 
 
 @dataclass(frozen=True)

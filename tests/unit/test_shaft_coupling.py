@@ -149,3 +149,34 @@ def test_harmonic_response_reciprocity_and_direct_solve(shaft_cb):
     # gyroscopic terms break plain symmetry at speed
     X_j_same = harmonic_response(sys_, SPIN, freqs, f_j)
     assert np.abs(X_i[:, j] - X_j_same[:, i]).max() > 1e-6 * np.abs(X_i[:, j]).max()
+
+
+def test_shaft_cms_script_outputs(tmp_path, shaft_cfg):
+    """scripts/shaft_cms.py writes a CB model that rebuilds and a consistent Campbell table."""
+    import importlib.util
+
+    import pandas as pd
+
+    from axlewhine import io
+    from axlewhine.fem.craig_bampton import CraigBamptonModel
+
+    path = Path(__file__).resolve().parents[2] / "scripts" / "shaft_cms.py"
+    spec = importlib.util.spec_from_file_location("shaft_cms", path)
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    out = {k: str(tmp_path / f"{k}.{ext}") for k, ext in
+           (("npz", "npz"), ("campbell", "csv"), ("summary", "json"))}
+    script.main(shaft_cfg, [0.0, 3000.0], out["npz"], out["campbell"], out["summary"])
+    data = io.read_npz(out["npz"])
+    cb = CraigBamptonModel(M=data["M"], K=data["K"], G=data["G"], T=data["T"],
+                           boundary_dofs=data["boundary_dofs"], n_boundary=int(data["n_boundary"]),
+                           modal_frequencies_hz=data["modal_frequencies_hz"])
+    last = cb.T.shape[0] // 4 - 1
+    assert list(data["boundary_labels"]) == ["shaft_n0_x", "shaft_n0_z", f"shaft_n{last}_x",
+                                             f"shaft_n{last}_z"]
+    table = pd.read_csv(out["campbell"])
+    assert len(table) == 2 * script.N_CAMPBELL_MODES
+    np.testing.assert_allclose(table.frequency_cb_hz, table.frequency_hz, rtol=5e-3)
+    at_speed = table[table.speed_rpm == 3000.0]
+    assert list(at_speed.whirl[:4]) == ["backward", "forward", "backward", "forward"]
+    assert io.read_json(out["summary"])["cb_max_relative_error"] < 5e-3

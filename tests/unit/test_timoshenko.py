@@ -5,15 +5,20 @@ References without FE: pinned-pinned from the characteristic quartic of mode k =
 (state w, psi, M, Q), its exponential over the length and roots of the free-end determinant.
 """
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+import yaml
 import scipy.linalg as sla
 from scipy.optimize import brentq
 
 from axlewhine.shafts.propeller import assemble_shaft
 from axlewhine.shafts.timoshenko import (cowper_shear_coefficient, timoshenko_element,
                                          tube_section)
-from axlewhine.shafts.whirl import campbell
+from axlewhine.shafts.whirl import campbell, whirl_modes
+
+CONFIG = Path(__file__).resolve().parents[2] / "config" / "config.yaml"
 
 
 def beam_constants(outer_radius, wall_thickness, density, youngs_modulus, poisson_ratio):
@@ -192,3 +197,22 @@ def test_whirl_split_matches_spinning_pinned_pinned_closed_form():
     np.testing.assert_allclose(freqs[0, 0::2], freqs[0, 1::2], rtol=1e-9)
     assert np.all(np.diff(freqs[:, 1::2], axis=0) > 0)
     assert np.all(np.diff(freqs[:, 0::2], axis=0) < 0)
+
+
+def test_propeller_shaft_mesh_convergence_at_default_element_length():
+    """Table 6.2 shaft on U-joint springs, 3000 rpm: whirl frequencies below 2 kHz."""
+    cfg = yaml.safe_load(CONFIG.read_text())["propeller_shaft"]
+    k = cfg["coupling_stiffness"]
+
+    def below_2khz(element_length=None):
+        kwargs = {} if element_length is None else {"max_element_length": element_length}
+        sh = assemble_shaft(cfg["sections"], joint_stiffness=k, far_end_stiffness=k, **kwargs)
+        n = np.arange(sh.n_nodes)
+        f = whirl_modes(sh.M, sh.K, sh.G, 100 * np.pi, 4 * n, 4 * n + 1).frequencies_hz
+        return f[:8]
+
+    fine = below_2khz(0.0125)
+    assert fine[-1] < 2000.0
+    errors = [np.abs(below_2khz(h) / fine - 1).max() for h in (0.1, 0.05)]
+    assert np.abs(below_2khz() / fine - 1).max() < 1e-3  # default 0.025 m
+    assert np.log2(errors[0] / errors[1]) > 1.8  # h² or better in this range

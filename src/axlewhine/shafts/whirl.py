@@ -26,7 +26,7 @@ class WhirlModes:
     damping_ratios : numpy.ndarray
         Modal damping ratios -Re(s)/|s| [-].
     whirl : numpy.ndarray
-        +1 forward, -1 backward, 0 no lateral orbit (planar or torsional modes).
+        +1 forward, -1 backward, 0 no lateral orbit (planar or torsional modes, or at rest).
     shapes : numpy.ndarray
         Complex mode shapes (n_dof, n_modes), each scaled to unit max amplitude.
     """
@@ -97,8 +97,11 @@ def whirl_modes(M: np.ndarray, K: np.ndarray, G: np.ndarray, spin_speed: float,
     s, vec = s[order], vec[:, order]
     peak = vec[np.argmax(np.abs(vec), axis=0), np.arange(vec.shape[1])]
     shapes = vec / peak
+    # at rest there is no spin to whirl against, and degenerate pairs mix arbitrarily
+    whirl = (np.zeros(s.size, dtype=int) if spin_speed == 0
+             else _whirl_direction(shapes, x_dofs, z_dofs))
     return WhirlModes(frequencies_hz=s.imag / (2 * np.pi), damping_ratios=-s.real / np.abs(s),
-                      whirl=_whirl_direction(shapes, x_dofs, z_dofs), shapes=shapes)
+                      whirl=whirl, shapes=shapes)
 
 
 def campbell(M: np.ndarray, K: np.ndarray, G: np.ndarray, speeds_rpm, x_dofs, z_dofs,
@@ -119,7 +122,7 @@ def campbell(M: np.ndarray, K: np.ndarray, G: np.ndarray, speeds_rpm, x_dofs, z_
     frequencies_hz : numpy.ndarray
         (n_speeds, n_modes) damped natural frequencies [Hz], ascending at each speed.
     whirl : numpy.ndarray
-        (n_speeds, n_modes) +1 forward, -1 backward, 0 planar.
+        (n_speeds, n_modes) +1 forward, -1 backward, 0 planar or at rest.
     """
     speeds = np.atleast_1d(np.asarray(speeds_rpm, dtype=float))
     freqs = np.empty((speeds.size, n_modes))

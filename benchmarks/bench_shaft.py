@@ -1,0 +1,75 @@
+"""Benchmark of the propeller shaft stage: FE assembly, Craig-Bampton, coupled LTI sweep.
+
+Target (issue 6): shaft FE + CB + coupled sweep of 2000 frequencies (0-2 kHz) under 5 s on
+2 cores. The 14-DOF matrices come from the baseline configuration's lumped model; the sweep
+solves (K - w² M + i w (C + Omega G)) x = f for a unit TE harmonic on the mesh vector.
+Writes benchmarks/results/bench_shaft.json.
+"""
+
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+
+from axlewhine.config import load_yaml
+from axlewhine.dynamics import system
+from axlewhine.shafts.coupled import couple_propeller_shaft, coupled_modes, harmonic_response
+from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
+
+ROOT = Path(__file__).resolve().parents[1]
+ELEMENT_LENGTH = 0.025  # m, the stage default (mesh-converged to < 0.5 % below 2 kHz)
+
+
+def stage(params, rotor, freqs):
+    """The timed work: returns the coupled system and the sweep, with per-step times."""
+    ps = params["propeller_shaft"]
+    times = {}
+    t = time.perf_counter()
+    shaft = assemble_shaft(ps["sections"], max_element_length=ELEMENT_LENGTH,
+                           far_end_stiffness=ps["coupling_stiffness"])
+    times["shaft_fe_s"] = time.perf_counter() - t
+    t = time.perf_counter()
+    cb = reduce_shaft(shaft, ps["cutoff_hz"])
+    times["craig_bampton_s"] = time.perf_counter() - t
+    t = time.perf_counter()
+    coupled = couple_propeller_shaft(
+        rotor.M, rotor.K, rotor.C, rotor.G, cb, ps["coupling_stiffness"], ps["coupling_lever"],
+        shaft_boundary_labels=[shaft.labels[i] for i in cb.boundary_dofs])
+    force = np.zeros(coupled.M.shape[0], dtype=complex)
+    force[:14] = rotor.k_mesh * rotor.h * 1e-6  # 1 um TE harmonic, mesh spring part
+    response = harmonic_response(coupled, rotor.spin_speed, freqs, force)
+    times["coupling_and_sweep_s"] = time.perf_counter() - t
+    times["total_s"] = sum(times.values())
+    return shaft, cb, coupled, response, times
+
+
+def main():
+    params = load_yaml(ROOT / "config/config.yaml")
+    rotor, _ = system.rotor(params, system.mesh_table(params))
+    freqs = np.linspace(1.0, 2000.0, 2000)
+    runs = [stage(params, rotor, freqs) for _ in range(5)]
+    shaft, cb, coupled, response, _ = runs[0]
+    totals = [r[4]["total_s"] for r in runs]
+    best = runs[int(np.argmin(totals))][4]
+    t = time.perf_counter()
+    modes = coupled_modes(coupled, rotor.spin_speed)
+    modal_s = time.perf_counter() - t
+    result = {
+        "shaft_fe_cb_coupled_sweep_s": {"best": min(totals), "median": float(np.median(totals)),
+                                        "target": 5.0, "best_breakdown": best},
+        "coupled_modes_s": modal_s,
+        "sizes": {"shaft_fe_dof": int(shaft.M.shape[0]), "cb_modes": cb.n_modes,
+                  "cb_boundary_dof": cb.n_boundary, "coupled_dof": int(coupled.M.shape[0]),
+                  "frequencies": int(freqs.size)},
+        "coupled_modes_below_2khz": int(np.count_nonzero(modes.frequencies_hz < 2000.0)),
+        "finite_response": bool(np.all(np.isfinite(response))),
+    }
+    out = ROOT / "benchmarks/results/bench_shaft.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=2))
+    print(json.dumps(result, indent=2))
+
+
+if __name__ == "__main__":
+    main()

@@ -72,3 +72,31 @@ def test_test_config_runs_end_to_end(tmp_path):
     # nothing is left to do: a second run is a no-op
     again = run(["-n", "--configfile", str(ROOT / "config/test/config.yaml")], wd)
     assert "Nothing to be done" in again.stdout + again.stderr
+
+
+def copy_workflow(dest):
+    """A private copy of the workflow sources, so a test can edit its study files."""
+    import shutil
+    for item in ("Snakefile", "workflow", "config", "scripts"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / item)
+    return dest / "Snakefile"
+
+
+def test_editing_one_case_reruns_only_that_case(tmp_path):
+    snakefile = copy_workflow(tmp_path)
+    base = [sys.executable, "-m", "snakemake", "-s", str(snakefile), "-d", str(tmp_path),
+            "--configfile", str(ROOT / "config/test/config.yaml")]
+    subprocess.run([*base, "--cores", "2"], check=True, capture_output=True, cwd=tmp_path)
+    study = tmp_path / "config/studies/ch6_pinion_inertia.yaml"
+    study.write_text(study.read_text().replace("bending_inertia: 1.0}", "bending_inertia: 1.2}"))
+    dry = subprocess.run([*base, "-n"], check=True, capture_output=True, text=True, cwd=tmp_path)
+    out = dry.stdout + dry.stderr
+    table = out[out.rindex("Job stats:"):out.rindex("Reasons:")]
+    jobs = {line.split()[0]: int(line.split()[1]) for line in table.splitlines()
+            if len(line.split()) == 2 and line.split()[1].isdigit()}
+    # the edited case's record and dynamics, and the study's figures; not its mesh model
+    assert jobs == {"all": 1, "case_params": 1, "dynamics_modes": 1, "dynamics_lti": 1,
+                    "dynamics_nonlinear": 1, "dynamics_figures": 1, "total": 6}, out[-2000:]
+    outputs = [line for line in out.splitlines() if line.strip().startswith("output:")]
+    assert outputs and all("inertia_1p0" in line or "/figures/" in line for line in outputs)

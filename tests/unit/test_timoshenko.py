@@ -14,15 +14,15 @@ import scipy.linalg as sla
 from scipy.optimize import brentq
 
 from axlewhine.shafts.propeller import assemble_shaft
-from axlewhine.shafts.timoshenko import (cowper_shear_coefficient, timoshenko_element,
-                                         tube_section)
+from axlewhine.fem.beam3d import circular_section
+from axlewhine.shafts.timoshenko import timoshenko_element
 from axlewhine.shafts.whirl import campbell, whirl_modes
 
 CONFIG = Path(__file__).resolve().parents[2] / "config" / "config.yaml"
 
 
 def beam_constants(outer_radius, wall_thickness, density, youngs_modulus, poisson_ratio):
-    sec = tube_section(outer_radius, wall_thickness, poisson_ratio)
+    sec = circular_section(2 * outer_radius, 2 * (outer_radius - wall_thickness), poisson_ratio)
     kga = sec.shear_coefficient * youngs_modulus / (2 * (1 + poisson_ratio)) * sec.area
     return dict(EI=youngs_modulus * sec.second_moment, kGA=kga, rhoA=density * sec.area,
                 rhoI=density * sec.second_moment, rhoIp=density * sec.polar_moment)
@@ -133,17 +133,13 @@ def test_rigid_body_invariants():
     assert np.all(np.linalg.eigvalsh(e.M) > 0)
 
 
-def test_cowper_shear_coefficient_limits():
-    assert cowper_shear_coefficient(0.0, 0.3) == pytest.approx(6 * 1.3 / (7 + 1.8), rel=1e-14)
-    # thin-walled tube limit 2(1+nu)/(4+3nu) (Cowper 1966)
-    assert cowper_shear_coefficient(0.9999, 0.3) == pytest.approx(2.6 / 4.9, rel=1e-6)
-    sec = tube_section(0.025, 0.0016, 0.3)
-    assert sec.area == pytest.approx(np.pi * (0.025**2 - 0.0234**2), rel=1e-14)
-    assert sec.polar_moment == pytest.approx(np.pi / 2 * (0.025**4 - 0.0234**4), rel=1e-14)
+def test_bad_element_input_raises():
     with pytest.raises(ValueError, match="wall_thickness"):
-        tube_section(0.02, 0.03, 0.3)
+        timoshenko_element(0.1, 0.02, 0.03, 7850.0, 2.1e11, 0.3)
     with pytest.raises(ValueError, match="density"):
         timoshenko_element(0.1, 0.02, 0.002, -7850.0, 2.1e11, 0.3)
+    solid = timoshenko_element(0.1, 0.02, 0.02, 7850.0, 2.1e11, 0.3)  # t = r_o: solid shaft
+    assert np.trace(solid.M[:2, :2]) > 0
 
 
 def test_pinned_pinned_frequencies_and_convergence():

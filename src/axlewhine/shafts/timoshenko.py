@@ -9,8 +9,11 @@ The equation of motion is M q'' + Omega G q' + K q = f with Omega [rad/s] the sp
 for a rigid disk this convention reads G[th_x, th_z] = -I_p, G[th_z, th_x] = +I_p.
 
 Element matrices are integrated (Gauss-Legendre, exact for these polynomials) from Nelson's
-shear-dependent interpolation, which is exact for a static Timoshenko beam; the element's
-frequencies converge as h^4.
+shear-dependent interpolation, which is exact for a static Timoshenko beam. Its frequencies
+converge as h² once the element shear parameter phi = 12 EI / (kappa G A L²) is large (thin
+tubes, short elements: the interpolation turns linear), measured on closed forms in the tests.
+Section properties and Cowper's shear coefficient come from :func:`axlewhine.fem.beam3d
+.circular_section`, the same as the static shaft-bearing frames.
 """
 
 from __future__ import annotations
@@ -19,8 +22,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["TubeSection", "ElementMatrices", "tube_section", "cowper_shear_coefficient",
-           "timoshenko_element", "NODE_DOFS"]
+from axlewhine.fem.beam3d import circular_section
+
+__all__ = ["ElementMatrices", "timoshenko_element", "NODE_DOFS"]
 
 #: Per-node DOF names, in order.
 NODE_DOFS = ("x", "z", "th_x", "th_z")
@@ -36,28 +40,6 @@ _S1 = np.zeros((4, 8))
 _S1[[0, 1, 2, 3], [1, 2, 5, 6]] = 1.0
 _S2 = np.zeros((4, 8))
 _S2[[0, 1, 2, 3], [0, 3, 4, 7]] = [1.0, -1.0, 1.0, -1.0]
-
-
-@dataclass(frozen=True)
-class TubeSection:
-    """Section properties of a hollow circular tube.
-
-    Attributes
-    ----------
-    area : float
-        Cross-section area A [m²].
-    second_moment : float
-        Diametral second moment of area I [m⁴].
-    polar_moment : float
-        Polar second moment of area I_p = 2 I [m⁴].
-    shear_coefficient : float
-        Timoshenko shear coefficient kappa [-] (Cowper 1966).
-    """
-
-    area: float
-    second_moment: float
-    polar_moment: float
-    shear_coefficient: float
 
 
 @dataclass(frozen=True)
@@ -83,57 +65,6 @@ def _positive(name: str, value: float, unit: str) -> float:
     if not np.isfinite(value) or value <= 0:
         raise ValueError(f"{name} must be a positive finite number [{unit}], got {value}")
     return float(value)
-
-
-def cowper_shear_coefficient(radius_ratio: float, poisson_ratio: float) -> float:
-    """Timoshenko shear coefficient of a hollow circular section (Cowper 1966, Table 1).
-
-    Parameters
-    ----------
-    radius_ratio : float
-        Inner over outer radius m = r_i / r_o [-], 0 <= m < 1.
-    poisson_ratio : float
-        Poisson's ratio nu [-], -1 < nu < 0.5.
-
-    Returns
-    -------
-    float
-        kappa [-]: 6(1+nu)/(7+6nu) for a solid section, about 0.53 for a thin tube.
-    """
-    if not 0.0 <= radius_ratio < 1.0:
-        raise ValueError(f"radius_ratio must be in [0, 1), got {radius_ratio}")
-    if not -1.0 < poisson_ratio < 0.5:
-        raise ValueError(f"poisson_ratio must be in (-1, 0.5), got {poisson_ratio}")
-    m2 = radius_ratio**2
-    nu = poisson_ratio
-    return 6 * (1 + nu) * (1 + m2) ** 2 / ((7 + 6 * nu) * (1 + m2) ** 2 + (20 + 12 * nu) * m2)
-
-
-def tube_section(outer_radius: float, wall_thickness: float, poisson_ratio: float) -> TubeSection:
-    """Area, second moments and shear coefficient of a hollow circular section.
-
-    Parameters
-    ----------
-    outer_radius : float
-        Outer radius r_o [m].
-    wall_thickness : float
-        Wall thickness t [m], 0 < t <= r_o (t = r_o: solid).
-    poisson_ratio : float
-        Poisson's ratio [-].
-
-    Returns
-    -------
-    TubeSection
-    """
-    ro = _positive("outer_radius", outer_radius, "m")
-    t = _positive("wall_thickness", wall_thickness, "m")
-    if t > ro:
-        raise ValueError(f"wall_thickness {t} m must not exceed outer_radius {ro} m")
-    ri = ro - t
-    area = np.pi * (ro**2 - ri**2)
-    second = np.pi * (ro**4 - ri**4) / 4.0
-    return TubeSection(area=area, second_moment=second, polar_moment=2.0 * second,
-                       shear_coefficient=cowper_shear_coefficient(ri / ro, poisson_ratio))
 
 
 def _shape_functions(xi: np.ndarray, length: float, phi: float):
@@ -190,7 +121,11 @@ def timoshenko_element(length: float, outer_radius: float, wall_thickness: float
     L = _positive("length", length, "m")
     rho = _positive("density", density, "kg/m^3")
     E = _positive("youngs_modulus", youngs_modulus, "Pa")
-    sec = tube_section(outer_radius, wall_thickness, poisson_ratio)
+    ro = _positive("outer_radius", outer_radius, "m")
+    t = _positive("wall_thickness", wall_thickness, "m")
+    if t > ro:
+        raise ValueError(f"wall_thickness {t} m must not exceed outer_radius {ro} m")
+    sec = circular_section(2.0 * ro, 2.0 * (ro - t), poisson_ratio)  # Cowper kappa, I_p = 2 I
     G_shear = E / (2.0 * (1.0 + poisson_ratio))
     kga = sec.shear_coefficient * G_shear * sec.area
     ei = E * sec.second_moment

@@ -8,6 +8,7 @@ ends on the universal-joint stiffness to ground in both lateral directions. Tole
 first four whirl frequencies at 0 and 3000 rpm (issue 6); both must split the pairs at speed.
 """
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -18,7 +19,9 @@ from axlewhine.shafts.propeller import assemble_shaft
 from axlewhine.shafts.whirl import whirl_modes
 
 try:  # test-only dependency: import errors of any kind (plotly 7 breaks ross 2.3) mean skip
-    import ross
+    with warnings.catch_warnings():  # ross's ccp dependency warns that REFPROP is absent
+        warnings.simplefilter("ignore", UserWarning)
+        import ross
 except Exception as exc:  # noqa: BLE001
     pytest.skip(f"ross-rotordynamics not importable ({type(exc).__name__}: {exc}); install "
                 "ross-rotordynamics 2.3 with plotly < 7", allow_module_level=True)
@@ -63,6 +66,7 @@ def ross_whirl_hz(rotor, rpm, n_modes):
     return np.sort(values.imag[keep])[:n_modes] / (2 * np.pi)
 
 
+@pytest.mark.slow  # ~10-20 s: ross import and its first ARPACK call
 @pytest.mark.parametrize("rpm", [0.0, 3000.0])
 def test_first_four_whirl_frequencies_match_ross(rpm):
     cfg = shaft_config()

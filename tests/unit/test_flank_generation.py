@@ -101,3 +101,15 @@ def test_spur_limit_pinion_profile_is_an_involute_of_the_base_circle():
     np.testing.assert_allclose(arm, r_p * np.cos(np.radians(20.0)), rtol=2e-3)
     # straight teeth: normals do not turn along the face width
     assert np.abs(n[0] - n[-1]).max() < 2e-3
+
+
+def test_flank_vtu_round_trip(tmp_path):
+    import meshio
+
+    from axlewhine.gears.flank_vtu import write_flank_vtu
+    grid = gear_flank_grid(blank(), "convex", n_l=5, n_h=4)
+    write_flank_vtu(tmp_path / "gear.vtu", grid, {"pattern": np.ones((5, 4))})
+    mesh = meshio.read(tmp_path / "gear.vtu")
+    np.testing.assert_allclose(mesh.points, grid.points.reshape(-1, 3), atol=1e-15)
+    assert mesh.cells_dict["quad"].shape == (12, 4)
+    np.testing.assert_allclose(mesh.point_data["normal"], grid.normals.reshape(-1, 3), atol=1e-15)

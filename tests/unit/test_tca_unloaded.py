@@ -8,7 +8,7 @@ from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.pinion_flank import EaseOff, Misalignment
 from axlewhine.gears.pitch_cone import pitch_cone_mesh
 from axlewhine.gears.tca import unloaded_tca
-from axlewhine.gears.tca_mesh import TABLE_COLUMNS, tca_mesh_table
+from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles, tca_mesh_frame
 
 with open("config/config.yaml") as fh:
     CFG = yaml.safe_load(fh)
@@ -65,16 +65,28 @@ def test_pinion_axial_shift_moves_the_contact_toward_the_pinion_tip():
     pinion top (and deeper, toward the root, when pushed into mesh), as in Gleason's H check."""
     b = blank()
     out = -np.sign(b.pitch_plane_normal[1])      # axial direction that moves the pinion away
-    h = [unloaded_tca(b, roll_angles=np.array([0.0]), ease_off=EASE, n_l=15, n_h=9,
+    h = [unloaded_tca(b, roll_angles=np.array([0.0]), ease_off=EASE, pairs=(0,), n_l=11, n_h=7,
                       misalignment=Misalignment(pinion_axial=d)).contact_blank[0, 1]
          for d in (-1e-4 * out, 0.0, 1e-4 * out)]
     assert h[2] - h[1] > 2e-5 and h[1] - h[0] > 2e-5
 
 
 def test_mesh_table_format(eased):
-    table = tca_mesh_table(eased, 0.175, 0.03, CFG["gear_sets"]["A"]["offset"])
-    assert list(table.columns) == TABLE_COLUMNS and len(table) == len(ROLLS)
+    table = tca_mesh_frame(eased, 0.175, 0.03, CFG["gear_sets"]["A"]["offset"])
+    cols = ["roll_angle", "pair"] + [f"{p}_{a}" for p in ("Rp", "Lp", "Rg", "Lg")
+                                     for a in "xyz"] + ["k_m", "eps0", "e_L"]
+    assert list(table.columns) == cols and len(table) == len(ROLLS)
     lp = table[["Lp_x", "Lp_y", "Lp_z"]].to_numpy()
     np.testing.assert_allclose(np.linalg.norm(lp, axis=1), 1.0, atol=1e-12)
+    np.testing.assert_allclose(np.linalg.norm(table[["Lg_x", "Lg_y", "Lg_z"]].to_numpy(), axis=1),
+                               1.0, atol=1e-12)
     assert table["k_m"].isna().all() and table["e_L"].isna().all()
-    assert (table["eps0"] >= -1e-15).all()      # eased pinion: gear lags, eps0 >= 0
+    # eased pinion: the gear lags, eps0 >= 0, zero at the mean point, microns at the ends
+    assert (table["eps0"] >= -1e-15).all() and table["eps0"].max() > 1e-6
+    # pinion frame point: fixed-frame point minus the body centre on the pinion axis
+    np.testing.assert_allclose(table["Rp_y"].to_numpy(), eased.contact_point[:, 1] - 0.175)
+
+
+def test_mesh_cycle_roll_angles_span_one_cycle_without_endpoint():
+    phi = mesh_cycle_roll_angles(10, 8)
+    assert phi[0] == pytest.approx(-np.pi / 10) and np.diff(phi) == pytest.approx(2 * np.pi / 80)

@@ -1,9 +1,10 @@
 """Unloaded-TCA mesh model: mesh point and line of action vs roll angle in both body frames.
 
-One row per pinion roll angle in the table format the dynamics stage reads (see
-``TABLE_COLUMNS``). The translational unloaded TE along L is ``eps0 = -lambda_g * dphi2`` with the
-gear arm ``lambda_g = L . (u x (R - G0))``: a lagging gear (dphi2 < 0, ease-off) means the
-pinion must advance by eps0 > 0 along L before the flanks touch (delta_d = eps0 at zero force).
+One single-point row per pinion roll angle in the condensed mesh table the dynamics stage reads
+(``MeshTable``; ``pair = -1``, the contacting tooth pair is in ``TcaResult.pair``). The
+translational unloaded TE along L is ``eps0 = -lambda_g * dphi2`` with the gear arm
+``lambda_g = L . (u x (R - G0))``: a lagging gear (dphi2 < 0, ease-off) means the pinion must
+advance by eps0 > 0 along L before the flanks touch (delta_d = eps0 at zero force, eq 5.13).
 """
 
 from __future__ import annotations
@@ -11,15 +12,21 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from axlewhine import io
 from axlewhine.gears.frames import to_body_frames
+from axlewhine.gears.mesh_table import SINGLE_POINT, MeshTable
 from axlewhine.gears.tca import TcaResult
 
-TABLE_COLUMNS = ["roll_angle", "pair", "Rp_x", "Rp_y", "Rp_z", "Lp_x", "Lp_y", "Lp_z",
-                 "Rg_x", "Rg_y", "Rg_z", "Lg_x", "Lg_y", "Lg_z", "k_m", "eps0", "e_L"]
+
+def mesh_cycle_roll_angles(pinion_teeth: int, n: int) -> np.ndarray:
+    """n pinion roll angles over one mesh cycle centred on the mean point, endpoint excluded [rad]."""
+    if n < 1:
+        raise ValueError(f"roll angles per mesh cycle = {n}: expected >= 1")
+    return (np.arange(n) / n - 0.5) * 2.0 * np.pi / pinion_teeth
 
 
 def tca_mesh_table(result: TcaResult, pinion_centre_y: float, gear_centre_x: float,
-                   offset: float) -> pd.DataFrame:
+                   offset: float) -> MeshTable:
     """Mesh table of an unloaded TCA (k_m and e_L NaN: no load).
 
     Parameters
@@ -36,12 +43,14 @@ def tca_mesh_table(result: TcaResult, pinion_centre_y: float, gear_centre_x: flo
     body = to_body_frames(result.contact_point, result.contact_normal, pinion_centre_y,
                           gear_centre_x, offset)
     n = len(result.roll_angle)
-    data = {"roll_angle": result.roll_angle, "pair": result.pair.astype(int)}
-    for name, arr in (("Rp", body.r_pinion), ("Lp", body.l_pinion), ("Rg", body.r_gear),
-                      ("Lg", body.l_gear)):
-        for k, axis in enumerate("xyz"):
-            data[f"{name}_{axis}"] = arr[:, k]
-    data["k_m"] = np.full(n, np.nan)
-    data["eps0"] = -result.gear_arm * result.transmission_error
-    data["e_L"] = np.full(n, np.nan)
-    return pd.DataFrame(data, columns=TABLE_COLUMNS)
+    return MeshTable(roll_angle=np.asarray(result.roll_angle, float),
+                     pair=np.full(n, SINGLE_POINT), r_pinion=body.r_pinion,
+                     l_pinion=body.l_pinion, r_gear=body.r_gear, l_gear=body.l_gear,
+                     k_m=np.full(n, np.nan), eps0=-result.gear_arm * result.transmission_error,
+                     e_L=np.full(n, np.nan))
+
+
+def tca_mesh_frame(result: TcaResult, pinion_centre_y: float, gear_centre_x: float,
+                   offset: float) -> pd.DataFrame:
+    """The unloaded-TCA mesh table as a DataFrame (columns roll_angle, pair, Rp_x ... e_L)."""
+    return io.mesh_table_frame(tca_mesh_table(result, pinion_centre_y, gear_centre_x, offset))

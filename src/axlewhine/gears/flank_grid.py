@@ -2,8 +2,8 @@
 
 A tooth surface is given as a map from its two generating parameters (blade height z [m], cutter
 angle theta [rad]) to points; the grid is the set of surface points at prescribed cone distances
-and heights, found by a vectorized Newton solve started from interpolation of a coarse parameter
-sweep.
+and heights, found by a vectorized Newton solve started from the nearest point of a coarse
+parameter sweep.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
-from scipy.interpolate import griddata
+from scipy.spatial import cKDTree
 
 from axlewhine.gears.blank import Cone
 
@@ -105,15 +105,17 @@ def solve_blank_points(surface: Callable[[np.ndarray], np.ndarray], cone: Cone,
     zz, tt = np.meshgrid(np.linspace(*z_range, 41), np.linspace(-theta_span, theta_span, 61),
                          indexing="ij")
     coarse = np.stack([zz, tt], axis=-1)
-    lc, hc = cone.blank_coordinates(surface(coarse))
-    keep = _unfolded(hc, int(np.argmin(np.abs(zz[:, 0])))) & np.isfinite(hc)
-    coarse, lc, hc = coarse[keep], lc[keep], hc[keep]
+    lh = np.stack(cone.blank_coordinates(surface(coarse)), axis=-1)
+    # largest step between neighbouring sweep points: the reach of a nearest-point guess
+    reach = max(np.nanmax(np.linalg.norm(np.diff(lh, axis=k), axis=-1)) for k in (0, 1))
+    keep = _unfolded(lh[..., 1], int(np.argmin(np.abs(zz[:, 0])))) & np.isfinite(lh).all(-1)
     target = np.stack([np.ravel(cone_distance), np.ravel(height)], axis=-1)
-    guess = griddata((lc, hc), coarse, target, method="linear")
-    if np.isnan(guess).any():
+    dist, near = cKDTree(lh[keep]).query(target)
+    if np.any(dist > 2.0 * reach):
         raise ValueError("flank grid: blank coordinates outside the generated surface "
                          f"(parameter sweep z in {z_range} m, theta = +-{theta_span} rad); "
                          "expected the active flank inside the cutter's reach")
+    guess = coarse[keep][near]
     return newton_blank_points(surface, cone, target, guess, tol, max_iter).reshape(
         np.shape(cone_distance) + (2,))
 

@@ -174,8 +174,9 @@ def craig_bampton(M, K, boundary_dofs, *, cutoff_hz: float | None = None,
     if b.min() < 0 or b.max() >= n:
         raise ValueError(f"boundary_dofs must lie in [0, {n - 1}], got range "
                          f"[{b.min()}, {b.max()}]")
-    if np.unique(b).size != b.size:
-        raise ValueError("boundary_dofs contains repeated indices")
+    values, counts = np.unique(b, return_counts=True)
+    if np.any(counts > 1):
+        raise ValueError(f"boundary_dofs contains repeated indices {values[counts > 1].tolist()}")
     _check_symmetry("M", M, +1)
     _check_symmetry("K", K, +1)
     if G is not None:

@@ -94,7 +94,8 @@ def test_dense_and_sparse_paths_agree():
     # sparse path: boundary block is the exact static condensation of the full model
     Kd = K.toarray()
     i = np.setdiff1d(np.arange(K.shape[0]), b)
-    K_cond = Kd[np.ix_(b, b)] - Kd[np.ix_(b, i)] @ np.linalg.solve(Kd[np.ix_(i, i)], Kd[np.ix_(i, b)])
+    K_cond = Kd[np.ix_(b, b)] - Kd[np.ix_(b, i)] @ np.linalg.solve(Kd[np.ix_(i, i)],
+                                                                   Kd[np.ix_(i, b)])
     nb = cb_sp.n_boundary
     np.testing.assert_allclose(cb_sp.K[:nb, :nb], K_cond, rtol=1e-8, atol=1e-8 * abs(K_cond).max())
     # modal block diagonal with ω², mass block identity

@@ -3,9 +3,10 @@
 ROSS (ross-rotordynamics 2.3, Timbó et al., "ROSS - Rotordynamic Open Source Software",
 J. Open Source Softw. 5(48) 2120, 2020) assembles its own 6-DOF-per-node Timoshenko shaft
 elements (Genta's formulation, Cowper shear coefficient) and solves the gyroscopic eigenproblem
-by ARPACK (its state matrix and solver are used here). Same shaft: the two sections of config ``propeller_shaft`` in 0.05 m elements, both
-ends on the universal-joint stiffness to ground in both lateral directions. Tolerance 1 % on the
-first four whirl frequencies at 0 and 3000 rpm (issue 6); both must split the pairs at speed.
+by ARPACK (its state matrix and solver are used here). Same shaft: the two sections of config
+``propeller_shaft`` in 0.05 m elements, both ends on the universal-joint stiffness to ground in
+both lateral directions. Tolerance 1 % on the first four whirl frequencies at 0 and 3000 rpm
+(issue 6); both must split the pairs at speed.
 """
 
 import warnings

@@ -113,3 +113,17 @@ def test_flank_vtu_round_trip(tmp_path):
     np.testing.assert_allclose(mesh.points, grid.points.reshape(-1, 3), atol=1e-15)
     assert mesh.cells_dict["quad"].shape == (12, 4)
     np.testing.assert_allclose(mesh.point_data["normal"], grid.normals.reshape(-1, 3), atol=1e-15)
+
+
+def test_limit_normal_lies_in_the_pitch_plane_for_zero_offset():
+    """Spiral bevel: the meshing roots merge (ratio -> 1) as the pressure angle goes to 0."""
+    import dataclasses
+    ratios = [pinion_generator(dataclasses.replace(blank("B"), pressure_angle_concave=np.radians(d)),
+                               "concave").limit_ratio(np.zeros((1, 2)))[0] for d in (20.0, 5.0, 0.5)]
+    assert ratios[0] < ratios[1] < ratios[2] and ratios[2] > 0.999
+
+
+def test_coast_flank_near_the_limit_normal_is_rejected():
+    """Gear set A: the 23 deg coast normal is within ~2 deg of the hypoid's limit normal."""
+    with pytest.raises(ValueError, match="limit normal"):
+        pinion_flank_grid(blank("A"), "convex")

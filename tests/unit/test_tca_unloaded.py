@@ -90,3 +90,16 @@ def test_mesh_table_format(eased):
 def test_mesh_cycle_roll_angles_span_one_cycle_without_endpoint():
     phi = mesh_cycle_roll_angles(10, 8)
     assert phi[0] == pytest.approx(-np.pi / 10) and np.diff(phi) == pytest.approx(2 * np.pi / 80)
+
+
+def test_spur_limit_has_a_fixed_line_of_action_and_zero_te():
+    """Cylindrical blanks, zero spiral, straight teeth: involute spur gears."""
+    from test_flank_generation import spur_blank
+    b = spur_blank()
+    r = unloaded_tca(b, roll_angles=np.linspace(-0.25, 0.25, 5), pairs=(-1, 0, 1), n_l=5, n_h=9)
+    assert np.abs(r.transmission_error).max() < 1e-9
+    # the line of action is fixed in space, at the pressure angle to the pitch-point velocity
+    n = r.contact_normal
+    assert np.degrees(np.arccos(np.clip(n @ n[2], -1, 1))).max() < 0.05
+    v = np.cross([0.0, 1.0, 0.0], b.mean_point)
+    assert abs(n[2] @ v / np.linalg.norm(v)) == pytest.approx(np.cos(np.radians(20.0)), abs=1e-3)

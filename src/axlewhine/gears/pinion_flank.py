@@ -26,6 +26,8 @@ E_Y = np.array([0.0, 1.0, 0.0])
 #: Fraction of the gear addendum that reaches the pinion flank (chosen: the last 15 % of the gear
 #: tooth is taken by the tip edge break, which keeps the pinion grid off the undercut fold).
 GEAR_TIP_REACH = 0.85
+#: Largest meshing root ratio (see ``PinionGenerator.limit_ratio``) accepted at the mean point.
+LIMIT_RATIO_MAX = 0.95
 
 
 @dataclass(frozen=True)
@@ -115,6 +117,20 @@ class PinionGenerator:
 
     def contact_angle(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Gear rotation phi2 [rad] at which gear points meet the pinion; the gear point, normal."""
+        c0, c1, c2, rho, nu = self._meshing_coefficients(params)
+        return _nearest_root(c1, c2, c0), rho, nu
+
+    def limit_ratio(self, params: np.ndarray) -> np.ndarray:
+        """``|c0| / hypot(c1, c2)`` of the equation of meshing [-]: 1 where its two roots merge.
+
+        There ``d(n . v12)/dphi = 0``: the normal is the limit normal of the relative motion and
+        the envelope has an edge of regression (at zero offset the limit normal at the pitch
+        point lies in the pitch plane, pressure angle 0).
+        """
+        c0, c1, c2, _, _ = self._meshing_coefficients(params)
+        return np.abs(c0) / np.hypot(c1, c2)
+
+    def _meshing_coefficients(self, params):
         r, nu = self.gear.surface(params)
         rho = r - self.gear_axis_point
         u, w2 = self.spin, self.ratio
@@ -124,7 +140,7 @@ class PinionGenerator:
         c0 = (q @ u) * u_nu + (E_Y @ u) * u_m0 - w2 * np.sum(nu * np.cross(u, rho), axis=-1)
         c1 = nu @ q - (q @ u) * u_nu + m0 @ E_Y - (E_Y @ u) * u_m0
         c2 = np.cross(u, nu) @ q + np.cross(u, m0) @ E_Y
-        return _nearest_root(c1, c2, c0), rho, nu
+        return c0, c1, c2, rho, nu
 
     def surface(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Pinion flank points [m] and unit normals out of the pinion, pinion at rest."""
@@ -172,6 +188,14 @@ def pinion_flank_grid(blank: HypoidBlank, side: str, n_l: int = 21, n_h: int = 1
         Spiral direction sign of the gear at zero offset.
     """
     gen = pinion_generator(blank, side, hand)
+    margin = float(gen.limit_ratio(np.zeros((1, 2)))[0])
+    if margin > LIMIT_RATIO_MAX:
+        alpha = blank.pressure_angle_concave if side == "concave" else blank.pressure_angle_convex
+        raise ValueError(
+            f"pressure angle of the pinion {side} flank = {np.degrees(alpha):.2f} deg: its normal at "
+            f"the mean point is too close to the limit normal of the relative motion (meshing "
+            f"root ratio {margin:.3f} > {LIMIT_RATIO_MAX}), so the conjugate pinion has an edge "
+            "of regression there; expected a pressure angle farther from the limit normal")
     cone = blank.pinion_cone()
     cd, ht = blank_targets(cone, blank.pinion_face_width, -GEAR_TIP_REACH * blank.gear_addendum,
                            blank.working_depth - blank.gear_addendum,

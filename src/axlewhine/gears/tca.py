@@ -32,7 +32,8 @@ LOG = logging.getLogger(__name__)
 E_Z = np.array([0.0, 0.0, 1.0])
 #: Marking-compound film thickness for the bearing pattern [m] (0.00025 in).
 MARKING_COMPOUND = 6.35e-6
-#: Separation at the refined contact point accepted as touching [m].
+#: Separation at the refined contact point accepted as touching [m], for blanks of cone distance
+#: up to 0.1 m (scaled with the cone distance beyond: round-off grows with the coordinates).
 CONTACT_TOL = 1e-13
 #: Pairs refined: grid estimate within this gear rotation of the best pair's [rad].
 CANDIDATE_WINDOW = 5e-4
@@ -105,6 +106,7 @@ class _Mesh:
         self.gear_l = (a_m - blank.gear_face_width / 2, a_m + blank.gear_face_width / 2)
         self.gear_h = (-(blank.working_depth - blank.gear_addendum), blank.gear_addendum)
         rot = -mis.shaft_angle
+        self.scale = max(1.0, self.gcone.mean_cone_distance / 0.1)
         self.gear_shift = mis.offset * E_Z + mis.gear_axial * rotate(blank.gear_axis, E_Z, rot)
 
     def to_gear_rest(self, x: np.ndarray, phi2: np.ndarray, vector: bool) -> np.ndarray:
@@ -126,10 +128,12 @@ class _Mesh:
         return self.ease(cd - self.pcone.mean_cone_distance, h)
 
     def gap(self, p: np.ndarray, n: np.ndarray, phi1: np.ndarray, delta: np.ndarray,
-            guess: np.ndarray | None = None):
+            guess: np.ndarray | None = None, inside_only: bool = True):
         """Separation s (ease-off included) [m], gear arm [m], validity, gear-flank params.
 
         p, n: pinion rest points and normals (..., 3); phi1, delta broadcast over the leading axes.
+        ``inside_only``: valid only where the ray meets the gear's active flank (else anywhere on
+        the generated surface, which the contact refinement's difference stencil may reach).
         """
         phi2 = self.blank.ratio * phi1 + delta
         q = self.to_gear_rest(self.pinion_fixed(p, phi1, False), phi2, False)
@@ -143,7 +147,8 @@ class _Mesh:
         scale = self.blank.depth_scale(cd, self.gcone.mean_cone_distance)
         inside = ((cd >= self.gear_l[0] - 1e-9) & (cd <= self.gear_l[1] + 1e-9)
                   & (h >= self.gear_h[0] * scale - 1e-9) & (h <= self.gear_h[1] * scale + 1e-9))
-        return t + self.ease_off(p), lam, ok & inside & (lam > 0.0), x
+        valid = ok & (lam > 0.0) & (inside if inside_only else True)
+        return t + self.ease_off(p), lam, valid, x
 
     def _ray_cast(self, q, m, guess, max_iter: int = 12):
         """Solve gear(x) = q + t m for (x, t) by Newton with finite-difference tangents."""
@@ -153,7 +158,7 @@ class _Mesh:
         for _ in range(max_iter):
             r = self.gear.points(x)
             res = r - q - t[..., None] * m
-            if np.max(np.abs(res)) < 1e-14:
+            if np.max(np.abs(res)) < 1e-14 * self.scale:
                 break
             jac = np.empty(res.shape + (3,))
             for k in range(2):
@@ -170,7 +175,7 @@ class _Mesh:
         res = r - q - t[..., None] * m
         # distance along the ray to the tangent plane at the hit: removes the in-plane residual
         t = t + np.sum(res * n_g, axis=-1) / np.sum(m * n_g, axis=-1)
-        return x, t, np.max(np.abs(res), axis=-1) < 1e-10
+        return x, t, np.max(np.abs(res), axis=-1) < 1e-10 * self.scale
 
 
 def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndarray | None = None,
@@ -236,7 +241,7 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
         edge |= ~np.isfinite(a)
         a = np.where(edge, 0.0, a)
         delta = delta - a
-        if np.max(np.abs(a)) * blank.gear_pitch_radius < CONTACT_TOL:
+        if np.max(np.abs(a)) * blank.gear_pitch_radius < CONTACT_TOL * mesh.scale:
             break
     # the pair that touches first holds the gear back (largest gear rotation)
     full = np.full((len(phis), len(pairs_a)), -np.inf)
@@ -244,9 +249,9 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     k_best = full.argmax(axis=1)
     pick = np.array([np.nonzero((roll_i == i) & (pair_i == k))[0][0]
                      for i, k in enumerate(k_best)])
-    if np.max(np.abs(a[pick])) * blank.gear_pitch_radius > CONTACT_TOL:
+    if np.max(np.abs(a[pick])) * blank.gear_pitch_radius > CONTACT_TOL * mesh.scale:
         raise RuntimeError(f"unloaded TCA contact refinement did not converge: angular separation "
-                           f"{np.max(np.abs(a[pick])):.3e} rad, expected < {CONTACT_TOL} m / R_G")
+                           f"{np.max(np.abs(a[pick])):.3e} rad, expected < {CONTACT_TOL * mesh.scale} m / R_G")
     delta, lh, params, hess, tangents = (delta[pick], lh[pick], params[pick], hess[pick],
                                          tangents[pick])
     phi_c = phis + shift[k_best]
@@ -299,7 +304,8 @@ class _Refiner:
             prm = newton_blank_points(self.pgen.points, self.mesh.pcone, pts.reshape(-1, 2),
                                       guess.reshape(-1, 2), tol=1e-12).reshape(pts.shape)
             p, n = self.pgen.surface(prm)
-            s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None], delta[:, None])
+            s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None], delta[:, None],
+                                          inside_only=False)
             a = np.where(ok, s / np.where(ok, lam, 1.0), np.nan)
             params = prm[:, 0]
             g = np.stack([(a[:, 1] - a[:, 2]) / (2 * hl), (a[:, 3] - a[:, 4]) / (2 * hh)], -1)

@@ -89,7 +89,7 @@ def whirl_modes(M: np.ndarray, K: np.ndarray, G: np.ndarray, spin_speed: float,
     s, vec = sla.eig(A, overwrite_a=True)
     vec = vec[:n]
     scale = np.max(np.abs(s)) if s.size else 1.0
-    keep = s.imag > 1e-9 * scale
+    keep = s.imag > 1e-6 * scale  # zero (rigid-body) and overdamped roots have no frequency
     s, vec = s[keep], vec[:, keep]
     order = np.argsort(s.imag)
     if n_modes is not None:

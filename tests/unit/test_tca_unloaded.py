@@ -60,15 +60,29 @@ def test_mean_contact_point_agrees_with_pitch_cone(eased):
     assert np.degrees(np.arccos(eased.contact_normal[i] @ pc.line_of_action)) < 5.0
 
 
-def test_pinion_axial_shift_moves_the_contact_toward_the_pinion_tip():
-    """Pinion withdrawn out of mesh along its axis: shallower engagement, contact nearer the
-    pinion top (and deeper, toward the root, when pushed into mesh), as in Gleason's H check."""
-    b = blank()
-    out = -np.sign(b.pitch_plane_normal[1])      # axial direction that moves the pinion away
-    h = [unloaded_tca(b, roll_angles=np.array([0.0]), ease_off=EASE, pairs=(0,), n_l=11, n_h=7,
-                      misalignment=Misalignment(pinion_axial=d)).contact_blank[0, 1]
-         for d in (-1e-4 * out, 0.0, 1e-4 * out)]
-    assert h[2] - h[1] > 2e-5 and h[1] - h[0] > 2e-5
+def contact_shift(b, side, mis):
+    """Move of the mean-roll-angle contact on the pinion flank (dL, dh) [m] by a misalignment."""
+    run = [unloaded_tca(b, side, np.array([0.0]), EASE, m, pairs=(0,), n_l=11, n_h=7)
+           for m in (Misalignment(), mis)]
+    return run[1].contact_blank[0] - run[0].contact_blank[0]
+
+
+def test_offset_change_moves_drive_and_coast_patterns_lengthwise_apart():
+    """Gleason's V check (spiral bevel set B, both flanks): a change of offset moves the drive
+    and coast patterns lengthwise in opposite directions (here +0.1 mm: drive toward the toe)."""
+    b = blank("B")
+    drive = contact_shift(b, "concave", Misalignment(offset=1e-4))
+    coast = contact_shift(b, "convex", Misalignment(offset=1e-4))
+    assert drive[0] < -1e-3 and coast[0] > 1e-3
+
+
+def test_pinion_axial_shift_moves_both_patterns_the_same_way_in_profile():
+    """Gleason's H check (set B): withdrawing the pinion along its axis moves both flanks'
+    patterns in profile the same way (here toward the pinion root, 0.8 mm per 0.1 mm)."""
+    b = blank("B")
+    out = Misalignment(pinion_axial=-1e-4 * np.sign(b.pitch_plane_normal[1]))
+    drive, coast = contact_shift(b, "concave", out), contact_shift(b, "convex", out)
+    assert drive[1] * coast[1] > 0 and min(abs(drive[1]), abs(coast[1])) > 2e-4
 
 
 def test_mesh_table_format(eased):

@@ -6,7 +6,8 @@ pinion flank grid) are placed at ``phi1 + 2 pi k / N1`` and the gear at the kine
 the distance along its normal to the gear flank (a ray cast onto the generated gear surface)
 plus the pinion ease-off. Per unit gear rotation it closes by the cell's gear arm
 ``lambda = n . (u x (r - G0))``, so the gear rotation at which the first cell touches is
-``Delta = max_k max_i (-s_i / lambda_i)``. The contact point is then refined continuously on the
+``Delta = max_k max_i (-s_i / lambda_i)`` on a flank the pinion drives (lambda > 0; the gear lags
+by the ease-off) and the minimum on one it is driven by (lambda < 0, the coast flank). The contact point is then refined continuously on the
 flank (Newton on the angular separation, i.e. surface tangency of the two flanks) and Delta
 updated until the touching cell's separation is below 1e-13 m. Angular unloaded TE (eq 2.5):
 ``Delta phi2(phi1) = Delta(phi1) - Delta(0)`` (phi1* = 0 is the mean-point roll angle).
@@ -107,6 +108,9 @@ class _Mesh:
         self.gear_h = (-(blank.working_depth - blank.gear_addendum), blank.gear_addendum)
         rot = -mis.shaft_angle
         self.scale = max(1.0, self.gcone.mean_cone_distance / 0.1)
+        # +1 if the gap closes as the gear turns back (the pinion drives this flank), else -1
+        p0, n0 = pinion.surface(np.zeros((1, 2)))
+        self.sense = float(np.sign(n0[0] @ np.cross(self.u, p0[0] - self.g0)))
         self.gear_shift = mis.offset * E_Z + mis.gear_axial * rotate(blank.gear_axis, E_Z, rot)
 
     def to_gear_rest(self, x: np.ndarray, phi2: np.ndarray, vector: bool) -> np.ndarray:
@@ -129,7 +133,7 @@ class _Mesh:
 
     def gap(self, p: np.ndarray, n: np.ndarray, phi1: np.ndarray, delta: np.ndarray,
             guess: np.ndarray | None = None, inside_only: bool = True):
-        """Separation s (ease-off included) [m], gear arm [m], validity, gear-flank params.
+        """Separation s (ease-off included) [m], gear arm times ``sense`` [m], validity, params.
 
         p, n: pinion rest points and normals (..., 3); phi1, delta broadcast over the leading axes.
         ``inside_only``: valid only where the ray meets the gear's active flank (else anywhere on
@@ -142,7 +146,7 @@ class _Mesh:
             guess = self.tree_params[self.tree.query(q.reshape(-1, 3))[1]].reshape(q.shape[:-1] + (2,))
         x, t, ok = self._ray_cast(q, m, guess)
         hit = self.gear.points(x)
-        lam = np.sum(m * np.cross(self.u, hit - self.g0), axis=-1)
+        lam = self.sense * np.sum(m * np.cross(self.u, hit - self.g0), axis=-1)
         cd, h = self.gcone.blank_coordinates(hit)
         scale = self.blank.depth_scale(cd, self.gcone.mean_cone_distance)
         inside = ((cd >= self.gear_l[0] - 1e-9) & (cd <= self.gear_l[1] + 1e-9)
@@ -220,7 +224,8 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     cells_p = grid.points.reshape(1, 1, -1, 3)
     cells_n = grid.normals.reshape(1, 1, -1, 3)
     s, lam, ok, _ = mesh.gap(cells_p, cells_n, phi_eff, np.zeros_like(phi_eff))
-    ang = np.where(ok, -s / np.where(ok, lam, 1.0), -np.inf)       # gear rotation to touch
+    sense = mesh.sense
+    ang = np.where(ok, -s / np.where(ok, lam, 1.0), -np.inf)       # sense x gear turn to touch
     cell = ang.argmax(axis=2)                                      # best cell of every pair
     delta = np.take_along_axis(ang, cell[..., None], axis=2)[..., 0]
     live = np.isfinite(delta)
@@ -240,7 +245,7 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
         lh, params, a, hess, tangents, _ = refine.step(lh, params, delta)
         edge |= ~np.isfinite(a)
         a = np.where(edge, 0.0, a)
-        delta = delta - a
+        delta = delta - a          # in units of sense x gear rotation
         if np.max(np.abs(a)) * blank.gear_pitch_radius < CONTACT_TOL * mesh.scale:
             break
     # the pair that touches first holds the gear back (largest gear rotation)
@@ -252,7 +257,7 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     if np.max(np.abs(a[pick])) * blank.gear_pitch_radius > CONTACT_TOL * mesh.scale:
         raise RuntimeError(f"unloaded TCA contact refinement did not converge: angular separation "
                            f"{np.max(np.abs(a[pick])):.3e} rad, expected < {CONTACT_TOL * mesh.scale} m / R_G")
-    delta, lh, params, hess, tangents = (delta[pick], lh[pick], params[pick], hess[pick],
+    delta, lh, params, hess, tangents = (sense * delta[pick], lh[pick], params[pick], hess[pick],
                                          tangents[pick])
     phi_c = phis + shift[k_best]
     p_rest, n_rest = pgen.surface(params)
@@ -295,8 +300,9 @@ class _Refiner:
         return np.stack([cd, h], axis=-1)
 
     def step(self, lh, params, delta, iterations: int = 6):
-        """Newton steps on the angular gap at fixed delta (trust region 0.5 mm, valley directions
-        of line contact left alone); return point, params, angular gap, Hessian, tangents."""
+        """Newton steps on the angular gap at fixed delta (``sense`` x gear rotation [rad]; trust
+        region 0.5 mm, valley directions of line contact left alone); return point, params,
+        angular gap, Hessian, tangents."""
         hl, hh = REFINE_STEPS
         for it in range(iterations + 1):
             pts = lh[:, None, :] + self.offsets[None]                   # (n, 9, 2)
@@ -304,8 +310,8 @@ class _Refiner:
             prm = newton_blank_points(self.pgen.points, self.mesh.pcone, pts.reshape(-1, 2),
                                       guess.reshape(-1, 2), tol=1e-12).reshape(pts.shape)
             p, n = self.pgen.surface(prm)
-            s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None], delta[:, None],
-                                          inside_only=False)
+            s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None],
+                                          self.mesh.sense * delta[:, None], inside_only=False)
             a = np.where(ok, s / np.where(ok, lam, 1.0), np.nan)
             params = prm[:, 0]
             g = np.stack([(a[:, 1] - a[:, 2]) / (2 * hl), (a[:, 3] - a[:, 4]) / (2 * hh)], -1)

@@ -16,6 +16,7 @@ face-hobbed teeth uniform depth.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -221,17 +222,17 @@ class HypoidBlank:
         p, g = gear_set["pinion"], gear_set["gear"]
         if cutter_radius is None:
             cutter_radius = 0.1143 if method == "face_milled" else 0.088
-        m_n = 2.0 * g["pitch_radius"] * np.cos(g["spiral_angle"]) / g["teeth"]
-        depth = working_depth_factor * m_n
-        return cls(
+        blank = cls(
             pinion_teeth=int(p["teeth"]), gear_teeth=int(g["teeth"]), offset=gear_set["offset"],
             gear_pitch_radius=g["pitch_radius"], pinion_pitch_angle=p["pitch_angle"],
             gear_pitch_angle=g["pitch_angle"], gear_spiral_angle=g["spiral_angle"],
             pinion_face_width=p["face_width"], gear_face_width=g["face_width"],
             pressure_angle_concave=np.radians(gear_set["pressure_angle_concave_deg"]),
             pressure_angle_convex=np.radians(gear_set["pressure_angle_convex_deg"]),
-            method=method, cutter_radius=cutter_radius, blade_groups=blade_groups,
-            working_depth=depth, gear_addendum=gear_addendum_fraction * depth)
+            method=method, cutter_radius=cutter_radius, blade_groups=blade_groups)
+        depth = working_depth_factor * blank.mean_normal_module
+        return dataclasses.replace(blank, working_depth=depth,
+                                   gear_addendum=gear_addendum_fraction * depth)
 
 
 @dataclass(frozen=True)

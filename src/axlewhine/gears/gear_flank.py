@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from axlewhine.gears.blank import Cone, HypoidBlank
+from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid, blank_targets, solve_blank_points
 
 #: Spiral direction of a right-hand gear in the machine frame (chosen so that the left-hand
@@ -241,12 +241,3 @@ def parameter_spans(blank: HypoidBlank) -> tuple[tuple[float, float], float]:
     width = max(blank.pinion_face_width, blank.gear_face_width)
     z_range = (-3.0 * blank.gear_addendum, 1.6 * (blank.working_depth - blank.gear_addendum))
     return z_range, 1.2 * width / blank.cutter_radius
-
-
-def cone_of(blank: HypoidBlank, member: str) -> Cone:
-    """Pitch cone of ``"gear"`` or ``"pinion"``."""
-    if member == "gear":
-        return blank.gear_cone()
-    if member == "pinion":
-        return blank.pinion_cone()
-    raise ValueError(f"member = {member!r}: expected 'gear' or 'pinion'")

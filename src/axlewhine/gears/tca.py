@@ -132,7 +132,7 @@ class _Mesh:
         return self.ease(cd - self.pcone.mean_cone_distance, h)
 
     def gap(self, p: np.ndarray, n: np.ndarray, phi1: np.ndarray, delta: np.ndarray,
-            guess: np.ndarray | None = None, inside_only: bool = True):
+            inside_only: bool = True):
         """Separation s (ease-off included) [m], gear arm times ``sense`` [m], validity, params.
 
         p, n: pinion rest points and normals (..., 3); phi1, delta broadcast over the leading axes.
@@ -142,8 +142,8 @@ class _Mesh:
         phi2 = self.blank.ratio * phi1 + delta
         q = self.to_gear_rest(self.pinion_fixed(p, phi1, False), phi2, False)
         m = self.to_gear_rest(self.pinion_fixed(n, phi1, True), phi2, True)
-        if guess is None:
-            guess = self.tree_params[self.tree.query(q.reshape(-1, 3))[1]].reshape(q.shape[:-1] + (2,))
+        near = self.tree.query(q.reshape(-1, 3))[1]
+        guess = self.tree_params[near].reshape(q.shape[:-1] + (2,))
         x, t, ok = self._ray_cast(q, m, guess)
         hit = self.gear.points(x)
         lam = self.sense * np.sum(m * np.cross(self.u, hit - self.g0), axis=-1)
@@ -242,7 +242,7 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     refine = _Refiner(mesh, pgen, blank, phis[roll_i] + shift[pair_i])
     edge = np.zeros(len(delta), bool)    # stencil off a flank edge: keep the grid estimate
     for _ in range(8):
-        lh, params, a, hess, tangents, _ = refine.step(lh, params, delta)
+        lh, params, a, hess, tangents = refine.step(lh, params, delta)
         edge |= ~np.isfinite(a)
         a = np.where(edge, 0.0, a)
         delta = delta - a          # in units of sense x gear rotation
@@ -328,7 +328,7 @@ class _Refiner:
             move = move * np.minimum(1.0, 5e-4 / np.maximum(size, 1e-300))
             lh = self.clip(lh + move)
         tangents = np.stack([(p[:, 1] - p[:, 2]) / (2 * hl), (p[:, 3] - p[:, 4]) / (2 * hh)], -1)
-        return lh, params, a[:, 0], hess, tangents, p[:, 0]
+        return lh, params, a[:, 0], hess, tangents
 
 
 def _eased_normal(mesh: _Mesh, p: np.ndarray, n: np.ndarray, tangents: np.ndarray,

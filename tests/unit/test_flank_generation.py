@@ -127,3 +127,25 @@ def test_coast_flank_near_the_limit_normal_is_rejected():
     """Gear set A: the 23 deg coast normal is within ~2 deg of the hypoid's limit normal."""
     with pytest.raises(ValueError, match="limit normal"):
         pinion_flank_grid(blank("A"), "convex")
+
+
+@pytest.mark.parametrize("method", ["face_milled", "face_hobbed"])
+def test_depth_taper_and_lengthwise_curve(method):
+    """Face milling: tapered depth, circular lengthwise curve of the cutter radius; face hobbing:
+    uniform depth; both: the crown-gear tooth has the design spiral angle at the mean point."""
+    b = blank("B", method)
+    grid = gear_flank_grid(b, "convex", n_l=5, n_h=3)
+    depth = grid.height[:, -1] - grid.height[:, 0]
+    if method == "face_milled":
+        np.testing.assert_allclose(depth / grid.cone_distance[:, 0], depth[2] / grid.cone_distance[2, 0])
+    else:
+        np.testing.assert_allclose(depth, depth[2], rtol=1e-12)
+    gen = gear_generator(b, "convex")
+    th = np.linspace(-0.2, 0.2, 401)
+    pitch_line = gen.crown(np.stack([np.zeros_like(th), th], axis=-1))[0]
+    tangent = np.gradient(pitch_line, th, axis=0)[200]
+    assert np.degrees(np.arccos(abs(tangent[0]) / np.linalg.norm(tangent))) == pytest.approx(
+        np.degrees(b.gear_spiral_angle), abs=1e-4)
+    if method == "face_milled":
+        radius = np.linalg.norm(pitch_line - gen.centre, axis=-1)
+        np.testing.assert_allclose(radius, b.cutter_radius, rtol=1e-12)

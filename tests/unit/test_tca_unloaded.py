@@ -117,3 +117,13 @@ def test_spur_limit_has_a_fixed_line_of_action_and_zero_te():
     assert np.degrees(np.arccos(np.clip(n @ n[2], -1, 1))).max() < 0.05
     v = np.cross([0.0, 1.0, 0.0], b.mean_point)
     assert abs(n[2] @ v / np.linalg.norm(v)) == pytest.approx(np.cos(np.radians(20.0)), abs=1e-3)
+
+
+def test_unloaded_te_is_the_ease_off_at_the_contact_over_the_gear_arm(eased):
+    """Near the conjugate contact line the gear lags by delta(contact) / lambda_g."""
+    b = blank()
+    a_m = b.pinion_cone().mean_cone_distance
+    ease = EASE(eased.contact_blank[:, 0] - a_m, eased.contact_blank[:, 1])
+    inner = np.abs(ROLLS) < 0.25
+    np.testing.assert_allclose(-eased.transmission_error[inner] * eased.gear_arm[inner],
+                               ease[inner], rtol=0.05, atol=2e-8)

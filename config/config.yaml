@@ -5,7 +5,8 @@
 
 run:
   # Studies expanded by `rule all`; each names config/studies/<study>.yaml.
-  studies: [ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational, ch6_design]
+  studies: [ch4_preload, ch5_supports, ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational,
+            ch6_design]
 
 # Gear set driving the system (key of gear_sets).
 gear_set: A
@@ -91,6 +92,9 @@ system:
   mesh_damping_ratio: 0.12
   support_damping_ratio: 0.02
   gyroscopic: true
+  # Lumped support stiffness: `table` (the diagonal values above, Table 6.1) or `shaft_bearing`
+  # (the full 5x5 K_SB of the shaft-bearing stage, eq 6.23-6.24, from the bearings' geometry).
+  support_model: table
 
 # Positions in the fixed frame (Y along the pinion axis, gear axis parallel to X at z = offset).
 # chosen: a typical overhung-pinion / straddled-gear layout for gear set A (source gives none).
@@ -132,6 +136,15 @@ bearings:
   axial_clearance_mm: 0.0
   youngs_modulus: 2.08e+11   # chosen: bearing steel
   poisson_ratio: 0.3
+  # chosen: circular roller crown, drop at each roller end (automotive TRBs 3-8 um)
+  crown_drop_mm: 0.005
+  # chosen: slices per roller for tilt and crowning (within 2 % of 40 slices)
+  slices: 10
+  # ch4 time variation: models compared, roller-pass periods of the pinion head bearing, steps
+  time_variation:
+    models: [rigid_ring, flexible_ring]
+    periods: 2
+    steps_per_period: 21
   pinion_head:
     rollers: 16
     roller_length: 0.019
@@ -162,6 +175,29 @@ bearings:
     inner_raceway_diameter: 0.095
     cup_inner_diameter: 0.12493
     thrust_centre_distance: 0.03311
+
+# Static beam model of the pinion shaft and the differential carrier on their bearings
+# (eq 6.23-6.24). Segments are [start, end, outer diameter, bore] along the body axis in
+# fixed-frame coordinates [m].
+shaft_bearing:
+  # chosen: steel pinion shaft and differential carrier
+  youngs_modulus: 2.1e+11
+  poisson_ratio: 0.3
+  # chosen: pinion shaft along Y_f (head, head seat, spacer, tail seat, spline to the flange at
+  # 0.42 m where the driveline holds the torque)
+  pinion_shaft:
+    - [0.130, 0.200, 0.075, 0.0]
+    - [0.200, 0.250, 0.050, 0.0]
+    - [0.250, 0.320, 0.042, 0.0]
+    - [0.320, 0.350, 0.050, 0.0]
+    - [0.350, 0.420, 0.040, 0.0]
+  # chosen: differential carrier along X_f: hubs at the 95 mm cone bore, 160/120 mm case
+  gear_carrier:
+    - [-0.120, -0.075, 0.095, 0.050]
+    - [-0.075, 0.105, 0.160, 0.120]
+    - [0.105, 0.150, 0.095, 0.050]
+  tolerance: 1.0e-11        # residual / load of the statically indeterminate iteration
+  max_iterations: 80
 
 # Propeller shaft, Table 6.2.
 propeller_shaft:

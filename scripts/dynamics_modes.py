@@ -13,9 +13,10 @@ from axlewhine.dynamics.modal import gyroscopic_modes, strain_energy_split, unda
 log = logging.getLogger("dynamics_modes")
 
 
-def main(params: dict, table_path: str, output: str) -> None:
+def main(params: dict, table_path: str, output: str, shaft_bearing_path: str | None = None) -> None:
     """Write one row per mode: frequencies, the shape (max |.| = 1) and the energy fractions."""
-    rotor, _ = system.rotor(params, io.read_mesh_table(table_path))
+    rotor, _ = system.rotor(params, io.read_mesh_table(table_path),
+                           io.read_npz(shaft_bearing_path) if shaft_bearing_path else None)
     modes = undamped_modes(rotor)
     gyro = gyroscopic_modes(rotor)
     shapes = modes.shapes / np.abs(modes.shapes).max(axis=0)
@@ -32,4 +33,5 @@ def main(params: dict, table_path: str, output: str) -> None:
 
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
-    main(snakemake.params.case, snakemake.input.table, snakemake.output[0])  # noqa: F821
+    main(snakemake.params.case, snakemake.input.table, snakemake.output[0],  # noqa: F821
+         snakemake.input.get("shaft_bearing"))  # noqa: F821

@@ -14,9 +14,12 @@ from axlewhine.dynamics.spectra import amplitude_spectrum
 log = logging.getLogger("dynamics_nonlinear")
 
 
-def main(params: dict, table_path: str, npz_path: str, csv_path: str) -> None:
+def main(params: dict, table_path: str, npz_path: str, csv_path: str,
+         shaft_bearing_path: str | None = None) -> None:
     """Integrate to a steady state; keep the cycles after the transient and their spectra."""
-    rotor, excitation = system.rotor(params, io.read_mesh_table(table_path))
+    rotor, excitation = system.rotor(
+        params, io.read_mesh_table(table_path),
+        io.read_npz(shaft_bearing_path) if shaft_bearing_path else None)
     nl = params["dynamics"]["nonlinear"]
     if nl["settle_cycles"] >= nl["mesh_cycles"]:
         raise ValueError(f"dynamics.nonlinear.settle_cycles = {nl['settle_cycles']} must be below "
@@ -49,4 +52,4 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str) -> None:
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     main(snakemake.params.case, snakemake.input.table, snakemake.output.npz,  # noqa: F821
-         snakemake.output.csv)  # noqa: F821
+         snakemake.output.csv, snakemake.input.get("shaft_bearing"))  # noqa: F821

@@ -17,6 +17,8 @@ import jsonschema
 import yaml
 
 NAME = re.compile(r"^[a-z0-9_]+$")
+#: Figure families a study can ask for; each is one figure rule of the workflow.
+FIGURE_FAMILIES = ("dynamics", "bearings")
 
 
 class ConfigError(ValueError):
@@ -35,11 +37,14 @@ class Study:
         What the study shows.
     cases : dict
         Case name -> overrides of the baseline (``common`` already merged in).
+    figures : tuple of str
+        Figure families drawn for the study (default ``("dynamics",)``).
     """
 
     name: str
     description: str
     cases: dict
+    figures: tuple = ("dynamics",)
 
 
 def load_yaml(path: str | Path) -> dict:
@@ -97,10 +102,15 @@ def load_study(path: str | Path) -> Study:
     """Read a study file and merge its ``common`` overrides into every case."""
     path = Path(path)
     data = load_yaml(path)
-    unknown = set(data) - {"description", "common", "cases"}
+    unknown = set(data) - {"description", "common", "cases", "figures"}
     if unknown:
         raise ConfigError(f"{path}: unknown top-level keys {sorted(unknown)} "
-                          "(expected description, common, cases)")
+                          "(expected description, common, cases, figures)")
+    figures = tuple(data.get("figures", ("dynamics",)))
+    bad = [f for f in figures if f not in FIGURE_FAMILIES]
+    if bad or not figures:
+        raise ConfigError(f"{path}: key 'figures' = {list(figures)}: expected a non-empty list of "
+                          f"{list(FIGURE_FAMILIES)}")
     cases = data.get("cases")
     if not isinstance(cases, dict) or not cases:
         raise ConfigError(f"{path}: key 'cases' must be a non-empty mapping of case name -> overrides")
@@ -110,7 +120,7 @@ def load_study(path: str | Path) -> Study:
         if not NAME.match(str(name)):
             raise ConfigError(f"{path}: case name '{name}' must match {NAME.pattern}")
         merged[name] = _merge_overrides(common, overrides or {})
-    return Study(path.stem, str(data.get("description", "")), merged)
+    return Study(path.stem, str(data.get("description", "")), merged, figures)
 
 
 def _merge_overrides(common: dict, overrides: dict) -> dict:

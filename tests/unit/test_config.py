@@ -99,3 +99,21 @@ def test_study_without_cases_is_rejected(tmp_path):
 def test_config_readme_lists_every_key():
     from axlewhine.config import key_table
     assert key_table(SCHEMA) in (ROOT / "config/README.md").read_text()
+
+
+def test_schema_uses_only_known_keywords():
+    """A comma in an unquoted flow-style description silently adds a bogus keyword."""
+    known = {"type", "description", "unit", "minimum", "maximum", "exclusiveMinimum",
+             "exclusiveMaximum", "enum", "items", "minItems", "maxItems", "uniqueItems", "$ref",
+             "properties", "required", "additionalProperties", "pattern", "$schema", "$defs"}
+
+    def walk(node, named):
+        if isinstance(node, dict):
+            for key, value in node.items():
+                if not named:
+                    assert key in known, f"unknown schema keyword {key!r}"
+                walk(value, key in ("properties", "$defs") and not named)
+        elif isinstance(node, list):
+            for value in node:
+                walk(value, False)
+    walk(SCHEMA, False)

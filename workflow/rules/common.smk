@@ -42,6 +42,17 @@ def sections(*keys):
     return select
 
 
+def support_input(wildcards):
+    """The shaft-bearing results when the case's supports come from them."""
+    if case_of(wildcards)["system"]["support_model"] == "shaft_bearing":
+        return {
+            "shaft_bearing": "results/{study}/{case}/bearings/shaft_bearing.npz".format(
+                **wildcards
+            )
+        }
+    return {}
+
+
 def case_files(pattern):
     """Input function: ``pattern`` (with {study} and {case}) for every case of the study."""
 
@@ -53,19 +64,48 @@ def case_files(pattern):
     return expand_cases
 
 
-DYNAMICS_FIGURES = (
-    "modal_frequencies",
-    "mode_shapes",
-    "strain_energy",
-    "dte_dmf",
-    "support_forces",
-    "nonlinear_dmf",
-)
+FIGURES = {
+    "dynamics": (
+        "modal_frequencies",
+        "mode_shapes",
+        "strain_energy",
+        "dte_dmf",
+        "support_forces",
+        "bearing_forces",
+        "nonlinear_dmf",
+    ),
+    "bearings": (
+        "bearing_stiffness_preload",
+        "bearing_stiffness_time",
+        "contact_stress_preload",
+    ),
+}
+
+
+def figure_outputs(family):
+    """Output dict of a figure rule: one report-registered PNG per figure, PDFs and CSVs."""
+    names = FIGURES[family]
+    out = {
+        name: report(
+            f"results/{{study}}/figures/{name}.png",
+            caption=f"../report/{name}.rst",
+            category="{study}",
+            subcategory=family,
+        )
+        for name in names
+    }
+    out["pdf"] = [f"results/{{study}}/figures/{name}.pdf" for name in names]
+    out["csv"] = [f"results/{{study}}/figures/{name}.csv" for name in names]
+    return out
 
 
 def study_figures(study):
     """PNG paths of a study's figures (PDF and CSV are written beside them)."""
-    return [f"results/{study}/figures/{name}.png" for name in DYNAMICS_FIGURES]
+    return [
+        f"results/{study}/figures/{name}.png"
+        for family in STUDIES[study].figures
+        for name in FIGURES[family]
+    ]
 
 
 def all_targets():

@@ -37,6 +37,7 @@ rule mesh_model:
 
 rule dynamics_modes:
     input:
+        unpack(support_input),
         table=rules.mesh_model.output.table,
     output:
         "results/{study}/{case}/dynamics/modes.csv",
@@ -54,6 +55,7 @@ rule dynamics_modes:
 
 rule dynamics_lti:
     input:
+        unpack(support_input),
         table=rules.mesh_model.output.table,
     output:
         npz="results/{study}/{case}/dynamics/lti_response.npz",
@@ -72,6 +74,7 @@ rule dynamics_lti:
 
 rule dynamics_nonlinear:
     input:
+        unpack(support_input),
         table=rules.mesh_model.output.table,
     output:
         npz="results/{study}/{case}/dynamics/nonlinear_response.npz",

@@ -6,18 +6,11 @@ rule dynamics_figures:
         lti=case_files("results/{study}/{case}/dynamics/lti_response.csv"),
         nonlinear=case_files("results/{study}/{case}/dynamics/nonlinear_response.npz"),
         spectra=case_files("results/{study}/{case}/dynamics/nonlinear_spectrum.csv"),
+        bearing_forces=case_files(
+            "results/{study}/{case}/bearings/dynamic_bearing_forces.csv"
+        ),
     output:
-        **{
-            name: report(
-                f"results/{{study}}/figures/{name}.png",
-                caption=f"../report/{name}.rst",
-                category="{study}",
-                subcategory="dynamics",
-            )
-            for name in DYNAMICS_FIGURES
-        },
-        pdf=[f"results/{{study}}/figures/{name}.pdf" for name in DYNAMICS_FIGURES],
-        csv=[f"results/{{study}}/figures/{name}.csv" for name in DYNAMICS_FIGURES],
+        **figure_outputs("dynamics"),
     params:
         cases=lambda w: list(CASES[w.study]),
     container:
@@ -28,3 +21,24 @@ rule dynamics_figures:
         "results/{study}/benchmarks/dynamics_figures.tsv"
     script:
         "../../scripts/dynamics_figures.py"
+
+
+rule bearing_figures:
+    input:
+        steps=case_files("results/{study}/{case}/bearings/stiffness_steps.csv"),
+        summary=case_files("results/{study}/{case}/bearings/stiffness_summary.csv"),
+    output:
+        **figure_outputs("bearings"),
+    params:
+        cases=lambda w: list(CASES[w.study]),
+        clearance_mm=lambda w: [
+            c["bearings"]["axial_clearance_mm"] for c in CASES[w.study].values()
+        ],
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/logs/bearing_figures.log",
+    benchmark:
+        "results/{study}/benchmarks/bearing_figures.tsv"
+    script:
+        "../../scripts/bearing_figures.py"

@@ -6,7 +6,7 @@ description: >
 type: object
 additionalProperties: false
 required: [run, gear_set, gear_sets, operating, system, layout, mesh, dynamics, bearings,
-           propeller_shaft, housing, acoustics]
+           shaft_bearing, propeller_shaft, housing, acoustics]
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -74,6 +74,13 @@ $defs:
       inner_raceway_diameter: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: bore diameter of the cone, unit: m}
       cup_inner_diameter: {type: number, exclusiveMinimum: 0, maximum: 1.0, description: inner (raceway) diameter of the cup, unit: m}
       thrust_centre_distance: {type: number, minimum: 0, maximum: 0.2, description: distance of the effective load (thrust) centre, unit: m}
+  shaft_segment:
+    type: array
+    items: {type: number, minimum: -1, maximum: 1}
+    minItems: 4
+    maxItems: 4
+    description: "[start, end, outer diameter, bore] along the body axis in fixed-frame coordinates"
+    unit: m
   shaft_section:
     type: object
     additionalProperties: false
@@ -121,7 +128,7 @@ properties:
   system:
     type: object
     additionalProperties: false
-    required: [driver_inertia, load_inertia, pinion, gear, mesh_damping_ratio, support_damping_ratio, gyroscopic]
+    required: [driver_inertia, load_inertia, pinion, gear, mesh_damping_ratio, support_damping_ratio, gyroscopic, support_model]
     description: lumped system parameters (Table 6.1)
     properties:
       driver_inertia: {type: number, exclusiveMinimum: 0, maximum: 1000, description: torsional inertia of the driver (engine side), unit: kg m^2}
@@ -131,6 +138,7 @@ properties:
       mesh_damping_ratio: {type: number, minimum: 0, maximum: 1, description: "mesh damping ratio xi (eq 6.20)", unit: "-"}
       support_damping_ratio: {type: number, minimum: 0, maximum: 1, description: damping ratio of supports and torsional shafts, unit: "-"}
       gyroscopic: {type: boolean, description: include the gyroscopic matrix (eq 6.14), unit: "-"}
+      support_model: {enum: [table, shaft_bearing], description: "lumped support stiffness: diagonal Table 6.1 values, or the full 5x5 K_SB of the shaft-bearing model", unit: "-"}
   layout:
     type: object
     additionalProperties: false
@@ -194,16 +202,40 @@ properties:
   bearings:
     type: object
     additionalProperties: false
-    required: [model, axial_clearance_mm, youngs_modulus, poisson_ratio, pinion_head, pinion_tail, gear]
+    required: [model, axial_clearance_mm, youngs_modulus, poisson_ratio, crown_drop_mm, slices,
+               time_variation, pinion_head, pinion_tail, gear]
     description: tapered roller bearings (Tables 4.2-4.3)
     properties:
       model: {enum: [rigid_ring, flexible_ring], description: bearing load-deflection model, unit: "-"}
       axial_clearance_mm: {type: number, minimum: -1, maximum: 1, description: "axial internal clearance (negative = preload)", unit: mm}
       youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: Young's modulus of rollers and rings, unit: Pa}
       poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: Poisson's ratio of rollers and rings, unit: "-"}
+      crown_drop_mm: {type: number, minimum: 0, maximum: 0.05, description: circular roller crown drop at each roller end, unit: mm}
+      slices: {type: integer, minimum: 1, maximum: 100, description: slices per roller along its contact line, unit: "-"}
+      time_variation:
+        type: object
+        additionalProperties: false
+        required: [models, periods, steps_per_period]
+        description: bearing stiffness over the cage rotation (ch4)
+        properties:
+          models: {type: array, items: {enum: [rigid_ring, flexible_ring]}, minItems: 1, uniqueItems: true, description: bearing models run side by side, unit: "-"}
+          periods: {type: integer, minimum: 1, maximum: 20, description: roller-pass periods of the pinion head bearing, unit: "-"}
+          steps_per_period: {type: integer, minimum: 1, maximum: 500, description: cage steps per roller-pass period, unit: "-"}
       pinion_head: {$ref: "#/$defs/bearing", description: "pinion head bearing (bearing 1)"}
       pinion_tail: {$ref: "#/$defs/bearing", description: "pinion tail bearing (bearing 2)"}
       gear: {$ref: "#/$defs/bearing", description: "each differential bearing (bearings 3 and 4)"}
+  shaft_bearing:
+    type: object
+    additionalProperties: false
+    required: [youngs_modulus, poisson_ratio, pinion_shaft, gear_carrier, tolerance, max_iterations]
+    description: static beam model of the pinion shaft and the differential carrier on their bearings (eq 6.23-6.24)
+    properties:
+      youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: shaft Young's modulus, unit: Pa}
+      poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: shaft Poisson's ratio, unit: "-"}
+      pinion_shaft: {type: array, items: {$ref: "#/$defs/shaft_segment"}, minItems: 1, maxItems: 30, description: "contiguous pinion shaft segments along Y_f covering the mesh point, the body centre and both bearings", unit: m}
+      gear_carrier: {type: array, items: {$ref: "#/$defs/shaft_segment"}, minItems: 1, maxItems: 30, description: contiguous carrier segments along X_f, unit: m}
+      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1.0e-6, description: relative residual of the load-stiffness iteration, unit: "-"}
+      max_iterations: {type: integer, minimum: 1, maximum: 1000, description: iteration limit, unit: "-"}
   propeller_shaft:
     type: object
     additionalProperties: false

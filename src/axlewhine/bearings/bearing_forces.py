@@ -65,3 +65,32 @@ def system_bearing_forces(response: np.ndarray, pinion_maps: np.ndarray,
         raise ValueError(f"response shape {x.shape}: expected (n, 14)")
     return np.concatenate([dynamic_bearing_forces(pinion_maps, x[:, PINION_COLUMNS]),
                            dynamic_bearing_forces(gear_maps, x[:, GEAR_COLUMNS])], axis=1)
+
+
+def distribute_support_force(force_maps: np.ndarray, support_stiffness: np.ndarray,
+                             support_force: np.ndarray) -> np.ndarray:
+    """Forces at the real bearings carrying a lumped support force of the body.
+
+    The shaft-bearing model spreads a load F at the body centre over its bearings as
+    B_k K_SB^-1 F; for a response on the K_SB supports this is B_k q plus the share of the
+    support damping force, and for the diagonal Table 6.1 supports it distributes their
+    reaction as the real shaft would. The bearing forces always sum to F.
+
+    Parameters
+    ----------
+    force_maps : ndarray, shape (k, 6, 5)
+        B_k of each bearing of the body.
+    support_stiffness : ndarray, shape (5, 5)
+        K_SB of the body [N/m, N, N m/rad].
+    support_force : ndarray, shape (n, 5)
+        Lumped support force (Fx, Fy, Fz, Mx, Mz) per frequency or time [N, N m].
+
+    Returns
+    -------
+    ndarray, shape (n, k, 6)
+        (Fx, Fy, Fz, Mx, My, Mz) at each bearing [N, N m].
+    """
+    f = np.asarray(support_force)
+    if f.ndim != 2 or f.shape[1] != 5:
+        raise ValueError(f"support_force shape {f.shape}: expected (n, 5)")
+    return dynamic_bearing_forces(force_maps, np.linalg.solve(support_stiffness, f.T).T)

@@ -63,24 +63,67 @@ def mesh_table(params: dict) -> MeshTable:
     return pitch_cone_table(body, configured_excitation(params), force)
 
 
-def body(params: dict, name: str) -> Body:
-    """Pinion or gear body from the system parameters."""
+def body(params: dict, name: str, support: np.ndarray | None = None) -> Body:
+    """Pinion or gear body from the system parameters.
+
+    Parameters
+    ----------
+    params : dict
+        Case parameters.
+    name : {"pinion", "gear"}
+    support : ndarray (5, 5), optional
+        Full lumped support stiffness (K_SB); default the diagonal Table 6.1 values.
+    """
     b = params["system"][name]
     s = b["support"]
-    return Body(b["mass"], b["polar_inertia"], b["bending_inertia"],
-                diagonal_support(s["lateral"], s["axial"], s["bending"]),
+    if support is None:
+        support = diagonal_support(s["lateral"], s["axial"], s["bending"])
+    return Body(b["mass"], b["polar_inertia"], b["bending_inertia"], support,
                 b["shaft_torsional_stiffness"])
 
 
-def rotor(params: dict, table: MeshTable) -> tuple[GearedRotor, MeshExcitation]:
-    """The 14-DOF rotor and its mesh excitation from the case parameters and mesh table."""
+def support_stiffness(params: dict, shaft_bearing: dict | None) -> dict[str, np.ndarray | None]:
+    """Support matrices per body for the case's ``system.support_model``.
+
+    Parameters
+    ----------
+    params : dict
+        Case parameters.
+    shaft_bearing : dict or None
+        Arrays of the shaft-bearing stage (``support_stiffness_pinion``, ``..._gear``); needed
+        when the support model is ``shaft_bearing``.
+    """
+    model = params["system"]["support_model"]
+    if model == "table":
+        return {"pinion": None, "gear": None}
+    if shaft_bearing is None:
+        raise ValueError("system.support_model = 'shaft_bearing' needs the shaft-bearing results")
+    out = {}
+    for name in ("pinion", "gear"):
+        k = np.asarray(shaft_bearing[f"support_stiffness_{name}"], float)
+        asym = np.abs(k - k.T).max() / np.abs(k).max()
+        if asym > 1e-6:
+            raise ValueError(f"K_SB of the {name} is not symmetric (relative asymmetry {asym:.2e})")
+        out[name] = 0.5 * (k + k.T)
+    return out
+
+
+def rotor(params: dict, table: MeshTable,
+          shaft_bearing: dict | None = None) -> tuple[GearedRotor, MeshExcitation]:
+    """The 14-DOF rotor and its mesh excitation from the case parameters and mesh table.
+
+    ``shaft_bearing`` holds the shaft-bearing stage's arrays (used when
+    ``system.support_model`` is ``shaft_bearing``).
+    """
+    supports = support_stiffness(params, shaft_bearing)
     teeth = gear_set(params)["pinion"]["teeth"]
     h_p, h_g, excitation = excitation_from_table(table, teeth, N_HARMONICS)
     s = params["system"]
     torque = params["operating"]["torque"]
     # torque acts in the direction that loads the flank: positive spin arm in drive
     signed_torque = torque * np.sign(h_p[4])
-    model = build_rotor(body(params, "pinion"), body(params, "gear"), s["driver_inertia"],
+    model = build_rotor(body(params, "pinion", supports["pinion"]),
+                        body(params, "gear", supports["gear"]), s["driver_inertia"],
                         s["load_inertia"], h_p, h_g, excitation.k_mean, s["mesh_damping_ratio"],
                         s["support_damping_ratio"], spin_speed(params), signed_torque,
                         gyroscopic=s["gyroscopic"])

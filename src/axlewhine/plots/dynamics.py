@@ -133,3 +133,25 @@ def nonlinear_response(histories: dict[str, dict], spectra: dict[str, pd.DataFra
     axes[1, 0].set_ylim(bottom=1e-2)
     axes[0, 0].legend(ncol=3, fontsize=6)
     save(fig, path, pd.concat(rows))
+
+
+def bearing_forces(dbf: dict[str, pd.DataFrame], path: str) -> None:
+    """Dynamic forces at bearings 1-4 (horizontal, axial, vertical), first TE harmonic, per case."""
+    directions = ("horizontal", "axial", "vertical")
+    fig, axes = figure(4, 3, width=7.0, height=7.0, sharex=True)
+    rows = {}
+    for case, d in dbf.items():
+        f = d["mesh_frequency_hz"]
+        for k in range(4):
+            for j, name in enumerate(directions):
+                col = f"bearing{k + 1}_{name}_N"
+                axes[k, j].semilogy(f, d[col], label=case)
+                axes[k, j].set_title(f"bearing {k + 1} ({'pinion' if k < 2 else 'gear'}) {name}",
+                                     fontsize=7)
+                rows[f"{case}_{col}"] = d[col]
+    for ax in axes[:, 0]:
+        ax.set_ylabel("DBF [N]")
+    for ax in axes[-1]:
+        ax.set_xlabel("mesh frequency [Hz]")
+    axes[0, 0].legend(fontsize=5)
+    save(fig, path, pd.DataFrame({"mesh_frequency_hz": f, **rows}))

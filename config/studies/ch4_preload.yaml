@@ -1,0 +1,19 @@
+description: >
+  Chapter 4: tapered roller bearing preload. Axial internal clearance +0.02, 0, -0.02, -0.05 and
+  -0.1 mm (negative = preload) at 320 N m, gear set A; the system is supported on the
+  shaft-bearing model so the dynamics follow the bearing stiffness of each preload.
+figures: [bearings, dynamics]
+common:
+  operating: {torque: 320.0}
+  system: {support_model: shaft_bearing}
+cases:
+  clear_p0p02:
+    bearings: {axial_clearance_mm: 0.02}
+  clear_0:
+    bearings: {axial_clearance_mm: 0.0}
+  pre_0p02:
+    bearings: {axial_clearance_mm: -0.02}
+  pre_0p05:
+    bearings: {axial_clearance_mm: -0.05}
+  pre_0p1:
+    bearings: {axial_clearance_mm: -0.1}

@@ -129,6 +129,7 @@ def mesh_state(
     separation: np.ndarray,
     arm: np.ndarray,
     rotation: float,
+    unloaded_te: float = 0.0,
 ) -> MeshState:
     """Condense cells (all pairs or one pair) of one roll angle into R, L, k_m, eps0, e_L.
 
@@ -151,6 +152,10 @@ def mesh_state(
         (N,) arms lambda_i = n_i . (Y x r_i) [m/rad].
     rotation : float
         Loaded rigid pinion approach dtheta [rad] (from the contact solve).
+    unloaded_te : float, optional
+        Translational unloaded TE of the reference position of the separations [m], added to
+        eps0 and e_L (zero when the separations are taken at the kinematic position; the
+        unloaded TCA's eps0 when they are taken at its contact position).
 
     Returns
     -------
@@ -167,7 +172,8 @@ def mesh_state(
     else:
         point, direction, force = r[first], n[first], 0.0
     arm_mesh = float(direction @ np.cross(SPIN_AXIS, point))
-    eps0, e_l = arm_mesh * theta0, arm_mesh * float(rotation)
+    eps0 = unloaded_te + arm_mesh * theta0
+    e_l = unloaded_te + arm_mesh * float(rotation)
     if force > 0.0 and not e_l > eps0:
         raise RuntimeError(
             f"loaded TE e_L = {e_l:.3e} m not above unloaded eps0 = {eps0:.3e} m: expected a "
@@ -185,12 +191,13 @@ def condense(
     arm: np.ndarray,
     pair: np.ndarray,
     rotation: float,
+    unloaded_te: float = 0.0,
 ) -> tuple[MeshState, dict[int, MeshState]]:
     """Single-point and multi-point condensation of one roll angle.
 
     Parameters
     ----------
-    positions, normals, forces, separation, arm, rotation
+    positions, normals, forces, separation, arm, rotation, unloaded_te
         As in :func:`mesh_state`, for all cells of all tooth pairs.
     pair : numpy.ndarray
         (N,) integer tooth-pair label of every cell.
@@ -204,9 +211,10 @@ def condense(
     """
     pair = np.asarray(pair).ravel()
     args = [np.asarray(a, dtype=float) for a in (positions, normals, forces, separation, arm)]
-    single = mesh_state(*args, rotation)
+    single = mesh_state(*args, rotation, unloaded_te)
     pairs = {
-        int(p): mesh_state(*(a[pair == p] for a in args), rotation) for p in np.unique(pair)
+        int(p): mesh_state(*(a[pair == p] for a in args), rotation, unloaded_te)
+        for p in np.unique(pair)
     }
     return single, pairs
 

@@ -20,11 +20,16 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.interpolate import RectBivariateSpline
+from scipy.ndimage import binary_erosion, distance_transform_edt
 from tqdm import tqdm
 
 from axlewhine.gears.condensation import MeshState, condense
 from axlewhine.gears.contact_solver import ContactSolution, solve_contact
+from axlewhine.gears.gear_flank import rotate
 from axlewhine.gears.hertz import halfspace_compliance
+from axlewhine.gears.pinion_flank import E_Y
+from axlewhine.gears.tca import TcaResult
 
 LOG = logging.getLogger(__name__)
 
@@ -53,6 +58,11 @@ class ContactCells:
         in the tangent plane for the half-space term.
     half_size : numpy.ndarray
         (2,) half side lengths of the cells along (across, face) [m].
+    unloaded_te : float
+        Translational unloaded TE of the position the separations refer to [m] (zero for the
+        kinematic position; see :func:`axlewhine.gears.condensation.mesh_state`).
+    reach : float
+        Cells separated by more than this were left out [m] (infinite: none left out).
     """
 
     positions: np.ndarray
@@ -64,6 +74,8 @@ class ContactCells:
     face: np.ndarray
     across: np.ndarray
     half_size: np.ndarray
+    unloaded_te: float = 0.0
+    reach: float = np.inf
 
     @property
     def arms(self) -> np.ndarray:
@@ -102,6 +114,125 @@ class RollAngleResult:
     def loaded_pairs(self) -> int:
         """Number of tooth pairs carrying load."""
         return int(sum(st.force > 0.0 for st in self.pairs.values()))
+
+
+def _refine(values: np.ndarray, factor: tuple[int, int]) -> np.ndarray:
+    """Bicubic spline refinement of a (n_l, n_h, ...) grid field by integer factors."""
+    n_l, n_h = values.shape[:2]
+    fine = [np.linspace(0, n - 1, (n - 1) * f + 1) for n, f in zip((n_l, n_h), factor)]
+    flat = values.reshape(n_l, n_h, -1)
+    out = np.stack([
+        RectBivariateSpline(np.arange(n_l), np.arange(n_h), flat[..., c], kx=3, ky=3)(*fine)
+        for c in range(flat.shape[-1])
+    ], axis=-1)
+    return out.reshape(out.shape[:2] + values.shape[2:])
+
+
+def hypoid_cells(
+    tca: TcaResult,
+    index: int,
+    pinion_teeth: int,
+    pinion_reference_radius: float,
+    gear_reference_radius: float,
+    reach: float = 50e-6,
+    refine: tuple[int, int] = (2, 3),
+) -> ContactCells:
+    """Potential contact cells of a hypoid pair at one roll angle of an unloaded TCA.
+
+    The unloaded TCA's pinion flank grid and its separation field (at the TCA contact position,
+    the gear turned by the unloaded TE) are refined by bicubic splines (the separation is smooth,
+    quadratic across the contact line, which a spline reproduces) so that the narrow loaded band
+    is resolved; the TCA grid must resolve the separation's curvature (spline undershoot, which
+    the refinement clips at zero since the flanks do not interpenetrate at the TCA contact, grows
+    with the grid spacing squared). Cells off the gear flank or within one TCA grid cell of its
+    edge (where the spline stencil leaves the flank), or separated by more than ``reach``, are
+    left out.
+    Every pair's cells are turned to its roll angle phi + 2 pi k / N1. The separations are
+    shifted by lambda_i min_j(s_j / lambda_j) so that the first cell touches exactly at the TCA
+    contact position (removing the grid's sampling error from eps0), and ``unloaded_te`` is the
+    TCA's eps0 = -lambda_g dphi2.
+
+    Tooth compliance uses the virtual spur teeth of the members' mean normal sections
+    (:func:`axlewhine.gears.spur_limit.virtual_spur_gear`): a cell at height h above the pinion
+    pitch cone sits at radius r_vp + h on the virtual pinion and r_vg - h on the virtual gear
+    (the pitch cones touch at the mean point); its face coordinate is its arc length along the
+    lengthwise grid line from mid-face. The tangent-plane coordinates of the near field are the
+    arc lengths along the profile and lengthwise grid lines.
+
+    Parameters
+    ----------
+    tca : axlewhine.gears.tca.TcaResult
+        Unloaded TCA.
+    index : int
+        Roll-angle index into ``tca.roll_angle``.
+    pinion_teeth : int
+        N1.
+    pinion_reference_radius, gear_reference_radius : float
+        Reference radii of the virtual spur pinion and gear [m].
+    reach : float, optional
+        Largest unloaded separation kept [m]; 50 um, about twice the loaded approach of an
+        automotive hypoid set at rated torque (:func:`solve_roll_angle` checks that no left-out
+        cell could close).
+    refine : tuple of int, optional
+        Refinement factors of the TCA grid (lengthwise, profile).
+
+    Returns
+    -------
+    ContactCells
+        Pair labels are indices into ``tca.pairs``.
+    """
+    grid = tca.pinion
+    sep = tca.separation[index]                       # (pairs, n_l, n_h)
+    valid = np.isfinite(sep)
+    fill = np.empty_like(sep)
+    for j in range(len(sep)):  # nearest valid value off the gear flank (spline support only)
+        if valid[j].any():
+            near = distance_transform_edt(~valid[j], return_distances=False, return_indices=True)
+            fill[j] = sep[j][tuple(near)]
+    points, normals = _refine(grid.points, refine), _refine(grid.normals, refine)
+    normals /= np.linalg.norm(normals, axis=-1, keepdims=True)
+    height = _refine(grid.height, refine)
+    n_l, n_h = height.shape
+    d_l = np.linalg.norm(np.diff(points, axis=0), axis=-1)
+    d_h = np.linalg.norm(np.diff(points, axis=1), axis=-1)
+    s_l = np.concatenate([np.zeros((1, n_h)), np.cumsum(d_l, axis=0)], axis=0)
+    s_l = s_l - s_l[n_l // 2]
+    s_h = np.concatenate([np.zeros((n_l, 1)), np.cumsum(d_h, axis=1)], axis=1)
+    half = np.array([d_h.mean(), d_l.mean()]) / 2.0
+    blocks = []
+    for j, k in enumerate(tca.pairs):
+        if not valid[j].any():
+            continue
+        # Refined cells whose cubic stencil stays on the gear flank: one coarse cell inside it.
+        inside = _bilinear_mask(binary_erosion(valid[j]), refine)
+        # No interpenetration at the TCA contact position: clip spline undershoot at zero.
+        s = np.maximum(_refine(fill[j], refine), 0.0)
+        keep = inside & (s <= reach)
+        if not keep.any():
+            continue
+        phi = np.full(keep.sum(), tca.roll_angle[index] + 2.0 * np.pi * k / pinion_teeth)
+        blocks.append(dict(
+            positions=rotate(points[keep], E_Y, phi), normals=rotate(normals[keep], E_Y, phi),
+            separation=s[keep], pair=np.full(keep.sum(), j),
+            pinion_radius=pinion_reference_radius + height[keep],
+            gear_radius=gear_reference_radius - height[keep], face=s_l[keep], across=s_h[keep],
+        ))
+    if not blocks:
+        raise RuntimeError(f"roll angle index {index}: no pinion cell within reach = {reach} m")
+    cat = {key: np.concatenate([b[key] for b in blocks]) for key in blocks[0]}
+    arms = np.einsum("ij,ij->i", cat["normals"], np.cross(E_Y, cat["positions"]))
+    cat["separation"] = cat["separation"] - arms * np.min(cat["separation"] / arms)
+    eps0 = -float(tca.gear_arm[index] * tca.transmission_error[index])
+    return ContactCells(**cat, half_size=half, unloaded_te=eps0, reach=reach)
+
+
+def _bilinear_mask(valid: np.ndarray, refine: tuple[int, int]) -> np.ndarray:
+    """Refined points whose surrounding coarse cell has four valid corners."""
+    n_l, n_h = valid.shape
+    il = np.minimum(np.arange((n_l - 1) * refine[0] + 1) // refine[0], n_l - 2)
+    ih = np.minimum(np.arange((n_h - 1) * refine[1] + 1) // refine[1], n_h - 2)
+    cell = valid[:-1, :-1] & valid[1:, :-1] & valid[:-1, 1:] & valid[1:, 1:]
+    return cell[np.ix_(il, ih)]
 
 
 def cell_compliance(cells: ContactCells, pinion, gear, contact_modulus: float) -> np.ndarray:
@@ -167,8 +298,13 @@ def solve_roll_angle(
     arms = cells.arms
     sol = solve_contact(cells.separation, arms, cell_compliance(cells, pinion, gear, contact_modulus),
                         torque, gap_tol=gap_tol)
+    if np.max(arms) * sol.rotation >= cells.reach:
+        raise RuntimeError(
+            f"loaded approach {np.max(arms) * sol.rotation:.3e} m reaches the separation cut-off "
+            f"reach = {cells.reach:.3e} m: cells left out could touch, expected a larger reach"
+        )
     single, pairs = condense(cells.positions, cells.normals, sol.forces, cells.separation, arms,
-                             cells.pair, sol.rotation)
+                             cells.pair, sol.rotation, cells.unloaded_te)
     return RollAngleResult(float(roll_angle), cells, sol, single, pairs)
 
 

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.ltca import ContactCells
 from axlewhine.gears.tooth_compliance import ToothSection
 
@@ -90,6 +91,11 @@ class SpurGear:
     def root_radius(self) -> float:
         """Root radius r - (h_f* - x) m [m]."""
         return self.pitch_radius - (self.dedendum - self.profile_shift) * self.module
+
+    @property
+    def flank_radii(self) -> tuple[float, float]:
+        """Radii of the whole involute flank, from the form radius max(r_b, r_f) to the tip [m]."""
+        return (max(self.base_radius, self.root_radius) * (1.0 + 1e-9), self.tip_radius)
 
     def half_thickness_angle(self, radius: np.ndarray) -> np.ndarray:
         """Half tooth-thickness angle at a radius on the involute [rad].
@@ -222,6 +228,53 @@ def virtual_spur_gear(
         teeth=max(12, int(round(z_vn))), module=module, pressure_angle=pressure_angle,
         face_width=face_width, rim_depth=rim_depth, addendum=1.0,
         dedendum=_positive("dedendum", dedendum) / module + shift, profile_shift=shift,
+    )
+
+
+def virtual_pair(
+    blank: HypoidBlank,
+    pinion_spiral_angle: float,
+    pressure_angle: float,
+    clearance: float = 0.25,
+    rim_depth: float = 2.5,
+) -> tuple[SpurGear, SpurGear]:
+    """Virtual spur pinion and gear of a hypoid blank's mean normal section.
+
+    The virtual face widths are the tooth lengths b / cos(beta_m); the pinion addendum is the
+    working depth less the gear addendum; each dedendum is the mate's addendum plus a clearance.
+
+    Parameters
+    ----------
+    blank : HypoidBlank
+        Hypoid blank data.
+    pinion_spiral_angle : float
+        Pinion mean spiral angle [rad].
+    pressure_angle : float
+        Normal pressure angle of the loaded flank [rad].
+    clearance : float, optional
+        Root clearance in normal modules [-] (0.25, the ISO 53 rack's).
+    rim_depth : float, optional
+        Rim depth below the root circle in normal modules [-] (chosen: 2.5, a solid blank's
+        material within reach of the tooth's stress field).
+
+    Returns
+    -------
+    tuple of SpurGear
+        (pinion, gear).
+    """
+    m = blank.mean_normal_module
+    a_g = blank.gear_addendum
+    a_p = blank.working_depth - a_g
+    members = (
+        (blank.pinion_teeth, blank.pinion_pitch_angle, pinion_spiral_angle, blank.pinion_face_width,
+         a_p, a_g),
+        (blank.gear_teeth, blank.gear_pitch_angle, blank.gear_spiral_angle, blank.gear_face_width,
+         a_g, a_p),
+    )
+    return tuple(
+        virtual_spur_gear(z, delta, beta, m, b / np.cos(beta), pressure_angle, add,
+                          mate + clearance * m, rim_depth * m)
+        for z, delta, beta, b, add, mate in members
     )
 
 

@@ -133,8 +133,8 @@ def transfer_matrix(problem: ExteriorProblem, points: np.ndarray) -> np.ndarray:
     import bempp_cl.api as bempp
 
     double, single = potential_matrices(problem, points)
-    lhs = bempp.as_matrix(problem.lhs.weak_form())
-    rhs = bempp.as_matrix(problem.rhs.weak_form())
+    lhs = np.asarray(bempp.as_matrix(problem.lhs.weak_form()))
+    rhs = np.asarray(bempp.as_matrix(problem.rhs.weak_form()))
     adjoint = scipy.linalg.lu_solve(scipy.linalg.lu_factor(lhs, check_finite=False), double.T, trans=1, check_finite=False)
     bempp_transfer = adjoint.T @ rhs - single
     omega = 2.0 * np.pi * problem.frequency

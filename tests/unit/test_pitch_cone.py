@@ -19,6 +19,7 @@ def spin_arms(mesh, offset=0.0318):
 
 
 def test_gear_set_a_mesh_point_matches_spec_and_radii():
+    """Eq 2.2 is a tangency of the two pitch cones (apexes beyond R, checked numerically)."""
     r = mesh_point(0.0318, 0.168, 0.295, 1.269)
     np.testing.assert_allclose(r, [0.04837, 0.16433, -0.00313], atol=5e-6)
     assert np.hypot(r[1], r[2] - 0.0318) == pytest.approx(0.168, rel=1e-12)
@@ -83,6 +84,12 @@ def test_spiral_bevel_limit_zero_offset():
     lp, lg = spin_arms(m, offset=0.0)
     # equal spiral angles at zero offset: the ratio is exactly the pitch-radius ratio 45/14
     assert abs(lg / lp) == pytest.approx(45 / 14, rel=1e-9)
+    # both cones have their apex at the crossing point: L leaves their common tangent plane
+    # (normal (cos g_p, -sin g_p, 0), toward the gear) at the pressure angle
+    pitch_normal = np.array([np.cos(g_p), -np.sin(g_p), 0.0])
+    assert m.line_of_action @ pitch_normal == pytest.approx(np.sin(np.radians(20)), abs=1e-12)
+    generator = np.array([np.sin(g_p), np.cos(g_p), 0.0])
+    assert abs(pitch_normal @ generator) < 1e-15
 
 
 @pytest.mark.parametrize("kwargs,match", [
@@ -94,3 +101,25 @@ def test_spiral_bevel_limit_zero_offset():
 def test_bad_blank_data_is_rejected(kwargs, match):
     with pytest.raises(ValueError, match=match):
         pitch_cone_mesh(**{**SET_A, **kwargs})
+
+
+def test_eq_2_2_is_a_tangency_of_the_pitch_cones():
+    """Pitch cones through R with apexes beyond R share their normal at R (eq 2.2)."""
+    x, y, z = r = mesh_point(0.0318, 0.168, 0.295, 1.269)
+    g_p, g_g, e = 0.295, 1.269, 0.0318
+    r_p, r_g = np.hypot(x, z), np.hypot(y, z - e)
+    apex_p = np.array([0.0, y + r_p / np.tan(g_p), 0.0])
+    apex_g = np.array([x + r_g / np.tan(g_g), 0.0, e])
+    # outward cone normals: radial part cos(gamma), axial part toward the apex sin(gamma)
+    n_p = np.cos(g_p) * np.array([x, 0.0, z]) / r_p + np.sin(g_p) * np.sign(apex_p[1] - y) * np.array([0, 1, 0])
+    n_g = np.cos(g_g) * np.array([0.0, y, z - e]) / r_g + np.sin(g_g) * np.sign(apex_g[0] - x) * np.array([1, 0, 0])
+    # one tangent plane at R (the outward normals coincide: eq 2.2 takes the branch whose cones
+    # touch with both apexes beyond R; see the pitch_cone module docstring)
+    np.testing.assert_allclose(np.cross(n_p, n_g), 0.0, atol=1e-12)
+    assert abs(n_p @ n_g) == pytest.approx(1.0, abs=1e-12)
+    assert apex_p[1] == pytest.approx(0.32385, abs=1e-4)
+    # and both generators through R lie in the pitch plane of eq 2.4
+    c = pitch_plane_normal(r)
+    for apex in (apex_p, apex_g):
+        g = (apex - r) / np.linalg.norm(apex - r)
+        assert abs(c @ g) < 1e-12

@@ -21,6 +21,11 @@ flank is (k1, k2) = (-1, 1) with the concave pressure angle and the coast flank 
 convex one (the table's reverse row). A right-hand pinion is the mirror image x -> -x, in which
 forward rotation loads the mirror of the left-hand coast flank (convex), as Table 2.1 says.
 Tests check |n| = 1, the conjugacy (lambda_g / lambda_p equal for both flanks) and the cone radii.
+
+Finding (recorded, not altered): eq 2.2 is the tangency branch whose two pitch apexes lie beyond
+R (set A: pinion apex at y = 0.324 m, gear apex at x = 0.101 m) and whose outward cone normals
+coincide at R; Gleason's layout has the apexes near the crossing point. The mesh point's radii
+and the line of action (conjugate at R) are what the dynamics uses, and both check out.
 """
 
 from __future__ import annotations
@@ -105,11 +110,18 @@ def mesh_point(offset: float, gear_pitch_radius: float, pinion_pitch_angle: floa
 
 
 def _flank_normal(point: np.ndarray, pinion_pitch_angle: float, pinion_spiral_angle: float,
-                  pressure_angle: float, k1: int, k2: int) -> np.ndarray:
-    """Eq 2.4 normal for coefficients (k1, k2), pointing from the gear into the pinion."""
+                  pressure_angle: float, k1: int, k2: int, apex_beyond: bool) -> np.ndarray:
+    """Eq 2.4 normal for coefficients (k1, k2), pointing from the gear into the pinion.
+
+    Eq 2.2 is the tangency of pitch cones whose apexes lie beyond R (set A: pinion apex at
+    y = 0.324 m, gear apex at x = 0.101 m), and eq 2.4 is written for that orientation. The
+    zero-offset limit of a spiral bevel pair has its apexes at the crossing point instead; there
+    the cone normal and generator follow with gamma_P -> -gamma_P (``apex_beyond=False``).
+    """
     r_p = np.hypot(point[0], point[2])
     cos_t, sin_t = -point[0] / r_p, -point[2] / r_p   # theta_P of eq 2.4, from R itself
-    g_p, b_p, phi = pinion_pitch_angle, pinion_spiral_angle, pressure_angle
+    g_p = pinion_pitch_angle if apex_beyond else -pinion_pitch_angle
+    b_p, phi = pinion_spiral_angle, pressure_angle
     cone = np.array([cos_t * np.cos(g_p), -np.sin(g_p), sin_t * np.cos(g_p)])
     circ = np.array([-sin_t, 0.0, cos_t])
     gen = np.array([np.sin(g_p) * cos_t, np.cos(g_p), np.sin(g_p) * sin_t])
@@ -159,7 +171,8 @@ def pitch_cone_mesh(offset: float, gear_pitch_radius: float, pinion_pitch_angle:
         flank, phi, k1, k2 = "concave", pressure_angle_concave, -1, 1
     else:
         flank, phi, k1, k2 = "convex", pressure_angle_convex, 1, -1
-    loa = -_flank_normal(point, pinion_pitch_angle, pinion_spiral_angle, phi, k1, k2)
+    loa = -_flank_normal(point, pinion_pitch_angle, pinion_spiral_angle, phi, k1, k2,
+                         apex_beyond=offset > 0.0)
     if pinion_hand == "right":
         mirror = np.array([-1.0, 1.0, 1.0])
         point, loa = point * mirror, loa * mirror

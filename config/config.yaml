@@ -6,7 +6,7 @@
 run:
   # Studies expanded by `rule all`; each names config/studies/<study>.yaml.
   studies: [ch4_preload, ch5_supports, ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational,
-            ch6_design]
+            ch6_shaft_stiffness, ch6_design]
 
 # Gear set driving the system (key of gear_sets).
 gear_set: A
@@ -201,6 +201,9 @@ shaft_bearing:
 
 # Propeller shaft, Table 6.2.
 propeller_shaft:
+  # Couple the propeller shaft (Craig-Bampton, eq 6.6-6.10) to the pinion through the universal
+  # joint (eq 6.26-6.27, 6.42); false: the 14-DOF model alone.
+  coupled: false
   sections:
     - {length: 0.4, outer_radius: 0.025, wall_thickness: 0.0016, density: 7850.0, youngs_modulus: 2.1e+11, poisson_ratio: 0.3}
     # chosen: section 2 as a typical passenger-car steel tube, 76 mm OD, 2 mm wall, 0.8 m long.
@@ -210,6 +213,14 @@ propeller_shaft:
   coupling_stiffness: 1.0e+8
   coupling_lever: 0.245
   cutoff_hz: 4000.0
+  # chosen: transmission end on a second universal joint into a rigid transmission output: a
+  # lateral spring of the same joint stiffness, rotations free (a U-joint passes no moment)
+  far_end_stiffness: 1.0e+8
+  # chosen: largest Timoshenko element; 0.025 m converges the whirl frequencies below 2 kHz to 0.05 %
+  element_length: 0.025
+  # chosen: viscous damping ratio of the shaft's fixed-interface modes (as the support structure)
+  modal_damping_ratio: 0.02
+  campbell_speeds_rpm: [0.0, 1000.0, 2000.0, 3000.0, 4000.0, 5000.0, 6000.0]
 
 # Parametric housing (parameters.md "Housing"): chosen grey cast iron and gear-set-A sizes.
 housing:

@@ -8,6 +8,7 @@ import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.dynamics import system
+from axlewhine.dynamics.system import substructure_inputs
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.spectra import rms_of_harmonics
@@ -16,11 +17,10 @@ log = logging.getLogger("dynamics_lti")
 
 
 def main(params: dict, table_path: str, npz_path: str, csv_path: str,
-         shaft_bearing_path: str | None = None) -> None:
+         substructures: dict[str, str] | None = None) -> None:
     """Sweep the mesh frequency; harmonic n of the TE excites at n times the mesh frequency."""
-    rotor, excitation = system.rotor(
-        params, io.read_mesh_table(table_path),
-        io.read_npz(shaft_bearing_path) if shaft_bearing_path else None)
+    rotor, excitation = system.rotor(params, io.read_mesh_table(table_path),
+                                     **io.read_npz_inputs(substructures or {}))
     dyn = params["dynamics"]
     teeth = excitation.pinion_teeth
     f_mesh = np.linspace(0.0, dyn["frequency_max_hz"], dyn["n_frequencies"] + 1)[1:]
@@ -56,4 +56,4 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     main(snakemake.params.case, snakemake.input.table, snakemake.output.npz,  # noqa: F821
-         snakemake.output.csv, snakemake.input.get("shaft_bearing"))  # noqa: F821
+         snakemake.output.csv, substructure_inputs(snakemake.input))  # noqa: F821

@@ -7,21 +7,28 @@ import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.dynamics import system
+from axlewhine.dynamics.system import substructure_inputs
 from axlewhine.dynamics.lumped import LABELS
 from axlewhine.dynamics.modal import gyroscopic_modes, strain_energy_split, undamped_modes
 
 log = logging.getLogger("dynamics_modes")
 
 
-def main(params: dict, table_path: str, output: str, shaft_bearing_path: str | None = None) -> None:
+def main(params: dict, table_path: str, output: str,
+         substructures: dict[str, str] | None = None) -> None:
     """Write one row per mode: frequencies, the shape (max |.| = 1) and the energy fractions."""
     rotor, _ = system.rotor(params, io.read_mesh_table(table_path),
-                           io.read_npz(shaft_bearing_path) if shaft_bearing_path else None)
+                           **io.read_npz_inputs(substructures or {}))
     modes = undamped_modes(rotor)
     gyro = gyroscopic_modes(rotor)
-    shapes = modes.shapes / np.abs(modes.shapes).max(axis=0)
+    lumped = modes.shapes[:len(LABELS)]   # the 14 lumped coordinates (shafts append theirs)
+    peak = np.abs(lumped).max(axis=0)
+    shapes = lumped / np.where(peak > 0, peak, 1.0)
+    # every mode of the 14-DOF model; with substructures, all modes to 1.5 x the sweep's top
+    f_keep = 1.5 * params["dynamics"]["frequency_max_hz"]
+    n_keep = max(len(LABELS), int(np.sum(modes.frequencies_hz <= f_keep)))
     rows = []
-    for i, f in enumerate(modes.frequencies_hz):
+    for i, f in enumerate(modes.frequencies_hz[:n_keep]):
         row = {"mode": i + 1, "frequency_hz": f, "gyroscopic_frequency_hz": gyro.frequencies_hz[i]}
         row.update({f"shape_{label}": shapes[j, i] for j, label in enumerate(LABELS)})
         row.update({f"energy_{g}": e for g, e in strain_energy_split(rotor, modes.shapes[:, i]).items()})
@@ -34,4 +41,4 @@ def main(params: dict, table_path: str, output: str, shaft_bearing_path: str | N
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     main(snakemake.params.case, snakemake.input.table, snakemake.output[0],  # noqa: F821
-         snakemake.input.get("shaft_bearing"))  # noqa: F821
+         substructure_inputs(snakemake.input))  # noqa: F821

@@ -7,6 +7,7 @@ import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.dynamics import system
+from axlewhine.dynamics.system import substructure_inputs
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
 from axlewhine.dynamics.spectra import amplitude_spectrum
@@ -15,11 +16,10 @@ log = logging.getLogger("dynamics_nonlinear")
 
 
 def main(params: dict, table_path: str, npz_path: str, csv_path: str,
-         shaft_bearing_path: str | None = None) -> None:
+         substructures: dict[str, str] | None = None) -> None:
     """Integrate to a steady state; keep the cycles after the transient and their spectra."""
-    rotor, excitation = system.rotor(
-        params, io.read_mesh_table(table_path),
-        io.read_npz(shaft_bearing_path) if shaft_bearing_path else None)
+    rotor, excitation = system.rotor(params, io.read_mesh_table(table_path),
+                                     **io.read_npz_inputs(substructures or {}))
     nl = params["dynamics"]["nonlinear"]
     if nl["settle_cycles"] >= nl["mesh_cycles"]:
         raise ValueError(f"dynamics.nonlinear.settle_cycles = {nl['settle_cycles']} must be below "
@@ -52,4 +52,4 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     main(snakemake.params.case, snakemake.input.table, snakemake.output.npz,  # noqa: F821
-         snakemake.output.csv, snakemake.input.get("shaft_bearing"))  # noqa: F821
+         snakemake.output.csv, substructure_inputs(snakemake.input))  # noqa: F821

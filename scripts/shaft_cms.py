@@ -16,8 +16,6 @@ from axlewhine.shafts.whirl import campbell
 
 log = logging.getLogger("shaft_cms")
 
-#: Stage defaults for keys the baseline config may leave out (documented engineering choices).
-DEFAULT_ELEMENT_LENGTH = 0.025  # m: whirl frequencies below 2 kHz converged to 0.05 %
 N_CAMPBELL_MODES = 8
 
 
@@ -28,8 +26,7 @@ def main(shaft: dict, speeds_rpm, npz_path: str, campbell_path: str, summary_pat
     ----------
     shaft : dict
         Config section ``propeller_shaft``: ``sections``, ``coupling_stiffness`` [N/m],
-        ``cutoff_hz`` [Hz]; optional ``far_end_stiffness`` [N/m] (default: the coupling
-        stiffness, the same U-joint type at the transmission) and ``element_length`` [m].
+        ``cutoff_hz`` [Hz], ``far_end_stiffness`` [N/m] and ``element_length`` [m].
     speeds_rpm : sequence of float
         Spin speeds of the Campbell diagram [rpm].
     npz_path, campbell_path, summary_path : str
@@ -38,8 +35,8 @@ def main(shaft: dict, speeds_rpm, npz_path: str, campbell_path: str, summary_pat
         ``node_y``; they rebuild :class:`axlewhine.fem.craig_bampton.CraigBamptonModel`.
     """
     k_joint = float(shaft["coupling_stiffness"])
-    k_far = float(shaft.get("far_end_stiffness", k_joint))
-    h = float(shaft.get("element_length", DEFAULT_ELEMENT_LENGTH))
+    k_far = float(shaft["far_end_stiffness"])
+    h = float(shaft["element_length"])
     model = assemble_shaft(shaft["sections"], max_element_length=h, far_end_stiffness=k_far)
     cb = reduce_shaft(model, float(shaft["cutoff_hz"]))
     log.info("shaft: %d FE DOF, %d boundary DOF, %d fixed-interface modes to %.0f Hz",
@@ -74,5 +71,5 @@ def main(shaft: dict, speeds_rpm, npz_path: str, campbell_path: str, summary_pat
 
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
-    main(snakemake.params.shaft, snakemake.params.speeds_rpm,  # noqa: F821
+    main(snakemake.params.shaft, snakemake.params.shaft["campbell_speeds_rpm"],  # noqa: F821
          snakemake.output.npz, snakemake.output.campbell, snakemake.output.summary)  # noqa: F821

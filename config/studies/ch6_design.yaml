@@ -1,7 +1,11 @@
 description: >
   Chapter 6 design enhancement: case 1 raises the pinion bearing rotational stiffness 10x and the
   pinion bending inertia 2x; case 2 raises the pinion bearing translational (lateral and axial)
-  and rotational stiffness 10x and the pinion bending inertia 3x.
+  and rotational stiffness 10x and the pinion bending inertia 3x. Gyroscopic moments and the
+  propeller shaft are included in every case.
+common:
+  system: {gyroscopic: true}
+  propeller_shaft: {coupled: true}
 cases:
   baseline: {}
   case1:

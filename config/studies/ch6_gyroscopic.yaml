@@ -1,9 +1,17 @@
 description: >
-  Chapter 6: effect of the gyroscopic moments of the spinning pinion and gear on the 14-DOF
-  model (Table 6.1 baseline). The propeller-shaft cases (shaft only, gyro and shaft) join this
-  study when the propeller-shaft stage lands.
+  Chapter 6: gyroscopic moments and propeller-shaft flexibility, alone and together, on the
+  Table 6.1 baseline: neither (baseline), gyroscopic moments only, the Craig-Bampton propeller
+  shaft coupled through the universal joint only, and both.
 cases:
   baseline:
     system: {gyroscopic: false}
+    propeller_shaft: {coupled: false}
   gyro_only:
     system: {gyroscopic: true}
+    propeller_shaft: {coupled: false}
+  shaft_only:
+    system: {gyroscopic: false}
+    propeller_shaft: {coupled: true}
+  gyro_and_shaft:
+    system: {gyroscopic: true}
+    propeller_shaft: {coupled: true}

@@ -72,6 +72,11 @@ def read_npz(path: str | Path) -> dict[str, np.ndarray]:
         return {k: data[k] for k in data.files}
 
 
+def read_npz_inputs(paths: dict[str, str]) -> dict[str, dict[str, np.ndarray]]:
+    """Read several NPZ files named by role (e.g. ``shaft_bearing``, ``shaft_cb``)."""
+    return {role: read_npz(path) for role, path in paths.items()}
+
+
 def mesh_table_frame(table: MeshTable) -> pd.DataFrame:
     """The mesh table as a DataFrame with the documented column names."""
     cols = {"roll_angle": table.roll_angle, "pair": table.pair}

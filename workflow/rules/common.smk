@@ -42,15 +42,15 @@ def sections(*keys):
     return select
 
 
-def support_input(wildcards):
-    """The shaft-bearing results when the case's supports come from them."""
-    if case_of(wildcards)["system"]["support_model"] == "shaft_bearing":
-        return {
-            "shaft_bearing": "results/{study}/{case}/bearings/shaft_bearing.npz".format(
-                **wildcards
-            )
-        }
-    return {}
+def substructure_input(wildcards):
+    """Optional inputs of the dynamics: the shaft-bearing supports and the propeller shaft."""
+    case = case_of(wildcards)
+    out = {}
+    if case["system"]["support_model"] == "shaft_bearing":
+        out["shaft_bearing"] = "results/{study}/{case}/bearings/shaft_bearing.npz"
+    if case["propeller_shaft"]["coupled"]:
+        out["shaft_cb"] = "results/{study}/{case}/shafts/shaft_cb.npz"
+    return {k: v.format(**wildcards) for k, v in out.items()}
 
 
 def case_files(pattern):

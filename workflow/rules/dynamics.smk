@@ -1,7 +1,7 @@
 # The mesh model and the 14-DOF geared rotor dynamics of every case.
 
 MESH_KEYS = ("gear_set", "gear_sets", "operating", "layout", "mesh")
-DYNAMICS_KEYS = ("gear_set", "gear_sets", "operating", "system", "dynamics")
+DYNAMICS_KEYS = ("gear_set", "gear_sets", "operating", "system", "dynamics", "propeller_shaft")
 
 
 rule case_params:
@@ -37,7 +37,7 @@ rule mesh_model:
 
 rule dynamics_modes:
     input:
-        unpack(support_input),
+        unpack(substructure_input),
         table=rules.mesh_model.output.table,
     output:
         "results/{study}/{case}/dynamics/modes.csv",
@@ -55,7 +55,7 @@ rule dynamics_modes:
 
 rule dynamics_lti:
     input:
-        unpack(support_input),
+        unpack(substructure_input),
         table=rules.mesh_model.output.table,
     output:
         npz="results/{study}/{case}/dynamics/lti_response.npz",
@@ -74,7 +74,7 @@ rule dynamics_lti:
 
 rule dynamics_nonlinear:
     input:
-        unpack(support_input),
+        unpack(substructure_input),
         table=rules.mesh_model.output.table,
     output:
         npz="results/{study}/{case}/dynamics/nonlinear_response.npz",

@@ -239,7 +239,8 @@ properties:
   propeller_shaft:
     type: object
     additionalProperties: false
-    required: [sections, coupling_stiffness, coupling_lever, cutoff_hz]
+    required: [coupled, sections, coupling_stiffness, coupling_lever, cutoff_hz, far_end_stiffness,
+               element_length, modal_damping_ratio, campbell_speeds_rpm]
     description: propeller shaft (Table 6.2)
     properties:
       sections:
@@ -252,6 +253,11 @@ properties:
       coupling_stiffness: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: "universal-joint radial coupling stiffness K_coup (eq 6.26)", unit: N/m}
       coupling_lever: {type: number, minimum: 0, maximum: 2, description: "distance L from the pinion shaft end to the pinion mass centre (eq 6.26)", unit: m}
       cutoff_hz: {type: number, exclusiveMinimum: 0, maximum: 100000, description: Craig-Bampton cut-off of fixed-interface modes, unit: Hz}
+      coupled: {type: boolean, description: couple the propeller shaft to the pinion through the universal joint, unit: "-"}
+      far_end_stiffness: {type: number, minimum: 0, maximum: 1.0e+12, description: lateral universal-joint spring at the transmission end, unit: N/m}
+      element_length: {type: number, exclusiveMinimum: 0, maximum: 0.2, description: largest shaft element length, unit: m}
+      modal_damping_ratio: {type: number, minimum: 0, exclusiveMaximum: 1, description: damping ratio of the shaft's Craig-Bampton modes, unit: "-"}
+      campbell_speeds_rpm: {type: array, items: {type: number, minimum: 0, maximum: 50000}, minItems: 1, maxItems: 100, description: spin speeds of the Campbell diagram, unit: rpm}
   housing:
     type: object
     additionalProperties: false

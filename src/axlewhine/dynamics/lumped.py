@@ -111,6 +111,9 @@ def critical_damping(stiffness: np.ndarray, mass: np.ndarray, ratio: float) -> n
 class GearedRotor:
     """The 14-DOF model without its mesh spring, plus the mean mesh coupling.
 
+    Substructures (the propeller shaft, the housing) append coordinates after the 14 lumped
+    ones; every matrix and ``h`` then has that larger size.
+
     Attributes
     ----------
     M : ndarray (14, 14)
@@ -155,7 +158,7 @@ class GearedRotor:
     @property
     def static_load(self) -> np.ndarray:
         """Static torques {T_D, 0, ..., 0, -T_L} with T_L balancing T_D through the mesh [N m]."""
-        f = np.zeros(N_DOF)
+        f = np.zeros(len(self.h))
         f[0] = self.driver_torque
         # mesh force F = T_D / lambda_py turns the gear with lambda_gy F = T_D / ratio
         f[13] = -self.driver_torque / self.gear_spin_ratio

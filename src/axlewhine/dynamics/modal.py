@@ -9,9 +9,10 @@ from scipy.linalg import eig, eigh
 
 from .lumped import GEAR, GEAR_SUPPORT, PINION, PINION_SUPPORT, SPIN, GearedRotor
 
-#: The seven strain-energy groups of the ch6 study.
+#: The seven strain-energy groups of the ch6 study, and the substructures (propeller shaft,
+#: housing, and their couplings) when they are attached.
 ENERGY_GROUPS = ("pinion_translational", "gear_translational", "pinion_torsional",
-                 "gear_torsional", "pinion_bending", "gear_bending", "mesh")
+                 "gear_torsional", "pinion_bending", "gear_bending", "mesh", "substructure")
 
 
 @dataclass(frozen=True)
@@ -60,13 +61,14 @@ def strain_energy_split(rotor: GearedRotor, shape: np.ndarray) -> dict[str, floa
 
     Each element's energy 1/2 phi^T K_e phi is split by rows, 1/2 sum_{i in group} phi_i (K_e phi)_i,
     so the groups add up exactly to the total; translational rows of a support go to the
-    translational group, tilt rows to bending, torsional shaft springs to torsional. A rigid-body
-    mode gives NaN fractions.
+    translational group, tilt rows to bending, torsional shaft springs to torsional. What the
+    lumped elements do not hold (an attached shaft or housing) is the substructure group. A
+    rigid-body mode gives NaN fractions.
 
     Parameters
     ----------
     rotor : GearedRotor
-    shape : ndarray (14,)
+    shape : ndarray (n,)
         Real mode shape.
     """
     phi = np.real(shape)
@@ -81,7 +83,9 @@ def strain_energy_split(rotor: GearedRotor, shape: np.ndarray) -> dict[str, floa
         k_t = -k_s[twin, block[SPIN]]
         energy[f"{name}_torsional"] += 0.5 * k_t * float(phi[twin] - phi[block[SPIN]]) ** 2
     energy["mesh"] = 0.5 * rotor.k_mesh * float(rotor.h @ phi) ** 2
-    total = sum(energy.values())
+    lumped = sum(energy.values())
+    total = 0.5 * float(phi @ rotor.K @ phi)
+    energy["substructure"] = total - lumped   # zero for the 14-DOF model alone
     scale = 0.5 * float(np.abs(phi) @ np.abs(rotor.K) @ np.abs(phi))
     if total <= 1e-9 * scale:   # a rigid-body mode stores no strain energy
         return dict.fromkeys(ENERGY_GROUPS, float("nan"))

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
+from ..fem.craig_bampton import CraigBamptonModel
+from ..shafts.coupled import couple_propeller_shaft
 from ..gears.frames import BodyMesh, mesh_vector, to_body_frames
 from ..gears.mesh_table import MeshTable, excitation_from_table, pitch_cone_table
 from ..gears.pitch_cone import PitchConeMesh, pitch_cone_mesh
@@ -12,6 +16,13 @@ from .lumped import Body, GearedRotor, build_rotor, diagonal_support
 
 #: Mesh harmonics carried from the mesh table into the dynamics.
 N_HARMONICS = 8
+#: Optional inputs of the dynamics stage, by the keyword of :func:`rotor` they feed.
+SUBSTRUCTURES = ("shaft_bearing", "shaft_cb")
+
+
+def substructure_inputs(inputs) -> dict[str, str]:
+    """The optional substructure files among a job's named inputs."""
+    return {k: inputs[k] for k in SUBSTRUCTURES if k in inputs.keys()}
 
 
 def gear_set(params: dict) -> dict:
@@ -108,12 +119,42 @@ def support_stiffness(params: dict, shaft_bearing: dict | None) -> dict[str, np.
     return out
 
 
-def rotor(params: dict, table: MeshTable,
-          shaft_bearing: dict | None = None) -> tuple[GearedRotor, MeshExcitation]:
-    """The 14-DOF rotor and its mesh excitation from the case parameters and mesh table.
+def with_propeller_shaft(params: dict, model: GearedRotor, shaft_cb: dict) -> GearedRotor:
+    """Attach the Craig-Bampton propeller shaft through the universal joint (eq 6.42).
+
+    Parameters
+    ----------
+    params : dict
+        Case parameters (``propeller_shaft``, ``system.gyroscopic``).
+    model : GearedRotor
+        The 14-DOF model.
+    shaft_cb : dict
+        Arrays of the shaft stage (``M, K, G, T, boundary_dofs, boundary_labels, n_boundary,
+        modal_frequencies_hz``).
+    """
+    cb = CraigBamptonModel(
+        M=shaft_cb["M"], K=shaft_cb["K"],
+        G=shaft_cb["G"] if params["system"]["gyroscopic"] else np.zeros_like(shaft_cb["G"]),
+        T=shaft_cb["T"], boundary_dofs=shaft_cb["boundary_dofs"],
+        n_boundary=int(shaft_cb["n_boundary"]), modal_frequencies_hz=shaft_cb["modal_frequencies_hz"])
+    ps = params["propeller_shaft"]
+    coupled = couple_propeller_shaft(
+        model.M, model.K_structure, model.C_structure, model.G, cb, ps["coupling_stiffness"],
+        ps["coupling_lever"], shaft_boundary_labels=[str(s) for s in shaft_cb["boundary_labels"]],
+        shaft_modal_damping_ratio=ps["modal_damping_ratio"])
+    h = np.zeros(coupled.M.shape[0])
+    h[:model.h.size] = model.h
+    return replace(model, M=coupled.M, K_structure=coupled.K, C_structure=coupled.C,
+                   G=coupled.G, h=h)
+
+
+def rotor(params: dict, table: MeshTable, shaft_bearing: dict | None = None,
+          shaft_cb: dict | None = None) -> tuple[GearedRotor, MeshExcitation]:
+    """The geared rotor and its mesh excitation from the case parameters and mesh table.
 
     ``shaft_bearing`` holds the shaft-bearing stage's arrays (used when
-    ``system.support_model`` is ``shaft_bearing``).
+    ``system.support_model`` is ``shaft_bearing``); ``shaft_cb`` the propeller-shaft stage's
+    (used when ``propeller_shaft.coupled``).
     """
     supports = support_stiffness(params, shaft_bearing)
     teeth = gear_set(params)["pinion"]["teeth"]
@@ -127,4 +168,8 @@ def rotor(params: dict, table: MeshTable,
                         s["load_inertia"], h_p, h_g, excitation.k_mean, s["mesh_damping_ratio"],
                         s["support_damping_ratio"], spin_speed(params), signed_torque,
                         gyroscopic=s["gyroscopic"])
+    if params["propeller_shaft"]["coupled"]:
+        if shaft_cb is None:
+            raise ValueError("propeller_shaft.coupled is true: the shaft stage's model is needed")
+        model = with_propeller_shaft(params, model, shaft_cb)
     return model, excitation

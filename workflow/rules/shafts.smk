@@ -1,0 +1,18 @@
+# Propeller shaft: rotating Timoshenko FE, Craig-Bampton reduction, Campbell diagram (ch 6).
+
+
+rule shaft_cms:
+    output:
+        npz="results/{study}/{case}/shafts/shaft_cb.npz",
+        campbell="results/{study}/{case}/shafts/campbell.csv",
+        summary="results/{study}/{case}/shafts/shaft_summary.json",
+    params:
+        shaft=lambda w: case_of(w)["propeller_shaft"],
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/{case}/logs/shaft_cms.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/shaft_cms.tsv"
+    script:
+        "../../scripts/shaft_cms.py"

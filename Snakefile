@@ -19,6 +19,7 @@ validate(config, SCHEMA, "config")
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/contact.smk"
 include: "workflow/rules/dynamics.smk"
 include: "workflow/rules/bearings.smk"
 include: "workflow/rules/shafts.smk"

@@ -5,7 +5,7 @@
 
 run:
   # Studies expanded by `rule all`; each names config/studies/<study>.yaml.
-  studies: [ch4_preload, ch5_supports, ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational,
+  studies: [ch2_tooth_contact, ch4_preload, ch5_supports, ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational,
             ch6_shaft_stiffness, ch6_design]
 
 # Gear set driving the system (key of gear_sets).
@@ -104,8 +104,27 @@ layout:
   gear_body_centre_x: 0.03
   gear_bearing_x: [-0.095, 0.125]    # bearing 3, bearing 4
 
+# Hypoid tooth surfaces and tooth contact analysis (open-models.md section 1). The source gives
+# no cutting data: the values below are documented choices.
+tooth_contact:
+  method: face_milled            # gear cutting: face_milled (tapered depth) | face_hobbed (uniform depth)
+  working_depth_factor: 1.7      # chosen: working depth in mean normal modules
+  gear_addendum_fraction: 0.22   # chosen: gear addendum / working depth (Gleason c1 ~ 0.226 for 10x43)
+  cutter_radius: {face_milled: 0.1143, face_hobbed: 0.088}   # chosen: blade radius at the mean point [m]
+  blade_groups: 5                # chosen: face-hobbing cutter starts
+  grid: {lengthwise: 21, profile: 11}   # pinion contact cells
+  roll_angles: 21                # per mesh cycle, endpoint excluded
+  pairs: [-2, -1, 0, 1, 2]       # tooth pairs in reach
+  marking_compound: 6.35e-6      # bearing-pattern film thickness [m] (0.00025 in)
+  # chosen: pinion ease-off delta = c_l xi^2 + c_p eta^2 + c_b xi eta [1/m] (about 14 um at the
+  # toe and heel and 5 um at the tip of gear set A)
+  ease_off: {lengthwise: 0.05, profile: 0.4, bias: 0.0}
+  # assembly errors: Delta E, Delta H (pinion axial), Delta Q (gear axial) [m], Delta Sigma [rad]
+  misalignment: {offset: 0.0, pinion_axial: 0.0, gear_axial: 0.0, shaft_angle: 0.0}
+
 mesh:
-  # Mesh model: pitch_cone (eq 2.1-2.4 with the stiffness and TE below).
+  # Mesh model: pitch_cone (eq 2.1-2.4 with the stiffness and TE below) or unloaded_tca (mesh
+  # point, line of action and unloaded TE from the TCA of tooth_contact; stiffness from below).
   model: pitch_cone
   # chosen: mean mesh stiffness of a passenger-car hypoid set near 350 N m, of the order LTCA
   # gives for gear set A (the source's value is not tabulated).

@@ -11,10 +11,14 @@ from axlewhine.gears.frames import mesh_vector
 log = logging.getLogger("mesh_model")
 
 
-def main(params: dict, table_path: str, summary_path: str) -> None:
-    """Write the mesh table (CSV) and the mesh summary (JSON) of the case's mesh model."""
+def main(params: dict, table_path: str, summary_path: str, contact_path: str | None = None) -> None:
+    """Write the mesh table (CSV) and the mesh summary (JSON) of the case's mesh model.
+
+    ``contact_path`` is the contact stage's mesh table, for the TCA-based mesh models; the
+    summary always reports the pitch-cone mean point beside it for comparison.
+    """
     mesh, body = system.pitch_cone(params)
-    table = system.mesh_table(params)
+    table = system.mesh_table(params, io.read_mesh_table(contact_path) if contact_path else None)
     h_p, h_g = mesh_vector(body.r_pinion, body.l_pinion), mesh_vector(body.r_gear, body.l_gear)
     summary = {
         "model": params["mesh"]["model"],
@@ -34,4 +38,5 @@ def main(params: dict, table_path: str, summary_path: str) -> None:
 
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
-    main(snakemake.params.case, snakemake.output.table, snakemake.output.summary)  # noqa: F821
+    main(snakemake.params.case, snakemake.output.table, snakemake.output.summary,  # noqa: F821
+         snakemake.input.get("contact"))  # noqa: F821

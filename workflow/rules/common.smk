@@ -18,6 +18,7 @@ CASES = {
 wildcard_constraints:
     study="|".join(STUDIES),
     case="[a-z0-9_]+",
+    method="face_milled|face_hobbed",
 
 
 def case_of(wildcards):
@@ -53,6 +54,18 @@ def substructure_input(wildcards):
     return {k: v.format(**wildcards) for k, v in out.items()}
 
 
+def contact_input(wildcards):
+    """The contact stage's mesh table for the TCA-based mesh models."""
+    case = case_of(wildcards)
+    if case["mesh"]["model"] == "unloaded_tca":
+        method = case["tooth_contact"]["method"]
+        return {
+            "contact": f"results/{wildcards.study}/{wildcards.case}/contact/{method}/"
+            "unloaded_mesh_table.csv"
+        }
+    return {}
+
+
 def case_files(pattern):
     """Input function: ``pattern`` (with {study} and {case}) for every case of the study."""
 
@@ -80,6 +93,8 @@ FIGURES = {
         "contact_stress_preload",
     ),
 }
+#: Figures drawn per case (not per study) by the tooth-contact rules.
+CASE_FIGURES = {"contact": ("flanks", "pattern", "unloaded_te")}
 
 
 def figure_outputs(family):
@@ -101,16 +116,27 @@ def figure_outputs(family):
 
 def study_figures(study):
     """PNG paths of a study's figures (PDF and CSV are written beside them)."""
-    return [
-        f"results/{study}/figures/{name}.png"
-        for family in STUDIES[study].figures
-        for name in FIGURES[family]
-    ]
+    paths = []
+    for family in STUDIES[study].figures:
+        if family in CASE_FIGURES:
+            paths += [
+                f"results/{study}/{case}/contact/{params['tooth_contact']['method']}/{name}.png"
+                for case, params in CASES[study].items()
+                for name in CASE_FIGURES[family]
+            ]
+        else:
+            paths += [f"results/{study}/figures/{name}.png" for name in FIGURES[family]]
+    return paths
+
+
+def all_cases(pattern):
+    """``pattern`` (with {study} and {case}) for every case of every study."""
+    return [pattern.format(study=s, case=c) for s, cases in CASES.items() for c in cases]
 
 
 def all_targets():
-    """Every study's figures and every case's parameter record."""
-    targets = []
+    """Every study's figures, every case's parameter record, and the summary table."""
+    targets = ["results/summary.csv"]
     for study, cases in CASES.items():
         targets += [f"results/{study}/{c}/params.json" for c in cases]
         targets += study_figures(study)

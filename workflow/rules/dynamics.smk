@@ -20,6 +20,8 @@ rule case_params:
 
 
 rule mesh_model:
+    input:
+        unpack(contact_input),
     output:
         table="results/{study}/{case}/mesh/mesh_table.csv",
         summary="results/{study}/{case}/mesh/mesh_summary.json",

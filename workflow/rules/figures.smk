@@ -42,3 +42,26 @@ rule bearing_figures:
         "results/{study}/benchmarks/bearing_figures.tsv"
     script:
         "../../scripts/bearing_figures.py"
+
+
+rule summary:
+    input:
+        modes=all_cases("results/{study}/{case}/dynamics/modes.csv"),
+        lti=all_cases("results/{study}/{case}/dynamics/lti_response.csv"),
+        dbf=all_cases("results/{study}/{case}/bearings/dynamic_bearing_forces.csv"),
+    output:
+        report(
+            "results/summary.csv",
+            caption="../report/summary.rst",
+            category="summary",
+        ),
+    params:
+        labels=[(s, c) for s, cases in CASES.items() for c in cases],
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/logs/summary.log",
+    benchmark:
+        "results/benchmarks/summary.tsv"
+    script:
+        "../../scripts/summary.py"

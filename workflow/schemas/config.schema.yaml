@@ -5,7 +5,7 @@ description: >
   this baseline; the merged parameters of every case are validated against this schema too.
 type: object
 additionalProperties: false
-required: [run, gear_set, gear_sets, operating, system, layout, mesh, dynamics, bearings,
+required: [run, gear_set, gear_sets, operating, system, layout, tooth_contact, mesh, dynamics, bearings,
            shaft_bearing, propeller_shaft, housing, acoustics]
 
 $defs:
@@ -161,13 +161,62 @@ properties:
         maxItems: 2
         description: centres of bearings 3 and 4 on the gear axis, either side of the gear
         unit: m
+  tooth_contact:
+    type: object
+    additionalProperties: false
+    required: [method, working_depth_factor, gear_addendum_fraction, cutter_radius, blade_groups,
+               grid, roll_angles, pairs, marking_compound, ease_off, misalignment]
+    description: hypoid tooth surfaces and tooth contact analysis
+    properties:
+      method: {enum: [face_milled, face_hobbed], description: gear cutting method, unit: "-"}
+      working_depth_factor: {type: number, minimum: 1.0, maximum: 2.5, description: working depth in mean normal modules, unit: "-"}
+      gear_addendum_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: gear addendum over working depth, unit: "-"}
+      cutter_radius:
+        type: object
+        additionalProperties: false
+        required: [face_milled, face_hobbed]
+        description: cutter blade radius at the mean point, per method
+        properties:
+          face_milled: {type: number, minimum: 0.02, maximum: 0.5, description: face-milling cutter radius, unit: m}
+          face_hobbed: {type: number, minimum: 0.02, maximum: 0.5, description: face-hobbing cutter radius, unit: m}
+      blade_groups: {type: integer, minimum: 1, maximum: 30, description: face-hobbing blade groups, unit: "-"}
+      grid:
+        type: object
+        additionalProperties: false
+        required: [lengthwise, profile]
+        description: pinion contact-cell grid
+        properties:
+          lengthwise: {type: integer, minimum: 5, maximum: 101, description: cells along the face, unit: "-"}
+          profile: {type: integer, minimum: 5, maximum: 51, description: cells in profile, unit: "-"}
+      roll_angles: {type: integer, minimum: 3, maximum: 256, description: roll angles per mesh cycle, unit: "-"}
+      pairs: {type: array, items: {type: integer, minimum: -5, maximum: 5}, minItems: 1, uniqueItems: true, description: tooth-pair indices in reach, unit: "-"}
+      marking_compound: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4, description: marking-compound film thickness of the bearing pattern, unit: m}
+      ease_off:
+        type: object
+        additionalProperties: false
+        required: [lengthwise, profile, bias]
+        description: "pinion ease-off delta = c_l xi^2 + c_p eta^2 + c_b xi eta"
+        properties:
+          lengthwise: {type: number, minimum: 0, maximum: 10, description: lengthwise crowning c_l, unit: 1/m}
+          profile: {type: number, minimum: 0, maximum: 50, description: profile crowning c_p, unit: 1/m}
+          bias: {type: number, minimum: -10, maximum: 10, description: bias c_b, unit: 1/m}
+      misalignment:
+        type: object
+        additionalProperties: false
+        required: [offset, pinion_axial, gear_axial, shaft_angle]
+        description: assembly errors of the gear pair
+        properties:
+          offset: {type: number, minimum: -1.0e-3, maximum: 1.0e-3, description: "Delta E along +Z_f", unit: m}
+          pinion_axial: {type: number, minimum: -1.0e-3, maximum: 1.0e-3, description: "Delta H along +Y_f", unit: m}
+          gear_axial: {type: number, minimum: -1.0e-3, maximum: 1.0e-3, description: "Delta Q along the gear axis", unit: m}
+          shaft_angle: {type: number, minimum: -0.01, maximum: 0.01, description: "Delta Sigma", unit: rad}
   mesh:
     type: object
     additionalProperties: false
     required: [model, stiffness, te_harmonics, stiffness_harmonics]
     description: mesh model and its excitation
     properties:
-      model: {enum: [pitch_cone], description: "mesh model: pitch_cone (eq 2.1-2.4)", unit: "-"}
+      model: {enum: [pitch_cone, unloaded_tca], description: "mesh model: pitch_cone (eq 2.1-2.4) or unloaded_tca (eq 2.5)", unit: "-"}
       stiffness: {type: number, exclusiveMinimum: 0, maximum: 1.0e+11, description: mean mesh stiffness k_m, unit: N/m}
       te_harmonics:
         type: array

@@ -62,16 +62,32 @@ def configured_excitation(params: dict) -> MeshExcitation:
                           harmonics_from_entries(m["te_harmonics"]))
 
 
-def mesh_table(params: dict) -> MeshTable:
-    """The condensed mesh table of the case's mesh model."""
+def mesh_table(params: dict, contact: MeshTable | None = None) -> MeshTable:
+    """The condensed mesh table of the case's mesh model.
+
+    Parameters
+    ----------
+    params : dict
+        Case parameters.
+    contact : MeshTable, optional
+        The contact stage's table: required for ``unloaded_tca``, whose mesh point, line of
+        action and unloaded TE it carries; the mesh stiffness then comes from config.
+    """
     model = params["mesh"]["model"]
-    if model != "pitch_cone":
-        raise ValueError(f"mesh.model = {model!r}: this stage builds 'pitch_cone' tables; other "
-                         "models come from the contact stage")
-    _, body = pitch_cone(params)
-    h_p = mesh_vector(body.r_pinion, body.l_pinion)
-    force = params["operating"]["torque"] / abs(h_p[4])
-    return pitch_cone_table(body, configured_excitation(params), force)
+    excitation = configured_excitation(params)
+    if model == "pitch_cone":
+        _, body = pitch_cone(params)
+        h_p = mesh_vector(body.r_pinion, body.l_pinion)
+        return pitch_cone_table(body, excitation, params["operating"]["torque"] / abs(h_p[4]))
+    if model == "unloaded_tca":
+        if contact is None:
+            raise ValueError("mesh.model = 'unloaded_tca' needs the unloaded TCA mesh table")
+        t = contact.rows()
+        k = excitation.stiffness(t.roll_angle * excitation.pinion_teeth)
+        h_p = mesh_vector(t.r_pinion.mean(axis=0), t.l_pinion.mean(axis=0))
+        force = params["operating"]["torque"] / abs(h_p[4])
+        return replace(t, k_m=k, e_L=t.eps0 + force / k)
+    raise ValueError(f"mesh.model = {model!r}: expected 'pitch_cone' or 'unloaded_tca'")
 
 
 def body(params: dict, name: str, support: np.ndarray | None = None) -> Body:

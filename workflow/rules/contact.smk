@@ -1,0 +1,55 @@
+# Hypoid tooth surfaces and unloaded tooth contact analysis (ch 2), per cutting method.
+
+CONTACT_KEYS = ("gear_set", "gear_sets", "operating", "layout", "tooth_contact")
+
+
+rule tooth_surfaces:
+    output:
+        pinion_vtu="results/{study}/{case}/contact/{method}/pinion_flank.vtu",
+        gear_vtu="results/{study}/{case}/contact/{method}/gear_flank.vtu",
+        grid="results/{study}/{case}/contact/{method}/flank_grid.csv",
+        figure=report(
+            "results/{study}/{case}/contact/{method}/flanks.png",
+            caption="../report/flanks.rst",
+            category="{study}",
+            subcategory="tooth contact",
+        ),
+    params:
+        case=sections(*CONTACT_KEYS),
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/{case}/logs/tooth_surfaces_{method}.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/tooth_surfaces_{method}.tsv"
+    script:
+        "../../scripts/tooth_surfaces.py"
+
+
+rule unloaded_tca:
+    output:
+        table="results/{study}/{case}/contact/{method}/unloaded_mesh_table.csv",
+        path="results/{study}/{case}/contact/{method}/contact_path.csv",
+        pattern_vtu="results/{study}/{case}/contact/{method}/pattern.vtu",
+        pattern=report(
+            "results/{study}/{case}/contact/{method}/pattern.png",
+            caption="../report/pattern.rst",
+            category="{study}",
+            subcategory="tooth contact",
+        ),
+        te=report(
+            "results/{study}/{case}/contact/{method}/unloaded_te.png",
+            caption="../report/unloaded_te.rst",
+            category="{study}",
+            subcategory="tooth contact",
+        ),
+    params:
+        case=sections(*CONTACT_KEYS),
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/{case}/logs/unloaded_tca_{method}.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/unloaded_tca_{method}.tsv"
+    script:
+        "../../scripts/unloaded_tca.py"

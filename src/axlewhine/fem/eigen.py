@@ -79,11 +79,17 @@ def count_modes_below(K: sp.spmatrix, M: sp.spmatrix, cutoff_hz: float) -> int |
     return count
 
 
+#: Below this size SuperLU's single solves are faster than PARDISO's; above it PARDISO's
+#: nested-dissection fill and factorization time win by far (3-D meshes of 1e5+ DOF).
+PARDISO_MIN_DOFS = 50000
+
+
 def spd_solver(A: sp.spmatrix):
     """Factorize a sparse symmetric positive definite matrix once; return ``solve(b)``.
 
     Uses Intel MKL PARDISO through ``pypardiso`` (symmetric positive definite mode, METIS
-    ordering, multi-threaded) when it is installed, else SuperLU with a symmetric ordering.
+    ordering; threads from MKL_NUM_THREADS) for matrices of PARDISO_MIN_DOFS or more when it is
+    installed, else SuperLU with a symmetric ordering.
 
     Parameters
     ----------
@@ -96,7 +102,7 @@ def spd_solver(A: sp.spmatrix):
         ``solve(b)`` for b of shape (n,) or (n, k).
     """
     t0 = time.perf_counter()
-    pypardiso = _pardiso()
+    pypardiso = _pardiso() if A.shape[0] >= PARDISO_MIN_DOFS else None
     if pypardiso is not None:
         upper = sp.triu(sp.csr_matrix(A), format="csr")
         upper.sort_indices()

@@ -309,7 +309,8 @@ def _junction_curves(g: HousingGeometry) -> list[int]:
     return curves
 
 
-def mesh_housing(g: HousingGeometry, mesh_size: float, *, order: int = 2) -> TetMesh:
+def mesh_housing(g: HousingGeometry, mesh_size: float, *, order: int = 2,
+                 elements_per_circle: int = 12) -> TetMesh:
     """Mesh the housing with 10-node tetrahedra.
 
     Parameters
@@ -320,6 +321,9 @@ def mesh_housing(g: HousingGeometry, mesh_size: float, *, order: int = 2) -> Tet
         Target element size (m), > 0.
     order : int, optional
         Element order; 2 (10-node tetrahedra) is what the FE solver takes.
+    elements_per_circle : int, optional
+        Curvature-based refinement: elements per full circle on curved faces (fewer for quick
+        tests).
 
     Returns
     -------
@@ -333,7 +337,7 @@ def mesh_housing(g: HousingGeometry, mesh_size: float, *, order: int = 2) -> Tet
         build_housing_cad(g)
         gmsh.option.setNumber("Mesh.MeshSizeMax", mesh_size)
         gmsh.option.setNumber("Mesh.MeshSizeMin", 0.25 * mesh_size)
-        gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", 12)
+        gmsh.option.setNumber("Mesh.MeshSizeFromCurvature", elements_per_circle)
         # straight-sided quadratic tets: always valid on thin curved walls, affine (fast) in
         # scikit-fem; the chordal error at h = 8 mm on R = 0.2 m is h^2 / 8R = 40 um
         gmsh.option.setNumber("Mesh.SecondOrderLinear", 1)

@@ -1,0 +1,242 @@
+"""Harmonic forced response of the housing FE model: modal superposition and a direct check.
+
+With mass-normalized modes phi_k (omega_k) of the constrained model and modal damping ratios
+zeta_k, the displacement under loads F(omega) e^{i omega t} is
+
+    u(omega) = sum_k phi_k phi_k^T F / (omega_k^2 - omega^2 + 2 i zeta_k omega_k omega)
+               + R F,
+
+where R = K^-1 - sum_k phi_k phi_k^T / omega_k^2 is the residual (static) flexibility of the
+modes left out (mode-acceleration correction), evaluated only for the loaded DOFs. Keeping modes
+well above the band plus R makes the truncation error small; :func:`direct_response` solves
+(K - omega^2 M + i omega C) u = F for the check. Velocity is i omega u, acceleration -omega^2 u.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from tqdm import tqdm
+
+from axlewhine.fem.eigen import Modes
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class ModalTransfer:
+    """Modal model restricted to the loaded (input) DOFs, ready for many frequencies.
+
+    Attributes
+    ----------
+    frequencies_hz : ndarray, shape (n_modes,)
+        Natural frequencies (Hz).
+    damping_ratio : ndarray, shape (n_modes,)
+        Modal damping ratios (-).
+    input_shapes : ndarray, shape (n_inputs, n_modes)
+        Mass-normalized mode shapes at the input DOFs (1/sqrt(kg)).
+    residual : ndarray or None, shape (n_dofs, n_inputs)
+        Residual flexibility of the omitted modes for unit loads at the inputs (m/N), or None.
+    """
+
+    frequencies_hz: np.ndarray
+    damping_ratio: np.ndarray
+    input_shapes: np.ndarray
+    residual: np.ndarray | None
+
+
+def modal_transfer(
+    modes: Modes,
+    input_dofs: np.ndarray,
+    damping_ratio: float | np.ndarray,
+    *,
+    K: sp.spmatrix | None = None,
+    solve=None,
+) -> ModalTransfer:
+    """Set up modal superposition for loads at ``input_dofs``.
+
+    Parameters
+    ----------
+    modes : Modes
+        Mass-normalized modes of the constrained model (K, M).
+    input_dofs : ndarray of int, shape (n_inputs,)
+        DOFs where loads act (e.g. the master DOFs of the bearing couplings).
+    damping_ratio : float or ndarray, shape (n_modes,)
+        Modal damping ratio(s) (-), >= 0.
+    K : sparse matrix, optional
+        Stiffness (N/m); given, the residual flexibility of the omitted modes is included.
+    solve : callable, optional
+        ``solve(b)`` applying K^-1 (e.g. :func:`axlewhine.fem.eigen.spd_solver`); built from K
+        when omitted.
+
+    Returns
+    -------
+    ModalTransfer
+    """
+    zeta = np.broadcast_to(np.asarray(damping_ratio, dtype=float),
+                           modes.frequencies_hz.shape).copy()
+    if np.any(zeta < 0):
+        raise ValueError(f"damping_ratio: expected >= 0, got min {zeta.min()}")
+    inputs = np.asarray(input_dofs, dtype=np.int64)
+    phi_in = modes.shapes[inputs]
+    residual = None
+    if K is not None:
+        if np.any(modes.frequencies_hz <= 0):
+            raise ValueError("modes: the residual flexibility needs a constrained model "
+                             "(no rigid-body modes)")
+        if solve is None:
+            from axlewhine.fem.eigen import spd_solver
+
+            solve = spd_solver(K)
+        unit = np.zeros((K.shape[0], inputs.size))
+        unit[inputs, np.arange(inputs.size)] = 1.0
+        static = solve(unit).reshape(unit.shape)
+        residual = static - modes.shapes @ (phi_in.T / modes.omega_squared[:, None])
+    return ModalTransfer(frequencies_hz=modes.frequencies_hz, damping_ratio=zeta,
+                         input_shapes=phi_in, residual=residual)
+
+
+def modal_coordinates(transfer: ModalTransfer, frequencies_hz: np.ndarray,
+                      forces: np.ndarray) -> np.ndarray:
+    """Complex modal amplitudes eta_k(omega) for input loads.
+
+    Parameters
+    ----------
+    transfer : ModalTransfer
+    frequencies_hz : ndarray, shape (n_freq,)
+        Excitation frequencies (Hz).
+    forces : ndarray, shape (n_freq, n_inputs)
+        Complex load amplitudes at the input DOFs (N, or N m for moments).
+
+    Returns
+    -------
+    ndarray, shape (n_freq, n_modes)
+    """
+    omega = 2.0 * np.pi * np.asarray(frequencies_hz, dtype=float)[:, None]
+    wk = 2.0 * np.pi * transfer.frequencies_hz[None, :]
+    forces = np.asarray(forces)
+    if forces.shape != (omega.shape[0], transfer.input_shapes.shape[0]):
+        raise ValueError(f"forces: expected shape ({omega.shape[0]}, "
+                         f"{transfer.input_shapes.shape[0]}), got {forces.shape}")
+    modal_force = forces @ transfer.input_shapes
+    return modal_force / (wk**2 - omega**2 + 2j * transfer.damping_ratio * wk * omega)
+
+
+def modal_response(
+    transfer: ModalTransfer,
+    frequencies_hz: np.ndarray,
+    forces: np.ndarray,
+    output_shapes: np.ndarray,
+    output_residual: np.ndarray | None = None,
+) -> np.ndarray:
+    """Displacements at chosen outputs by modal superposition (plus residual flexibility).
+
+    Parameters
+    ----------
+    transfer : ModalTransfer
+    frequencies_hz : ndarray, shape (n_freq,)
+        Excitation frequencies (Hz).
+    forces : ndarray, shape (n_freq, n_inputs)
+        Complex load amplitudes (N).
+    output_shapes : ndarray, shape (n_out, n_modes)
+        Any linear output of the mode shapes, e.g. ``shapes[dofs]`` or an interpolation to the
+        BEM skin dotted with its normals.
+    output_residual : ndarray, shape (n_out, n_inputs), optional
+        The same linear output of ``transfer.residual``; omitted, no residual correction.
+
+    Returns
+    -------
+    ndarray, shape (n_freq, n_out)
+        Complex displacement amplitudes (m).
+    """
+    eta = modal_coordinates(transfer, frequencies_hz, forces)
+    u = eta @ np.asarray(output_shapes).T
+    if output_residual is not None:
+        u = u + np.asarray(forces) @ np.asarray(output_residual).T
+    return u
+
+
+def direct_response(
+    K: sp.spmatrix,
+    M: sp.spmatrix,
+    frequencies_hz: np.ndarray,
+    forces: np.ndarray,
+    C: sp.spmatrix | None = None,
+    *,
+    rtol: float = 1e-10,
+) -> np.ndarray:
+    """Full-model harmonic solution (K - omega^2 M + i omega C) u = F at each frequency.
+
+    The real matrix K - omega^2 M is factorized (SuperLU); without damping that is the direct
+    solution, with damping it preconditions GMRES on the complex system to ``rtol`` (a few
+    iterations for light damping; SuperLU's complex factorization is an order of magnitude
+    slower than the real one). Meant for checks on moderate models.
+
+    Parameters
+    ----------
+    K, M : sparse matrices, (n, n)
+        Stiffness (N/m) and mass (kg), constraints applied.
+    frequencies_hz : ndarray, shape (n_freq,)
+        Frequencies (Hz), away from undamped resonances.
+    forces : ndarray, shape (n_freq, n)
+        Complex nodal loads (N).
+    C : sparse matrix, optional
+        Viscous damping (N s/m).
+    rtol : float, optional
+        Relative residual tolerance of GMRES.
+
+    Returns
+    -------
+    ndarray, shape (n_freq, n)
+        Complex displacements (m).
+    """
+    K, M = sp.csr_matrix(K), sp.csr_matrix(M)
+    C = None if C is None else sp.csr_matrix(C)
+    out = np.empty((len(frequencies_hz), K.shape[0]), dtype=complex)
+    for i, f in enumerate(tqdm(frequencies_hz, desc="direct harmonic solve", leave=False)):
+        w = 2.0 * np.pi * f
+        A = K - w**2 * M
+        lu = spla.splu(A.tocsc(), permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True})
+
+        def real_solve(b, lu=lu):
+            b = np.asarray(b, dtype=complex)
+            return lu.solve(b.real) + 1j * lu.solve(b.imag)
+
+        rhs = np.asarray(forces[i], dtype=complex)
+        if C is None:
+            out[i] = real_solve(rhs)
+            continue
+        n = K.shape[0]
+        op = spla.LinearOperator((n, n), matvec=lambda x, A=A, w=w: A @ x + 1j * w * (C @ x),
+                                 dtype=complex)
+        prec = spla.LinearOperator((n, n), matvec=real_solve, dtype=complex)
+        x, info = spla.gmres(op, rhs, M=prec, rtol=rtol, atol=0.0, restart=60, maxiter=20)
+        if info != 0:
+            raise RuntimeError(f"direct_response: GMRES did not reach rtol={rtol} at {f} Hz "
+                               f"(info={info}); a frequency too close to a resonance?")
+        out[i] = x
+    return out
+
+
+def rayleigh_damping_ratios(frequencies_hz: np.ndarray, alpha: float, beta: float) -> np.ndarray:
+    """Modal damping ratios of C = alpha M + beta K: zeta = alpha / (2 w) + beta w / 2.
+
+    Parameters
+    ----------
+    frequencies_hz : ndarray
+        Natural frequencies (Hz).
+    alpha : float
+        Mass-proportional coefficient (1/s).
+    beta : float
+        Stiffness-proportional coefficient (s).
+
+    Returns
+    -------
+    ndarray
+    """
+    w = 2.0 * np.pi * np.asarray(frequencies_hz, dtype=float)
+    return alpha / (2.0 * w) + beta * w / 2.0

@@ -1,0 +1,160 @@
+"""Housing FE model with rigid bearing couplings: assembly, normal modes, Craig-Bampton, output
+operators (nodal displacements, skin normal displacement) and VTU export for ParaView.
+
+Reduced coordinates q (see :mod:`axlewhine.housing.rigid_coupling`): the free FE DOFs outside
+the seats, then 6 DOF (u_x, u_y, u_z, theta_x, theta_y, theta_z, fixed frame) per bearing-sleeve
+centre, bearings 1-4 in order. The fixed interface (tube ends) is removed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import meshio
+import numpy as np
+import scipy.sparse as sp
+
+from axlewhine.fem.craig_bampton import CraigBamptonModel, craig_bampton
+from axlewhine.fem.eigen import Modes, modes_to_cutoff
+from axlewhine.fem.elasticity import TetMesh, assemble_elasticity
+from axlewhine.housing.geometry import SEAT_NAMES
+from axlewhine.housing.rigid_coupling import RigidCouplings, rigid_couplings
+from axlewhine.housing.skin import boundary_triangles, surface_interpolation
+
+
+@dataclass(frozen=True, eq=False)
+class HousingModel:
+    """Constrained, coupled housing FE model.
+
+    Attributes
+    ----------
+    mesh : TetMesh
+        The quadratic tetrahedral mesh with its groups (m).
+    point_dofs : ndarray of int, shape (n_points, 3)
+        Full FE DOFs of each mesh point.
+    couplings : RigidCouplings
+        Transformation u_full = T q (fixed interface removed, seats tied to the sleeve centres).
+    K, M : scipy.sparse.csr_matrix
+        Reduced stiffness (N/m, N m/rad) and mass (kg, kg m^2) in the coordinates q.
+    """
+
+    mesh: TetMesh
+    point_dofs: np.ndarray
+    couplings: RigidCouplings
+    K: sp.csr_matrix
+    M: sp.csr_matrix
+
+    @property
+    def master_dofs(self) -> np.ndarray:
+        """Reduced-coordinate indices of the 6 DOF of each bearing-sleeve centre, (4, 6)."""
+        return self.couplings.master_dofs
+
+    def point_operator(self, points: np.ndarray) -> sp.csr_matrix:
+        """Sparse map from q to the (x, y, z) displacements of mesh points, (3 n, n_q), rows
+        ordered point by point."""
+        return self.couplings.T[self.point_dofs[np.asarray(points)].ravel()]
+
+    def point_displacements(self, q: np.ndarray) -> np.ndarray:
+        """Displacements (m) of all mesh points for reduced coordinates q, shape (n_points, 3)
+        (or (n_points, 3, k) for q of shape (n_q, k))."""
+        u = self.couplings.T @ q
+        return u[self.point_dofs]
+
+
+def housing_model(
+    mesh: TetMesh,
+    youngs_modulus: float,
+    poisson_ratio: float,
+    density: float,
+    sleeve_centres: np.ndarray,
+) -> HousingModel:
+    """Assemble the housing, fix its tube ends and tie each seat to its sleeve centre.
+
+    Parameters
+    ----------
+    mesh : TetMesh
+        Housing mesh with groups ``fixed`` and ``seat_1`` ... ``seat_4``.
+    youngs_modulus : float
+        Young's modulus (Pa).
+    poisson_ratio : float
+        Poisson ratio (-).
+    density : float
+        Density (kg/m^3).
+    sleeve_centres : ndarray, shape (4, 3)
+        Bearing-sleeve centres of bearings 1-4 (m).
+
+    Returns
+    -------
+    HousingModel
+    """
+    for name in ("fixed",) + SEAT_NAMES:
+        if name not in mesh.groups:
+            raise ValueError(f"mesh.groups: expected a group {name!r}, got {sorted(mesh.groups)}")
+    fe = assemble_elasticity(mesh.points, mesh.tetra10, youngs_modulus, poisson_ratio, density)
+    fixed = fe.point_dofs[mesh.groups["fixed"]].ravel()
+    rc = rigid_couplings(mesh.points, fe.point_dofs, [mesh.groups[s] for s in SEAT_NAMES],
+                         sleeve_centres, fixed)
+    return HousingModel(mesh=mesh, point_dofs=fe.point_dofs, couplings=rc, K=rc.reduce(fe.K),
+                        M=rc.reduce(fe.M))
+
+
+def housing_modes(model: HousingModel, cutoff_hz: float) -> Modes:
+    """Normal modes of the coupled housing (sleeve centres free) up to ``cutoff_hz`` (Hz)."""
+    return modes_to_cutoff(model.K, model.M, cutoff_hz=cutoff_hz)
+
+
+def housing_craig_bampton(model: HousingModel, cutoff_hz: float) -> CraigBamptonModel:
+    """Craig-Bampton model with the 4 x 6 sleeve-centre DOFs as boundary, fixed-interface modes
+    to ``cutoff_hz`` (Hz); reduced coordinates [bearing 1 (6), ..., bearing 4 (6), modes]."""
+    return craig_bampton(model.M, model.K, model.master_dofs.ravel(), cutoff_hz=cutoff_hz)
+
+
+def skin_normal_operator(model: HousingModel, target_points: np.ndarray,
+                         target_normals: np.ndarray) -> sp.csr_matrix:
+    """Sparse map from q to the normal displacement at points on the outer skin.
+
+    The FE skin displacement is interpolated linearly (corner nodes of the FE skin triangles)
+    to each target point and dotted with the target's outward normal; use the BEM vertices with
+    vertex normals for P1 data, or triangle centroids with triangle normals for DP0.
+
+    Parameters
+    ----------
+    model : HousingModel
+    target_points : ndarray, shape (n, 3)
+        Points on the skin (m).
+    target_normals : ndarray, shape (n, 3)
+        Unit outward normals there.
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix, shape (n, n_q)
+        Normal displacement (m) per unit q.
+    """
+    skin = model.mesh.groups["skin"]
+    tris = boundary_triangles(model.mesh.tetra10, skin)
+    P = surface_interpolation(model.mesh.points, tris, target_points)
+    normals = np.asarray(target_normals, dtype=float)
+    T = model.couplings.T
+    return sum(sp.diags(normals[:, c]) @ P @ T[model.point_dofs[:, c]] for c in range(3)).tocsr()
+
+
+def write_vtu(path: str | Path, mesh: TetMesh, point_fields: dict[str, np.ndarray]) -> None:
+    """Write the housing mesh with point fields (e.g. mode shapes, operating deflection shapes
+    as real and imaginary parts) to a VTU file for ParaView, atomically.
+
+    Parameters
+    ----------
+    path : str or Path
+        Output ``.vtu`` file.
+    mesh : TetMesh
+        Mesh (m).
+    point_fields : dict of str to ndarray, each (n_points,) or (n_points, 3)
+        Real fields at the mesh points.
+    """
+    path = Path(path)
+    tmp = path.with_name(path.stem + ".tmp.vtu")
+    out = meshio.Mesh(mesh.points, [("tetra10", mesh.tetra10)],
+                      point_data={k: np.asarray(v, dtype=float) for k, v in point_fields.items()})
+    out.write(tmp)
+    tmp.replace(path)

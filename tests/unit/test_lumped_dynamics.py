@@ -194,3 +194,11 @@ def test_bad_rotor_input_rejected(kwargs, match):
 def test_negative_support_stiffness_rejected():
     with pytest.raises(ValueError, match="positive definite"):
         Body(24.71, 0.0585, 0.496, diagonal_support(-8.8e9, 1.0e9, 3.1e7), 1.2e4)
+
+
+def test_gyroscopic_modes_pair_with_undamped_modes_at_rest():
+    """At zero speed the state-space modes are the undamped modes, one each, rigid one included."""
+    r = table_6_1_rotor()
+    gyro = gyroscopic_modes(r, speed=0.0).frequencies_hz
+    np.testing.assert_allclose(gyro, undamped_modes(r).frequencies_hz, rtol=1e-7, atol=1e-6)
+    assert len(gyro) == 14

@@ -40,20 +40,21 @@ def undamped_modes(rotor: GearedRotor) -> Modes:
 def gyroscopic_modes(rotor: GearedRotor, speed: float | None = None) -> Modes:
     """Undamped gyroscopic modes at pinion speed ``speed`` [rad/s] (default the rotor's).
 
-    State-space eigenproblem of M x'' + Omega G x' + K x = 0; returns the eigenvalues with
-    non-negative imaginary part (one per mode, frequencies |Im s| / 2 pi) and the
-    displacement part of their eigenvectors.
+    State-space eigenproblem of M x'' + Omega G x' + K x = 0; returns one eigenvalue per mode
+    (positive imaginary part; one of the double zero of each free rotation), frequencies
+    |Im s| / 2 pi, and the displacement part of their eigenvectors.
     """
     omega = rotor.spin_speed if speed is None else speed
     n = rotor.M.shape[0]
     a = np.block([[np.zeros((n, n)), np.eye(n)],
                   [-np.linalg.solve(rotor.M, rotor.K), -np.linalg.solve(rotor.M, omega * rotor.G)]])
     s, v = eig(a)
-    keep = s.imag >= -1e-9 * max(1.0, np.abs(s).max())
-    s, v = s[keep], v[:n, keep]
-    order = np.argsort(np.abs(s.imag))
-    freqs = np.abs(s.imag[order]) / (2 * np.pi)
-    return Modes(freqs[:n], v[:, order][:, :n])
+    tol = 1e-9 * max(1.0, np.abs(s).max())
+    # a free rotation gives a double zero eigenvalue: one mode; oscillatory modes a conjugate pair
+    rigid = np.flatnonzero(np.abs(s) <= tol)[: int(np.sum(np.abs(s) <= tol)) // 2]
+    keep = np.r_[rigid, np.flatnonzero((s.imag > tol) & (np.abs(s) > tol))]
+    order = keep[np.argsort(np.abs(s.imag[keep]))]
+    return Modes(np.abs(s.imag[order]) / (2 * np.pi), v[:n, order])
 
 
 def strain_energy_split(rotor: GearedRotor, shape: np.ndarray) -> dict[str, float]:

@@ -2,6 +2,7 @@ description: >
   Chapter 6: gyroscopic moments and propeller-shaft flexibility, alone and together, on the
   Table 6.1 baseline: neither (baseline), gyroscopic moments only, the Craig-Bampton propeller
   shaft coupled through the universal joint only, and both.
+figures: [dynamics, shaft]
 cases:
   baseline:
     system: {gyroscopic: false}

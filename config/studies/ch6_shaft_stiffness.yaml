@@ -5,6 +5,7 @@ description: >
 common:
   system: {gyroscopic: true}
   propeller_shaft: {coupled: true}
+figures: [dynamics, shaft]
 cases:
   reduced:
     propeller_shaft:

@@ -87,6 +87,7 @@ FIGURES = {
         "bearing_forces",
         "nonlinear_dmf",
     ),
+    "shaft": ("campbell",),
     "bearings": (
         "bearing_stiffness_preload",
         "bearing_stiffness_time",

@@ -44,6 +44,23 @@ rule bearing_figures:
         "../../scripts/bearing_figures.py"
 
 
+rule shaft_figures:
+    input:
+        campbell=case_files("results/{study}/{case}/shafts/campbell.csv"),
+    output:
+        **figure_outputs("shaft"),
+    params:
+        cases=lambda w: list(CASES[w.study]),
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/logs/shaft_figures.log",
+    benchmark:
+        "results/{study}/benchmarks/shaft_figures.tsv"
+    script:
+        "../../scripts/shaft_figures.py"
+
+
 rule summary:
     input:
         modes=all_cases("results/{study}/{case}/dynamics/modes.csv"),

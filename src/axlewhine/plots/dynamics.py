@@ -155,3 +155,26 @@ def bearing_forces(dbf: dict[str, pd.DataFrame], path: str) -> None:
         ax.set_xlabel("mesh frequency [Hz]")
     axes[0, 0].legend(fontsize=5)
     save(fig, path, pd.DataFrame({"mesh_frequency_hz": f, **rows}))
+
+
+def campbell(tables: dict[str, pd.DataFrame], path: str) -> None:
+    """Campbell diagram of the propeller shaft on its joints: whirl frequencies vs spin speed."""
+    fig, axes = figure(width=6.5, height=3.6)
+    ax = axes[0, 0]
+    rows = []
+    for i, (case, t) in enumerate(tables.items()):
+        for mode, g in t.groupby("mode"):
+            ax.plot(g["speed_rpm"], g["frequency_hz"], "-", color=f"C{i}", lw=0.8,
+                    label=case if mode == 1 else None)
+            fwd = g[g["whirl"] == "forward"]
+            ax.plot(fwd["speed_rpm"], fwd["frequency_hz"], "^", color=f"C{i}", ms=3)
+            bwd = g[g["whirl"] == "backward"]
+            ax.plot(bwd["speed_rpm"], bwd["frequency_hz"], "v", color=f"C{i}", ms=3)
+        rows.append(t.assign(case=case))
+    speeds = pd.concat(rows)["speed_rpm"]
+    ax.plot(speeds, speeds / 60.0, "k--", lw=0.8, label="1x spin")
+    ax.set_xlabel("pinion (shaft) speed [rpm]")
+    ax.set_ylabel("whirl frequency [Hz]")
+    ax.set_title("Propeller shaft Campbell diagram (^ forward, v backward whirl)")
+    ax.legend(fontsize=6)
+    save(fig, path, pd.concat(rows))

@@ -121,3 +121,20 @@ def test_bad_layout_names_key():
         replace(GEOMETRY, pinion_bearing_y=(0.18, 0.335)).validate()
     with pytest.raises(ValueError, match="wall_thickness"):
         replace(GEOMETRY, wall_thickness=-0.001).validate()
+
+
+def test_geometry_from_project_config_matches_test_geometry():
+    from pathlib import Path
+
+    import yaml
+
+    from axlewhine.housing.geometry import geometry_from_config
+
+    root = Path(__file__).resolve().parents[2]
+    config = yaml.safe_load((root / "config" / "config.yaml").read_text())
+    g = geometry_from_config(config)
+    g.validate()
+    assert g.pinion_seat_radius == pytest.approx((0.055, 0.040))
+    assert g.gear_seat_radius == pytest.approx(0.0725)
+    assert g.offset == pytest.approx(0.0318)
+    assert g.bowl_inner_radius == GEOMETRY.bowl_inner_radius

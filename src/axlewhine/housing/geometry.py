@@ -54,6 +54,9 @@ class HousingGeometry:
         x of the gear bearing centres 3 and 4 on the gear axis (m).
     gear_seat_radius, gear_seat_width : float
         Gear bearing seat bore radius and width (m).
+    end_wall_thickness : float
+        Thickness of the flat bowl end walls that carry the gear bearing bosses (m); thicker than
+        the shell as the ribbed end walls of real carriers are.
     fillet_radius : float
         Fillet of the outer nose-to-bowl junction (m); 0 for a sharp edge.
     seat_relief : float
@@ -81,6 +84,7 @@ class HousingGeometry:
     gear_bearing_x: tuple[float, float]
     gear_seat_radius: float
     gear_seat_width: float
+    end_wall_thickness: float = 0.02
     fillet_radius: float = 0.01
     seat_relief: float = 0.002
     shoulder_depth: float = 0.006
@@ -123,7 +127,7 @@ class HousingGeometry:
         """Raise ValueError when the dimensions cannot form the housing."""
         for name in ("bowl_inner_radius", "bowl_length", "wall_thickness", "nose_outer_radius",
                      "nose_length", "tube_outer_radius", "tube_length", "gear_seat_radius",
-                     "gear_seat_width", "seat_relief", "shoulder_depth", "boss_thickness",
+                     "gear_seat_width", "end_wall_thickness", "seat_relief", "shoulder_depth", "boss_thickness",
                      "flange_thickness"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"housing.{name}: expected > 0 m, got {getattr(self, name)}")
@@ -206,7 +210,8 @@ def build_housing_cad(g: HousingGeometry) -> dict[str, list[int]]:
     y_end = g.nose_end_y
     (y1, y2), (w1, w2), (r1, r2) = g.pinion_bearing_y, g.pinion_seat_width, g.pinion_seat_radius
 
-    bowl = _cyl_x(x_lo - t, x_hi + t, r_out, zg)
+    te = g.end_wall_thickness
+    bowl = _cyl_x(x_lo - te, x_hi + te, r_out, zg)
     nose = _cyl_y(0.0, y_end - g.flange_thickness, g.nose_outer_radius)
     outer, _ = occ.fuse([bowl], [nose])
     if g.fillet_radius > 0:
@@ -349,3 +354,38 @@ def mesh_housing(g: HousingGeometry, mesh_size: float, *, order: int = 2,
     skin = tet.groups["skin"]
     nearest = skin[np.argmin(np.linalg.norm(tet.points[skin] - g.nose_point, axis=1))]
     return TetMesh(tet.points, tet.tetra10, {**tet.groups, "pinion_nose": np.array([nearest])})
+
+
+def geometry_from_config(config: dict) -> HousingGeometry:
+    """Housing dimensions from the project configuration (plain dict of the YAML).
+
+    Uses ``housing`` (sizes, fillet), ``layout`` (bearing positions), ``bearings`` (outer-raceway
+    diameters and widths for the seats) and the offset of the active gear set.
+
+    Parameters
+    ----------
+    config : dict
+        Merged configuration (SI units).
+
+    Returns
+    -------
+    HousingGeometry
+    """
+    h, lay, b = config["housing"], config["layout"], config["bearings"]
+    optional = {k: h[k] for k in ("end_wall_thickness", "fillet_radius", "seat_relief", "shoulder_depth",
+                                  "boss_thickness", "flange_radius", "flange_thickness") if k in h}
+    return HousingGeometry(
+        offset=config["gear_sets"][config["gear_set"]]["offset"],
+        bowl_inner_radius=h["bowl_inner_radius"], bowl_length=h["bowl_length"],
+        bowl_centre_x=h["bowl_centre_x"], wall_thickness=h["wall_thickness"],
+        nose_outer_radius=h["nose_outer_radius"], nose_length=h["nose_length"],
+        tube_outer_radius=h["tube_outer_radius"], tube_length=h["tube_length"],
+        pinion_bearing_y=tuple(lay["pinion_bearing_y"]),
+        pinion_seat_radius=(0.5 * b["pinion_head"]["outer_raceway_diameter"],
+                            0.5 * b["pinion_tail"]["outer_raceway_diameter"]),
+        pinion_seat_width=(b["pinion_head"]["width"], b["pinion_tail"]["width"]),
+        gear_bearing_x=tuple(lay["gear_bearing_x"]),
+        gear_seat_radius=0.5 * b["gear"]["outer_raceway_diameter"],
+        gear_seat_width=b["gear"]["width"],
+        **optional,
+    )

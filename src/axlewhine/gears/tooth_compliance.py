@@ -139,13 +139,13 @@ def _patch_halfspace(arc, face, ds, dw, modulus, n_gauss: int = 6) -> np.ndarray
     return 0.5 * (out + out.T)
 
 
-def _flank_tables(section: ToothSection) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _flank_tables(section: ToothSection) -> tuple[np.ndarray, np.ndarray]:
     pts = section.outline[section.flank]
     radius = np.hypot(pts[:, 0], pts[:, 1])
     if np.any(np.diff(radius) <= 0.0):
         raise ValueError("section.flank: expected flank points with strictly increasing radius")
     arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
-    return pts, radius, arc
+    return radius, arc
 
 
 def cache_key(section: ToothSection, n_arc: int, n_face: int, radius_range, youngs: float,
@@ -257,7 +257,7 @@ def tooth_compliance(
                       ("youngs_modulus", youngs_modulus), ("face_width", section.face_width)):
         if not np.isfinite(val) or val <= 0.0:
             raise ValueError(f"{name} = {val!r}: expected a finite positive number")
-    pts, table_radius, table_arc = _flank_tables(section)
+    table_radius, table_arc = _flank_tables(section)
     lo, hi = radius_range
     tol = 1e-9 * table_radius[-1]
     if not table_radius[0] - tol <= lo < hi <= table_radius[-1] + tol:

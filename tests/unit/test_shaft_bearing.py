@@ -178,3 +178,16 @@ def test_bad_input_is_reported():
         solve_shaft_bearing(sb, np.zeros(5))
     with pytest.raises(ValueError, match="on the shaft"):
         layout_model(lay, "rigid_ring", 0.0, 1.1e11, 0.28, 1.0)
+
+
+@pytest.mark.parametrize("body", ["pinion", "gear"])
+def test_distributed_support_force_sums_to_the_support_force(body):
+    """Any lumped support force (e.g. the Table 6.1 reaction) spread over the real bearings
+    by B_k K_SB^-1 F has F as its resultant about the body centre."""
+    from axlewhine.bearings.bearing_forces import distribute_support_force
+    sb, sol, _, _ = _solve(body)
+    rng = np.random.default_rng(5)
+    f = rng.normal(size=(3, 5)) * np.array([1e3, 1e3, 1e3, 50.0, 50.0]) * (1 - 0.5j)
+    forces = distribute_support_force(sol.force_maps, sol.support_stiffness, f)
+    resultant = resultant_about_centre(sb, np.moveaxis(forces, 0, -1))
+    assert np.abs(resultant - f.T).max() <= 1e-9 * np.abs(f).max()

@@ -1,0 +1,57 @@
+"""The condensed mesh table: pitch-cone table, harmonics round trip, CSV round trip, TCA branch."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from axlewhine import io
+from axlewhine.config import load_yaml, merge
+from axlewhine.dynamics import system
+from axlewhine.dynamics.excitation import MeshExcitation
+from axlewhine.gears.frames import mesh_vector
+from axlewhine.gears.mesh_table import excitation_from_table, pitch_cone_table
+
+ROOT = Path(__file__).resolve().parents[2]
+BASE = load_yaml(ROOT / "config/config.yaml")
+
+
+def test_harmonics_survive_the_table_round_trip(tmp_path):
+    _, body = system.pitch_cone(BASE)
+    exc = MeshExcitation(10, 2e8, np.array([0.1 * np.exp(0.3j), 0.02]),
+                         np.array([1e-6 * np.exp(-0.5j), 0.3e-6, 0.1e-6]))
+    table = pitch_cone_table(body, exc, 1.1e4, n_samples=64)
+    path = tmp_path / "t.csv"
+    io.write_mesh_table(path, table)
+    h_p, h_g, back = excitation_from_table(io.read_mesh_table(path), 10, 8)
+    assert back.k_mean == pytest.approx(2e8, rel=1e-9)
+    np.testing.assert_allclose(back.stiffness_harmonics[:2], exc.stiffness_harmonics, atol=1e-9)
+    np.testing.assert_allclose(back.te_harmonics[:3], exc.te_harmonics, atol=1e-15)
+    np.testing.assert_allclose(back.te_harmonics[3:], 0.0, atol=1e-15)
+    np.testing.assert_allclose(h_p, mesh_vector(body.r_pinion, body.l_pinion), atol=1e-12)
+    # loaded TE follows eq 2.10: k_m = F / (e_L - eps0)
+    np.testing.assert_allclose(1.1e4 / (table.e_L - table.eps0), table.k_m, rtol=1e-12)
+
+
+def test_unloaded_tca_model_takes_geometry_and_te_from_the_contact_table():
+    params = merge(BASE, {"mesh": {"model": "unloaded_tca"}}, "test")
+    _, body = system.pitch_cone(params)
+    exc = MeshExcitation(10, 1.0, np.zeros(0), np.array([2e-6]))
+    contact = pitch_cone_table(body, exc, 1.0, n_samples=21)
+    contact = type(contact)(**{**contact.__dict__, "k_m": np.full(21, np.nan),
+                               "e_L": np.full(21, np.nan)})
+    table = system.mesh_table(params, contact)
+    np.testing.assert_allclose(table.eps0, contact.eps0)
+    assert np.mean(table.k_m) == pytest.approx(params["mesh"]["stiffness"], rel=1e-12)
+    assert np.isfinite(table.e_L).all()
+    with pytest.raises(ValueError, match="unloaded TCA mesh table"):
+        system.mesh_table(params)
+
+
+def test_table_without_stiffness_is_rejected():
+    _, body = system.pitch_cone(BASE)
+    exc = MeshExcitation(10, 1.0, np.zeros(0), np.array([2e-6]))
+    t = pitch_cone_table(body, exc, 1.0, n_samples=21)
+    t = type(t)(**{**t.__dict__, "k_m": np.full(21, np.nan)})
+    with pytest.raises(ValueError, match="no mesh stiffness"):
+        excitation_from_table(t, 10, 4)

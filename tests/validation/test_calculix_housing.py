@@ -68,4 +68,5 @@ def test_first_ten_housing_modes_match_calculix(tmp_path):
     fixed = model.point_dofs[mesh.groups["fixed"]].ravel()
     (K, M), _ = eliminate_dofs((model.K, model.M), fixed)
     f = modes_to_cutoff(K, M, n_modes=N_MODES).frequencies_hz
-    np.testing.assert_allclose(f, f_ccx, rtol=0.01)
+    # acceptance 1 %; measured agreement is 3e-5 (ccx integrates the C3D10 mass with 4 points)
+    np.testing.assert_allclose(f, f_ccx, rtol=1e-3)

@@ -5,7 +5,7 @@
 
 run:
   # Studies expanded by `rule all`; each names config/studies/<study>.yaml.
-  studies: [ch2_tooth_contact, ch4_preload, ch5_supports, ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational,
+  studies: [ch2_tooth_contact, ch2_mesh_models, ch4_preload, ch5_supports, ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational,
             ch6_shaft_stiffness, ch6_design]
 
 # Gear set driving the system (key of gear_sets).
@@ -122,9 +122,26 @@ tooth_contact:
   # assembly errors: Delta E, Delta H (pinion axial), Delta Q (gear axial) [m], Delta Sigma [rad]
   misalignment: {offset: 0.0, pinion_axial: 0.0, gear_axial: 0.0, shaft_angle: 0.0}
 
+# Loaded tooth contact analysis (influence coefficients: FE tooth compliance of the virtual
+# spur teeth of the mean normal section plus a Hertz/Boussinesq near field).
+loaded_contact:
+  youngs_modulus: 2.06e+11       # chosen: case-hardened gear steel [Pa]
+  poisson_ratio: 0.3
+  grid: {lengthwise: 41, profile: 17}   # pinion cells of the TCA feeding the LTCA (21 x 11 is too coarse)
+  refine: [2, 3]                 # spline refinement of the TCA separation field (lengthwise, profile)
+  reach: 1.2e-4                  # cells separated by more than this are left out (checked) [m]
+  fe:
+    n_arc: 6                     # flank load patches along the profile
+    n_face: 10                   # flank load patches along the face
+    mesh_size: 4.0e-3            # element size away from the flank [m]
+    flank_mesh_size: 2.0e-3      # element size on the loaded flank [m]
+    rim_depth: 2.5               # chosen: rim depth below the root circle [normal modules]
+    clearance: 0.25              # chosen: root clearance of the virtual teeth [normal modules]
+
 mesh:
-  # Mesh model: pitch_cone (eq 2.1-2.4 with the stiffness and TE below) or unloaded_tca (mesh
-  # point, line of action and unloaded TE from the TCA of tooth_contact; stiffness from below).
+  # Mesh model: pitch_cone (eq 2.1-2.4 with the stiffness and TE below), unloaded_tca (mesh
+  # point, line of action and unloaded TE from the TCA of tooth_contact; stiffness from below),
+  # or ltca (everything from the loaded TCA at the operating torque, eq 2.6-2.10).
   model: pitch_cone
   # chosen: mean mesh stiffness of a passenger-car hypoid set near 350 N m, of the order LTCA
   # gives for gear set A (the source's value is not tabulated).

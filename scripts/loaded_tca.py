@@ -1,12 +1,7 @@
 """Loaded TCA of one case over one mesh cycle: contact cells, forces and TE per roll angle (NPZ).
 
 Inputs from the merged case parameters: the unloaded-TCA keys (``tooth_contact``, see
-``axlewhine.gears.tca_case``) and the proposed ``loaded_contact`` keys, whose documented
-defaults below are used while they are absent from the config:
-gear steel E = 2.06e11 Pa, nu = 0.3; a 41 x 17 pinion cell grid for the TCA, spline-refined
-(2, 3) times; cells separated by more than 120 um left out; tooth FE on a 6 x 10 flank grid
-with 4 mm elements (2 mm on the loaded flank), rim depth 2.5 and root clearance 0.25 normal
-modules.
+``axlewhine.gears.tca_case``) and ``loaded_contact`` (documented in config/config.yaml).
 """
 
 import logging
@@ -25,18 +20,12 @@ from axlewhine.gears.tooth_compliance import tooth_compliance
 
 log = logging.getLogger("loaded_tca")
 
-DEFAULTS = {
-    "youngs_modulus": 2.06e11, "poisson_ratio": 0.3,
-    "grid": {"lengthwise": 41, "profile": 17}, "refine": [2, 3], "reach": 120e-6,
-    "fe": {"n_arc": 6, "n_face": 10, "mesh_size": 4e-3, "flank_mesh_size": 2e-3,
-           "rim_depth": 2.5, "clearance": 0.25},
-}
 
 
 def main(params: dict, cells_path: str, cache_dir: str, torque: float | None = None) -> None:
     """Run the loaded TCA of the case and write every roll angle's cells, forces and TE."""
-    lc = {**DEFAULTS, **params.get("loaded_contact", {})}
-    fe = {**DEFAULTS["fe"], **lc.get("fe", {})}
+    lc = params["loaded_contact"]
+    fe = lc["fe"]
     case = tca_case(params)
     case = replace(case, n_l=lc["grid"]["lengthwise"], n_h=lc["grid"]["profile"])
     blank = case.blank
@@ -60,7 +49,10 @@ def main(params: dict, cells_path: str, cache_dir: str, torque: float | None = N
 
     res = loaded_tca(cells, rolls, *teeth, contact_modulus(e, nu, e, nu), torque)
     sizes = [r.cells.separation.size for r in res]
-    cat = lambda get: np.concatenate([get(r) for r in res])  # noqa: E731
+
+    def cat(get):
+        return np.concatenate([get(r) for r in res])
+
     io.write_npz(
         cells_path,
         roll_angle=rolls, rotation=np.array([r.solution.rotation for r in res]),

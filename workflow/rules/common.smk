@@ -57,13 +57,13 @@ def substructure_input(wildcards):
 def contact_input(wildcards):
     """The contact stage's mesh table for the TCA-based mesh models."""
     case = case_of(wildcards)
-    if case["mesh"]["model"] == "unloaded_tca":
-        method = case["tooth_contact"]["method"]
-        return {
-            "contact": f"results/{wildcards.study}/{wildcards.case}/contact/{method}/"
-            "unloaded_mesh_table.csv"
-        }
-    return {}
+    method = case["tooth_contact"]["method"]
+    stem = f"results/{wildcards.study}/{wildcards.case}/contact/{method}"
+    table = {
+        "unloaded_tca": f"{stem}/unloaded_mesh_table.csv",
+        "ltca": f"{stem}/ltca_mesh_table.csv",
+    }.get(case["mesh"]["model"])
+    return {"contact": table} if table else {}
 
 
 def case_files(pattern):

@@ -53,3 +53,41 @@ rule unloaded_tca:
         "results/{study}/{case}/benchmarks/unloaded_tca_{method}.tsv"
     script:
         "../../scripts/unloaded_tca.py"
+
+
+rule loaded_tca:
+    output:
+        cells="results/{study}/{case}/contact/{method}/ltca_cells.npz",
+    params:
+        case=sections(*CONTACT_KEYS, "loaded_contact"),
+        # influence matrices are cached across cases, keyed by a hash of the tooth geometry
+        cache_dir="results/cache/tooth_compliance",
+    threads: 2
+    resources:
+        mem_mb=4000,
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/{case}/logs/loaded_tca_{method}.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/loaded_tca_{method}.tsv"
+    script:
+        "../../scripts/loaded_tca.py"
+
+
+rule mesh_condensation:
+    input:
+        cells=rules.loaded_tca.output.cells,
+    output:
+        table="results/{study}/{case}/contact/{method}/ltca_mesh_table.csv",
+        summary="results/{study}/{case}/contact/{method}/ltca_summary.json",
+    params:
+        case=sections("layout"),
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/{case}/logs/mesh_condensation_{method}.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/mesh_condensation_{method}.tsv"
+    script:
+        "../../scripts/mesh_condensation.py"

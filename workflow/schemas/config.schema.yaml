@@ -5,7 +5,8 @@ description: >
   this baseline; the merged parameters of every case are validated against this schema too.
 type: object
 additionalProperties: false
-required: [run, gear_set, gear_sets, operating, system, layout, tooth_contact, mesh, dynamics, bearings,
+required: [run, gear_set, gear_sets, operating, system, layout, tooth_contact, loaded_contact, mesh,
+           dynamics, bearings,
            shaft_bearing, propeller_shaft, housing, acoustics]
 
 $defs:
@@ -210,13 +211,43 @@ properties:
           pinion_axial: {type: number, minimum: -1.0e-3, maximum: 1.0e-3, description: "Delta H along +Y_f", unit: m}
           gear_axial: {type: number, minimum: -1.0e-3, maximum: 1.0e-3, description: "Delta Q along the gear axis", unit: m}
           shaft_angle: {type: number, minimum: -0.01, maximum: 0.01, description: "Delta Sigma", unit: rad}
+  loaded_contact:
+    type: object
+    additionalProperties: false
+    required: [youngs_modulus, poisson_ratio, grid, refine, reach, fe]
+    description: loaded tooth contact analysis by influence coefficients
+    properties:
+      youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: gear Young's modulus, unit: Pa}
+      poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: gear Poisson's ratio, unit: "-"}
+      grid:
+        type: object
+        additionalProperties: false
+        required: [lengthwise, profile]
+        description: pinion cells of the TCA that feeds the LTCA
+        properties:
+          lengthwise: {type: integer, minimum: 5, maximum: 201, description: cells along the face, unit: "-"}
+          profile: {type: integer, minimum: 5, maximum: 101, description: cells in profile, unit: "-"}
+      refine: {type: array, items: {type: integer, minimum: 1, maximum: 10}, minItems: 2, maxItems: 2, description: "spline refinement of the separation field (lengthwise, profile)", unit: "-"}
+      reach: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: largest unloaded separation of a potential contact cell, unit: m}
+      fe:
+        type: object
+        additionalProperties: false
+        required: [n_arc, n_face, mesh_size, flank_mesh_size, rim_depth, clearance]
+        description: FE model of the tooth with its rim segment
+        properties:
+          n_arc: {type: integer, minimum: 1, maximum: 20, description: flank load patches along the profile, unit: "-"}
+          n_face: {type: integer, minimum: 1, maximum: 40, description: flank load patches along the face, unit: "-"}
+          mesh_size: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: tooth element size, unit: m}
+          flank_mesh_size: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: element size on the loaded flank, unit: m}
+          rim_depth: {type: number, exclusiveMinimum: 0, maximum: 10, description: rim depth below the root circle, unit: normal modules}
+          clearance: {type: number, minimum: 0, maximum: 1, description: root clearance of the virtual teeth, unit: normal modules}
   mesh:
     type: object
     additionalProperties: false
     required: [model, stiffness, te_harmonics, stiffness_harmonics]
     description: mesh model and its excitation
     properties:
-      model: {enum: [pitch_cone, unloaded_tca], description: "mesh model: pitch_cone (eq 2.1-2.4) or unloaded_tca (eq 2.5)", unit: "-"}
+      model: {enum: [pitch_cone, unloaded_tca, ltca], description: "mesh model: pitch_cone (eq 2.1-2.4), unloaded_tca (eq 2.5) or ltca (eq 2.6-2.10)", unit: "-"}
       stiffness: {type: number, exclusiveMinimum: 0, maximum: 1.0e+11, description: mean mesh stiffness k_m, unit: N/m}
       te_harmonics:
         type: array

@@ -71,7 +71,8 @@ def mesh_table(params: dict, contact: MeshTable | None = None) -> MeshTable:
         Case parameters.
     contact : MeshTable, optional
         The contact stage's table: required for ``unloaded_tca``, whose mesh point, line of
-        action and unloaded TE it carries; the mesh stiffness then comes from config.
+        action and unloaded TE it carries (the mesh stiffness then comes from config), and for
+        ``ltca``, which carries everything (single- and multi-point rows).
     """
     model = params["mesh"]["model"]
     excitation = configured_excitation(params)
@@ -87,7 +88,11 @@ def mesh_table(params: dict, contact: MeshTable | None = None) -> MeshTable:
         h_p = mesh_vector(t.r_pinion.mean(axis=0), t.l_pinion.mean(axis=0))
         force = params["operating"]["torque"] / abs(h_p[4])
         return replace(t, k_m=k, e_L=t.eps0 + force / k)
-    raise ValueError(f"mesh.model = {model!r}: expected 'pitch_cone' or 'unloaded_tca'")
+    if model == "ltca":
+        if contact is None:
+            raise ValueError("mesh.model = 'ltca' needs the condensed loaded-TCA mesh table")
+        return contact
+    raise ValueError(f"mesh.model = {model!r}: expected 'pitch_cone', 'unloaded_tca' or 'ltca'")
 
 
 def body(params: dict, name: str, support: np.ndarray | None = None) -> Body:

@@ -127,3 +127,51 @@ def test_unloaded_te_is_the_ease_off_at_the_contact_over_the_gear_arm(eased):
     inner = np.abs(ROLLS) < 0.25
     np.testing.assert_allclose(-eased.transmission_error[inner] * eased.gear_arm[inner],
                                ease[inner], rtol=0.05, atol=2e-8)
+
+
+@pytest.fixture(scope="module", params=["face_milled", "face_hobbed"])
+def set_b(request):
+    """Unloaded TCA of gear set B over one mesh cycle with the config's tooth_contact values."""
+    from axlewhine.gears.tca_case import tca_case
+    c = tca_case({**CFG, "gear_set": "B"}, request.param)
+    rolls = mesh_cycle_roll_angles(c.blank.pinion_teeth, c.n_roll)
+    return c, unloaded_tca(c.blank, c.side, rolls, c.ease_off, c.misalignment, c.pairs, c.n_l,
+                           c.n_h, c.compound)
+
+
+def test_set_b_te_follows_the_ease_off_with_gear_tip_edge_contact(set_b):
+    """Set B (14x45): parabolic TE of ~40 urad from the ease-off, no interference anywhere on the
+    flank; at the start of the mesh cycle the contact runs onto the gear-tip reach of the pinion
+    flank and is held there as an edge contact."""
+    c, r = set_b
+    from axlewhine.gears.pinion_flank import GEAR_TIP_REACH
+    b = c.blank
+    a_m = b.pinion_cone().mean_cone_distance
+    assert 30e-6 < np.ptp(r.transmission_error) < 45e-6 and np.all(r.transmission_error < 1e-12)
+    # TE is the ease-off at the contact over the gear arm (eq 2.5 near the contact line)
+    ease = c.ease_off(r.contact_blank[:, 0] - a_m, r.contact_blank[:, 1])
+    mean = np.argmin(np.abs(r.roll_angle))
+    np.testing.assert_allclose(-r.transmission_error * r.gear_arm, ease - ease[mean],
+                               atol=0.05 * ease.max())
+    # contact inside the active flank; every pinion cell clear of the gear (no interference)
+    eta = r.contact_blank[:, 1] / b.depth_scale(r.contact_blank[:, 0], a_m)
+    assert np.all(np.abs(r.contact_blank[:, 0] - a_m) <= b.pinion_face_width / 2 + 1e-12)
+    low = -GEAR_TIP_REACH * b.gear_addendum
+    assert np.all((eta >= low - 1e-12) & (eta <= b.working_depth - b.gear_addendum))
+    assert np.nanmin(r.separation) > -1e-12
+    # edge contacts: in profile only, on the gear-tip reach, at the start of the cycle
+    edge = r.edge_contact.any(axis=1)
+    assert 1 <= edge.sum() <= 6 and not r.edge_contact[:, 0].any()
+    np.testing.assert_allclose(eta[edge], low, atol=1e-12)
+    assert np.all(r.roll_angle[edge] < 0) and np.all(eta[~edge] > low + 1e-5)
+
+
+def test_set_b_edge_contact_is_independent_of_the_cell_grid(set_b):
+    """The refined (edge) contact is a property of the flanks, not of the pinion cells."""
+    c, r = set_b
+    edge = r.edge_contact.any(axis=1)
+    fine = unloaded_tca(c.blank, c.side, r.roll_angle[edge], c.ease_off, c.misalignment, (0,),
+                        2 * c.n_l + 1, 2 * c.n_h + 1, c.compound)
+    np.testing.assert_allclose(fine.transmission_error, r.transmission_error[edge], atol=1e-12)
+    np.testing.assert_allclose(fine.contact_blank, r.contact_blank[edge], atol=1e-7)
+    assert fine.edge_contact.any(axis=1).all()

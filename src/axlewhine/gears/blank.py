@@ -197,6 +197,10 @@ class HypoidBlank:
             return np.asarray(cone_distance) / mean_cone_distance
         return np.ones_like(np.asarray(cone_distance, float))
 
+    def depth_scale_slope(self, mean_cone_distance: float) -> float:
+        """Derivative of ``depth_scale`` by the cone distance: 1 / A_m or 0 [1/m]."""
+        return 1.0 / mean_cone_distance if self.method == "face_milled" else 0.0
+
     @classmethod
     def from_gear_set(cls, gear_set: dict, method: str = "face_milled",
                       cutter_radius: float | None = None, blade_groups: int = 5,

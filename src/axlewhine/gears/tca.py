@@ -40,6 +40,17 @@ CONTACT_TOL = 1e-13
 CANDIDATE_WINDOW = 5e-4
 #: Finite-difference steps of the contact refinement in (cone distance, height) [m].
 REFINE_STEPS = np.array([2e-4, 1e-4])
+#: Floor of the gap curvatures in the refinement step, as a fraction of the largest [-]: the
+#: difference Hessian does not resolve curvatures below it (conjugate flanks, whose gap is flat
+#: along the contact line, show +-0.7 rad/m^2 against ~550 rad/m^2 in profile).
+CURVATURE_FLOOR = 1e-3
+#: Trust region of one refinement step in (cone distance, normalized height) [m].
+TRUST_RADIUS = 5e-4
+#: A refined point this close to a side of the active flank is on it [m].
+EDGE_TOL = 1e-12
+#: Edge contact: the gap would close by more than this beyond the flank edge [m] (above the
+#: ~1e-11 m numerical waviness along the line contact of conjugate flanks, far below ease-off).
+EDGE_GAP = 1e-10
 
 
 @dataclass(frozen=True)
@@ -65,6 +76,11 @@ class TcaResult:
         in pinion blank coordinates [m] (capped at the flank size for line contact).
     ellipse_angle : ndarray, shape (n,)
         Angle of the major axis from the lengthwise (cone-distance) direction [rad].
+    edge_contact : ndarray of bool, shape (n, 2)
+        Contact held on a side of the active pinion flank, lengthwise (toe or heel) and in
+        profile (gear tip reach or pinion tip): the gap still falls outward there (by more
+        than ``EDGE_GAP`` off the flank), so the flanks touch at the edge; the ellipse is then
+        the one of the extended surfaces, partly off the flank.
     separation : ndarray, shape (n, n_pairs, n_l, n_h)
         Separation field of the pinion cells of every pair [m] (NaN off the gear flank).
     pattern : ndarray, shape (n_l, n_h)
@@ -84,6 +100,7 @@ class TcaResult:
     gear_arm: np.ndarray
     ellipse_axes: np.ndarray
     ellipse_angle: np.ndarray
+    edge_contact: np.ndarray
     separation: np.ndarray
     pattern: np.ndarray
     pairs: np.ndarray
@@ -240,11 +257,11 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     lh = np.stack([grid.cone_distance.ravel()[cell], grid.height.ravel()[cell]], axis=-1)
     params = grid.params.reshape(-1, 2)[cell]
     refine = _Refiner(mesh, pgen, blank, phis[roll_i] + shift[pair_i])
-    edge = np.zeros(len(delta), bool)    # stencil off a flank edge: keep the grid estimate
+    lost = np.zeros(len(delta), bool)    # stencil off the generated surface: keep the grid estimate
     for _ in range(8):
-        lh, params, a, hess, tangents = refine.step(lh, params, delta)
-        edge |= ~np.isfinite(a)
-        a = np.where(edge, 0.0, a)
+        lh, params, a, hess, tangents, forgone = refine.step(lh, params, delta)
+        lost |= ~np.isfinite(a)
+        a = np.where(lost, 0.0, a)
         delta = delta - a          # in units of sense x gear rotation
         if np.max(np.abs(a)) * blank.gear_pitch_radius < CONTACT_TOL * mesh.scale:
             break
@@ -259,6 +276,7 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
                            f"{np.max(np.abs(a[pick])):.3e} rad, expected < {CONTACT_TOL * mesh.scale} m / R_G")
     delta, lh, params, hess, tangents = (sense * delta[pick], lh[pick], params[pick], hess[pick],
                                          tangents[pick])
+    held = forgone[pick] * blank.gear_pitch_radius > EDGE_GAP
     phi_c = phis + shift[k_best]
     p_rest, n_rest = pgen.surface(params)
     n_eased = _eased_normal(mesh, p_rest, n_rest, tangents, lh)
@@ -270,39 +288,84 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     sep = np.where(ok_fin, s_fin, np.nan).reshape(len(phis), len(pairs_a), n_l, n_h)
     axes, angle = _ellipse(hess * arm[:, None, None], compound, grid)
     te = delta - delta[-1]
-    LOG.info("unloaded TCA: %d roll angles x %d pairs in %.2f s", len(phis) - 1, len(pairs_a),
-             time.perf_counter() - start)
     n = len(phis) - 1
+    LOG.info("unloaded TCA: %d roll angles x %d pairs in %.2f s, %d edge contacts", n,
+             len(pairs_a), time.perf_counter() - start, held[:n].any(axis=-1).sum())
     return TcaResult(
         roll_angle=phis[:n], transmission_error=te[:n], pair=pairs_a[k_best][:n],
         contact_point=point[:n], contact_normal=normal[:n], contact_blank=lh[:n],
         gear_arm=arm[:n], ellipse_axes=axes[:n], ellipse_angle=angle[:n], separation=sep[:n],
-        pattern=np.any(sep[:n] <= compound, axis=(0, 1)), pairs=pairs_a, pinion=grid)
+        edge_contact=held[:n], pattern=np.any(sep[:n] <= compound, axis=(0, 1)), pairs=pairs_a,
+        pinion=grid)
 
 
 class _Refiner:
-    """Newton on the angular separation over the pinion flank (surface tangency), vectorized."""
+    """Box-constrained Newton on the angular separation over the pinion flank, vectorized.
+
+    Coordinates are the cone distance L and the normalized height ``eta = h / depth_scale(L)``,
+    in which the active pinion flank is a box (toe-heel x gear-tip reach to pinion tip). Where
+    the gap still falls outward at a side of the box, that coordinate is held on it (active
+    set) and Newton runs along the edge: the contact is then an edge contact.
+    """
 
     def __init__(self, mesh: _Mesh, pgen: PinionGenerator, blank: HypoidBlank, phi: np.ndarray):
         self.mesh, self.pgen, self.blank, self.phi = mesh, pgen, blank, phi
-        a_m = mesh.pcone.mean_cone_distance
-        self.l_bounds = (a_m - blank.pinion_face_width / 2, a_m + blank.pinion_face_width / 2)
-        self.h_bounds = (-GEAR_TIP_REACH * blank.gear_addendum,
-                         blank.working_depth - blank.gear_addendum)
+        self.a_m = mesh.pcone.mean_cone_distance
+        self.lo = np.array([self.a_m - blank.pinion_face_width / 2,
+                            -GEAR_TIP_REACH * blank.gear_addendum])
+        self.hi = np.array([self.a_m + blank.pinion_face_width / 2,
+                            blank.working_depth - blank.gear_addendum])
+        self.slope = blank.depth_scale_slope(self.a_m)
         offs = np.array([[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [-1, -1], [1, -1],
                          [-1, 1]], float)
         self.offsets = offs * REFINE_STEPS
 
-    def clip(self, lh: np.ndarray) -> np.ndarray:
-        cd = np.clip(lh[..., 0], *self.l_bounds)
-        scale = self.blank.depth_scale(cd, self.mesh.pcone.mean_cone_distance)
-        h = np.clip(lh[..., 1], self.h_bounds[0] * scale, self.h_bounds[1] * scale)
-        return np.stack([cd, h], axis=-1)
+    def to_box(self, lh: np.ndarray) -> np.ndarray:
+        """(L, h) -> (L, eta) [m]."""
+        scale = self.blank.depth_scale(lh[..., 0], self.a_m)
+        return np.stack([lh[..., 0], lh[..., 1] / scale], axis=-1)
+
+    def from_box(self, le: np.ndarray) -> np.ndarray:
+        """(L, eta) -> (L, h) [m]."""
+        scale = self.blank.depth_scale(le[..., 0], self.a_m)
+        return np.stack([le[..., 0], le[..., 1] * scale], axis=-1)
+
+    def move(self, lh: np.ndarray, g: np.ndarray, hess: np.ndarray):
+        """Projected modified-Newton step in (L, eta) [m] and, per coordinate held on an edge,
+        the decrease of the angular gap a step off the edge would give [rad] (0 where free).
+
+        g, hess: gradient [rad/m] and Hessian [rad/m^2] of the angular gap in (L, h). Curvatures
+        are floored at ``CURVATURE_FLOOR`` of the largest: along an unresolved (or concave)
+        direction the step is a bounded descent, so a line contact (no gradient along its
+        valley) stays put while a weak crowning still pulls the point to the gap minimum.
+        """
+        le = self.to_box(lh)
+        scale = self.blank.depth_scale(le[:, 0], self.a_m)
+        jac = np.zeros(lh.shape + (2,))                     # d(L, h) / d(L, eta)
+        jac[:, 0, 0], jac[:, 1, 0], jac[:, 1, 1] = 1.0, le[:, 1] * self.slope, scale
+        jt = np.swapaxes(jac, -1, -2)
+        gb = (jt @ g[..., None])[..., 0]
+        hb = jt @ hess @ jac + (g[:, 1] * self.slope)[:, None, None] * np.array([[0, 1], [1, 0]])
+        held = (((le <= self.lo + EDGE_TOL) & (gb > 0.0))
+                | ((le >= self.hi - EDGE_TOL) & (gb < 0.0)))
+        free = ~held
+        big = np.abs(hb).max(axis=(-1, -2))
+        floor = np.maximum(CURVATURE_FLOOR * big, 1e-300)[:, None]
+        # gap decrease a step off the edge would give (the edge's hold on the contact) [rad]
+        curv = np.maximum(np.diagonal(hb, axis1=-2, axis2=-1), floor)
+        forgone = np.where(held, 0.5 * gb ** 2 / curv, 0.0)
+        gb = np.where(free, gb, 0.0)
+        hb = hb * free[:, :, None] * free[:, None, :] + held[:, :, None] * np.eye(2) * big[:, None, None]
+        w, v = np.linalg.eigh(hb)
+        gv = (np.swapaxes(v, -1, -2) @ gb[..., None])[..., 0]
+        step = (v @ (-gv / np.maximum(w, floor))[..., None])[..., 0]
+        size = np.linalg.norm(step, axis=-1, keepdims=True)
+        step = step * np.minimum(1.0, TRUST_RADIUS / np.maximum(size, 1e-300))
+        return self.from_box(np.clip(le + step, self.lo, self.hi)), forgone
 
     def step(self, lh, params, delta, iterations: int = 6):
-        """Newton steps on the angular gap at fixed delta (``sense`` x gear rotation [rad]; trust
-        region 0.5 mm, valley directions of line contact left alone); return point, params,
-        angular gap, Hessian, tangents."""
+        """Newton steps on the angular gap at fixed delta (``sense`` x gear rotation [rad]);
+        return point, params, angular gap, Hessian, tangents and the edges' hold (see ``move``)."""
         hl, hh = REFINE_STEPS
         for it in range(iterations + 1):
             pts = lh[:, None, :] + self.offsets[None]                   # (n, 9, 2)
@@ -319,16 +382,14 @@ class _Refiner:
             h22 = (a[:, 3] - 2 * a[:, 0] + a[:, 4]) / hh ** 2
             h12 = (a[:, 5] + a[:, 6] - a[:, 7] - a[:, 8]) / (4 * hl * hh)
             hess = np.stack([np.stack([h11, h12], -1), np.stack([h12, h22], -1)], -2)
+            bad = ~np.isfinite(hess).all(axis=(-1, -2)) | ~np.isfinite(g).all(axis=-1)
+            moved, forgone = self.move(lh, np.where(bad[:, None], 0.0, g),
+                                    np.where(bad[:, None, None], np.eye(2), hess))
             if it == iterations:
                 break
-            bad = ~np.isfinite(hess).all(axis=(-1, -2)) | ~np.isfinite(g).all(axis=-1)
-            hs = np.where(bad[:, None, None], np.eye(2), hess)
-            move = -(np.linalg.pinv(hs, rcond=1e-3) @ np.where(bad[:, None], 0.0, g)[..., None])[..., 0]
-            size = np.linalg.norm(move, axis=-1, keepdims=True)
-            move = move * np.minimum(1.0, 5e-4 / np.maximum(size, 1e-300))
-            lh = self.clip(lh + move)
+            lh = moved
         tangents = np.stack([(p[:, 1] - p[:, 2]) / (2 * hl), (p[:, 3] - p[:, 4]) / (2 * hh)], -1)
-        return lh, params, a[:, 0], hess, tangents
+        return lh, params, a[:, 0], hess, tangents, forgone
 
 
 def _eased_normal(mesh: _Mesh, p: np.ndarray, n: np.ndarray, tangents: np.ndarray,

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import hashlib
 import logging
-import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -27,7 +26,8 @@ import scipy.linalg
 import scipy.sparse
 from tqdm import tqdm
 
-from axlewhine.acoustics.bem import ExteriorProblem, _field_points, assemble_exterior_problem
+from axlewhine import io
+from axlewhine.acoustics.bem import ExteriorProblem, check_field_points, assemble_exterior_problem
 
 LOG = logging.getLogger(__name__)
 FORMULATION = "burton-miller eta=i/k, P1 pressure, bempp-cl 0.4.2"
@@ -77,7 +77,7 @@ def potential_matrices(problem: ExteriorProblem, points: np.ndarray, chunk: int 
     import bempp_cl.api as bempp
     from bempp_cl.api.integration import triangle_gauss
 
-    pts = _field_points(points)
+    pts = check_field_points(points)
     ref, weights = triangle_gauss.rule(bempp.GLOBAL_PARAMETERS.quadrature.regular)
     s, t = ref
     v, tri = problem.vertices, problem.triangles
@@ -173,7 +173,7 @@ def geometry_key(
 
 
 def save_transfer_vectors(path: str | Path, atvs: TransferVectors) -> None:
-    """Write ATVs to an NPZ file atomically (temporary file, then rename).
+    """Write ATVs to an NPZ file atomically (through `axlewhine.io`).
 
     Parameters
     ----------
@@ -182,11 +182,7 @@ def save_transfer_vectors(path: str | Path, atvs: TransferVectors) -> None:
     atvs : TransferVectors
         The ATVs.
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez(tmp, frequencies=atvs.frequencies, points=atvs.points, matrices=atvs.matrices, key=np.array(atvs.key))
-    os.replace(tmp, path)
+    io.write_npz(path, frequencies=atvs.frequencies, points=atvs.points, matrices=atvs.matrices, key=np.array(atvs.key))
 
 
 def load_transfer_vectors(path: str | Path) -> TransferVectors:
@@ -202,8 +198,8 @@ def load_transfer_vectors(path: str | Path) -> TransferVectors:
     TransferVectors
         The stored ATVs.
     """
-    with np.load(path) as data:
-        return TransferVectors(data["frequencies"], data["points"], data["matrices"], str(data["key"]))
+    data = io.read_npz(path)
+    return TransferVectors(data["frequencies"], data["points"], data["matrices"], str(data["key"]))
 
 
 def cached_transfer_vectors(

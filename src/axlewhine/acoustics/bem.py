@@ -223,7 +223,7 @@ def solve_radiation(
     )
     if info != 0:
         raise RuntimeError(f"GMRES: no convergence to tol={tol} in maxiter={maxiter} iterations at {problem.frequency} Hz (info {info})")
-    pts = _field_points(points)
+    pts = check_field_points(points)
     k = problem.wavenumber
     field = potential.double_layer(problem.pressure_space, pts.T, k).evaluate(p_fun) - potential.single_layer(
         problem.velocity_space, pts.T, k
@@ -261,8 +261,19 @@ def intensity_power(problem: ExteriorProblem, surface_pressure: np.ndarray, norm
     return 0.5 * float(np.real(np.conj(np.asarray(normal_velocity)) @ (mass @ np.asarray(surface_pressure))))
 
 
-def _field_points(points: np.ndarray) -> np.ndarray:
-    """Validate field points as a float array of shape (n, 3)."""
+def check_field_points(points: np.ndarray) -> np.ndarray:
+    """Field points as a contiguous float array, checked to have shape (n_points, 3).
+
+    Parameters
+    ----------
+    points : numpy.ndarray
+        Points in m.
+
+    Returns
+    -------
+    numpy.ndarray
+        The points, float, shape (n_points, 3).
+    """
     pts = np.ascontiguousarray(points, dtype=float)
     if pts.ndim != 2 or pts.shape[1] != 3:
         raise ValueError(f"points: expected shape (n_points, 3), got {pts.shape}")

@@ -7,9 +7,11 @@ the distance along its normal to the gear flank (a ray cast onto the generated g
 plus the pinion ease-off. Per unit gear rotation it closes by the cell's gear arm
 ``lambda = n . (u x (r - G0))``, so the gear rotation at which the first cell touches is
 ``Delta = max_k max_i (-s_i / lambda_i)`` on a flank the pinion drives (lambda > 0; the gear lags
-by the ease-off) and the minimum on one it is driven by (lambda < 0, the coast flank). The contact point is then refined continuously on the
-flank (Newton on the angular separation, i.e. surface tangency of the two flanks) and Delta
-updated until the touching cell's separation is below 1e-13 m. Angular unloaded TE (eq 2.5):
+by the ease-off) and the minimum on one it is driven by (lambda < 0, the coast flank). The
+contact point is then refined continuously on the active pinion flank (box-constrained Newton on
+the angular separation: surface tangency inside, or an edge contact where the gap still falls
+off the flank, e.g. on the gear-tip reach) and Delta updated until the touching point's
+separation is below 1e-13 m, else a RuntimeError. Angular unloaded TE (eq 2.5):
 ``Delta phi2(phi1) = Delta(phi1) - Delta(0)`` (phi1* = 0 is the mean-point roll angle).
 """
 
@@ -257,7 +259,7 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     lh = np.stack([grid.cone_distance.ravel()[cell], grid.height.ravel()[cell]], axis=-1)
     params = grid.params.reshape(-1, 2)[cell]
     refine = _Refiner(mesh, pgen, blank, phis[roll_i] + shift[pair_i])
-    lost = np.zeros(len(delta), bool)    # stencil off the generated surface: keep the grid estimate
+    lost = np.zeros(len(delta), bool)    # stencil off the generated gear surface
     for _ in range(8):
         lh, params, a, hess, tangents, forgone = refine.step(lh, params, delta)
         lost |= ~np.isfinite(a)
@@ -271,6 +273,10 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     k_best = full.argmax(axis=1)
     pick = np.array([np.nonzero((roll_i == i) & (pair_i == k))[0][0]
                      for i, k in enumerate(k_best)])
+    if lost[pick].any():
+        raise RuntimeError(f"unloaded TCA contact refinement left the generated gear surface at "
+                           f"roll angles {phis[lost[pick]]} rad; expected the contact and its "
+                           "difference stencil on the gear flank")
     if np.max(np.abs(a[pick])) * blank.gear_pitch_radius > CONTACT_TOL * mesh.scale:
         raise RuntimeError(f"unloaded TCA contact refinement did not converge: angular separation "
                            f"{np.max(np.abs(a[pick])):.3e} rad, expected < {CONTACT_TOL * mesh.scale} m / R_G")

@@ -389,3 +389,16 @@ def geometry_from_config(config: dict) -> HousingGeometry:
         gear_seat_width=b["gear"]["width"],
         **optional,
     )
+
+
+def tet_mesh_arrays(mesh: TetMesh) -> dict[str, np.ndarray]:
+    """Flat dict of arrays of a TetMesh (``points``, ``tetra10``, ``group_<name>``) for NPZ."""
+    return {"points": mesh.points, "tetra10": mesh.tetra10,
+            **{f"group_{k}": v for k, v in mesh.groups.items()}}
+
+
+def tet_mesh_from_arrays(data: dict[str, np.ndarray]) -> TetMesh:
+    """Inverse of :func:`tet_mesh_arrays`."""
+    groups = {k[len("group_"):]: np.asarray(v) for k, v in data.items() if k.startswith("group_")}
+    return TetMesh(points=np.asarray(data["points"]), tetra10=np.asarray(data["tetra10"]),
+                   groups=groups)

@@ -116,3 +116,24 @@ def test_modal_superposition_equals_direct_solve(model, modes):
     err_bare = np.abs(u_bare - u_direct).max(axis=1) / np.abs(u_direct).max(axis=1)
     assert np.all(err < 2e-3), err
     assert np.all(err_bare > 3 * err)
+
+
+def test_skin_normal_operator_on_rigid_translation(mesh):
+    """Under a rigid translation t of the (free, coupled) housing the BEM-skin normal
+    displacement is t . n at every vertex."""
+    from axlewhine.housing.modes import HousingModel, skin_normal_operator
+    from axlewhine.housing.skin import mesh_skin
+
+    fe = assemble_elasticity(mesh.points, mesh.tetra10, E, NU, RHO)
+    rc = rigid_couplings(mesh.points, fe.point_dofs, [mesh.groups[s] for s in SEAT_NAMES],
+                         GEOMETRY.sleeve_centres)
+    model = HousingModel(mesh, fe.point_dofs, rc, rc.reduce(fe.K), rc.reduce(fe.M))
+    bem = mesh_skin(GEOMETRY, 0.06)
+    N = skin_normal_operator(model, bem.points, bem.vertex_normals)
+    t = np.array([0.3, -1.0, 0.5])
+    full = np.zeros(fe.n_dofs)
+    full[fe.point_dofs.ravel()] = np.tile(t, len(mesh.points))
+    q = np.zeros(rc.n_reduced)
+    q[: rc.independent_dofs.size] = full[rc.independent_dofs]
+    q[rc.master_dofs[:, :3]] = t
+    np.testing.assert_allclose(N @ q, bem.vertex_normals @ t, atol=1e-12)

@@ -1,8 +1,8 @@
 description: >
-  Chapter 2 tooth surfaces and unloaded tooth contact of gear set A, face-milled and
-  face-hobbed: flanks, contact path and pattern, unloaded TE, and the dynamics on the
-  unloaded-TCA mesh model. The source has no unloaded TCA of face-hobbed gears. Gear set B is
-  left out for now: its unloaded TCA contact refinement does not converge yet (issue 4).
+  Chapter 2 tooth surfaces and unloaded tooth contact: gear sets A and B, face-milled and
+  face-hobbed, each with its flanks, contact path and pattern, and unloaded TE; plus the
+  dynamics on the unloaded-TCA mesh model (gear set B with its Table 7.1 inertias and shafts).
+  The source has no unloaded TCA of face-hobbed gears; the open model has.
 figures: [contact, dynamics]
 common:
   mesh: {model: unloaded_tca}
@@ -12,4 +12,16 @@ cases:
     tooth_contact: {method: face_milled}
   a_face_hobbed:
     gear_set: A
+    tooth_contact: {method: face_hobbed}
+  b_face_milled:
+    gear_set: B
+    system:
+      pinion: {polar_inertia: 0.06, bending_inertia: 0.5, shaft_torsional_stiffness: 1.24e+4}
+      gear: {polar_inertia: 2.0, bending_inertia: 2.0, shaft_torsional_stiffness: 3.739e+5}
+    tooth_contact: {method: face_milled}
+  b_face_hobbed:
+    gear_set: B
+    system:
+      pinion: {polar_inertia: 0.06, bending_inertia: 0.5, shaft_torsional_stiffness: 1.24e+4}
+      gear: {polar_inertia: 2.0, bending_inertia: 2.0, shaft_torsional_stiffness: 3.739e+5}
     tooth_contact: {method: face_hobbed}

@@ -76,10 +76,14 @@ def main() -> dict:
     t0 = time.perf_counter()
     per_frequency(RADIUS / 2.5)  # JIT compilation of the numba kernels (not cached by bempp-cl)
     warmup = time.perf_counter() - t0
-    sizes = [per_frequency(h) for h in ELEMENT_SIZES]
+    print(json.dumps({"jit_warmup_s": warmup}), flush=True)
+    sizes = []
+    for h in ELEMENT_SIZES:
+        sizes.append(per_frequency(h))
+        print(json.dumps(sizes[-1]), flush=True)
     dofs = np.array([s["dofs"] for s in sizes], dtype=float)
     totals = np.array([s["total_s"] for s in sizes])
-    one, three = study_cost(ELEMENT_SIZES[1], 1), study_cost(ELEMENT_SIZES[1], 3)
+    one, three = study_cost(ELEMENT_SIZES[0], 1), study_cost(ELEMENT_SIZES[0], 3)
     result = {
         "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "load_average": os.getloadavg()},
         "jit_warmup_s": warmup,

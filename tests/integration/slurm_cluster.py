@@ -13,6 +13,7 @@ machine cannot start SLURM; the test turns that into a skip.
 
 import contextlib
 import os
+import pwd
 import secrets
 import shutil
 import signal
@@ -118,6 +119,7 @@ AccountingStorageHost=localhost
 AccountingStoragePort={dbd_port}
 # the munge socket for the slurmdbd connection (AuthInfo does not reach it in Slurm 22.05)
 AccountingStoragePass={munge_socket}
+AccountingStoreFlags=job_comment
 JobAcctGatherType=jobacct_gather/none
 JobCompType=jobcomp/none
 ReturnToService=2
@@ -220,7 +222,8 @@ def single_node_cluster(root: Path, cpus: int = 2, idle_timeout_s: float = 60.0)
     dbd_conf = root / "slurmdbd.conf"  # slurmdbd reads it next to SLURM_CONF; must be 0600
     dbd_conf.write_text(slurmdbd_conf(root, munge_socket, dbd_port, db_port))
     os.chmod(dbd_conf, 0o600)
-    env = {**os.environ, "SLURM_CONF": str(conf),
+    # USER: the executor plugin reads it to guess an account (unset in some CI containers)
+    env = {**os.environ, "SLURM_CONF": str(conf), "USER": pwd.getpwuid(os.geteuid()).pw_name,
            "PATH": os.environ["PATH"] + ":/usr/sbin:/sbin"}
     cluster = SlurmCluster(root=root, env=env, cpus=cpus, real_memory_mb=real_memory_mb)
     procs = {}

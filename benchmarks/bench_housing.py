@@ -4,6 +4,7 @@ the pinion-nose accelerance). Writes benchmarks/results/bench_housing.json, PNG 
 mesh and two mode shapes, and a VTU of the first modes.
 
 Usage: .venv/bin/python benchmarks/bench_housing.py [mesh_size_m]
+(a mesh size given on the command line suffixes the output names with _h<size>)
 """
 
 from __future__ import annotations
@@ -72,6 +73,7 @@ def main(mesh_size: float | None = None) -> dict:
         logging.getLogger(noisy).setLevel(logging.WARNING)
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     h = config["housing"]
+    tag = "" if mesh_size is None else f"_h{mesh_size:g}"  # non-default mesh: own file names
     mesh_size = h["mesh_size"] if mesh_size is None else mesh_size
     g = geometry_from_config(config)
     OUT.mkdir(parents=True, exist_ok=True)
@@ -126,7 +128,7 @@ def main(mesh_size: float | None = None) -> dict:
     fig = plt.figure(figsize=(8, 7))
     draw_skin(fig.add_subplot(projection="3d"), fe_skin,
               title=f"housing FE skin, mesh size {mesh_size} m, {len(mesh.tetra10)} tets")
-    fig.savefig(OUT / "housing_mesh.png", dpi=150)
+    fig.savefig(OUT / f"housing_mesh{tag}.png", dpi=150)
     plt.close(fig)
     fields = {}
     for k in (0, 1):
@@ -137,10 +139,10 @@ def main(mesh_size: float | None = None) -> dict:
         deformed = SkinMesh(mesh.points + scale * u, fe_skin.triangles)
         draw_skin(fig.add_subplot(projection="3d"), deformed, np.linalg.norm(u, axis=1),
                   title=f"mode {k + 1}: {modes.frequencies_hz[k]:.1f} Hz (|u| colour)")
-        fig.savefig(OUT / f"housing_mode_{k + 1}.png", dpi=150)
+        fig.savefig(OUT / f"housing_mode_{k + 1}{tag}.png", dpi=150)
         plt.close(fig)
-    write_vtu(OUT / "housing_modes.vtu", mesh, fields)
-    (OUT / "bench_housing.json").write_text(json.dumps(result, indent=2))
+    write_vtu(OUT / f"housing_modes{tag}.vtu", mesh, fields)
+    (OUT / f"bench_housing{tag}.json").write_text(json.dumps(result, indent=2))
     print(json.dumps(result, indent=2))
     return result
 

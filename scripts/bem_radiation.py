@@ -24,13 +24,16 @@ log = logging.getLogger("bem_radiation")
 
 
 def _check_resolution(vertices: np.ndarray, triangles: np.ndarray, f_max: float, acoustics: dict) -> None:
-    """Stop if the skin has fewer than elements_per_wavelength elements per wavelength at f_max."""
+    """Stop if the skin has fewer than elements_per_wavelength elements per wavelength at f_max.
+
+    The element size is the mean edge length (the target size a mesher is given).
+    """
     edges = np.concatenate([vertices[triangles[:, i]] - vertices[triangles[:, (i + 1) % 3]] for i in range(3)])
-    h = float(np.max(np.linalg.norm(edges, axis=1)))
+    h = float(np.mean(np.linalg.norm(edges, axis=1)))
     per_wavelength = acoustics["sound_speed"] / f_max / h
     if per_wavelength < acoustics["elements_per_wavelength"]:
         raise ValueError(
-            f"acoustics.elements_per_wavelength: the skin's longest edge {h:.4f} m gives {per_wavelength:.2f} "
+            f"acoustics.elements_per_wavelength: the skin's mean edge {h:.4f} m gives {per_wavelength:.2f} "
             f"elements per wavelength at {f_max:.0f} Hz, expected >= {acoustics['elements_per_wavelength']}"
         )
 

@@ -62,8 +62,8 @@ def test_test_config_runs_through_the_slurm_profile(cluster, tmp_path):
     expected = job_stats(log)
     expected.pop("all")
     assert sum(expected.values()) > 10
-    logs = sorted((wd / ".snakemake" / "slurm_logs").rglob("*.log"))
-    per_rule = Counter(p.relative_to(wd / ".snakemake" / "slurm_logs").parts[0] for p in logs)
+    logs = sorted((tmp_path / "slurm_logs").rglob("*.log"))
+    per_rule = Counter(p.relative_to(tmp_path / "slurm_logs").parts[0] for p in logs)
     assert per_rule == Counter({f"rule_{rule}": n for rule, n in expected.items()})
     # ... and slurmdbd recorded each of those SLURM jobs as COMPLETED, under the rule's name
     acct = cluster.run("sacct", "-X", "-n", "--parsable2", "--starttime", "now-1hour",

@@ -57,18 +57,29 @@ def per_frequency(element_size: float) -> dict:
     }
 
 
-def study_cost(element_size: float, n_cases: int) -> float:
-    """Wall time of the ISO 3745 sound power of n_cases velocity cases over the ch6 frequencies."""
+def study_costs(element_size: float) -> dict:
+    """Wall times of the ISO 3745 sound power of one and of three cases over the ch6 frequencies.
+
+    The ATVs are computed on the first call of the cache; every case then reads the cache and
+    applies dot products, so the three-case cost is the ATV cost once plus three cheap cases.
+    """
     vertices, triangles = sphere_mesh(RADIUS, element_size)
     mics = microphone_positions(1.0)
     rng = np.random.default_rng(1)
-    velocities = rng.normal(size=(n_cases, CASE_FREQUENCIES.size, len(vertices))) * (1.0 + 0.0j)
+    velocities = rng.normal(size=(3, CASE_FREQUENCIES.size, len(vertices))) * (1.0 + 0.0j)
     with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
-        atvs = cached_transfer_vectors(Path(tmp) / "atv.npz", vertices, triangles, CASE_FREQUENCIES, mics, RHO, C)
-        pressures = apply_transfer_vectors(atvs, velocities)
-        iso3745_sound_power_level(CASE_FREQUENCIES, pressures, 1.0, 101325.0, 20.0)
-        return time.perf_counter() - t0
+        cache = Path(tmp) / "atv.npz"
+
+        def case(index: int) -> float:
+            t0 = time.perf_counter()
+            atvs = cached_transfer_vectors(cache, vertices, triangles, CASE_FREQUENCIES, mics, RHO, C)
+            pressures = apply_transfer_vectors(atvs, velocities[index])
+            iso3745_sound_power_level(CASE_FREQUENCIES, pressures, 1.0, 101325.0, 20.0)
+            return time.perf_counter() - t0
+
+        first, second, third = case(0), case(1), case(2)
+    one, three = first, first + second + third
+    return {"one_case_s": one, "three_cases_s": three, "added_case_s": second, "ratio": three / one, "ratio_at_most_1_2": bool(three <= 1.2 * one)}
 
 
 def main() -> dict:
@@ -83,7 +94,6 @@ def main() -> dict:
         print(json.dumps(sizes[-1]), flush=True)
     dofs = np.array([s["dofs"] for s in sizes], dtype=float)
     totals = np.array([s["total_s"] for s in sizes])
-    one, three = study_cost(ELEMENT_SIZES[0], 1), study_cost(ELEMENT_SIZES[0], 3)
     result = {
         "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "load_average": os.getloadavg()},
         "jit_warmup_s": warmup,
@@ -91,7 +101,7 @@ def main() -> dict:
         "sizes": sizes,
         "cost_exponent_vs_dofs": float(np.polyfit(np.log(dofs), np.log(totals), 1)[0]),
         "largest_under_60_s": bool(sizes[-1]["total_s"] < 60.0),
-        "ch6_three_frequencies": {"one_case_s": one, "three_cases_s": three, "ratio": three / one, "ratio_at_most_1_2": bool(three <= 1.2 * one)},
+        "ch6_three_frequencies": study_costs(ELEMENT_SIZES[0]),
     }
     out = ROOT / "benchmarks" / "results" / "bench_bem.json"
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -23,6 +23,7 @@ include: "workflow/rules/contact.smk"
 include: "workflow/rules/dynamics.smk"
 include: "workflow/rules/bearings.smk"
 include: "workflow/rules/shafts.smk"
+include: "workflow/rules/housing.smk"
 include: "workflow/rules/figures.smk"
 
 

@@ -5,7 +5,7 @@
 
 run:
   # Studies expanded by `rule all`; each names config/studies/<study>.yaml.
-  studies: [ch2_tooth_contact, ch2_mesh_models, ch4_preload, ch5_supports, ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational,
+  studies: [ch2_tooth_contact, ch2_mesh_models, ch3_integrated, ch4_preload, ch5_supports, ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational,
             ch6_shaft_stiffness, ch6_design]
 
 # Gear set driving the system (key of gear_sets).
@@ -271,7 +271,16 @@ housing:
   nose_length: 0.20
   tube_outer_radius: 0.045
   tube_length: 0.15
-  mesh_size: 0.008
+  # chosen: 0.012 m (272k DOF, 24 modes below 2 kHz, first ten within 1.6 % of 0.008 m); the
+  # spec's 0.008 m gives 635k DOF, 9.5 GB and over 5 minutes of eigen-solution on 2 cores
+  mesh_size: 0.012
+  end_wall_thickness: 0.02    # chosen: flat bowl end walls carrying the gear bearing bosses (ribbed in practice)
+  fillet_radius: 0.01         # chosen: outer nose-to-bowl fillet; 0 = sharp
+  seat_relief: 0.002          # chosen: bore relief beyond each seat (own face per seat)
+  shoulder_depth: 0.006       # chosen: cup-backing shoulder between the two pinion seats
+  boss_thickness: 0.012       # chosen: radial thickness of the gear bearing bosses
+  flange_radius: 0.085        # chosen: closed flange at the end of the pinion nose
+  flange_thickness: 0.012
   modal_damping_ratio: 0.02   # chosen: cast-iron housing with joints
   cutoff_hz: 2000.0
 

@@ -1,4 +1,6 @@
 # Shared helpers: the table of studies and cases, wildcard constraints, case parameters.
+import hashlib
+import json
 import os
 
 from axlewhine.config import ConfigError, case_params, load_studies
@@ -15,8 +17,33 @@ CASES = {
 }
 
 
+def housing_params(case):
+    """The parameters the housing geometry, mesh and modes depend on."""
+    return {
+        "housing": case["housing"],
+        "layout": case["layout"],
+        "bearings": case["bearings"],
+        "gear_set": case["gear_set"],
+        "gear_sets": {case["gear_set"]: case["gear_sets"][case["gear_set"]]},
+        "acoustics": case["acoustics"],
+        "dynamics": {"frequency_max_hz": case["dynamics"]["frequency_max_hz"]},
+    }
+
+
+def housing_id(case):
+    """Short hash naming a housing geometry: cases with the same housing share its FE results."""
+    text = json.dumps(housing_params(case), sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:12]
+
+
+HOUSINGS = {
+    housing_id(c): housing_params(c) for cases in CASES.values() for c in cases.values()
+}
+
+
 wildcard_constraints:
     study="|".join(STUDIES),
+    housing="[0-9a-f]{12}",
     case="[a-z0-9_]+",
     method="face_milled|face_hobbed",
 
@@ -66,6 +93,13 @@ def contact_input(wildcards):
     return {"contact": table} if table else {}
 
 
+def study_housing(wildcards):
+    """Housing results of the study's first case (the housing figures show that housing)."""
+    first = next(iter(CASES[wildcards.study].values()))
+    stem = f"results/housing/{housing_id(first)}"
+    return {"modes": f"{stem}/modes.csv", "summary": f"{stem}/modes.json"}
+
+
 def case_files(pattern):
     """Input function: ``pattern`` (with {study} and {case}) for every case of the study."""
 
@@ -88,6 +122,7 @@ FIGURES = {
         "nonlinear_dmf",
     ),
     "shaft": ("campbell",),
+    "housing": ("housing_modes",),
     "bearings": (
         "bearing_stiffness_preload",
         "bearing_stiffness_time",

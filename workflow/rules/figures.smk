@@ -82,3 +82,18 @@ rule summary:
         "results/benchmarks/summary.tsv"
     script:
         "../../scripts/summary.py"
+
+
+rule housing_figures:
+    input:
+        unpack(study_housing),
+    output:
+        **figure_outputs("housing"),
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/logs/housing_figures.log",
+    benchmark:
+        "results/{study}/benchmarks/housing_figures.tsv"
+    script:
+        "../../scripts/housing_figures.py"

@@ -343,7 +343,8 @@ properties:
     additionalProperties: false
     required: [youngs_modulus, poisson_ratio, density, bowl_inner_radius, bowl_length, bowl_centre_x,
                wall_thickness, nose_outer_radius, nose_length, tube_outer_radius, tube_length,
-               mesh_size, modal_damping_ratio, cutoff_hz]
+               mesh_size, end_wall_thickness, fillet_radius, seat_relief, shoulder_depth,
+               boss_thickness, flange_radius, flange_thickness, modal_damping_ratio, cutoff_hz]
     description: parametric axle housing (parameters.md "Housing")
     properties:
       youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: Young's modulus, unit: Pa}
@@ -358,6 +359,13 @@ properties:
       tube_outer_radius: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: outer radius of the axle-tube stubs, unit: m}
       tube_length: {type: number, exclusiveMinimum: 0, maximum: 1, description: length of each axle-tube stub, unit: m}
       mesh_size: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: target element size of the solid mesh, unit: m}
+      end_wall_thickness: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: thickness of the bowl end walls, unit: m}
+      fillet_radius: {type: number, minimum: 0, maximum: 0.05, description: "nose-to-bowl outer fillet radius (0 for none)", unit: m}
+      seat_relief: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: radial bore relief beside a bearing seat, unit: m}
+      shoulder_depth: {type: number, exclusiveMinimum: 0, maximum: 0.03, description: depth of the shoulder between the pinion seats, unit: m}
+      boss_thickness: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: radial thickness of the gear bearing bosses, unit: m}
+      flange_radius: {type: number, exclusiveMinimum: 0, maximum: 0.3, description: radius of the nose end flange, unit: m}
+      flange_thickness: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: thickness of the nose end flange, unit: m}
       modal_damping_ratio: {type: number, minimum: 0, maximum: 1, description: modal damping ratio of the housing, unit: "-"}
       cutoff_hz: {type: number, exclusiveMinimum: 0, maximum: 100000, description: highest housing mode kept, unit: Hz}
   acoustics:

@@ -372,8 +372,8 @@ def geometry_from_config(config: dict) -> HousingGeometry:
     HousingGeometry
     """
     h, lay, b = config["housing"], config["layout"], config["bearings"]
-    optional = {k: h[k] for k in ("end_wall_thickness", "fillet_radius", "seat_relief", "shoulder_depth",
-                                  "boss_thickness", "flange_radius", "flange_thickness") if k in h}
+    details = {k: h[k] for k in ("end_wall_thickness", "fillet_radius", "seat_relief", "shoulder_depth",
+                                 "boss_thickness", "flange_radius", "flange_thickness")}
     return HousingGeometry(
         offset=config["gear_sets"][config["gear_set"]]["offset"],
         bowl_inner_radius=h["bowl_inner_radius"], bowl_length=h["bowl_length"],
@@ -387,7 +387,7 @@ def geometry_from_config(config: dict) -> HousingGeometry:
         gear_bearing_x=tuple(lay["gear_bearing_x"]),
         gear_seat_radius=0.5 * b["gear"]["outer_raceway_diameter"],
         gear_seat_width=b["gear"]["width"],
-        **optional,
+        **details,
     )
 
 

@@ -178,3 +178,15 @@ def campbell(tables: dict[str, pd.DataFrame], path: str) -> None:
     ax.set_title("Propeller shaft Campbell diagram (^ forward, v backward whirl)")
     ax.legend(fontsize=6)
     save(fig, path, pd.concat(rows))
+
+
+def housing_modes(modes: pd.DataFrame, summary: dict, path: str) -> None:
+    """Natural frequencies of the housing FE model below its cut-off."""
+    fig, axes = figure(width=6.5, height=3.0)
+    ax = axes[0, 0]
+    ax.stem(modes["mode"], modes["frequency_hz"], basefmt=" ")
+    ax.set_xlabel("housing mode")
+    ax.set_ylabel("natural frequency [Hz]")
+    dof = summary["n_dofs"]
+    ax.set_title(f"Housing modes (quadratic tets, {dof} DOF; tube ends fixed)")
+    save(fig, path, modes)

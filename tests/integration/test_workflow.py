@@ -95,8 +95,11 @@ def test_editing_one_case_reruns_only_that_case(tmp_path):
     table = out[out.rindex("Job stats:"):out.rindex("Reasons:")]
     jobs = {line.split()[0]: int(line.split()[1]) for line in table.splitlines()
             if len(line.split()) == 2 and line.split()[1].isdigit()}
-    # the edited case's record and dynamics, and the study's figures; not its mesh model
+    # the edited case's record, dynamics and bearing forces, the study's figures and the summary;
+    # not its mesh model, shaft-bearing model or any other case
     assert jobs == {"all": 1, "case_params": 1, "dynamics_modes": 1, "dynamics_lti": 1,
-                    "dynamics_nonlinear": 1, "dynamics_figures": 1, "total": 6}, out[-2000:]
+                    "dynamics_nonlinear": 1, "bearing_forces": 1, "dynamics_figures": 1,
+                    "summary": 1, "total": 8}, out[-2000:]
     outputs = [line for line in out.splitlines() if line.strip().startswith("output:")]
-    assert outputs and all("inertia_1p0" in line or "/figures/" in line for line in outputs)
+    assert outputs and all("inertia_1p0" in line or "/figures/" in line or "summary.csv" in line
+                           for line in outputs)

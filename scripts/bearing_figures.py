@@ -6,6 +6,7 @@ import pandas as pd
 
 from axlewhine import runlog
 from axlewhine.plots import bearings as plots
+from axlewhine.plots.style import figure_paths
 
 log = logging.getLogger("bearing_figures")
 
@@ -26,4 +27,4 @@ if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
     main(sm.params.cases, sm.params.clearance_mm, sm.input.steps, sm.input.summary,
-         {k: v for k, v in sm.output.items() if k not in ("pdf", "csv")})
+         figure_paths(sm.output))

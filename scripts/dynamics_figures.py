@@ -6,6 +6,7 @@ import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.plots import dynamics as plots
+from axlewhine.plots.style import figure_paths
 
 log = logging.getLogger("dynamics_figures")
 
@@ -32,4 +33,4 @@ if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
     main(sm.params.cases, sm.input.modes, sm.input.lti, sm.input.nonlinear, sm.input.spectra,
-         sm.input.bearing_forces, {k: v for k, v in sm.output.items() if k not in ("pdf", "csv")})
+         sm.input.bearing_forces, figure_paths(sm.output))

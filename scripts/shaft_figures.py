@@ -6,6 +6,7 @@ import pandas as pd
 
 from axlewhine import runlog
 from axlewhine.plots import dynamics as plots
+from axlewhine.plots.style import figure_paths
 
 log = logging.getLogger("shaft_figures")
 
@@ -20,4 +21,4 @@ if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
     main(sm.params.cases, sm.input.campbell,
-         {k: v for k, v in sm.output.items() if k not in ("pdf", "csv")})
+         figure_paths(sm.output))

@@ -34,3 +34,8 @@ def save(fig, png_path: str | Path, data: pd.DataFrame) -> None:
             fig.savefig(tmp, format=path.suffix[1:])
     io.write_csv(png.with_suffix(".csv"), data)
     plt.close(fig)
+
+
+def figure_paths(outputs) -> dict[str, str]:
+    """Figure name -> PNG path from a figure rule's named outputs (PDF and CSV lists left out)."""
+    return {k: v for k, v in outputs.items() if k not in ("pdf", "csv")}

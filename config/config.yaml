@@ -292,3 +292,10 @@ acoustics:
   temperature_c: 20.0
   sphere_radius: 1.0
   elements_per_wavelength: 6
+  # Lines of the sound-power spectrum (order n at n x mesh frequency); a study overrides them.
+  # chosen: the first TE harmonic swept over 0-2 kHz in 20 Hz steps (the ch7 grid)
+  spectrum:
+    orders: [1]
+    band_hz: [20.0, 2000.0]
+    step_hz: 20.0
+    at_operating_speed: false

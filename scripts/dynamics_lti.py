@@ -23,7 +23,7 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
                                      **io.read_npz_inputs(substructures or {}))
     dyn = params["dynamics"]
     teeth = excitation.pinion_teeth
-    f_mesh = np.linspace(0.0, dyn["frequency_max_hz"], dyn["n_frequencies"] + 1)[1:]
+    f_mesh = system.mesh_frequency_grid(dyn)
     orders = excitation.orders[np.abs(excitation.te_harmonics) > 0]
     t0 = time.perf_counter()
     results = {}

@@ -371,7 +371,7 @@ properties:
   acoustics:
     type: object
     additionalProperties: false
-    required: [density, sound_speed, pressure, temperature_c, sphere_radius, elements_per_wavelength]
+    required: [density, sound_speed, pressure, temperature_c, sphere_radius, elements_per_wavelength, spectrum]
     description: air and the ISO 3745 measurement sphere
     properties:
       density: {type: number, exclusiveMinimum: 0, maximum: 10, description: air density, unit: kg/m^3}
@@ -380,3 +380,24 @@ properties:
       temperature_c: {type: number, minimum: -50, maximum: 60, description: air temperature, unit: degC}
       sphere_radius: {type: number, exclusiveMinimum: 0, maximum: 20, description: radius of the ISO 3745 microphone sphere, unit: m}
       elements_per_wavelength: {type: number, minimum: 3, maximum: 50, description: minimum BEM elements per acoustic wavelength, unit: "-"}
+      spectrum:
+        type: object
+        additionalProperties: false
+        required: [orders, band_hz, step_hz, at_operating_speed]
+        description: "lines of the sound-power spectrum: TE orders over a band, as a sweep or at the operating speed"
+        properties:
+          orders:
+            type: array
+            minItems: 1
+            items: {type: integer, minimum: 1, maximum: 20}
+            description: TE harmonic orders whose responses radiate
+            unit: "-"
+          band_hz:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items: {type: number, minimum: 0, maximum: 2.0e+4}
+            description: "lowest and highest physical frequency of the spectrum"
+            unit: Hz
+          step_hz: {type: number, exclusiveMinimum: 0, maximum: 1000, description: frequency step of a sweep (ignored at the operating speed), unit: Hz}
+          at_operating_speed: {type: boolean, description: "true: the harmonics of the operating mesh frequency; false: a sweep over the band", unit: "-"}

@@ -40,6 +40,11 @@ def mesh_frequency(params: dict) -> float:
     return gear_set(params)["pinion"]["teeth"] * params["operating"]["speed_rpm"] / 60.0
 
 
+def mesh_frequency_grid(dynamics: dict) -> np.ndarray:
+    """Mesh frequencies of the LTI sweep [Hz]: k f_max / n for k = 1..n (``dynamics`` section)."""
+    return np.linspace(0.0, dynamics["frequency_max_hz"], dynamics["n_frequencies"] + 1)[1:]
+
+
 def pitch_cone(params: dict) -> tuple[PitchConeMesh, BodyMesh]:
     """Pitch-cone mesh point and line of action in the fixed and the body frames."""
     gs = gear_set(params)

@@ -1,0 +1,106 @@
+"""Spectral lines of a case's sound-power spectrum: which TE order at which mesh frequency.
+
+The LTI stage gives, for each TE harmonic order n, the response to that harmonic at the physical
+frequency n f_m over a grid of mesh frequencies f_m. A sound-power spectrum picks lines from it:
+
+- a *sweep* (``at_operating_speed: false``): for each order n, the physical frequencies of
+  the band grid ``band_hz[0]:step_hz:band_hz[1]`` whose mesh frequency f/n is a point of the LTI
+  grid (a run-up, as the DTE/DMF spectra are plotted);
+- the *operating point* (``at_operating_speed: true``): the harmonics n f_m of the operating
+  mesh frequency that fall in the band (one speed, as the ch3 analysis at 3000 rpm).
+
+The housing response and the BEM stage both read the lines from here, so their frequency lists
+agree by construction.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: Largest distance of a requested mesh frequency from an LTI grid point, relative to the grid step.
+GRID_TOLERANCE = 1e-6
+
+
+@dataclass(frozen=True)
+class SpectrumLines:
+    """Lines of a sound-power spectrum.
+
+    Attributes
+    ----------
+    orders : numpy.ndarray
+        TE harmonic order of each line, shape (n_lines,).
+    mesh_index : numpy.ndarray
+        Index of the line's mesh frequency in the LTI grid, shape (n_lines,).
+    mesh_frequency_hz : numpy.ndarray
+        Mesh frequency of each line in Hz, shape (n_lines,).
+    frequency_hz : numpy.ndarray
+        Physical frequency n f_m of each line in Hz, shape (n_lines,).
+    """
+
+    orders: np.ndarray
+    mesh_index: np.ndarray
+    mesh_frequency_hz: np.ndarray
+    frequency_hz: np.ndarray
+
+
+def spectrum_lines(spectrum: dict, grid_hz: np.ndarray, operating_mesh_hz: float) -> SpectrumLines:
+    """Lines of the spectrum described by the ``acoustics.spectrum`` config section.
+
+    Parameters
+    ----------
+    spectrum : dict
+        ``orders`` (list of int), ``band_hz`` ([low, high] in Hz), ``step_hz`` (Hz, sweep only),
+        ``at_operating_speed`` (bool).
+    grid_hz : numpy.ndarray
+        LTI mesh-frequency grid in Hz, uniform, shape (n,).
+    operating_mesh_hz : float
+        Mesh frequency at the operating speed in Hz.
+
+    Returns
+    -------
+    SpectrumLines
+        Sorted by physical frequency, then order.
+
+    Raises
+    ------
+    ValueError
+        If a line's mesh frequency is not on the LTI grid, the band is empty or reversed.
+    """
+    low, high = (float(v) for v in spectrum["band_hz"])
+    if not 0.0 <= low < high:
+        raise ValueError(f"acoustics.spectrum.band_hz: expected 0 <= low < high, got {spectrum['band_hz']}")
+    step = float(grid_hz[1] - grid_hz[0]) if grid_hz.size > 1 else float(grid_hz[0])
+    rows = []
+    for order in spectrum["orders"]:
+        if spectrum["at_operating_speed"]:
+            freqs = np.array([order * operating_mesh_hz])
+            freqs = freqs[(freqs >= low) & (freqs <= high)]
+        else:
+            n = int(np.floor((high - low) / spectrum["step_hz"] + 1e-9)) + 1
+            freqs = low + spectrum["step_hz"] * np.arange(n)
+            freqs = freqs[freqs > 0.0]
+        for f in freqs:
+            f_mesh = f / order
+            k = int(np.rint(f_mesh / step)) - 1
+            if k < 0 or k >= grid_hz.size or abs(grid_hz[k] - f_mesh) > GRID_TOLERANCE * step:
+                raise ValueError(
+                    f"acoustics.spectrum: order {order} at {f:g} Hz needs mesh frequency {f_mesh:g} Hz, "
+                    f"which is not on the LTI grid (step {step:g} Hz up to {grid_hz[-1]:g} Hz; "
+                    "see dynamics.frequency_max_hz and dynamics.n_frequencies)"
+                )
+            rows.append((f, order, k))
+    if not rows:
+        raise ValueError(f"acoustics.spectrum: no line of orders {spectrum['orders']} falls in band {spectrum['band_hz']} Hz")
+    rows.sort()
+    freqs, orders, index = (np.array(col) for col in zip(*rows))
+    return SpectrumLines(orders=orders.astype(int), mesh_index=index.astype(int), mesh_frequency_hz=grid_hz[index], frequency_hz=freqs.astype(float))
+
+
+def case_lines(params: dict) -> SpectrumLines:
+    """Spectrum lines of one case from its merged parameters (dynamics grid, operating speed)."""
+    from axlewhine.dynamics.system import mesh_frequency, mesh_frequency_grid
+
+    grid = mesh_frequency_grid(params["dynamics"])
+    return spectrum_lines(params["acoustics"]["spectrum"], grid, mesh_frequency(params))

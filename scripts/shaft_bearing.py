@@ -8,6 +8,7 @@ from axlewhine import io, runlog
 from axlewhine.bearings.axle_layout import body_mesh_loads, layout_model, layouts_from_params
 from axlewhine.bearings.misalignment import mesh_misalignments
 from axlewhine.bearings.shaft_bearing import point_load, resultant_about_centre, solve_shaft_bearing
+from axlewhine.gears.frames import GEAR_AXES, gear_origin, pinion_origin
 
 log = logging.getLogger("shaft_bearing")
 
@@ -18,7 +19,9 @@ def main(params: dict, mesh_summary_path: str, npz_path: str, summary_path: str)
     NPZ arrays: ``support_stiffness_pinion``, ``support_stiffness_gear`` (5 x 5, DOFs
     x, y, z, th_x, th_z at the body centre); ``force_maps`` (4, 6, 5), B_k of bearings 1-4;
     ``static_bearing_loads`` (4, 6) and ``bearing_stiffness`` (4, 5, 5) at the static state;
-    ``iterations`` (2,).
+    ``iterations`` (2,); for a flexible housing, ``two_port_stiffness_pinion`` / ``_gear``
+    (15 x 15, [body centre; outer rings of its 2 bearings], body frame), ``two_port_force_maps``
+    (4, 6, 15) and ``bearing_centres`` (4, 3), the bearing load centres in the fixed frame [m].
     """
     mesh = io.read_json(mesh_summary_path)
     lay = params["layout"]
@@ -27,7 +30,10 @@ def main(params: dict, mesh_summary_path: str, npz_path: str, summary_path: str)
                             lay["pinion_body_centre_y"], lay["gear_body_centre_x"],
                             params["gear_sets"][params["gear_set"]]["offset"])
     b, h, sbp = params["bearings"], params["housing"], params["shaft_bearing"]
-    out, summary, axis_motion = {}, {"model": b["model"]}, {}
+    out, summary, axis_motion, centres = {}, {"model": b["model"]}, {}, []
+    offset = params["gear_sets"][params["gear_set"]]["offset"]
+    frames = {"pinion": (pinion_origin(lay["pinion_body_centre_y"]), np.array([0.0, 1.0, 0.0])),
+              "gear": (gear_origin(lay["gear_body_centre_x"], offset), GEAR_AXES[1])}
     for body, layout, point, force in zip(("pinion", "gear"), layouts_from_params(params),
                                           (loads.pinion_point, loads.gear_point),
                                           (loads.pinion_force, loads.gear_force)):
@@ -38,6 +44,8 @@ def main(params: dict, mesh_summary_path: str, npz_path: str, summary_path: str)
         applied = np.concatenate([force, np.cross(point, force)])[[0, 1, 2, 3, 5]]
         imbalance = resultant_about_centre(model, sol.bearing_loads) - applied
         out[body] = sol
+        origin, axis = frames[body]
+        centres += [origin + model.nodes[n] * axis for n in model.bearing_nodes]
         axis_motion[body] = sol.displacement[model.load_node]
         summary[body] = {"iterations": sol.iterations,
                          "support_stiffness_diagonal": np.diag(sol.support_stiffness),
@@ -55,6 +63,10 @@ def main(params: dict, mesh_summary_path: str, npz_path: str, summary_path: str)
                  force_maps=np.concatenate([p.force_maps, g.force_maps]),
                  static_bearing_loads=np.concatenate([p.bearing_loads, g.bearing_loads]),
                  bearing_stiffness=np.concatenate([p.bearing_stiffness, g.bearing_stiffness]),
+                 two_port_stiffness_pinion=p.two_port_stiffness,
+                 two_port_stiffness_gear=g.two_port_stiffness,
+                 two_port_force_maps=np.concatenate([p.two_port_force_maps, g.two_port_force_maps]),
+                 bearing_centres=np.array(centres),
                  iterations=np.array([p.iterations, g.iterations]))
     io.write_json(summary_path, summary)
 

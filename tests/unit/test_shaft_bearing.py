@@ -191,3 +191,50 @@ def test_distributed_support_force_sums_to_the_support_force(body):
     forces = distribute_support_force(sol.force_maps, sol.support_stiffness, f)
     resultant = resultant_about_centre(sb, np.moveaxis(forces, 0, -1))
     assert np.abs(resultant - f.T).max() <= 1e-9 * np.abs(f).max()
+
+
+def _rigid_port_motions(sb):
+    """Two-port coordinates [centre; outer rings] of the 5 rigid motions of shaft + housing."""
+    out = []
+    for d in range(5):
+        q = np.zeros(5)
+        q[d] = 1.0
+        rings = [axial_transfer(sb.nodes[n] - sb.nodes[sb.centre_node]) @ q for n in sb.bearing_nodes]
+        out.append(np.concatenate([q, *rings]))
+    return np.array(out).T                                       # (5 + 5 k, 5)
+
+
+@pytest.mark.parametrize("body", ["pinion", "gear"])
+def test_two_port_grounded_is_k_sb_and_rigid_motion_is_free(body):
+    """Outer rings held: K_2p's body block is K_SB and G_k is B_k (1e-9); shaft and housing
+    moving together rigidly load nothing; the bearing forces balance the body-centre force."""
+    sb, sol, _, _ = _solve(body)
+    k2, g = sol.two_port_stiffness, sol.two_port_force_maps
+    scale = np.abs(sol.support_stiffness).max()
+    assert np.abs(k2[:5, :5] - sol.support_stiffness).max() <= 1e-9 * scale
+    assert np.abs(g[:, :, :5] - sol.force_maps).max() <= 1e-9 * np.abs(sol.force_maps).max()
+    assert np.abs(k2 - k2.T).max() <= 1e-9 * np.abs(k2).max()
+    rigid = _rigid_port_motions(sb)
+    assert np.abs(k2 @ rigid).max() <= 1e-9 * np.abs(k2).max()
+    assert np.abs(np.einsum("kij,jm->kim", g, rigid)).max() <= 1e-9 * np.abs(g).max()
+    # the forces on the shaft at the real bearings balance the force on it at the centre
+    v = np.random.default_rng(11).normal(size=(k2.shape[0], 3)) * 1e-6
+    resultant = resultant_about_centre(sb, np.einsum("kij,jm->kim", g, v))
+    assert np.abs(resultant - (k2 @ v)[:5]).max() <= 1e-9 * np.abs(k2 @ v).max()
+
+
+def test_two_port_rigid_shaft_limit():
+    """E -> infinity: K_2p -> sum_k [T_k, -I_k]^T K_k [T_k, -I_k], error ~ 1/E."""
+    factors, errors = np.array([1e3, 1e4, 1e5]), []
+    for factor in factors:
+        sb, sol, _, _ = _solve("pinion", layout=replace(PINION, youngs_modulus=2.1e11 * factor),
+                               tol=1e-8)
+        expected = np.zeros_like(sol.two_port_stiffness)
+        for j, (node, kb) in enumerate(zip(sb.bearing_nodes, sol.bearing_stiffness)):
+            p = np.zeros((5, expected.shape[0]))
+            p[:, :5] = axial_transfer(sb.nodes[node] - sb.nodes[sb.centre_node])
+            p[:, 5 + 5 * j:10 + 5 * j] = -np.eye(5)
+            expected += p.T @ kb @ p
+        errors.append(np.abs(sol.two_port_stiffness - expected).max() / np.abs(expected).max())
+    assert np.polyfit(np.log(factors), np.log(errors), 1)[0] == pytest.approx(-1.0, abs=0.05)
+    assert errors[-1] < 3e-4

@@ -13,6 +13,12 @@ At the converged state the tangent system is condensed onto the body-centre DOFs
 in closed form. The same static modes map a body-centre displacement to the bearing
 displacements, and through each bearing's stiffness to the force at that real bearing: the
 linear map B_k with F_k = B_k q_body (dynamic bearing forces).
+
+With a flexible housing the outer rings move too. The same tangent system with each bearing a
+spring between its inner ring (the shaft node) and its outer ring (5 extra DOFs per bearing) is
+condensed onto [body centre; outer rings]: the two-port stiffness K_2p. Holding the outer rings
+at zero leaves its body block, which is K_SB exactly (the same elimination), and the bearing force
+becomes F_k = K_b,k (inner_k - outer_k) = G_k [q_body; q_outer] with G_k[:, :5] = B_k.
 """
 
 from __future__ import annotations
@@ -195,6 +201,11 @@ class ShaftBearingSolution:
         Lumped K_SB at the body centre, DOFs (x, y, z, th_x, th_z).
     force_maps : ndarray, shape (k, 6, 5)
         B_k: bearing force (Fx, Fy, Fz, Mx, My, Mz) per unit body-centre displacement.
+    two_port_stiffness : ndarray, shape (5 + 5 k, 5 + 5 k)
+        Shaft and bearings condensed onto [body centre (x, y, z, th_x, th_z); outer ring of each
+        bearing (same DOFs, body frame, at its load centre)] [N/m, N, N m/rad].
+    two_port_force_maps : ndarray, shape (k, 6, 5 + 5 k)
+        G_k: bearing force K_b (inner - outer) per unit two-port coordinate.
     iterations : int
         Load-stiffness (Newton) iterations to convergence.
     """
@@ -205,6 +216,8 @@ class ShaftBearingSolution:
     bearing_stiffness: np.ndarray
     support_stiffness: np.ndarray
     force_maps: np.ndarray
+    two_port_stiffness: np.ndarray
+    two_port_force_maps: np.ndarray
     iterations: int
 
 
@@ -299,6 +312,7 @@ def solve_shaft_bearing(model: ShaftBearingModel, load: np.ndarray,
     modes[other] = -np.linalg.solve(h[np.ix_(other, other)], h[np.ix_(other, centre)])
     k_sb = h[np.ix_(centre, centre)] + h[np.ix_(centre, other)] @ modes[other]
     maps5 = np.array([k @ modes[idx] for k, idx in zip(kb, bdofs)])
+    k_2p, maps_2p = _two_port(h, kb, bdofs, centre, other)
     return ShaftBearingSolution(
         displacement=u.reshape(-1, NODE_DOFS),
         bearing_displacements=q_b,
@@ -306,8 +320,52 @@ def solve_shaft_bearing(model: ShaftBearingModel, load: np.ndarray,
         bearing_stiffness=kb,
         support_stiffness=0.5 * (k_sb + k_sb.T),
         force_maps=_pad_moment(maps5),
+        two_port_stiffness=k_2p,
+        two_port_force_maps=_pad_moment(maps_2p),
         iterations=res.iterations,
     )
+
+
+def _two_port(hessian: np.ndarray, kb: np.ndarray, bdofs: list[np.ndarray], centre: np.ndarray,
+              other: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Condense the tangent system with free outer rings onto [centre; outer rings].
+
+    ``hessian`` holds every bearing grounded (K_b on its inner-ring block); a moving outer ring
+    adds the coupling -K_b between inner and outer ring and K_b on the outer ring. The interior
+    (``other``) block is untouched, so the centre block equals K_SB to round-off.
+
+    Returns
+    -------
+    stiffness : ndarray, shape (5 + 5 k, 5 + 5 k)
+    force_maps : ndarray, shape (k, 5, 5 + 5 k)
+        K_b,k (inner_k - outer_k) per unit [centre; outer] coordinate.
+    """
+    n_b = len(bdofs)
+    n_port = 5 + 5 * n_b
+    # columns of H between the free shaft DOFs and the ports [centre (5), outer rings (5 k)]
+    h_sp = np.zeros((hessian.shape[0], n_port))
+    h_sp[:, :5] = hessian[:, centre]
+    h_pp = np.zeros((n_port, n_port))
+    h_pp[:5, :5] = hessian[np.ix_(centre, centre)]
+    for j, (k, idx) in enumerate(zip(kb, bdofs)):
+        o = slice(5 + 5 * j, 10 + 5 * j)
+        h_sp[idx, o] -= k
+        h_pp[o, o] += k
+    # the centre may itself be a bearing node: its rows of h_sp are port rows (centre block)
+    h_pp[:5] = h_sp[centre]
+    h_pp[:, :5] = h_sp[centre].T
+    h_pp[:5, :5] = hessian[np.ix_(centre, centre)]
+    static = -np.linalg.solve(hessian[np.ix_(other, other)], h_sp[other])   # (n_other, n_port)
+    k_2p = h_pp + h_sp[other].T @ static
+    shaft = np.zeros((hessian.shape[0], n_port))   # shaft DOFs per unit port coordinate
+    shaft[centre, :5] = np.eye(5)
+    shaft[other] = static
+    maps = np.zeros((n_b, 5, n_port))
+    for j, (k, idx) in enumerate(zip(kb, bdofs)):
+        relative = shaft[idx].copy()
+        relative[:, 5 + 5 * j:10 + 5 * j] -= np.eye(5)
+        maps[j] = k @ relative
+    return 0.5 * (k_2p + k_2p.T), maps
 
 
 def axial_transfer(offset: float) -> np.ndarray:

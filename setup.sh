@@ -9,4 +9,4 @@ command -v "$PY" >/dev/null 2>&1 || PY=python3
   || { echo "setup.sh: Python 3.11 is required (found $("$PY" --version))" >&2; exit 1; }
 [ -x .venv/bin/python ] || "$PY" -m venv .venv
 .venv/bin/python -m pip install --quiet --upgrade pip
-.venv/bin/python -m pip install --quiet -e ".[test]"
+.venv/bin/python -m pip install --quiet -e ".[fem,bem,test]"

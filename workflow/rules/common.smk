@@ -7,7 +7,11 @@ from axlewhine.config import ConfigError, case_params, load_studies
 
 #: Apptainer images per stage family (build them as containers/README.md says; used with
 #: `--sdm apptainer`, ignored otherwise).
-CONTAINERS = {"core": "containers/core.sif"}
+CONTAINERS = {
+    "core": "containers/core.sif",
+    "fem": "containers/fem.sif",
+    "bem": "containers/bem.sif",
+}
 
 STUDIES = load_studies(config, os.path.join(workflow.basedir, "config/studies"))
 # Every case is merged and validated here, before any job starts.
@@ -82,15 +86,20 @@ def substructure_input(wildcards):
 
 
 def contact_input(wildcards):
-    """The contact stage's mesh table for the TCA-based mesh models."""
+    """The contact stage's mesh tables: of the TCA-based mesh models, and the loaded TCA's
+    for ``mesh.excitation: ltca``."""
     case = case_of(wildcards)
     method = case["tooth_contact"]["method"]
     stem = f"results/{wildcards.study}/{wildcards.case}/contact/{method}"
+    model = case["mesh"]["model"]
     table = {
         "unloaded_tca": f"{stem}/unloaded_mesh_table.csv",
         "ltca": f"{stem}/ltca_mesh_table.csv",
-    }.get(case["mesh"]["model"])
-    return {"contact": table} if table else {}
+    }.get(model)
+    out = {"contact": table} if table else {}
+    if case["mesh"]["excitation"] == "ltca" and model != "ltca":
+        out["ltca"] = f"{stem}/ltca_mesh_table.csv"  # k_m (and TE) from the loaded TCA
+    return out
 
 
 def study_housing(wildcards):

@@ -17,7 +17,7 @@ rule tooth_surfaces:
     params:
         case=sections(*CONTACT_KEYS),
     container:
-        CONTAINERS["core"]
+        CONTAINERS["fem"]
     log:
         "results/{study}/{case}/logs/tooth_surfaces_{method}.log",
     benchmark:
@@ -46,7 +46,7 @@ rule unloaded_tca:
     params:
         case=sections(*CONTACT_KEYS),
     container:
-        CONTAINERS["core"]
+        CONTAINERS["fem"]
     log:
         "results/{study}/{case}/logs/unloaded_tca_{method}.log",
     benchmark:
@@ -66,7 +66,7 @@ rule loaded_tca:
     resources:
         mem_mb=4000,
     container:
-        CONTAINERS["core"]
+        CONTAINERS["fem"]
     log:
         "results/{study}/{case}/logs/loaded_tca_{method}.log",
     benchmark:
@@ -84,7 +84,7 @@ rule mesh_condensation:
     params:
         case=sections("layout"),
     container:
-        CONTAINERS["core"]
+        CONTAINERS["fem"]
     log:
         "results/{study}/{case}/logs/mesh_condensation_{method}.log",
     benchmark:

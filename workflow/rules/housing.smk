@@ -12,7 +12,7 @@ rule housing_mesh:
     resources:
         mem_mb=4000,
     container:
-        CONTAINERS["core"]
+        CONTAINERS["fem"]
     log:
         "results/housing/{housing}/logs/housing_mesh.log",
     benchmark:
@@ -35,7 +35,7 @@ rule housing_modes:
     resources:
         mem_mb=8000,
     container:
-        CONTAINERS["core"]
+        CONTAINERS["fem"]
     log:
         "results/housing/{housing}/logs/housing_modes.log",
     benchmark:

@@ -9,7 +9,7 @@ rule shaft_cms:
     params:
         shaft=lambda w: case_of(w)["propeller_shaft"],
     container:
-        CONTAINERS["core"]
+        CONTAINERS["fem"]
     log:
         "results/{study}/{case}/logs/shaft_cms.log",
     benchmark:

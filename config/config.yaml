@@ -130,6 +130,9 @@ loaded_contact:
   grid: {lengthwise: 41, profile: 17}   # pinion cells of the TCA feeding the LTCA (21 x 11 is too coarse)
   refine: [2, 3]                 # spline refinement of the TCA separation field (lengthwise, profile)
   reach: 1.2e-4                  # cells separated by more than this are left out (checked) [m]
+  # chosen: pinion torques of the k_m(T) sweep, from 1/16 to 3x the rated 320 N m, denser at
+  # light load where k_m rises fast (read only by the ltca_torque_sweep rule)
+  sweep_torques: [20.0, 50.0, 100.0, 200.0, 350.0, 500.0, 700.0, 1000.0]
   fe:
     n_arc: 6                     # flank load patches along the profile
     n_face: 10                   # flank load patches along the face
@@ -143,6 +146,10 @@ mesh:
   # point, line of action and unloaded TE from the TCA of tooth_contact; stiffness from below),
   # or ltca (everything from the loaded TCA at the operating torque, eq 2.6-2.10).
   model: pitch_cone
+  # Excitation of the models without their own stiffness: config (stiffness and harmonics
+  # below) or ltca (k_m(phi), and for the pitch cone eps0(phi), from the loaded TCA of the case
+  # at its own torque, so that pitch cone vs LTCA differs only in the mesh geometry).
+  excitation: config
   # chosen: mean mesh stiffness of a passenger-car hypoid set near 350 N m, of the order LTCA
   # gives for gear set A (the source's value is not tabulated).
   stiffness: 2.0e+8
@@ -162,6 +169,10 @@ dynamics:
   # Gyroscopic matrix at the operating speed (fixed) or at the speed of each mesh frequency.
   gyro_speed: fixed
   nonlinear:
+    # Mesh springs of the time integration: single (one at the mean mesh point, k_m and eps0 of
+    # the single-point rows) or multi (one per tooth pair, each with its own mesh point, line of
+    # action, k_m, eps0 and backlash; needs mesh.model ltca). The LTI analysis is single-point.
+    mesh_points: single
     mesh_cycles: 100
     settle_cycles: 60
     steps_per_cycle: 256

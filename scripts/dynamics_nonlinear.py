@@ -11,6 +11,7 @@ from axlewhine.dynamics.system import substructure_inputs
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
 from axlewhine.dynamics.spectra import amplitude_spectrum
+from axlewhine.gears.mesh_table import multi_point_mesh
 
 log = logging.getLogger("dynamics_nonlinear")
 
@@ -18,20 +19,24 @@ log = logging.getLogger("dynamics_nonlinear")
 def main(params: dict, table_path: str, npz_path: str, csv_path: str,
          substructures: dict[str, str] | None = None) -> None:
     """Integrate to a steady state; keep the cycles after the transient and their spectra."""
-    rotor, excitation = system.rotor(params, io.read_mesh_table(table_path),
-                                     **io.read_npz_inputs(substructures or {}))
+    table = io.read_mesh_table(table_path)
+    rotor, excitation = system.rotor(params, table, **io.read_npz_inputs(substructures or {}))
     nl = params["dynamics"]["nonlinear"]
+    # single: one spring at the mean mesh point; multi: one spring per tooth pair (eq 5.1-5.5)
+    mesh = (excitation if nl["mesh_points"] == "single"
+            else multi_point_mesh(table, excitation.pinion_teeth))
     if nl["settle_cycles"] >= nl["mesh_cycles"]:
         raise ValueError(f"dynamics.nonlinear.settle_cycles = {nl['settle_cycles']} must be below "
                          f"mesh_cycles = {nl['mesh_cycles']}")
     backlash = 0.5 * system.gear_set(params)["backlash_mm"] * 1e-3   # b_c is half the backlash
-    resp = integrate(rotor, excitation, MeshLaw(backlash=backlash), nl["mesh_cycles"],
+    resp = integrate(rotor, mesh, MeshLaw(backlash=backlash), nl["mesh_cycles"],
                      nl["steps_per_cycle"])
     log.info("integrated %d mesh cycles in %.2f s (%d Newton iterations)", nl["mesh_cycles"],
              resp.wall_time, resp.newton_iterations)
     keep = slice(nl["settle_cycles"] * nl["steps_per_cycle"], -1)   # whole cycles, end excluded
     t = resp.time[keep]
     io.write_npz(npz_path, time=t, dte=resp.dte[keep], dmf=resp.dmf[keep],
+                 pair_dmf=resp.pair_dmf[keep], mesh_frequency_hz=system.mesh_frequency(params),
                  pinion_support=resp.pinion_support[keep], gear_support=resp.gear_support[keep],
                  displacement=resp.displacement[keep], wall_time=resp.wall_time)
     dt = t[1] - t[0]

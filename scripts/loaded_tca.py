@@ -5,49 +5,21 @@ Inputs from the merged case parameters: the unloaded-TCA keys (``tooth_contact``
 """
 
 import logging
-from dataclasses import replace
 
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.gears.hertz import contact_modulus
-from axlewhine.gears.ltca import hypoid_cells, loaded_tca
-from axlewhine.gears.spur_limit import virtual_pair
-from axlewhine.gears.tca import unloaded_tca
-from axlewhine.gears.tca_case import tca_case
-from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles
-from axlewhine.gears.tooth_compliance import tooth_compliance
+from axlewhine.gears.ltca_case import ltca_case
 
 log = logging.getLogger("loaded_tca")
 
 
-
 def main(params: dict, cells_path: str, cache_dir: str, torque: float | None = None) -> None:
     """Run the loaded TCA of the case and write every roll angle's cells, forces and TE."""
-    lc = params["loaded_contact"]
-    fe = lc["fe"]
-    case = tca_case(params)
-    case = replace(case, n_l=lc["grid"]["lengthwise"], n_h=lc["grid"]["profile"])
-    blank = case.blank
-    gear_set = params["gear_sets"][params["gear_set"]]
-    alpha = blank.pressure_angle_concave if case.side == "concave" else blank.pressure_angle_convex
-    vp, vg = virtual_pair(blank, gear_set["pinion"]["spiral_angle"], alpha, fe["clearance"],
-                          fe["rim_depth"])
-    e, nu = lc["youngs_modulus"], lc["poisson_ratio"]
-    teeth = [tooth_compliance(g.section(), g.flank_radii, fe["n_arc"], fe["n_face"], e, nu,
-                              fe["mesh_size"], fe["flank_mesh_size"], cache_dir=cache_dir)
-             for g in (vp, vg)]
-    rolls = mesh_cycle_roll_angles(blank.pinion_teeth, case.n_roll)
-    tca = unloaded_tca(blank, case.side, rolls, case.ease_off, case.misalignment, case.pairs,
-                       case.n_l, case.n_h, case.compound)
+    case = ltca_case(params, cache_dir)
+    tca, rolls, blank = case.tca, case.roll_angles, case.blank
     torque = float(params["operating"]["torque"] if torque is None else torque)
-    index = {float(p): i for i, p in enumerate(rolls)}
-
-    def cells(phi):
-        return hypoid_cells(tca, index[float(phi)], blank.pinion_teeth, vp.pitch_radius,
-                            vg.pitch_radius, lc["reach"], tuple(lc["refine"]))
-
-    res = loaded_tca(cells, rolls, *teeth, contact_modulus(e, nu, e, nu), torque)
+    res = case.solve(torque)
     sizes = [r.cells.separation.size for r in res]
 
     def cat(get):
@@ -59,7 +31,8 @@ def main(params: dict, cells_path: str, cache_dir: str, torque: float | None = N
         unloaded_te=np.array([r.cells.unloaded_te for r in res]),
         unloaded_angular_te=tca.transmission_error, torque=np.array(torque),
         pinion_teeth=np.array(blank.pinion_teeth), gear_teeth=np.array(blank.gear_teeth),
-        offset=np.array(blank.offset), cell_roll=np.repeat(np.arange(len(res)), sizes),
+        offset=np.array(blank.offset), pair_offset=np.asarray(tca.pairs),
+        cell_roll=np.repeat(np.arange(len(res)), sizes),
         pair=cat(lambda r: r.cells.pair), position=cat(lambda r: r.cells.positions),
         normal=cat(lambda r: r.cells.normals), force=cat(lambda r: r.solution.forces),
         separation=cat(lambda r: r.cells.separation), arm=cat(lambda r: r.cells.arms),

@@ -19,11 +19,14 @@ log = logging.getLogger("mesh_condensation")
 def main(params: dict, cells_path: str, table_path: str, summary_path: str) -> None:
     """Condense every roll angle of the loaded TCA and write the mesh table and summary."""
     d = io.read_npz(cells_path)
+    # pair labels: tooth offsets from the first pair in reach, so that consecutive teeth differ
+    # by 1 (the multi-point mesh tiles one tooth's engagement with them)
+    label = d["pair_offset"][d["pair"]] - d["pair_offset"].min()
     states = []
     for i in range(len(d["roll_angle"])):
         m = d["cell_roll"] == i
         states.append(condense(d["position"][m], d["normal"][m], d["force"][m],
-                               d["separation"][m], d["arm"][m], d["pair"][m], d["rotation"][i],
+                               d["separation"][m], d["arm"][m], label[m], d["rotation"][i],
                                float(d["unloaded_te"][i])))
     layout = params["layout"]
     table = mesh_table(d["roll_angle"], states, layout["pinion_body_centre_y"],

@@ -11,14 +11,17 @@ from axlewhine.gears.frames import mesh_vector
 log = logging.getLogger("mesh_model")
 
 
-def main(params: dict, table_path: str, summary_path: str, contact_path: str | None = None) -> None:
+def main(params: dict, table_path: str, summary_path: str, contact_path: str | None = None,
+         ltca_path: str | None = None) -> None:
     """Write the mesh table (CSV) and the mesh summary (JSON) of the case's mesh model.
 
-    ``contact_path`` is the contact stage's mesh table, for the TCA-based mesh models; the
-    summary always reports the pitch-cone mean point beside it for comparison.
+    ``contact_path`` is the contact stage's mesh table, for the TCA-based mesh models;
+    ``ltca_path`` the loaded-TCA table for ``mesh.excitation: ltca``. The summary always
+    reports the pitch-cone mean point beside it for comparison.
     """
     mesh, body = system.pitch_cone(params)
-    table = system.mesh_table(params, io.read_mesh_table(contact_path) if contact_path else None)
+    table = system.mesh_table(params, *(io.read_mesh_table(p) if p else None
+                                        for p in (contact_path, ltca_path)))
     h_p, h_g = mesh_vector(body.r_pinion, body.l_pinion), mesh_vector(body.r_gear, body.l_gear)
     summary = {
         "model": params["mesh"]["model"],
@@ -39,4 +42,4 @@ def main(params: dict, table_path: str, summary_path: str, contact_path: str | N
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     main(snakemake.params.case, snakemake.output.table, snakemake.output.summary,  # noqa: F821
-         snakemake.input.get("contact"))  # noqa: F821
+         snakemake.input.get("contact"), snakemake.input.get("ltca"))  # noqa: F821

@@ -55,3 +55,37 @@ def test_table_without_stiffness_is_rejected():
     t = type(t)(**{**t.__dict__, "k_m": np.full(21, np.nan)})
     with pytest.raises(ValueError, match="no mesh stiffness"):
         excitation_from_table(t, 10, 4)
+
+
+def _ltca_like_table(k_mean, n=21):
+    """A table with LTCA-like k_m(phi) and eps0(phi), on a moved mesh point."""
+    _, body = system.pitch_cone(BASE)
+    exc = MeshExcitation(10, k_mean, np.array([0.08 * np.exp(0.4j)]), np.array([1.5e-6, 0.4e-6]))
+    t = pitch_cone_table(body, exc, 3e3, n_samples=n)
+    moved = t.r_pinion + np.array([1e-3, 2e-3, -5e-4])
+    return type(t)(t.roll_angle - np.pi / 10, t.pair, moved, t.l_pinion, t.r_gear, t.l_gear,
+                   t.k_m, t.eps0, t.e_L)
+
+
+@pytest.mark.parametrize("model", ["pitch_cone", "unloaded_tca"])
+def test_excitation_from_ltca_replaces_the_configured_stiffness(model):
+    """mesh.excitation = ltca: the pitch cone keeps its fixed mesh point and takes k_m and eps0
+    of the LTCA at each torque; the unloaded TCA takes k_m."""
+    params = merge(BASE, {"mesh": {"model": model, "excitation": "ltca"}}, "test")
+    _, body = system.pitch_cone(params)
+    contact = pitch_cone_table(body, MeshExcitation(10, 1.0, np.zeros(0), np.array([2e-6])), 1.0,
+                               n_samples=21)
+    contact = type(contact)(contact.roll_angle - np.pi / 10, *(getattr(contact, f) for f in
+                            ("pair", "r_pinion", "l_pinion", "r_gear", "l_gear", "k_m", "eps0", "e_L")))
+    tables = {k: system.mesh_table(params, contact, _ltca_like_table(k)) for k in (3e8, 7e8)}
+    for k_mean, t in tables.items():
+        ltca = _ltca_like_table(k_mean)
+        np.testing.assert_allclose(t.k_m, ltca.k_m, rtol=1e-9)
+        if model == "pitch_cone":
+            np.testing.assert_allclose(t.eps0, ltca.eps0, rtol=0, atol=1e-18)
+            np.testing.assert_allclose(t.r_pinion, np.tile(body.r_pinion, (21, 1)), atol=1e-15)
+        else:
+            np.testing.assert_allclose(t.eps0, contact.eps0, atol=1e-18)
+    assert tables[7e8].k_m.mean() == pytest.approx(7e8 / 3e8 * tables[3e8].k_m.mean(), rel=1e-9)
+    with pytest.raises(ValueError, match="loaded-TCA mesh table"):
+        system.mesh_table(params, contact, None)

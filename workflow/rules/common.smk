@@ -102,6 +102,35 @@ def contact_input(wildcards):
     return out
 
 
+def ltca_params(wildcards):
+    """The loaded TCA's sections without the torque sweep's torques (an edit of those reruns
+    only the sweep)."""
+    case = sections(*CONTACT_KEYS, "loaded_contact")(wildcards)
+    lc = {k: v for k, v in case["loaded_contact"].items() if k != "sweep_torques"}
+    return {**case, "loaded_contact": lc}
+
+
+def mesh_cases(wildcards):
+    """Mesh model, mesh points and torque of every case of the study (ch2 figures)."""
+    return {
+        c: {
+            "model": p["mesh"]["model"],
+            "points": p["dynamics"]["nonlinear"]["mesh_points"],
+            "torque": p["operating"]["torque"],
+        }
+        for c, p in CASES[wildcards.study].items()
+    }
+
+
+def torque_sweep_input(wildcards):
+    """The k_m(T) sweep of the study's first loaded-TCA case."""
+    for c, p in CASES[wildcards.study].items():
+        if p["mesh"]["model"] == "ltca":
+            method = p["tooth_contact"]["method"]
+            return f"results/{wildcards.study}/{c}/contact/{method}/ltca_torque_sweep.csv"
+    raise ConfigError(f"study '{wildcards.study}': the mesh figures need an ltca case")
+
+
 def study_housing(wildcards):
     """Housing results of the study's first case (the housing figures show that housing)."""
     first = next(iter(CASES[wildcards.study].values()))
@@ -131,6 +160,7 @@ FIGURES = {
         "nonlinear_dmf",
     ),
     "shaft": ("campbell",),
+    "mesh": ("dmf_mesh_models", "multi_harmonic_dmf", "stiffness_torque", "multi_point"),
     "housing": ("housing_modes",),
     "bearings": (
         "bearing_stiffness_preload",

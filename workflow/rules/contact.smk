@@ -59,7 +59,7 @@ rule loaded_tca:
     output:
         cells="results/{study}/{case}/contact/{method}/ltca_cells.npz",
     params:
-        case=sections(*CONTACT_KEYS, "loaded_contact"),
+        case=ltca_params,
         # influence matrices are cached across cases, keyed by a hash of the tooth geometry
         cache_dir="results/cache/tooth_compliance",
     threads: 2
@@ -91,3 +91,22 @@ rule mesh_condensation:
         "results/{study}/{case}/benchmarks/mesh_condensation_{method}.tsv"
     script:
         "../../scripts/mesh_condensation.py"
+
+
+rule ltca_torque_sweep:
+    output:
+        csv="results/{study}/{case}/contact/{method}/ltca_torque_sweep.csv",
+    params:
+        case=sections(*CONTACT_KEYS, "loaded_contact"),
+        cache_dir=rules.loaded_tca.params.cache_dir,
+    threads: 2
+    resources:
+        mem_mb=4000,
+    container:
+        CONTAINERS["fem"]
+    log:
+        "results/{study}/{case}/logs/ltca_torque_sweep_{method}.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/ltca_torque_sweep_{method}.tsv"
+    script:
+        "../../scripts/ltca_torque_sweep.py"

@@ -97,3 +97,26 @@ rule housing_figures:
         "results/{study}/benchmarks/housing_figures.tsv"
     script:
         "../../scripts/housing_figures.py"
+
+
+rule mesh_figures:
+    input:
+        lti=case_files("results/{study}/{case}/dynamics/lti_response.csv"),
+        tables=case_files("results/{study}/{case}/mesh/mesh_table.csv"),
+        nonlinear=case_files("results/{study}/{case}/dynamics/nonlinear_response.npz"),
+        sweep=torque_sweep_input,
+    output:
+        **figure_outputs("mesh"),
+    params:
+        cases=mesh_cases,
+        pinion_teeth=lambda w: next(
+            p["gear_sets"][p["gear_set"]]["pinion"]["teeth"] for p in CASES[w.study].values()
+        ),
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/logs/mesh_figures.log",
+    benchmark:
+        "results/{study}/benchmarks/mesh_figures.tsv"
+    script:
+        "../../scripts/mesh_figures.py"

@@ -214,9 +214,10 @@ properties:
   loaded_contact:
     type: object
     additionalProperties: false
-    required: [youngs_modulus, poisson_ratio, grid, refine, reach, fe]
+    required: [youngs_modulus, poisson_ratio, grid, refine, reach, fe, sweep_torques]
     description: loaded tooth contact analysis by influence coefficients
     properties:
+      sweep_torques: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}, minItems: 2, maxItems: 50, description: pinion torques of the mesh-stiffness-vs-torque sweep (ltca_torque_sweep rule), unit: N m}
       youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: gear Young's modulus, unit: Pa}
       poisson_ratio: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: gear Poisson's ratio, unit: "-"}
       grid:
@@ -244,9 +245,10 @@ properties:
   mesh:
     type: object
     additionalProperties: false
-    required: [model, stiffness, te_harmonics, stiffness_harmonics]
+    required: [model, excitation, stiffness, te_harmonics, stiffness_harmonics]
     description: mesh model and its excitation
     properties:
+      excitation: {enum: [config, ltca], description: "where the pitch_cone and unloaded_tca models take k_m(phi) (and the pitch cone eps0(phi)): the keys below (config) or the loaded TCA of the case at its torque (ltca)", unit: "-"}
       model: {enum: [pitch_cone, unloaded_tca, ltca], description: "mesh model: pitch_cone (eq 2.1-2.4), unloaded_tca (eq 2.5) or ltca (eq 2.6-2.10)", unit: "-"}
       stiffness: {type: number, exclusiveMinimum: 0, maximum: 1.0e+11, description: mean mesh stiffness k_m, unit: N/m}
       te_harmonics:
@@ -273,9 +275,10 @@ properties:
       nonlinear:
         type: object
         additionalProperties: false
-        required: [mesh_cycles, settle_cycles, steps_per_cycle]
+        required: [mesh_cycles, settle_cycles, steps_per_cycle, mesh_points]
         description: time integration of eq 3.5 at the operating speed
         properties:
+          mesh_points: {enum: [single, multi], description: "mesh springs: one at the mean mesh point (single) or one per tooth pair from the loaded-TCA multi-point condensation (multi, eq 5.1-5.5)", unit: "-"}
           mesh_cycles: {type: integer, minimum: 2, maximum: 100000, description: mesh cycles integrated, unit: "-"}
           settle_cycles: {type: integer, minimum: 0, maximum: 100000, description: leading mesh cycles discarded as transient (fewer than mesh_cycles), unit: "-"}
           steps_per_cycle: {type: integer, minimum: 16, maximum: 100000, description: time steps per mesh cycle, unit: "-"}

@@ -1,9 +1,13 @@
 """Nonlinear time-varying response: backlash and periodic mesh stiffness (eq 3.5), in time.
 
+The mesh is one spring (single point) or one spring per tooth pair (multi-point, eq 5.1-5.5),
+each with its own mesh vector, k_m, eps0 and backlash; the net mesh force is their sum.
+
 Newmark average acceleration (trapezoidal rule): unconditionally stable, no numerical damping,
-and exactly energy-conserving for the linear undamped (also gyroscopic) system. The mesh force
-enters only through delta = h . x, so each step reduces to one scalar equation in delta, solved
-by Newton on the piecewise-linear force (no event detection for the dead zone).
+and exactly energy-conserving for the linear undamped (also gyroscopic) system. The mesh forces
+enter only through delta_j = H_j . x, so each step reduces to P equations in the spring
+deflections, solved by Newton on the piecewise-linear forces (no event detection for the dead
+zone).
 
 Backlash: ``backlash`` is half the total backlash b_c of eq 3.5. Eq 3.5 switches the damping
 force on at the contact boundary, which makes the mesh force jump there; here the damping is
@@ -19,8 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .excitation import MeshExcitation
-from .lumped import GEAR_SUPPORT, PINION_SUPPORT, GearedRotor
+from .excitation import MeshExcitation, MultiPointMesh, SinglePointMesh, SpringState
+from .lumped import GEAR, GEAR_SUPPORT, PINION, PINION_SUPPORT, GearedRotor
 
 log = logging.getLogger(__name__)
 
@@ -38,7 +42,9 @@ class TimeResponse:
     dte : ndarray (nt,)
         Dynamic transmission error [m].
     dmf : ndarray (nt,)
-        Mesh force [N].
+        Mesh force, the sum over the springs [N].
+    pair_dmf : ndarray (nt, P)
+        Force of each mesh spring (tooth pair; P = 1 for the single-point mesh) [N].
     pinion_support, gear_support : ndarray (nt, 5)
         Lumped support forces and moments on the ground [N, N m].
     newton_iterations : int
@@ -52,6 +58,7 @@ class TimeResponse:
     velocity: np.ndarray
     dte: np.ndarray
     dmf: np.ndarray
+    pair_dmf: np.ndarray
     pinion_support: np.ndarray
     gear_support: np.ndarray
     newton_iterations: int
@@ -105,25 +112,61 @@ class MeshLaw:
         return k * pen + c * r * u_dot, k + c * dr * u_dot, c * r
 
 
-def integrate(rotor: GearedRotor, excitation: MeshExcitation, law: MeshLaw, mesh_cycles: int,
+def _mesh_matrix(state: SpringState, n_dof: int) -> np.ndarray:
+    """Rows {0, h_p, -h_g, 0, ...} of every spring: delta_j = H_j . x (eq 3.6), shape (P, n)."""
+    h = np.zeros((len(state.k), n_dof))
+    h[:, PINION], h[:, GEAR] = state.h_pinion, -state.h_gear
+    return h
+
+
+def _springs(rotor: GearedRotor, mesh) -> SinglePointMesh | MultiPointMesh:
+    """A MeshExcitation acts at the rotor's mean mesh point (the single-point mesh)."""
+    if isinstance(mesh, MeshExcitation):
+        return SinglePointMesh(rotor.h[PINION], -rotor.h[GEAR], mesh)
+    return mesh
+
+
+def pair_damping(rotor: GearedRotor, k: np.ndarray) -> np.ndarray:
+    """Mesh damping of each spring [N s/m]: eq 6.20 at the total instantaneous stiffness,
+    shared among the springs in proportion to their stiffness (one ratio c/k for the mesh).
+
+    Parameters
+    ----------
+    rotor : GearedRotor
+        Its ``c_mesh`` belongs to its mean stiffness ``k_mesh``.
+    k : ndarray (P,)
+        Spring stiffnesses [N/m].
+    """
+    total = float(np.sum(k))
+    if total <= 0.0:
+        return np.zeros_like(k)
+    return rotor.c_mesh * np.sqrt(total / rotor.k_mesh) * k / total
+
+
+def integrate(rotor: GearedRotor, excitation, law: MeshLaw, mesh_cycles: int,
               steps_per_cycle: int, x0: np.ndarray | None = None, v0: np.ndarray | None = None,
               load: bool = True, tol: float = 1e-12, max_iter: int = 50) -> TimeResponse:
-    """Integrate M x'' + (C_s + Omega G) x' + K_s x + h F_m = F_static in time.
+    """Integrate M x'' + (C_s + Omega G) x' + K_s x + sum_j H_j F_j = F_static in time.
+
+    Each mesh spring j (the single point, or one per tooth pair) has its own mesh vector H_j,
+    stiffness, unloaded TE and backlash law; the step solves the P spring deflections
+    delta_j = H_j . x together by Newton (P = 1 for the single-point mesh).
 
     Parameters
     ----------
     rotor : GearedRotor
         Model; its mean speed Omega sets the mesh frequency N_p Omega / 2 pi.
-    excitation : MeshExcitation
-        k_m(theta), eps0(theta) over the mesh phase theta = w_mesh t.
+    excitation : MeshExcitation, SinglePointMesh or MultiPointMesh
+        Mesh springs over the mesh phase theta = w_mesh t; a MeshExcitation (k_m(theta),
+        eps0(theta)) acts at the rotor's mean mesh vector.
     law : MeshLaw
-        Mesh-force law (backlash, damping ramp, or linear).
+        Mesh-force law of every spring (backlash, damping ramp, or linear).
     mesh_cycles : int
         Number of mesh cycles to integrate.
     steps_per_cycle : int
         Time steps per mesh cycle.
     x0, v0 : ndarray (14,), optional
-        Initial state; default the static equilibrium under the mean load, at rest.
+        Initial state; default the static equilibrium of the springs at theta = 0, at rest.
     load : bool
         Apply the static torques T_D, T_L.
     tol : float
@@ -134,61 +177,64 @@ def integrate(rotor: GearedRotor, excitation: MeshExcitation, law: MeshLaw, mesh
     t_start = time.perf_counter()
     if steps_per_cycle < 8:
         raise ValueError(f"steps_per_cycle = {steps_per_cycle}: expected >= 8")
-    w_mesh = excitation.pinion_teeth * rotor.spin_speed
+    springs = _springs(rotor, excitation)
+    w_mesh = springs.pinion_teeth * rotor.spin_speed
     dt = 2 * np.pi / w_mesh / steps_per_cycle
     n_steps = int(mesh_cycles) * steps_per_cycle
-    m, h = rotor.M, rotor.h
+    m = rotor.M
     d = rotor.C_structure + rotor.spin_speed * rotor.G
     k_s = rotor.K_structure
-    f_static = rotor.static_load if load else np.zeros_like(h)
-    c_m = rotor.c_mesh
+    f_static = rotor.static_load if load else np.zeros(m.shape[0])
     s_inv = np.linalg.inv(4 / dt ** 2 * m + 2 / dt * d + k_s)
-    b_vec = s_inv @ h
-    w = float(h @ b_vec)
 
     def mesh_state(i):
-        theta = w_mesh * i * dt
-        return (float(excitation.stiffness(theta)), float(excitation.te(theta)),
-                float(excitation.te_slope(theta)) * w_mesh)
+        st = springs.at(w_mesh * i * dt)
+        return _mesh_matrix(st, m.shape[0]), st.k, st.eps0, st.eps0_slope * w_mesh
+
+    def forces(u, u_dot, k, c):
+        out = np.array([law.force(*args) for args in zip(u, u_dot, k, c)])
+        return out[:, 0], out[:, 1], out[:, 2]
 
     if x0 is None:
-        x0 = static_equilibrium(rotor, law, f_static)
+        x0 = static_equilibrium(rotor, law, f_static, springs.at(0.0))
     x = np.array(x0, float)
     v = np.zeros_like(x) if v0 is None else np.array(v0, float)
-    k, e, e_dot = mesh_state(0)
-    f_m = law.force(h @ x - e, h @ v - e_dot, k, c_m * np.sqrt(k / rotor.k_mesh))[0]
-    a = np.linalg.solve(m, f_static - d @ v - k_s @ x - h * f_m)
+    h, k, e, e_dot = mesh_state(0)
+    f_m = forces(h @ x - e, h @ v - e_dot, k, pair_damping(rotor, k))[0]
+    a = np.linalg.solve(m, f_static - d @ v - k_s @ x - h.T @ f_m)
 
     xs = np.empty((n_steps + 1, x.size))
     vs = np.empty_like(xs)
-    fm = np.empty(n_steps + 1)
+    fm = np.empty((n_steps + 1, f_m.size))
     xs[0], vs[0], fm[0] = x, v, f_m
     iterations = 0
     report = max(n_steps // 10, 1)
+    eye = np.eye(f_m.size)
     for i in range(1, n_steps + 1):
-        k, e, e_dot = mesh_state(i)
-        c = c_m * np.sqrt(k / rotor.k_mesh)   # eq 6.20 at the instantaneous stiffness
+        h, k, e, e_dot = mesh_state(i)
+        c = pair_damping(rotor, k)   # eq 6.20 at the instantaneous stiffness
+        b_mat = s_inv @ h.T
+        w = h @ b_mat
         rhs = f_static + m @ (4 / dt ** 2 * (x + dt * v) + a) + d @ (2 / dt * x + v)
         a_vec = s_inv @ rhs
-        d0 = float(h @ a_vec)
-        delta_n, delta_dot_n = float(h @ x), float(h @ v)
-        delta = d0
+        d0 = h @ a_vec
+        delta_n, delta_dot_n = h @ x, h @ v
+        delta = d0.copy()
         for it in range(max_iter):
             delta_dot = 2 / dt * (delta - delta_n) - delta_dot_n
-            f, df_du, df_dv = law.force(delta - e, delta_dot - e_dot, k, c)
-            res = delta - d0 + w * f
-            jac = 1.0 + w * (df_du + df_dv * 2 / dt)
-            step = res / jac
+            f, df_du, df_dv = forces(delta - e, delta_dot - e_dot, k, c)
+            res = delta - d0 + w @ f
+            step = np.linalg.solve(eye + w * (df_du + df_dv * 2 / dt)[None, :], res)
             delta -= step
-            if abs(step) <= tol * max(abs(delta), 1e-9):
+            if np.max(np.abs(step)) <= tol * max(np.max(np.abs(delta)), 1e-9):
                 break
         else:
             raise RuntimeError(f"mesh-force Newton did not converge at step {i} (t = {i * dt:.6e} s) "
-                               f"in {max_iter} iterations; residual {res:.3e} m")
+                               f"in {max_iter} iterations; residual {np.max(np.abs(res)):.3e} m")
         iterations += it + 1
         delta_dot = 2 / dt * (delta - delta_n) - delta_dot_n
-        f = law.force(delta - e, delta_dot - e_dot, k, c)[0]
-        x_new = a_vec - b_vec * f
+        f = forces(delta - e, delta_dot - e_dot, k, c)[0]
+        x_new = a_vec - b_mat @ f
         a = 4 / dt ** 2 * (x_new - x - dt * v) - a
         v = 2 / dt * (x_new - x) - v
         x = x_new
@@ -199,13 +245,22 @@ def integrate(rotor: GearedRotor, excitation: MeshExcitation, law: MeshLaw, mesh
                      time.perf_counter() - t_start)
 
 
-def static_equilibrium(rotor: GearedRotor, law: MeshLaw, f_static: np.ndarray) -> np.ndarray:
-    """Static deflection under the mean mesh stiffness, no TE, in contact on the drive side.
+def static_equilibrium(rotor: GearedRotor, law: MeshLaw, f_static: np.ndarray,
+                       springs: SpringState | None = None) -> np.ndarray:
+    """Static deflection, in contact on the drive side.
 
-    The free rotation of the drivetrain is removed by the minimum-norm solution.
+    Without ``springs``: under the mean mesh stiffness, no TE. With ``springs``: under those
+    springs with their unloaded TE (every spring with k > 0 in drive-side contact). The free
+    rotation of the drivetrain is removed by the minimum-norm solution.
     """
-    k = rotor.K
-    rhs = f_static + (0.0 if law.linear else rotor.k_mesh * law.backlash) * rotor.h
+    if springs is None:
+        k = rotor.K
+        rhs = f_static + (0.0 if law.linear else rotor.k_mesh * law.backlash) * rotor.h
+    else:
+        h = _mesh_matrix(springs, len(f_static))
+        shift = springs.eps0 + (0.0 if law.linear else law.backlash)
+        k = rotor.K_structure + h.T @ (springs.k[:, None] * h)
+        rhs = f_static + h.T @ (springs.k * shift)
     return np.linalg.lstsq(k, rhs, rcond=None)[0]
 
 
@@ -214,7 +269,7 @@ def _response(rotor, t, xs, vs, fm, iterations, wall):
     sup_g = np.ix_(GEAR_SUPPORT, GEAR_SUPPORT)
     k, c = rotor.K_structure, rotor.C_structure
     return TimeResponse(
-        time=t, displacement=xs, velocity=vs, dte=xs @ rotor.h, dmf=fm,
+        time=t, displacement=xs, velocity=vs, dte=xs @ rotor.h, dmf=fm.sum(axis=1), pair_dmf=fm,
         pinion_support=xs[:, PINION_SUPPORT] @ k[sup_p].T + vs[:, PINION_SUPPORT] @ c[sup_p].T,
         gear_support=xs[:, GEAR_SUPPORT] @ k[sup_g].T + vs[:, GEAR_SUPPORT] @ c[sup_g].T,
         newton_iterations=iterations, wall_time=wall,

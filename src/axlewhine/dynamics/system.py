@@ -67,7 +67,15 @@ def configured_excitation(params: dict) -> MeshExcitation:
                           harmonics_from_entries(m["te_harmonics"]))
 
 
-def mesh_table(params: dict, contact: MeshTable | None = None) -> MeshTable:
+def ltca_excitation(table: MeshTable | None, params: dict) -> MeshExcitation:
+    """k_m and eps0 harmonics of the loaded TCA's single-point rows (``mesh.excitation: ltca``)."""
+    if table is None:
+        raise ValueError("mesh.excitation = 'ltca' needs the loaded-TCA mesh table of the case")
+    return excitation_from_table(table, gear_set(params)["pinion"]["teeth"], N_HARMONICS)[2]
+
+
+def mesh_table(params: dict, contact: MeshTable | None = None,
+               ltca: MeshTable | None = None) -> MeshTable:
     """The condensed mesh table of the case's mesh model.
 
     Parameters
@@ -76,20 +84,36 @@ def mesh_table(params: dict, contact: MeshTable | None = None) -> MeshTable:
         Case parameters.
     contact : MeshTable, optional
         The contact stage's table: required for ``unloaded_tca``, whose mesh point, line of
-        action and unloaded TE it carries (the mesh stiffness then comes from config), and for
-        ``ltca``, which carries everything (single- and multi-point rows).
+        action and unloaded TE it carries, and for ``ltca``, which carries everything (single-
+        and multi-point rows).
+    ltca : MeshTable, optional
+        The loaded-TCA table of the case at its torque, for ``mesh.excitation: ltca``: the
+        pitch cone then takes k_m(phi) and eps0(phi) from its single-point rows (the mesh
+        point and line of action stay fixed), the unloaded TCA takes k_m(phi); with
+        ``mesh.excitation: config`` both take them from ``mesh.stiffness`` and the harmonics.
     """
     model = params["mesh"]["model"]
-    excitation = configured_excitation(params)
+    from_ltca = params["mesh"]["excitation"] == "ltca" and model != "ltca"
     if model == "pitch_cone":
         _, body = pitch_cone(params)
+        if from_ltca:
+            if ltca is None:
+                raise ValueError("mesh.excitation = 'ltca' needs the loaded-TCA mesh table")
+            t = ltca.rows()
+            return replace(t, **{f: np.repeat(np.asarray(getattr(body, f), float)[None], len(t.k_m), 0)
+                                 for f in ("r_pinion", "l_pinion", "r_gear", "l_gear")})
         h_p = mesh_vector(body.r_pinion, body.l_pinion)
-        return pitch_cone_table(body, excitation, params["operating"]["torque"] / abs(h_p[4]))
+        return pitch_cone_table(body, configured_excitation(params),
+                                params["operating"]["torque"] / abs(h_p[4]))
     if model == "unloaded_tca":
         if contact is None:
             raise ValueError("mesh.model = 'unloaded_tca' needs the unloaded TCA mesh table")
         t = contact.rows()
-        k = excitation.stiffness(t.roll_angle * excitation.pinion_teeth)
+        teeth = gear_set(params)["pinion"]["teeth"]
+        if from_ltca:
+            k = ltca_excitation(ltca, params).stiffness((t.roll_angle - ltca.rows().roll_angle[0]) * teeth)
+        else:
+            k = configured_excitation(params).stiffness(t.roll_angle * teeth)
         h_p = mesh_vector(t.r_pinion.mean(axis=0), t.l_pinion.mean(axis=0))
         force = params["operating"]["torque"] / abs(h_p[4])
         return replace(t, k_m=k, e_L=t.eps0 + force / k)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..dynamics.excitation import MeshExcitation, harmonics_from_samples
+from ..dynamics.excitation import MeshExcitation, MultiPointMesh, harmonics_from_samples
 from .frames import BodyMesh, mesh_vector
 
 #: Pair index of single-point rows.
@@ -28,7 +28,9 @@ class MeshTable:
     roll_angle : ndarray (n,)
         Pinion roll angle [rad], over one mesh cycle 2 pi / N_p, endpoint excluded.
     pair : ndarray (n,) int
-        Tooth pair index, -1 for single-point rows.
+        Tooth pair label, -1 for single-point rows; for the multi-point rows, labels of
+        consecutive teeth differ by 1 (pair p at roll angle phi is where pair 0 is at
+        phi + 2 pi p / N_p).
     r_pinion, l_pinion, r_gear, l_gear : ndarray (n, 3)
         Mesh point [m] and unit line of action in the pinion and gear frames.
     k_m : ndarray (n,)
@@ -119,3 +121,49 @@ def excitation_from_table(table: MeshTable, pinion_teeth: int,
     k_mean, k_h = harmonics_from_samples(t.k_m, n_harmonics)
     _, e_h = harmonics_from_samples(t.eps0, n_harmonics)
     return h_p, h_g, MeshExcitation(pinion_teeth, k_mean, k_h / k_mean, e_h)
+
+
+def multi_point_mesh(table: MeshTable, pinion_teeth: int) -> MultiPointMesh:
+    """The multi-point mesh of the per-pair rows: one tooth's engagement over psi = phi + 2 pi p / N_p.
+
+    The pairs' rows tile the tooth coordinate psi with the roll-angle spacing. Where a pair
+    carries no load (k_m = 0) its eps0 and mesh vectors are those of the nearest loaded sample,
+    so that a pair's force ramps in with its stiffness rather than with a jump of its reference
+    (the separation of an unloaded pair's closest cell has no meaning for the spring).
+    The first and last pair must carry no load, else the engagement is cut off.
+
+    Parameters
+    ----------
+    table : MeshTable
+        A table with multi-point rows (pair >= 0), e.g. of the loaded TCA.
+    pinion_teeth : int
+        N_p.
+    """
+    pairs = np.unique(table.pair[table.pair != SINGLE_POINT])
+    if pairs.size == 0:
+        raise ValueError("mesh table has no multi-point rows (pair >= 0): the multi-point mesh "
+                         "needs the loaded-TCA table")
+    rows = [table.rows(int(p)) for p in pairs]
+    roll = rows[0].roll_angle
+    if any(r.roll_angle.shape != roll.shape or not np.allclose(r.roll_angle, roll) for r in rows):
+        raise ValueError("mesh table: every tooth pair needs rows at the same roll angles")
+    psi = np.concatenate([roll + 2.0 * np.pi * p / pinion_teeth for p in pairs])
+    step = np.diff(psi)
+    if not np.allclose(step, step[0], rtol=1e-6):
+        raise ValueError(f"mesh table pairs {pairs.tolist()} do not tile one tooth's engagement: "
+                         "expected consecutive pair labels and roll angles over one mesh cycle")
+    cat = {f: np.concatenate([getattr(r, f) for r in rows]) for f in ("k_m", "eps0")}
+    h_p = np.concatenate([mesh_vector(r.r_pinion, r.l_pinion) for r in rows])
+    h_g = np.concatenate([mesh_vector(r.r_gear, r.l_gear) for r in rows])
+    loaded = cat["k_m"] > 0.0
+    if not loaded.any() or np.isnan(cat["k_m"]).any():
+        raise ValueError("mesh table: no tooth pair with a mesh stiffness > 0")
+    n = roll.size
+    for edge in (slice(0, n), slice(-n, None)):
+        if loaded[edge].any():
+            raise ValueError(f"mesh table: edge tooth pair carries load (pairs {pairs.tolist()}): "
+                             "widen tooth_contact.pairs so that the engagement is not cut off")
+    idx = np.flatnonzero(loaded)
+    near = idx[np.argmin(np.abs(np.arange(psi.size)[:, None] - idx[None]), axis=1)]
+    return MultiPointMesh(pinion_teeth, pairs, float(roll[0]), psi, h_p[near], h_g[near],
+                          cat["k_m"], cat["eps0"][near])

@@ -1,0 +1,48 @@
+"""Loaded TCA of one case over one mesh cycle at each torque of ``loaded_contact.sweep_torques``.
+
+Writes one row per torque: mean mesh stiffness, its first harmonic, loaded TE peak-to-peak,
+tooth pairs in contact (min, mean, max over the cycle), mean contact area and the solve time
+(the influence matrices come from the shared cache).
+"""
+
+import logging
+import time
+
+import numpy as np
+import pandas as pd
+
+from axlewhine import io, runlog
+from axlewhine.dynamics.excitation import harmonics_from_samples
+from axlewhine.gears.ltca_case import ltca_case
+
+log = logging.getLogger("ltca_torque_sweep")
+
+
+def main(params: dict, csv_path: str, cache_dir: str) -> None:
+    """Solve the loaded TCA at every sweep torque and write the per-torque summary."""
+    case = ltca_case(params, cache_dir)
+    rows = []
+    for torque in params["loaded_contact"]["sweep_torques"]:
+        start = time.perf_counter()
+        res = case.solve(torque)
+        wall = time.perf_counter() - start
+        k = np.array([r.single.k_m for r in res])
+        k_mean, k_h = harmonics_from_samples(k, 1)
+        pairs = np.array([r.loaded_pairs for r in res])
+        rows.append({
+            "torque_N_m": float(torque), "mean_mesh_stiffness_N_per_m": k_mean,
+            "mesh_stiffness_order1_N_per_m": float(np.abs(k_h[0])),
+            "loaded_te_peak_to_peak_m": float(np.ptp([r.single.e_L for r in res])),
+            "pairs_min": int(pairs.min()), "pairs_mean": float(pairs.mean()),
+            "pairs_max": int(pairs.max()),
+            "contact_area_mean_m2": float(np.mean([r.contact_area for r in res])),
+            "roll_angles": len(res), "wall_time_s": wall,
+        })
+        log.info("%g N m: k_m %.3e N/m, pairs %d-%d, %.1f s", torque, k_mean, pairs.min(),
+                 pairs.max(), wall)
+    io.write_csv(csv_path, pd.DataFrame(rows))
+
+
+if __name__ == "__main__":
+    runlog.configure(snakemake.log[0])  # noqa: F821
+    main(snakemake.params.case, snakemake.output.csv, snakemake.params.cache_dir)  # noqa: F821

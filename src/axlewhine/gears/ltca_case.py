@@ -1,0 +1,79 @@
+"""Loaded-TCA inputs of one case from its merged parameters (``tooth_contact`` and
+``loaded_contact``; the documented choices are in config/config.yaml)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from axlewhine.gears.blank import HypoidBlank
+from axlewhine.gears.hertz import contact_modulus
+from axlewhine.gears.ltca import ContactCells, RollAngleResult, hypoid_cells, loaded_tca
+from axlewhine.gears.spur_limit import virtual_pair
+from axlewhine.gears.tca import TcaResult, unloaded_tca
+from axlewhine.gears.tca_case import tca_case
+from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles
+from axlewhine.gears.tooth_compliance import ToothCompliance, tooth_compliance
+
+
+@dataclass(frozen=True)
+class LtcaCase:
+    """Everything the loaded TCA of one case needs at any torque.
+
+    Attributes
+    ----------
+    blank : HypoidBlank
+        Blank and cutting choices.
+    roll_angles : numpy.ndarray
+        Pinion roll angles over one mesh cycle [rad].
+    tca : TcaResult
+        Unloaded TCA on the loaded-contact grid.
+    pinion, gear : ToothCompliance
+        Far-field tooth compliance of the virtual spur teeth (cached influence matrices).
+    modulus : float
+        Contact modulus E* [Pa].
+    cells_at : callable
+        Roll angle [rad] -> :class:`ContactCells`.
+    """
+
+    blank: HypoidBlank
+    roll_angles: np.ndarray
+    tca: TcaResult
+    pinion: ToothCompliance
+    gear: ToothCompliance
+    modulus: float
+    cells_at: Callable[[float], ContactCells]
+
+    def solve(self, torque: float, progress: bool = True) -> list[RollAngleResult]:
+        """Loaded TCA over the mesh cycle at pinion torque ``torque`` [N m]."""
+        return loaded_tca(self.cells_at, self.roll_angles, self.pinion, self.gear, self.modulus,
+                          float(torque), progress)
+
+
+def ltca_case(params: dict, cache_dir: str) -> LtcaCase:
+    """Unloaded TCA, tooth compliance (from or into ``cache_dir``) and contact cells of a case."""
+    lc = params["loaded_contact"]
+    fe = lc["fe"]
+    case = tca_case(params)
+    case = replace(case, n_l=lc["grid"]["lengthwise"], n_h=lc["grid"]["profile"])
+    blank = case.blank
+    gear_set = params["gear_sets"][params["gear_set"]]
+    alpha = blank.pressure_angle_concave if case.side == "concave" else blank.pressure_angle_convex
+    vp, vg = virtual_pair(blank, gear_set["pinion"]["spiral_angle"], alpha, fe["clearance"],
+                          fe["rim_depth"])
+    e, nu = lc["youngs_modulus"], lc["poisson_ratio"]
+    teeth = [tooth_compliance(g.section(), g.flank_radii, fe["n_arc"], fe["n_face"], e, nu,
+                              fe["mesh_size"], fe["flank_mesh_size"], cache_dir=cache_dir)
+             for g in (vp, vg)]
+    rolls = mesh_cycle_roll_angles(blank.pinion_teeth, case.n_roll)
+    tca = unloaded_tca(blank, case.side, rolls, case.ease_off, case.misalignment, case.pairs,
+                       case.n_l, case.n_h, case.compound)
+    index = {float(p): i for i, p in enumerate(rolls)}
+
+    def cells(phi):
+        return hypoid_cells(tca, index[float(phi)], blank.pinion_teeth, vp.pitch_radius,
+                            vg.pitch_radius, lc["reach"], tuple(lc["refine"]))
+
+    return LtcaCase(blank, rolls, tca, *teeth, contact_modulus(e, nu, e, nu), cells)

@@ -1,0 +1,159 @@
+"""Figures of the mesh formulations (ch2): DMF per mesh model, multi-harmonic DMF, k_m vs torque,
+multi-point stiffness and per-pair DMF. One function per figure, PNG + PDF + CSV.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ..gears.mesh_table import SINGLE_POINT, MeshTable
+from .style import figure, save
+
+#: Rows of the ch2 figures, one per load level.
+LOADS = ("light", "heavy")
+
+
+def dmf_mesh_models(lti: dict[str, pd.DataFrame], cases: dict[str, tuple[str, str]], path: str,
+                    f_max: float = 4000.0) -> None:
+    """First-harmonic DMF spectra of every mesh model, light load on top, heavy below.
+
+    Parameters
+    ----------
+    lti : dict of str to DataFrame
+        LTI response CSV per case.
+    cases : dict of str to (str, str)
+        Case -> (mesh model label, load level in :data:`LOADS`).
+    path : str
+        PNG path.
+    f_max : float
+        Upper end of the mesh-frequency axis [Hz].
+    """
+    fig, axes = figure(2, 1, width=6.5, height=4.8, sharex=True)
+    rows = []
+    for ax, load in zip(axes[:, 0], LOADS):
+        for i, (case, (model, level)) in enumerate(c for c in cases.items() if c[1][1] == load):
+            d = lti[case][lti[case]["mesh_frequency_hz"] <= f_max]
+            ax.semilogy(d["mesh_frequency_hz"], d["dmf_order1_N"], color=f"C{i}", label=model)
+            rows.append(pd.DataFrame({"case": case, "model": model, "load": level,
+                                      "mesh_frequency_hz": d["mesh_frequency_hz"],
+                                      "dmf_order1_N": d["dmf_order1_N"]}))
+        ax.set_ylabel("DMF, 1st TE harmonic [N]")
+        ax.set_title(f"{load} load", fontsize=8)
+        ax.legend(fontsize=7)
+    axes[1, 0].set_xlabel("mesh frequency [Hz]")
+    save(fig, path, pd.concat(rows))
+
+
+def multi_harmonic_dmf(lti: dict[str, pd.DataFrame], cases: dict[str, str], path: str,
+                       speed_rpm: tuple[float, float] = (1000.0, 4000.0)) -> None:
+    """DMF of TE orders 1-3 and their total (rms sum) vs pinion speed, one panel per case.
+
+    Parameters
+    ----------
+    lti : dict of str to DataFrame
+        LTI response CSV per case.
+    cases : dict of str to str
+        Case -> panel title.
+    path : str
+        PNG path.
+    speed_rpm : tuple of float
+        Pinion speed range [rpm].
+    """
+    fig, axes = figure(1, len(cases), width=6.5, height=3.0, sharey=True)
+    rows = []
+    for ax, (case, title) in zip(axes[0], cases.items()):
+        d = lti[case]
+        d = d[(d["pinion_speed_rpm"] >= speed_rpm[0]) & (d["pinion_speed_rpm"] <= speed_rpm[1])]
+        for n in (1, 2, 3):
+            ax.semilogy(d["pinion_speed_rpm"], d[f"dmf_order{n}_N"], label=f"order {n}")
+        ax.semilogy(d["pinion_speed_rpm"], d["dmf_total_rms_N"], "k", lw=1.6, label="total")
+        ax.set_xlabel("pinion speed [rpm]")
+        ax.set_title(title, fontsize=8)
+        rows.append(d[["pinion_speed_rpm", "dmf_order1_N", "dmf_order2_N", "dmf_order3_N",
+                       "dmf_total_rms_N"]].assign(case=case))
+    axes[0, 0].set_ylabel("DMF amplitude [N]")
+    axes[0, 0].legend(fontsize=7)
+    save(fig, path, pd.concat(rows))
+
+
+def stiffness_torque(sweep: pd.DataFrame, path: str) -> None:
+    """Mean mesh stiffness and tooth pairs in contact vs pinion torque (loaded TCA sweep)."""
+    fig, axes = figure(1, 2, width=6.5, height=3.0)
+    t = sweep["torque_N_m"]
+    axes[0, 0].plot(t, sweep["mean_mesh_stiffness_N_per_m"] / 1e8, "o-")
+    axes[0, 0].set_xlabel("pinion torque [N m]")
+    axes[0, 0].set_ylabel("mean mesh stiffness [1e8 N/m]")
+    axes[0, 0].set_ylim(bottom=0)
+    axes[0, 0].set_xlim(left=0)
+    ax = axes[0, 1]
+    ax.fill_between(t, sweep["pairs_min"], sweep["pairs_max"], alpha=0.25, label="min-max")
+    ax.plot(t, sweep["pairs_mean"], "o-", label="mean over the mesh cycle")
+    ax.set_xlabel("pinion torque [N m]")
+    ax.set_ylabel("tooth pairs in contact")
+    ax.set_xlim(left=0)
+    ax.legend(fontsize=7)
+    save(fig, path, sweep)
+
+
+def _pair_curves(table: MeshTable, pinion_teeth: int) -> pd.DataFrame:
+    """Per-pair k_m over the tooth coordinate psi = phi + 2 pi p / N_p, and the single point."""
+    frames = []
+    for p in np.unique(table.pair):
+        t = table.rows(int(p))
+        shift = 0.0 if p == SINGLE_POINT else 2 * np.pi * p / pinion_teeth
+        frames.append(pd.DataFrame({"pair": int(p), "roll_angle_rad": t.roll_angle,
+                                    "tooth_coordinate_rad": t.roll_angle + shift, "k_m_N_per_m": t.k_m}))
+    return pd.concat(frames)
+
+
+def multi_point(tables: dict[str, MeshTable], histories: dict[str, dict], pinion_teeth: int,
+                path: str, cycles: int = 3) -> None:
+    """Multi-point mesh: per-pair stiffness over the roll angle (top) and per-pair DMF (bottom).
+
+    Parameters
+    ----------
+    tables : dict of str to MeshTable
+        Load level -> loaded-TCA mesh table (single- and multi-point rows).
+    histories : dict of str to dict
+        Load level -> nonlinear multi-point response NPZ (``time``, ``pair_dmf``, ``dmf``,
+        ``mesh_frequency_hz``).
+    pinion_teeth : int
+        N_p.
+    path : str
+        PNG path.
+    cycles : int
+        Mesh cycles of the force history shown.
+    """
+    fig, axes = figure(2, len(tables), width=6.5, height=5.0, sharey="row")
+    rows = []
+    for j, (load, table) in enumerate(tables.items()):
+        curves = _pair_curves(table, pinion_teeth)
+        ax = axes[0, j]
+        for p, c in curves.groupby("pair"):
+            if p == SINGLE_POINT:
+                ax.plot(np.degrees(c["roll_angle_rad"]), c["k_m_N_per_m"] / 1e8, "k--", label="single point")
+            elif (c["k_m_N_per_m"] > 0).any():
+                ax.plot(np.degrees(c["roll_angle_rad"]), c["k_m_N_per_m"] / 1e8, "o-", ms=2.5,
+                        label=f"pair {p}")
+        ax.set_xlabel("pinion roll angle [deg]")
+        ax.set_title(f"{load} load: mesh stiffness per tooth pair", fontsize=8)
+        ax.legend(fontsize=6)
+        rows.append(curves.assign(load=load, quantity="k_m"))
+        h = histories[load]
+        t = h["time"] - h["time"][0]
+        keep = t <= cycles / float(h["mesh_frequency_hz"])
+        ax = axes[1, j]
+        loaded = [p for p in range(h["pair_dmf"].shape[1]) if np.any(h["pair_dmf"][keep, p] != 0)]
+        for p in loaded:
+            ax.plot(t[keep] * 1e3, h["pair_dmf"][keep, p] / 1e3, label=f"spring {p}")
+        ax.plot(t[keep] * 1e3, h["dmf"][keep] / 1e3, "k", lw=1.5, label="sum")
+        ax.set_xlabel("time [ms]")
+        ax.set_title(f"{load} load: nonlinear DMF per tooth pair", fontsize=8)
+        ax.legend(fontsize=6)
+        rows.append(pd.DataFrame({"load": load, "quantity": "dmf", "time_s": t[keep],
+                                  "dmf_N": h["dmf"][keep],
+                                  **{f"pair{p}_dmf_N": h["pair_dmf"][keep, p] for p in loaded}}))
+    axes[0, 0].set_ylabel("k_m [1e8 N/m]")
+    axes[1, 0].set_ylabel("mesh force [kN]")
+    save(fig, path, pd.concat(rows))

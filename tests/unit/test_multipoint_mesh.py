@@ -1,0 +1,163 @@
+"""Multi-point mesh in the nonlinear dynamics: one spring per tooth pair (eq 5.1-5.5)."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from axlewhine.dynamics.excitation import MultiPointMesh, SinglePointMesh
+from axlewhine.dynamics.lumped import PINION
+from axlewhine.dynamics.nonlinear import MeshLaw, _mesh_matrix, integrate
+from axlewhine.gears.condensation import condense, mesh_table
+from axlewhine.gears.contact_solver import solve_contact
+from axlewhine.gears.frames import to_body_frames
+from axlewhine.gears.mesh_table import MeshTable, multi_point_mesh
+from axlewhine.gears.pitch_cone import pitch_cone_mesh
+from test_lumped_dynamics import N_P, table_6_1_rotor
+
+N_ROLL = 12
+PAIRS = np.arange(4)
+ROLL = (np.arange(N_ROLL) / N_ROLL - 0.5) * 2 * np.pi / N_P
+PINION_Y, GEAR_X, OFFSET = 0.175, 0.03, 0.0318
+
+
+def tooth_table(k_tooth, eps0_tooth, point=None, direction=None):
+    """Mesh table whose pairs tile one tooth's curves k(psi), eps0(psi); one R, L for all."""
+    if point is None:
+        m = pitch_cone_mesh(0.0318, 0.168, 0.295, 1.269, 0.803, np.radians(20), np.radians(23))
+        point, direction = m.point, m.line_of_action
+    phi = np.tile(ROLL, PAIRS.size)
+    pair = np.repeat(PAIRS, N_ROLL)
+    psi = phi + 2 * np.pi * pair / N_P
+    body = to_body_frames(np.tile(point, (phi.size, 1)), np.tile(direction, (phi.size, 1)),
+                          PINION_Y, GEAR_X, OFFSET)
+    k = k_tooth(psi)
+    return MeshTable(phi, pair, body.r_pinion, body.l_pinion, body.r_gear, body.l_gear, k,
+                     eps0_tooth(psi), np.full(phi.size, np.nan))
+
+
+def engagement(psi):
+    """Tooth-pair stiffness over pairs 1 and 2: unequal ramps in and out [N/m]."""
+    s = (psi - (ROLL[0] + 2 * np.pi / N_P)) / (4 * np.pi / N_P)   # 0..1 over the two blocks
+    return np.where((s > 0) & (s < 1), 4.0e8 * np.sin(np.pi * s) ** 2 * (1.2 - 0.4 * s), 0.0)
+
+
+def common_te(psi):
+    """Unloaded TE periodic in the mesh cycle: equal for every pair at one instant [m]."""
+    return 1.0e-6 * np.sin(N_P * psi) + 0.3e-6 * np.cos(2 * N_P * psi + 0.4)
+
+
+class SummedSprings:
+    """The single spring equivalent to pairs sharing R and L: k = sum k_j, eps0 (and its rate,
+    which only the damping sees) the stiffness-weighted mean of the pairs'."""
+
+    def __init__(self, mesh):
+        self.mesh = mesh
+        self.pinion_teeth = mesh.pinion_teeth
+
+    def _state(self, theta):
+        return self.mesh.at(theta)
+
+    def stiffness(self, theta):
+        return self._state(theta).k.sum()
+
+    def te(self, theta):
+        st = self._state(theta)
+        return st.k @ st.eps0 / st.k.sum()
+
+    def te_slope(self, theta):
+        st = self._state(theta)
+        return st.k @ st.eps0_slope / st.k.sum()
+
+
+@pytest.mark.parametrize("law", [MeshLaw(linear=True), MeshLaw(backlash=2.0e-6)])
+def test_multi_point_with_equal_pairs_equals_single_point(law):
+    multi = multi_point_mesh(tooth_table(engagement, common_te), N_P)
+    r = table_6_1_rotor(k_mesh=float(np.mean([multi.at(t).k.sum()
+                                               for t in np.linspace(0, 2 * np.pi, 64)])))
+    st = multi.at(0.0)
+    single = SinglePointMesh(st.h_pinion[0], st.h_gear[0], SummedSprings(multi))
+    a = integrate(r, multi, law, mesh_cycles=6, steps_per_cycle=96)
+    b = integrate(r, single, law, mesh_cycles=6, steps_per_cycle=96)
+    assert a.pair_dmf.shape[1] == PAIRS.size and b.pair_dmf.shape[1] == 1
+    assert np.ptp(a.dmf) > 0.05 * np.mean(a.dmf)       # the stiffness variation excites it
+    np.testing.assert_allclose(a.dmf, b.dmf, rtol=0, atol=1e-9 * np.abs(b.dmf).max())
+    np.testing.assert_allclose(a.displacement, b.displacement, rtol=0,
+                               atol=1e-9 * np.abs(b.displacement).max())
+    assert (a.pair_dmf[:, [0, 3]] == 0.0).all()          # the edge pairs stay out of contact
+
+
+def test_multi_point_mesh_is_periodic_over_one_mesh_cycle():
+    multi = multi_point_mesh(tooth_table(engagement, common_te), N_P)
+    for theta in (0.0, 0.7, 3.1, 2 * np.pi - 1e-9):
+        a, b = multi.at(theta), multi.at(theta + 4 * np.pi)
+        np.testing.assert_allclose(b.k, a.k, rtol=1e-9, atol=1e-6)
+        # the springs are the tooth's engagement at the pairs' tooth coordinates
+        psi = ROLL[0] + (theta + 2 * np.pi * PAIRS) / N_P
+        np.testing.assert_allclose(a.k, engagement(psi), rtol=0, atol=1e-2 * a.k.max())  # linear interp.
+    # continuous across the cycle boundary (pair p's end is pair p + 1's start)
+    assert multi.at(2 * np.pi - 1e-9).k.sum() == pytest.approx(multi.at(0.0).k.sum(), rel=1e-6)
+    # sample points are reproduced exactly
+    st = multi.at(N_P * (ROLL[5] - ROLL[0]))
+    assert st.k[1] == pytest.approx(engagement(ROLL[5] + 2 * np.pi / N_P), rel=1e-12)
+
+
+def test_edge_pair_carrying_load_is_rejected():
+    table = tooth_table(lambda psi: np.full_like(psi, 1e8), common_te)
+    with pytest.raises(ValueError, match="edge tooth pair carries load"):
+        multi_point_mesh(table, N_P)
+
+
+def test_multi_point_without_pair_rows_is_rejected():
+    t = tooth_table(engagement, common_te)
+    with pytest.raises(ValueError, match="no multi-point rows"):
+        multi_point_mesh(replace(t, pair=np.full(t.pair.size, -1)), N_P)
+
+
+def _ltca_states(torque):
+    """Synthetic loaded contact of two loaded pairs per roll angle (diagonal compliance)."""
+    m = pitch_cone_mesh(0.0318, 0.168, 0.295, 1.269, 0.803, np.radians(20), np.radians(23))
+    rng = np.random.default_rng(3)
+    states, rotations = [], []
+    u = np.cross(m.line_of_action, [0.0, 0.0, 1.0])
+    u /= np.linalg.norm(u)
+    for i in range(N_ROLL):
+        pos, nrm, sep, pair = [], [], [], []
+        for p in PAIRS:
+            n_c = 9
+            shift = (p - 1.5) * 6e-3 + rng.normal(size=(n_c, 1)) * 1e-3
+            pos.append(m.point + shift * u + rng.normal(size=(n_c, 3)) * 5e-4)
+            tilt = m.line_of_action + rng.normal(size=(n_c, 3)) * 0.02
+            nrm.append(tilt / np.linalg.norm(tilt, axis=1, keepdims=True))
+            # pairs 1 and 2 share the load, their separations trade over the roll angle
+            base = {0: 2e-4, 1: 2e-6 * i / N_ROLL, 2: 2e-6 * (1 - i / N_ROLL), 3: 2e-4}[int(p)]
+            sep.append(base + rng.uniform(0, 1e-6, n_c))
+            pair.append(np.full(n_c, p))
+        pos, nrm, sep, pair = map(np.concatenate, (pos, nrm, sep, pair))
+        arm = np.einsum("ij,ij->i", nrm, np.cross([0.0, 1.0, 0.0], pos))
+        sol = solve_contact(sep, arm, np.diag(rng.uniform(2e-9, 4e-9, sep.size)), torque)
+        states.append(condense(pos, nrm, sol.forces, sep, arm, pair, sol.rotation))
+        rotations.append(sol.rotation)
+    return states, np.array(rotations)
+
+
+def test_pair_springs_give_back_the_ltca_pair_forces_and_single_resultant():
+    """At the LTCA's static approach the pair springs carry the LTCA pair forces; their sum is
+    the single-point resultant and balances the torque."""
+    torque = 300.0
+    states, rotations = _ltca_states(torque)
+    table = mesh_table(ROLL, states, PINION_Y, GEAR_X, OFFSET)
+    multi = multi_point_mesh(table, N_P)
+    r = table_6_1_rotor()
+    for i in (0, 4, 9):
+        st = multi.at(N_P * (ROLL[i] - ROLL[0]))
+        x = np.zeros(r.M.shape[0])
+        x[PINION[4]] = rotations[i]                     # rigid pinion approach, gear held
+        f = st.k * (_mesh_matrix(st, x.size) @ x - st.eps0)
+        single, pairs = states[i]
+        np.testing.assert_allclose(f, [pairs[p].force for p in PAIRS], rtol=1e-9, atol=1e-9)
+        lines = st.h_pinion[:, :3]
+        np.testing.assert_allclose(f @ lines, single.force * single.direction, rtol=1e-9)
+        # torque balance up to the couple along L that a point force cannot carry (the wrench's
+        # pitch, dropped by eq 5.4): 0.02 % here
+        assert f @ st.h_pinion[:, 4] == pytest.approx(torque, rel=1e-3)

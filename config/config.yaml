@@ -6,7 +6,7 @@
 run:
   # Studies expanded by `rule all`; each names config/studies/<study>.yaml.
   studies: [ch2_tooth_contact, ch2_mesh_models, ch3_integrated, ch4_preload, ch5_supports, ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational,
-            ch6_shaft_stiffness, ch6_design]
+            ch6_shaft_stiffness, ch6_design, ch7_housing]
 
 # Gear set driving the system (key of gear_sets).
 gear_set: A
@@ -95,6 +95,10 @@ system:
   # Lumped support stiffness: `table` (the diagonal values above, Table 6.1) or `shaft_bearing`
   # (the full 5x5 K_SB of the shaft-bearing stage, eq 6.23-6.24, from the bearings' geometry).
   support_model: table
+  # Housing under the bearings: `rigid` (bearings grounded, the supports above) or `flexible`
+  # (each body's shaft and bearings as a two-port to the Craig-Bampton model of the parametric
+  # housing, eq 7.14; needs support_model shaft_bearing). The rigid housing is the source's baseline.
+  housing: rigid
 
 # Positions in the fixed frame (Y along the pinion axis, gear axis parallel to X at z = offset).
 # chosen: a typical overhung-pinion / straddled-gear layout for gear set A (source gives none).

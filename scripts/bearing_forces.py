@@ -1,4 +1,4 @@
-"""Dynamic bearing forces at bearings 1-4 from the lumped support forces of the LTI response."""
+"""Dynamic bearing forces at bearings 1-4 from the LTI response (rigid or flexible housing)."""
 
 import logging
 
@@ -6,24 +6,45 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.bearings.bearing_forces import distribute_support_force
+from axlewhine.bearings.bearing_forces import distribute_support_force, two_port_bearing_forces
 
 log = logging.getLogger("bearing_forces")
 DIRECTIONS = ("horizontal", "axial", "vertical")
+BODIES = (("pinion", slice(0, 2)), ("gear", slice(2, 4)))
+
+
+def body_bearing_forces(lti: dict, sb: dict, body: str, bearings: slice) -> np.ndarray:
+    """Forces (orders, frequencies, 2, 6) at one body's bearings [N, N m].
+
+    Rigid housing: the support force spread over the real bearings, B_k K_SB^-1 F. Flexible
+    housing (``<body>_ports`` in the LTI results): K_b (inner - outer ring motion) plus the
+    support damping's share, :func:`two_port_bearing_forces`.
+    """
+    maps, support = sb["force_maps"][bearings], lti[f"{body}_support"]
+    if f"{body}_ports" not in lti:
+        return np.stack([distribute_support_force(maps, sb[f"support_stiffness_{body}"], f)
+                         for f in support])
+    return np.stack([two_port_bearing_forces(sb["two_port_force_maps"][bearings],
+                                             sb[f"two_port_stiffness_{body}"], maps, f, v)
+                     for f, v in zip(support, lti[f"{body}_ports"])])
 
 
 def main(lti_path: str, shaft_bearing_path: str, npz_path: str, csv_path: str) -> None:
-    """Spread each body's support force over its real bearings (B_k K_SB^-1 F), every TE order."""
+    """Bearing forces of every TE order; on a flexible housing also the outer-ring motion.
+
+    NPZ: ``orders``, ``mesh_frequency_hz``, ``bearing_forces`` (orders, frequencies, 4, 6:
+    Fx horizontal, Fy axial, Fz vertical, Mx, My, Mz in body axes) [N, N m]; flexible housing:
+    ``outer_ring_displacement`` (orders, frequencies, 4, 5: x, y, z, th_x, th_z) [m, rad].
+    """
     lti, sb = io.read_npz(lti_path), io.read_npz(shaft_bearing_path)
-    maps = sb["force_maps"]
-    forces = np.concatenate([
-        np.stack([distribute_support_force(maps[:2], sb["support_stiffness_pinion"], f)
-                  for f in lti["pinion_support"]]),
-        np.stack([distribute_support_force(maps[2:], sb["support_stiffness_gear"], f)
-                  for f in lti["gear_support"]]),
-    ], axis=2)                                   # (orders, frequencies, 4 bearings, 6)
+    forces = np.concatenate([body_bearing_forces(lti, sb, body, k) for body, k in BODIES], axis=2)
+    extra = {}
+    if "pinion_ports" in lti:
+        rings = [lti[f"{body}_ports"][..., 5:] for body, _ in BODIES]
+        extra["outer_ring_displacement"] = np.concatenate(
+            [r.reshape(r.shape[:2] + (-1, 5)) for r in rings], axis=2)
     io.write_npz(npz_path, mesh_frequency_hz=lti["mesh_frequency_hz"], orders=lti["orders"],
-                 bearing_forces=forces)
+                 bearing_forces=forces, **extra)
     cols = {"mesh_frequency_hz": lti["mesh_frequency_hz"]}
     for k in range(4):
         for j, name in enumerate(DIRECTIONS):

@@ -18,7 +18,13 @@ log = logging.getLogger("dynamics_lti")
 
 def main(params: dict, table_path: str, npz_path: str, csv_path: str,
          substructures: dict[str, str] | None = None) -> None:
-    """Sweep the mesh frequency; harmonic n of the TE excites at n times the mesh frequency."""
+    """Sweep the mesh frequency; harmonic n of the TE excites at n times the mesh frequency.
+
+    NPZ: ``mesh_frequency_hz``, ``orders``, per order and frequency ``dte`` [m], ``dmf`` [N],
+    ``displacement`` (all model coordinates), ``pinion_support`` / ``gear_support`` (5 forces
+    and moments the body puts on its support [N, N m]) and, on a flexible housing,
+    ``pinion_ports`` / ``gear_ports`` (15 two-port coordinates [m, rad]).
+    """
     rotor, excitation = system.rotor(params, io.read_mesh_table(table_path),
                                      **io.read_npz_inputs(substructures or {}))
     dyn = params["dynamics"]
@@ -38,9 +44,13 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
     def stack(field):
         return np.stack([getattr(results[n], field) for n in orders])
 
+    # on a flexible housing the shaft-bearing two-port coordinates [body centre; outer rings]
+    ports = {f"{b}_ports": stack(f"{b}_ports") for b in ("pinion", "gear")
+             if getattr(results[orders[0]], f"{b}_ports") is not None}
     io.write_npz(npz_path, mesh_frequency_hz=f_mesh, orders=orders, dte=stack("dte"),
                  dmf=stack("dmf"), displacement=stack("displacement"),
-                 pinion_support=stack("pinion_support"), gear_support=stack("gear_support"))
+                 pinion_support=stack("pinion_support"), gear_support=stack("gear_support"),
+                 **ports)
     cols = {"mesh_frequency_hz": f_mesh, "pinion_speed_rpm": f_mesh / teeth * 60}
     for n in orders:
         r = results[n]

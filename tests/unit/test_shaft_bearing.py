@@ -238,3 +238,31 @@ def test_two_port_rigid_shaft_limit():
         errors.append(np.abs(sol.two_port_stiffness - expected).max() / np.abs(expected).max())
     assert np.polyfit(np.log(factors), np.log(errors), 1)[0] == pytest.approx(-1.0, abs=0.05)
     assert errors[-1] < 3e-4
+
+
+@pytest.mark.parametrize("body", ["pinion", "gear"])
+def test_two_port_bearing_forces(body):
+    """Outer rings at rest: the rigid-housing distribution exactly; any motion: the bearing
+    forces sum to the support force; housing and body moving rigidly together, no force."""
+    from axlewhine.bearings.bearing_forces import (
+        distribute_support_force,
+        two_port_bearing_forces,
+    )
+    sb, sol, _, _ = _solve(body)
+    k2, g, b = sol.two_port_stiffness, sol.two_port_force_maps, sol.force_maps
+    rng = np.random.default_rng(8)
+    f = rng.normal(size=(3, 5)) * np.array([1e3, 1e3, 1e3, 50.0, 50.0]) * (1 + 0.3j)
+    v = rng.normal(size=(3, k2.shape[0])) * 1e-6 * (1 - 0.2j)
+    grounded = v.copy()
+    grounded[:, 5:] = 0.0
+    rigid = distribute_support_force(b, sol.support_stiffness, f)
+    assert np.abs(two_port_bearing_forces(g, k2, b, f, grounded) - rigid).max() <= (
+        1e-9 * np.abs(rigid).max())
+    forces = two_port_bearing_forces(g, k2, b, f, v)
+    resultant = resultant_about_centre(sb, np.moveaxis(forces, 0, -1))
+    assert np.abs(resultant - f.T).max() <= 1e-9 * np.abs(f).max()
+    moving = _rigid_port_motions(sb).T * 1e-6
+    assert np.abs(two_port_bearing_forces(g, k2, b, np.zeros((5, 5)), moving)).max() <= (
+        1e-9 * np.abs(g).max() * 1e-6)
+    with pytest.raises(ValueError, match="two_port_maps"):
+        two_port_bearing_forces(g, k2, b, f, v[:, :5])

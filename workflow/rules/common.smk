@@ -74,14 +74,24 @@ def sections(*keys):
     return select
 
 
+def dynamics_params(wildcards):
+    """Params of the dynamics jobs: DYNAMICS_KEYS (dynamics.smk), and the housing section on a flexible housing
+    (its modal damping), so a housing edit reruns only the flexible-housing cases."""
+    flexible = case_of(wildcards)["system"]["housing"] == "flexible"
+    return sections(*DYNAMICS_KEYS, *(("housing",) if flexible else ()))(wildcards)
+
+
 def substructure_input(wildcards):
-    """Optional inputs of the dynamics: the shaft-bearing supports and the propeller shaft."""
+    """Optional inputs of the dynamics: the shaft-bearing supports, the propeller shaft and the
+    flexible housing's Craig-Bampton model."""
     case = case_of(wildcards)
     out = {}
     if case["system"]["support_model"] == "shaft_bearing":
         out["shaft_bearing"] = "results/{study}/{case}/bearings/shaft_bearing.npz"
     if case["propeller_shaft"]["coupled"]:
         out["shaft_cb"] = "results/{study}/{case}/shafts/shaft_cb.npz"
+    if case["system"]["housing"] == "flexible":
+        out["housing_cb"] = f"results/housing/{housing_id(case)}/cb.npz"
     return {k: v.format(**wildcards) for k, v in out.items()}
 
 
@@ -161,6 +171,7 @@ FIGURES = {
     ),
     "shaft": ("campbell",),
     "mesh": ("dmf_mesh_models", "multi_harmonic_dmf", "stiffness_torque", "multi_point"),
+    "nonlinear_bearings": ("nonlinear_bearing_forces",),
     "housing": ("housing_modes",),
     "bearings": (
         "bearing_stiffness_preload",

@@ -44,7 +44,7 @@ rule dynamics_modes:
     output:
         "results/{study}/{case}/dynamics/modes.csv",
     params:
-        case=sections(*DYNAMICS_KEYS),
+        case=dynamics_params,
     container:
         CONTAINERS["core"]
     log:
@@ -63,7 +63,7 @@ rule dynamics_lti:
         npz="results/{study}/{case}/dynamics/lti_response.npz",
         csv="results/{study}/{case}/dynamics/lti_response.csv",
     params:
-        case=sections(*DYNAMICS_KEYS),
+        case=dynamics_params,
     container:
         CONTAINERS["core"]
     log:
@@ -82,7 +82,7 @@ rule dynamics_nonlinear:
         npz="results/{study}/{case}/dynamics/nonlinear_response.npz",
         csv="results/{study}/{case}/dynamics/nonlinear_spectrum.csv",
     params:
-        case=sections(*DYNAMICS_KEYS),
+        case=dynamics_params,
     container:
         CONTAINERS["core"]
     log:

@@ -129,7 +129,7 @@ properties:
   system:
     type: object
     additionalProperties: false
-    required: [driver_inertia, load_inertia, pinion, gear, mesh_damping_ratio, support_damping_ratio, gyroscopic, support_model]
+    required: [driver_inertia, load_inertia, pinion, gear, mesh_damping_ratio, support_damping_ratio, gyroscopic, support_model, housing]
     description: lumped system parameters (Table 6.1)
     properties:
       driver_inertia: {type: number, exclusiveMinimum: 0, maximum: 1000, description: torsional inertia of the driver (engine side), unit: kg m^2}
@@ -140,6 +140,7 @@ properties:
       support_damping_ratio: {type: number, minimum: 0, maximum: 1, description: damping ratio of supports and torsional shafts, unit: "-"}
       gyroscopic: {type: boolean, description: include the gyroscopic matrix (eq 6.14), unit: "-"}
       support_model: {enum: [table, shaft_bearing], description: "lumped support stiffness: diagonal Table 6.1 values, or the full 5x5 K_SB of the shaft-bearing model", unit: "-"}
+      housing: {enum: [rigid, flexible], description: "bearings grounded on a rigid housing, or joined through the shaft-bearing two-port to the Craig-Bampton housing (eq 7.14; needs support_model shaft_bearing)", unit: "-"}
   layout:
     type: object
     additionalProperties: false

@@ -94,3 +94,41 @@ def distribute_support_force(force_maps: np.ndarray, support_stiffness: np.ndarr
     if f.ndim != 2 or f.shape[1] != 5:
         raise ValueError(f"support_force shape {f.shape}: expected (n, 5)")
     return dynamic_bearing_forces(force_maps, np.linalg.solve(support_stiffness, f.T).T)
+
+
+def two_port_bearing_forces(two_port_maps: np.ndarray, two_port_stiffness: np.ndarray,
+                            force_maps: np.ndarray, support_force: np.ndarray,
+                            ports: np.ndarray) -> np.ndarray:
+    """Forces at the real bearings of a body on a moving (flexible) housing.
+
+    The stiffness part is K_b,k (inner_k - outer_k) = G_k v from the two-port coordinates
+    v = [body centre; outer rings]; the rest of the support force (the support damping acting
+    beside K_SB) is spread as on a rigid housing, B_k K_SB^-1 (F - (K_2p v)[:5]). With the outer
+    rings at rest this is :func:`distribute_support_force` exactly; the bearing forces always
+    sum to F.
+
+    Parameters
+    ----------
+    two_port_maps : ndarray, shape (k, 6, d)
+        G_k [N/m, N/rad, N m/m, N m/rad].
+    two_port_stiffness : ndarray, shape (d, d)
+        K_2p, its body block K_SB [N/m, N, N m/rad].
+    force_maps : ndarray, shape (k, 6, 5)
+        B_k of the grounded model.
+    support_force : ndarray, shape (n, 5)
+        Force (Fx, Fy, Fz, Mx, Mz) the body puts on its two-port per frequency [N, N m].
+    ports : ndarray, shape (n, d)
+        Two-port coordinates per frequency [m, rad].
+
+    Returns
+    -------
+    ndarray, shape (n, k, 6)
+        (Fx, Fy, Fz, Mx, My, Mz) at each bearing [N, N m].
+    """
+    g, k2, v = np.asarray(two_port_maps), np.asarray(two_port_stiffness), np.asarray(ports)
+    d = k2.shape[0]
+    if g.ndim != 3 or g.shape[1:] != (6, d) or v.ndim != 2 or v.shape[1] != d:
+        raise ValueError(f"two_port_maps {g.shape}, ports {v.shape}: expected (k, 6, {d}) and "
+                         f"(n, {d}) for a {d} x {d} two-port")
+    rest = np.asarray(support_force) - v @ k2[:5].T
+    return np.einsum("kij,nj->nki", g, v) + distribute_support_force(force_maps, k2[:5, :5], rest)

@@ -24,7 +24,10 @@ class ForcedResponse:
     dmf : ndarray (nf,)
         Dynamic mesh force k_m (delta - eps0) + c_m (delta' - eps0') [N].
     pinion_support, gear_support : ndarray (nf, 5)
-        Lumped support forces (x, y, z) [N] and moments (th_x, th_z) [N m] on the ground.
+        Lumped support forces (x, y, z) [N] and moments (th_x, th_z) [N m] on the ground (on
+        the shaft-bearing two-port with a flexible housing).
+    pinion_ports, gear_ports : ndarray (nf, d) or None
+        Two-port coordinates [body centre; outer rings] on a flexible housing [m, rad].
     """
 
     frequency_hz: np.ndarray
@@ -33,6 +36,8 @@ class ForcedResponse:
     dmf: np.ndarray
     pinion_support: np.ndarray
     gear_support: np.ndarray
+    pinion_ports: np.ndarray | None = None
+    gear_ports: np.ndarray | None = None
 
 
 def dynamic_stiffness(rotor: GearedRotor, omega: np.ndarray, spin: np.ndarray) -> np.ndarray:
@@ -73,12 +78,15 @@ def te_response(rotor: GearedRotor, frequency_hz: np.ndarray, te_amplitude: comp
     rhs = (k_dyn * e)[:, None] * rotor.h[None, :]
     x = np.linalg.solve(dynamic_stiffness(rotor, omega, spin), rhs[..., None])[..., 0]
     dte = x @ rotor.h
-    sup_p = np.ix_(PINION_SUPPORT, PINION_SUPPORT)
-    sup_g = np.ix_(GEAR_SUPPORT, GEAR_SUPPORT)
-
-    def support(sub, dofs):
-        z = rotor.K_structure[sub][None] + 1j * omega[:, None, None] * rotor.C_structure[sub][None]
-        return np.einsum("fij,fj->fi", z, x[:, dofs])
-
-    return ForcedResponse(f, x, dte, k_dyn * (dte - e), support(sup_p, PINION_SUPPORT),
-                          support(sup_g, GEAR_SUPPORT))
+    forces, ports = {}, {}
+    for name, dofs in (("pinion", PINION_SUPPORT), ("gear", GEAR_SUPPORT)):
+        link = rotor.support_link(name)
+        if link is None:
+            sub = np.ix_(dofs, dofs)
+            z = rotor.K_structure[sub][None] + 1j * omega[:, None, None] * rotor.C_structure[sub][None]
+            forces[name], ports[name] = np.einsum("fij,fj->fi", z, x[:, dofs]), None
+        else:
+            forces[name] = link.body_force(x, 1j * omega[:, None] * x)
+            ports[name] = x @ link.ports.T
+    return ForcedResponse(f, x, dte, k_dyn * (dte - e), forces["pinion"], forces["gear"],
+                          ports["pinion"], ports["gear"])

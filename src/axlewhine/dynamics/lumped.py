@@ -107,6 +107,39 @@ def critical_damping(stiffness: np.ndarray, mass: np.ndarray, ratio: float) -> n
     return 2.0 * ratio * root * np.outer(m_half, m_half)
 
 
+@dataclass(frozen=True, eq=False)
+class SupportLink:
+    """A body's shaft and bearings as a two-port spring to a moving housing (eq 7.14).
+
+    The port coordinates v = ``ports`` x are the body centre (x, y, z, th_x, th_z) and, per
+    bearing, its outer ring (same DOFs, body frame); grounding the outer rings (v[5:] = 0) gives
+    the rigid-housing support K_SB.
+
+    Attributes
+    ----------
+    body : {"pinion", "gear"}
+    stiffness, damping : ndarray (d, d)
+        Two-port stiffness [N/m, N, N m/rad] and viscous damping [N s/m ...].
+    ports : ndarray (d, n)
+        Port coordinates per unit model coordinate [-, m].
+    """
+
+    body: str
+    stiffness: np.ndarray
+    damping: np.ndarray
+    ports: np.ndarray
+
+    def body_force(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Force and moment (x, y, z, th_x, th_z) the body puts on its support [N, N m].
+
+        Parameters
+        ----------
+        x, v : ndarray (..., n)
+            Displacements [m, rad] and velocities [m/s, rad/s] (or i w x for harmonics).
+        """
+        return ((x @ self.ports.T) @ self.stiffness[:5].T + (v @ self.ports.T) @ self.damping[:5].T)
+
+
 @dataclass(frozen=True)
 class GearedRotor:
     """The 14-DOF model without its mesh spring, plus the mean mesh coupling.
@@ -132,6 +165,9 @@ class GearedRotor:
         Gear spin speed per unit pinion speed, signed, from the mesh kinematics.
     driver_torque : float
         Pinion input torque T_D [N m].
+    support_links : tuple of SupportLink
+        With a flexible housing, the bodies' supports (then absent from the 14-DOF block of
+        ``K_structure`` as grounded springs); empty for supports to ground.
     """
 
     M: np.ndarray
@@ -144,6 +180,11 @@ class GearedRotor:
     spin_speed: float
     gear_spin_ratio: float
     driver_torque: float
+    support_links: tuple[SupportLink, ...] = ()
+
+    def support_link(self, body: str) -> SupportLink | None:
+        """The two-port support of ``body`` ("pinion" or "gear"), None when grounded."""
+        return next((link for link in self.support_links if link.body == body), None)
 
     @property
     def K(self) -> np.ndarray:
@@ -192,7 +233,7 @@ def mesh_damping(k_mesh: float, ratio: float, h_pinion: np.ndarray, h_gear: np.n
 def build_rotor(pinion: Body, gear: Body, driver_inertia: float, load_inertia: float,
                 h_pinion: np.ndarray, h_gear: np.ndarray, k_mesh: float, mesh_damping_ratio: float,
                 support_damping_ratio: float, spin_speed: float, driver_torque: float,
-                gyroscopic: bool = True) -> GearedRotor:
+                gyroscopic: bool = True, grounded: bool = True) -> GearedRotor:
     """Assemble the 14-DOF geared rotor.
 
     Parameters
@@ -213,6 +254,9 @@ def build_rotor(pinion: Body, gear: Body, driver_inertia: float, load_inertia: f
         Pinion torque T_D [N m].
     gyroscopic : bool
         Include the gyroscopic matrix (eq 6.14).
+    grounded : bool
+        Add the body supports as springs to ground; False leaves them out (K1 of eq 7.14, the
+        supports then come as :class:`SupportLink` to the housing).
     """
     for name, value in (("driver_inertia", driver_inertia), ("load_inertia", load_inertia),
                         ("k_mesh", k_mesh)):
@@ -234,8 +278,10 @@ def build_rotor(pinion: Body, gear: Body, driver_inertia: float, load_inertia: f
         m[dofs[3], dofs[3]] = m[dofs[5], dofs[5]] = body.bending_inertia
         m[dofs[SPIN], dofs[SPIN]] = body.polar_inertia
         sup = dofs[SUPPORTED]
-        k[np.ix_(sup, sup)] += body.support
-        c[np.ix_(sup, sup)] += critical_damping(body.support, body.support_mass, support_damping_ratio)
+        if grounded:
+            k[np.ix_(sup, sup)] += body.support
+            c[np.ix_(sup, sup)] += critical_damping(body.support, body.support_mass,
+                                                    support_damping_ratio)
         pair = [twin, dofs[SPIN]]
         spring = body.shaft_torsional_stiffness * np.array([[1.0, -1.0], [-1.0, 1.0]])
         k[np.ix_(pair, pair)] += spring

@@ -62,9 +62,11 @@ def strain_energy_split(rotor: GearedRotor, shape: np.ndarray) -> dict[str, floa
 
     Each element's energy 1/2 phi^T K_e phi is split by rows, 1/2 sum_{i in group} phi_i (K_e phi)_i,
     so the groups add up exactly to the total; translational rows of a support go to the
-    translational group, tilt rows to bending, torsional shaft springs to torsional. What the
-    lumped elements do not hold (an attached shaft or housing) is the substructure group. A
-    rigid-body mode gives NaN fractions.
+    translational group, tilt rows to bending, torsional shaft springs to torsional. On a
+    flexible housing a body's support is its shaft-bearing two-port, split the same way over its
+    body and outer-ring rows. What the lumped elements do not hold (an attached shaft, the
+    housing's Craig-Bampton stiffness) is the substructure group. A rigid-body mode gives NaN
+    fractions.
 
     Parameters
     ----------
@@ -76,10 +78,15 @@ def strain_energy_split(rotor: GearedRotor, shape: np.ndarray) -> dict[str, floa
     energy = dict.fromkeys(ENERGY_GROUPS, 0.0)
     k_s = rotor.K_structure
     for name, block, sup in (("pinion", PINION, PINION_SUPPORT), ("gear", GEAR, GEAR_SUPPORT)):
-        sub = np.ix_(sup, sup)
-        rows = k_s[sub] @ phi[sup]
-        energy[f"{name}_translational"] += 0.5 * float(phi[sup[:3]] @ rows[:3])
-        energy[f"{name}_bending"] += 0.5 * float(phi[sup[3:]] @ rows[3:])
+        link = rotor.support_link(name)
+        if link is None:
+            ports, k_link = phi[sup], k_s[np.ix_(sup, sup)]
+        else:   # two-port to the housing: body and outer-ring rows, (x, y, z, th_x, th_z) each
+            ports, k_link = link.ports @ phi, link.stiffness
+        rows = 0.5 * ports * (k_link @ ports)
+        translational = np.arange(ports.size) % 5 < 3
+        energy[f"{name}_translational"] += float(rows[translational].sum())
+        energy[f"{name}_bending"] += float(rows[~translational].sum())
         twin = 0 if name == "pinion" else 13
         k_t = -k_s[twin, block[SPIN]]
         energy[f"{name}_torsional"] += 0.5 * k_t * float(phi[twin] - phi[block[SPIN]]) ** 2

@@ -7,17 +7,21 @@ from dataclasses import replace
 import numpy as np
 
 from ..fem.craig_bampton import CraigBamptonModel
+from ..housing.coupling import (couple_gear_housing, fixed_interface_damping, frame_rotation_map,
+                                rigid_point_map, two_port_link)
 from ..shafts.coupled import couple_propeller_shaft
 from ..gears.frames import BodyMesh, mesh_vector, to_body_frames
 from ..gears.mesh_table import MeshTable, excitation_from_table, pitch_cone_table
 from ..gears.pitch_cone import PitchConeMesh, pitch_cone_mesh
 from .excitation import MeshExcitation, harmonics_from_entries
-from .lumped import Body, GearedRotor, build_rotor, diagonal_support
+from .lumped import (GEAR_SUPPORT, PINION_SUPPORT, Body, GearedRotor, SupportLink,
+                     build_rotor, critical_damping, diagonal_support)
+from ..gears.frames import GEAR_AXES
 
 #: Mesh harmonics carried from the mesh table into the dynamics.
 N_HARMONICS = 8
 #: Optional inputs of the dynamics stage, by the keyword of :func:`rotor` they feed.
-SUBSTRUCTURES = ("shaft_bearing", "shaft_cb")
+SUBSTRUCTURES = ("shaft_bearing", "shaft_cb", "housing_cb")
 
 
 def substructure_inputs(inputs) -> dict[str, str]:
@@ -198,14 +202,92 @@ def with_propeller_shaft(params: dict, model: GearedRotor, shaft_cb: dict) -> Ge
                    G=coupled.G, h=h)
 
 
+#: Body frames (columns: body axes in the fixed frame) and the housing bearings of each body.
+BODY_FRAMES = {"pinion": (np.eye(3), PINION_SUPPORT, (0, 1)),
+               "gear": (GEAR_AXES.T, GEAR_SUPPORT, (2, 3))}
+#: Outer-ring DOFs (x, y, z, th_x, th_z) within a 6-DOF (u, theta) vector.
+RING_DOFS = [0, 1, 2, 3, 5]
+
+
+def with_housing(params: dict, model: GearedRotor, shaft_bearing: dict,
+                 housing_cb: dict) -> GearedRotor:
+    """Put the bodies on the flexible housing through their shaft-bearing two-ports (eq 7.14).
+
+    ``model`` must be built without grounded supports. Each body's two-port [body centre; outer
+    rings] joins the body to the housing's bearing-sleeve centres, the outer ring of bearing k
+    moving rigidly with sleeve centre k (offset from the sleeve centre to the bearing's load
+    centre, rotated into the body frame). Damping: the rigid case's support damping C_SB acts
+    on the body's motion relative to the quasi-static position its outer rings impose,
+    P v = x_c + K_SB^-1 K_co x_o, so a rigid housing gives back exactly the grounded model; the
+    housing's fixed-interface modes carry ``housing.modal_damping_ratio``.
+
+    Parameters
+    ----------
+    params : dict
+        Case parameters (``system``, ``housing``).
+    model : GearedRotor
+        Model without supports (``build_rotor(..., grounded=False)``), shaft appended or not.
+    shaft_bearing : dict
+        Shaft-bearing arrays (``two_port_stiffness_pinion``/``_gear``, ``bearing_centres``).
+    housing_cb : dict
+        Housing Craig-Bampton arrays (``M``, ``K``, ``n_boundary``, ``sleeve_centres``;
+        boundary coordinates bearing 1-4 x (u, theta), fixed frame).
+    """
+    M_h, K_h = np.asarray(housing_cb["M"], float), np.asarray(housing_cb["K"], float)
+    nb, n1 = int(housing_cb["n_boundary"]), model.M.shape[0]
+    if nb != 24:
+        raise ValueError(f"housing CB n_boundary = {nb}: expected 24 (bearings 1-4 x 6 DOF)")
+    missing = {"two_port_stiffness_pinion", "bearing_centres"} - set(shaft_bearing)
+    if missing:
+        raise ValueError(f"shaft-bearing results lack {sorted(missing)}: rerun the shaft_bearing rule")
+    zeta = params["system"]["support_damping_ratio"]
+    links, support_links = [], []
+    for name, (frame, dofs, bearings) in BODY_FRAMES.items():
+        k2 = np.asarray(shaft_bearing[f"two_port_stiffness_{name}"], float)
+        b = params["system"][name]
+        m_sup = np.diag([b["mass"]] * 3 + [b["bending_inertia"]] * 2)
+        k_cc, k_co = k2[:5, :5], k2[:5, 5:]
+        p = np.hstack([np.eye(5), np.linalg.solve(k_cc, k_co)])     # relative support motion
+        c2 = p.T @ critical_damping(k_cc, m_sup, zeta) @ p
+        body_map = np.zeros((5, n1))
+        body_map[np.arange(5), dofs] = 1.0
+        rings = []
+        for j in bearings:
+            select = np.zeros((6, M_h.shape[0]))
+            select[:, 6 * j:6 * j + 6] = np.eye(6)
+            offset = shaft_bearing["bearing_centres"][j] - housing_cb["sleeve_centres"][j]
+            rings.append((frame_rotation_map(frame) @ rigid_point_map(offset) @ select)[RING_DOFS])
+        ring_map = np.vstack(rings)
+        links.append(two_port_link(k2, body_map, ring_map, c2))
+        ports = np.zeros((k2.shape[0], n1 + M_h.shape[0]))
+        ports[:5, :n1], ports[5:, n1:] = body_map, ring_map
+        support_links.append(SupportLink(name, k2, c2, ports))
+    C_h = fixed_interface_damping(M_h, K_h, nb, params["housing"]["modal_damping_ratio"])
+    coupled = couple_gear_housing(model.M, model.K_structure, links, M_h, K_h,
+                                  C1=model.C_structure, G1=model.G, C_h=C_h)
+    h = np.zeros(coupled.M.shape[0])
+    h[:n1] = model.h
+    return replace(model, M=coupled.M, K_structure=coupled.K, C_structure=coupled.C,
+                   G=coupled.G, h=h, support_links=tuple(support_links))
+
+
 def rotor(params: dict, table: MeshTable, shaft_bearing: dict | None = None,
-          shaft_cb: dict | None = None) -> tuple[GearedRotor, MeshExcitation]:
+          shaft_cb: dict | None = None,
+          housing_cb: dict | None = None) -> tuple[GearedRotor, MeshExcitation]:
     """The geared rotor and its mesh excitation from the case parameters and mesh table.
 
     ``shaft_bearing`` holds the shaft-bearing stage's arrays (used when
     ``system.support_model`` is ``shaft_bearing``); ``shaft_cb`` the propeller-shaft stage's
-    (used when ``propeller_shaft.coupled``).
+    (used when ``propeller_shaft.coupled``); ``housing_cb`` the housing's Craig-Bampton model
+    (used when ``system.housing`` is ``flexible``, eq 7.14).
     """
+    flexible = params["system"].get("housing", "rigid") == "flexible"
+    if flexible and params["system"]["support_model"] != "shaft_bearing":
+        raise ValueError(f"system.housing = 'flexible' needs system.support_model = "
+                         f"'shaft_bearing' (the two-port bearing link), got "
+                         f"{params['system']['support_model']!r}")
+    if flexible and housing_cb is None:
+        raise ValueError("system.housing = 'flexible': the housing's Craig-Bampton model is needed")
     supports = support_stiffness(params, shaft_bearing)
     teeth = gear_set(params)["pinion"]["teeth"]
     h_p, h_g, excitation = excitation_from_table(table, teeth, N_HARMONICS)
@@ -217,9 +299,11 @@ def rotor(params: dict, table: MeshTable, shaft_bearing: dict | None = None,
                         body(params, "gear", supports["gear"]), s["driver_inertia"],
                         s["load_inertia"], h_p, h_g, excitation.k_mean, s["mesh_damping_ratio"],
                         s["support_damping_ratio"], spin_speed(params), signed_torque,
-                        gyroscopic=s["gyroscopic"])
+                        gyroscopic=s["gyroscopic"], grounded=not flexible)
     if params["propeller_shaft"]["coupled"]:
         if shaft_cb is None:
             raise ValueError("propeller_shaft.coupled is true: the shaft stage's model is needed")
         model = with_propeller_shaft(params, model, shaft_cb)
+    if flexible:
+        model = with_housing(params, model, shaft_bearing, housing_cb)
     return model, excitation

@@ -36,11 +36,42 @@ class BearingLink:
         Inner-ring motion from the gear-model coordinates x1.
     housing_map : ndarray, shape (d, n_housing)
         Outer-ring motion from the housing coordinates q_h.
+    damping : ndarray, shape (d, d), optional
+        Viscous damping acting like ``stiffness`` (N s/m, ...); none if omitted.
     """
 
     stiffness: np.ndarray
     body_map: np.ndarray
     housing_map: np.ndarray
+    damping: np.ndarray | None = None
+
+
+def two_port_link(stiffness: np.ndarray, body_map: np.ndarray, housing_map: np.ndarray,
+                  damping: np.ndarray | None = None) -> BearingLink:
+    """A multi-port spring on v = [body_map x1; housing_map q_h] (energy 1/2 v^T K v) as a link.
+
+    Unlike a bearing spring on the difference of its two ends, a condensed shaft-bearing model
+    couples the body's DOFs and several outer rings through one full matrix.
+
+    Parameters
+    ----------
+    stiffness : ndarray, shape (d_b + d_h, d_b + d_h)
+        Port stiffness, body ports first (N/m, N, N m/rad).
+    body_map : ndarray, shape (d_b, n_gear)
+        Body ports from x1.
+    housing_map : ndarray, shape (d_h, n_housing)
+        Housing ports (outer rings) from q_h.
+    damping : ndarray, shape like ``stiffness``, optional
+        Port damping (N s/m, ...).
+
+    Returns
+    -------
+    BearingLink
+    """
+    d_b, d_h = body_map.shape[0], housing_map.shape[0]
+    A = np.vstack([body_map, np.zeros((d_h, body_map.shape[1]))])
+    B = np.vstack([np.zeros((d_b, housing_map.shape[1])), -housing_map])
+    return BearingLink(stiffness, A, B, damping)
 
 
 @dataclass(frozen=True)
@@ -153,17 +184,46 @@ def couple_gear_housing(
         if link.body_map.shape != (d, n1) or link.housing_map.shape != (d, nh):
             raise ValueError(f"links[{j}]: expected maps of shape ({d}, {n1}) and ({d}, {nh}), "
                              f"got {link.body_map.shape} and {link.housing_map.shape}")
-        if np.any(np.linalg.eigvalsh(0.5 * (link.stiffness + link.stiffness.T)) < 0):
+        lam = np.linalg.eigvalsh(0.5 * (link.stiffness + link.stiffness.T))
+        if lam.min() < -1e-9 * max(lam.max(), 0.0):   # round-off of free (rigid) port motions
             raise ValueError(f"links[{j}].stiffness: expected positive semi-definite, got "
-                             f"eigenvalues {np.linalg.eigvalsh(link.stiffness)}")
+                             f"eigenvalues {lam}")
     K = sla.block_diag(K1, K_h)
+    zeros1 = np.zeros((n1, n1))
+    C = sla.block_diag(zeros1 if C1 is None else C1, np.zeros((nh, nh)) if C_h is None else C_h)
     for link in links:
         P = np.hstack([link.body_map, -link.housing_map])
         K += P.T @ link.stiffness @ P
-    zeros1 = np.zeros((n1, n1))
-    C = sla.block_diag(zeros1 if C1 is None else C1, np.zeros((nh, nh)) if C_h is None else C_h)
+        if link.damping is not None:
+            C += P.T @ link.damping @ P
     G = sla.block_diag(zeros1 if G1 is None else G1, np.zeros((nh, nh)))
     return CoupledSystem(M=sla.block_diag(M1, M_h), K=0.5 * (K + K.T), C=C, G=G, n_gear=n1)
+
+
+def fixed_interface_damping(M: np.ndarray, K: np.ndarray, n_boundary: int,
+                            damping_ratio: float) -> np.ndarray:
+    """Craig-Bampton damping: ratio ``damping_ratio`` in each fixed-interface mode, boundary
+    coordinates undamped (as for the propeller shaft); what damps the boundary is the bearings.
+
+    Parameters
+    ----------
+    M, K : ndarray, shape (n, n)
+        Craig-Bampton mass (kg, ...) and stiffness (N/m, ...), boundary coordinates first.
+    n_boundary : int
+        Number of boundary coordinates (-).
+    damping_ratio : float
+        Modal damping ratio (-), >= 0.
+
+    Returns
+    -------
+    ndarray, shape (n, n)
+        Damping (N s/m, ...), non-zero only on the modal block.
+    """
+    C = np.zeros_like(np.asarray(M, dtype=float))
+    nb = int(n_boundary)
+    if nb < C.shape[0]:
+        C[nb:, nb:] = modal_damping_matrix(M[nb:, nb:], K[nb:, nb:], damping_ratio)
+    return C
 
 
 def modal_damping_matrix(M: np.ndarray, K: np.ndarray, damping_ratio: float) -> np.ndarray:

@@ -1,0 +1,20 @@
+description: >
+  Chapter 7 housing flexibility on gear set B (Table 7.1, LTCA mesh at 350 N m and 3000 rpm, the
+  shaft-bearing supports): the bearings grounded on a rigid housing, and the bearings on the
+  Craig-Bampton model of the parametric housing (eq 7.14). Linear time-invariant response to the
+  TE harmonics over mesh frequencies to 2 kHz, modes, dynamic mesh and bearing forces.
+figures: [dynamics]
+common:
+  gear_set: B
+  mesh: {model: ltca}
+  tooth_contact: {method: face_milled}
+  operating: {torque: 350.0, speed_rpm: 3000.0}
+  system:
+    support_model: shaft_bearing
+    pinion: {polar_inertia: 0.06, bending_inertia: 0.5, shaft_torsional_stiffness: 1.24e+4}
+    gear: {polar_inertia: 2.0, bending_inertia: 2.0, shaft_torsional_stiffness: 3.739e+5}
+cases:
+  rigid_housing:
+    system: {housing: rigid}
+  flexible_housing:
+    system: {housing: flexible}

@@ -1,0 +1,177 @@
+"""Geared rotor on a flexible housing (eq 7.14): stiff-housing limit and its rate, symmetry and
+reciprocity of the coupled matrices, strain-energy split with the housing group."""
+
+import copy
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from axlewhine import io
+from axlewhine.dynamics import system
+from axlewhine.dynamics.forced import dynamic_stiffness, te_response
+from axlewhine.dynamics.modal import ENERGY_GROUPS, strain_energy_split, undamped_modes
+
+ROOT = Path(__file__).resolve().parents[2]
+CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+N_H = 24 + 8   # housing: 4 bearing-sleeve centres x 6 DOF, 8 fixed-interface modes
+
+
+def load_script(name):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def case(housing: str) -> dict:
+    params = copy.deepcopy(CONFIG)
+    params["system"]["support_model"] = "shaft_bearing"
+    params["system"]["housing"] = housing
+    return params
+
+
+@pytest.fixture(scope="module")
+def shaft_bearing(tmp_path_factory):
+    """The shaft-bearing stage of the baseline on its pitch-cone mesh point."""
+    tmp = tmp_path_factory.mktemp("sb")
+    mesh, _ = system.pitch_cone(CONFIG)
+    io.write_json(tmp / "mesh.json", {"mesh_point_fixed_m": mesh.point,
+                                      "line_of_action_fixed": mesh.line_of_action})
+    load_script("shaft_bearing").main(case("rigid"), str(tmp / "mesh.json"), str(tmp / "sb.npz"),
+                                      str(tmp / "sb.json"))
+    return io.read_npz(tmp / "sb.npz")
+
+
+def housing_cb(scale: float, sleeve_shift: float = 0.004) -> dict:
+    """A Craig-Bampton-shaped housing: SPD boundary block of bearing-housing stiffness
+    ~1e9 N/m x ``scale``, mass-normalised modes of 300-2500 Hz x sqrt(scale), boundary-modal
+    mass coupling; sleeve centres a few mm off the bearing load centres (exercises the offsets)."""
+    rng = np.random.default_rng(7)
+    x = rng.standard_normal((N_H, N_H))
+    m = 0.02 * (x @ x.T) / N_H
+    m[:24, :24] += np.diag(np.tile([5.0, 5.0, 5.0, 0.01, 0.01, 0.01], 4))
+    m[24:, 24:] = np.eye(8)
+    lengths = np.tile([1.0, 1.0, 1.0, 0.05, 0.05, 0.05], 4)   # rotation DOFs on a 5 cm lever
+    y = rng.standard_normal((24, 24))
+    k_b = 1e9 * (y @ y.T / 24 + np.eye(24)) * np.outer(lengths, lengths)
+    k = np.zeros((N_H, N_H))
+    k[:24, :24] = k_b
+    k[24:, 24:] = np.diag((2 * np.pi * np.linspace(300.0, 2500.0, 8)) ** 2)
+    layout = CONFIG["layout"]
+    centres = np.array([[0.0, layout["pinion_bearing_y"][0], 0.0],
+                        [0.0, layout["pinion_bearing_y"][1], 0.0],
+                        [layout["gear_bearing_x"][0], 0.0, CONFIG["gear_sets"]["A"]["offset"]],
+                        [layout["gear_bearing_x"][1], 0.0, CONFIG["gear_sets"]["A"]["offset"]]])
+    return {"M": m, "K": scale * k, "n_boundary": np.array(24),
+            "sleeve_centres": centres + sleeve_shift * rng.standard_normal((4, 3))}
+
+
+def rotors(shaft_bearing, scale, **kw):
+    table = system.mesh_table(CONFIG)
+    rigid, _ = system.rotor(case("rigid"), table, shaft_bearing=shaft_bearing)
+    flexible, _ = system.rotor(case("flexible"), table, shaft_bearing=shaft_bearing,
+                               housing_cb=housing_cb(scale, **kw))
+    return rigid, flexible
+
+
+def test_stiff_housing_converges_to_the_rigid_one_at_rate_one(shaft_bearing):
+    """K_h x s: the coupled modes and LTI response tend to the rigid-housing ones with error
+    ~ 1/s (the housing deflection under the bearing forces); at s = 1e6 the frequencies within
+    1e-6 and DTE, DMF and support forces within 3e-5 (gear support force, 15/s)."""
+    freqs = np.linspace(20.0, 2000.0, 60)
+    scales, err_f, err_x = np.array([1e2, 1e3, 1e4, 1e6]), [], []
+    for s in scales:
+        rigid, flexible = rotors(shaft_bearing, s)
+        f_r, f_c = undamped_modes(rigid).frequencies_hz, undamped_modes(flexible).frequencies_hz
+        err_f.append(np.abs(f_c[1:14] / f_r[1:14] - 1).max())   # mode 0: free drivetrain rotation
+        lti_r, lti_c = te_response(rigid, freqs, 1e-6), te_response(flexible, freqs, 1e-6)
+        err_x.append(max(np.abs(getattr(lti_c, q) - getattr(lti_r, q)).max()
+                         / np.abs(getattr(lti_r, q)).max()
+                         for q in ("dte", "dmf", "pinion_support", "gear_support")))
+    for err, tol in ((err_f, 1e-6), (err_x, 3e-5)):
+        slope = np.polyfit(np.log(scales[:3]), np.log(err[:3]), 1)[0]
+        assert slope == pytest.approx(-1.0, abs=0.1)
+        assert err[-1] < tol
+    assert err_f[0] > 1e-4   # the softest housing does move the modes
+
+
+def test_coupled_matrices_symmetric_and_receptance_reciprocal(shaft_bearing):
+    _, rotor = rotors(shaft_bearing, 1.0)
+    for name in ("M", "K", "C"):
+        a = getattr(rotor, name)
+        assert np.abs(a - a.T).max() <= 1e-12 * np.abs(a).max(), name
+    assert np.abs(rotor.G + rotor.G.T).max() == 0.0
+    assert np.abs(rotor.G).max() > 0.0
+    omega, spin = np.array([2 * np.pi * 700.0]), np.array([rotor.spin_speed])
+    h = np.linalg.inv(dynamic_stiffness(rotor, omega, 0 * spin)[0])
+    assert np.abs(h - h.T).max() <= 1e-9 * np.abs(h).max()          # Maxwell-Betti
+    h_plus = np.linalg.inv(dynamic_stiffness(rotor, omega, spin)[0])
+    h_minus = np.linalg.inv(dynamic_stiffness(rotor, omega, -spin)[0])
+    assert np.abs(h_plus - h_minus.T).max() <= 1e-9 * np.abs(h_plus).max()   # gyroscopic
+    assert np.abs(h_plus - h_plus.T).max() > 1e-6 * np.abs(h_plus).max()
+    assert [link.ports.shape for link in rotor.support_links] == [(15, 14 + N_H)] * 2
+
+
+def test_strain_energy_split_sums_to_one_with_a_housing_group(shaft_bearing):
+    rigid, flexible = rotors(shaft_bearing, 1.0)
+    modes = undamped_modes(flexible)
+    nh = N_H
+    k_h = housing_cb(1.0)["K"]
+    fractions = []
+    for i in range(1, 30):
+        phi = modes.shapes[:, i]
+        split = strain_energy_split(flexible, phi)
+        assert set(split) == set(ENERGY_GROUPS)
+        assert sum(split.values()) == pytest.approx(1.0, abs=1e-9)
+        q = phi[-nh:]
+        expected = 0.5 * q @ k_h @ q / (0.5 * phi @ flexible.K @ phi)
+        assert split["substructure"] == pytest.approx(expected, rel=1e-6, abs=1e-9)
+        fractions.append(split["substructure"])
+    assert max(fractions) > 0.5            # housing modes are in the band
+    # a stiff housing stores almost nothing and leaves the rigid-housing split
+    rigid, stiff = rotors(shaft_bearing, 1e6)
+    for i in range(1, 14):
+        a = strain_energy_split(rigid, undamped_modes(rigid).shapes[:, i])
+        b = strain_energy_split(stiff, undamped_modes(stiff).shapes[:, i])
+        assert b["substructure"] < 1e-5
+        for g in ENERGY_GROUPS[:-1]:
+            assert b[g] == pytest.approx(a[g], abs=1e-4)
+
+
+def test_flexible_housing_needs_the_shaft_bearing_supports(shaft_bearing):
+    params = case("flexible")
+    params["system"]["support_model"] = "table"
+    with pytest.raises(ValueError, match="support_model"):
+        system.rotor(params, system.mesh_table(CONFIG), housing_cb=housing_cb(1.0))
+    with pytest.raises(ValueError, match="Craig-Bampton"):
+        system.rotor(case("flexible"), system.mesh_table(CONFIG), shaft_bearing=shaft_bearing)
+
+
+def lti_arrays(rotor, freqs):
+    r = te_response(rotor, freqs, 1e-6)
+    out = {"pinion_support": r.pinion_support[None], "gear_support": r.gear_support[None]}
+    if r.pinion_ports is not None:
+        out.update(pinion_ports=r.pinion_ports[None], gear_ports=r.gear_ports[None])
+    return out
+
+
+def test_bearing_forces_on_a_stiff_housing_tend_to_the_grounded_ones(shaft_bearing):
+    """scripts/bearing_forces: K_b (inner - outer) on the flexible housing; K_h x 1e6 gives the
+    rigid-housing distribution within 3e-5, a real housing changes it."""
+    script = load_script("bearing_forces")
+    freqs = np.linspace(20.0, 2000.0, 40)
+
+    def forces(rotor):
+        lti = lti_arrays(rotor, freqs)
+        return np.concatenate([script.body_bearing_forces(lti, shaft_bearing, b, k)
+                               for b, k in script.BODIES], axis=2)
+
+    rigid, stiff = rotors(shaft_bearing, 1e6)
+    f_r, f_s = forces(rigid), forces(stiff)
+    assert f_s.shape == f_r.shape == (1, freqs.size, 4, 6)
+    assert np.abs(f_s - f_r).max() <= 3e-5 * np.abs(f_r).max()
+    _, soft = rotors(shaft_bearing, 1.0)
+    assert np.abs(forces(soft) - f_r).max() > 0.1 * np.abs(f_r).max()

@@ -103,3 +103,38 @@ def test_editing_one_case_reruns_only_that_case(tmp_path):
     outputs = [line for line in out.splitlines() if line.strip().startswith("output:")]
     assert outputs and all("inertia_1p0" in line or "/figures/" in line or "summary.csv" in line
                            for line in outputs)
+
+
+def test_a_killed_job_leaves_nothing_a_rerun_trusts(tmp_path):
+    """SIGKILL the whole run in the middle of a long nonlinear job: its output must not exist (the
+    scripts write to a temporary file and rename), the left lock must stop a blind rerun, and
+    `--unlock` then `--rerun-incomplete` must complete the job."""
+    import os
+    import signal
+    import time
+
+    wd = tmp_path / "wd"
+    cfg = config_file(tmp_path, {"run": {"studies": ["ch6_pinion_inertia"]}, "dynamics": {
+        "n_frequencies": 50, "nonlinear": {"mesh_cycles": 3000, "settle_cycles": 100, "steps_per_cycle": 256}}})
+    target = "results/ch6_pinion_inertia/inertia_0p5/dynamics/nonlinear_response.npz"
+    job_log = wd / "results/ch6_pinion_inertia/inertia_0p5/logs/dynamics_nonlinear.log"
+    proc = subprocess.Popen([*SNAKEMAKE, target, "-d", str(wd), "--cores", "1", "--configfile", cfg],
+                            cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.monotonic() + 300
+    while not job_log.exists() and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.2)
+    time.sleep(3.0)
+    assert proc.poll() is None, "the nonlinear job ended before it could be killed; lengthen it"
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not (wd / target).exists()
+    assert not list((wd / target).parent.glob("nonlinear_response*")), "a partial output file survived"
+    locked = run([target, "--cores", "2", "--configfile", cfg], wd, check=False)
+    assert locked.returncode != 0 and "--unlock" in locked.stdout + locked.stderr
+    run(["--unlock", "--configfile", cfg], wd)
+    # the rerun may be short: what matters is that the killed job is redone, not its length
+    short = config_file(tmp_path, {"run": {"studies": ["ch6_pinion_inertia"]}, "dynamics": {"n_frequencies": 50}})
+    rerun = run([target, "--cores", "2", "--rerun-incomplete", "--configfile", str(ROOT / "config/test/config.yaml"), short], wd)
+    assert "dynamics_nonlinear" in rerun.stdout + rerun.stderr
+    data = np.load(wd / target)
+    assert all(np.isfinite(data[k]).all() for k in data.files if np.issubdtype(data[k].dtype, np.number))

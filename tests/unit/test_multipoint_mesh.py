@@ -21,6 +21,18 @@ ROLL = (np.arange(N_ROLL) / N_ROLL - 0.5) * 2 * np.pi / N_P
 PINION_Y, GEAR_X, OFFSET = 0.175, 0.03, 0.0318
 
 
+def pitch_cone_rows(table):
+    """Single-point rows (pair -1) on the roll-angle grid of ``table``."""
+    first = table.pair == table.pair.min()
+    return replace(MeshTable(*(getattr(table, f)[first] for f in table.__dataclass_fields__)),
+                   pair=np.full(first.sum(), -1))
+
+
+def join(*tables):
+    return MeshTable(*(np.concatenate([getattr(t, f) for t in tables])
+                       for f in tables[0].__dataclass_fields__))
+
+
 def tooth_table(k_tooth, eps0_tooth, point=None, direction=None):
     """Mesh table whose pairs tile one tooth's curves k(psi), eps0(psi); one R, L for all."""
     if point is None:
@@ -32,8 +44,9 @@ def tooth_table(k_tooth, eps0_tooth, point=None, direction=None):
     body = to_body_frames(np.tile(point, (phi.size, 1)), np.tile(direction, (phi.size, 1)),
                           PINION_Y, GEAR_X, OFFSET)
     k = k_tooth(psi)
-    return MeshTable(phi, pair, body.r_pinion, body.l_pinion, body.r_gear, body.l_gear, k,
-                     eps0_tooth(psi), np.full(phi.size, np.nan))
+    t = MeshTable(phi, pair, body.r_pinion, body.l_pinion, body.r_gear, body.l_gear, k,
+                  eps0_tooth(psi), np.full(phi.size, np.nan))
+    return join(t, pitch_cone_rows(t))
 
 
 def engagement(psi):
@@ -79,12 +92,13 @@ def test_multi_point_with_equal_pairs_equals_single_point(law):
     single = SinglePointMesh(st.h_pinion[0], st.h_gear[0], SummedSprings(multi))
     a = integrate(r, multi, law, mesh_cycles=6, steps_per_cycle=96)
     b = integrate(r, single, law, mesh_cycles=6, steps_per_cycle=96)
-    assert a.pair_dmf.shape[1] == PAIRS.size and b.pair_dmf.shape[1] == 1
+    assert a.pair_dmf.shape[1] == multi.pairs.size and b.pair_dmf.shape[1] == 1
     assert np.ptp(a.dmf) > 0.05 * np.mean(a.dmf)       # the stiffness variation excites it
     np.testing.assert_allclose(a.dmf, b.dmf, rtol=0, atol=1e-9 * np.abs(b.dmf).max())
     np.testing.assert_allclose(a.displacement, b.displacement, rtol=0,
                                atol=1e-9 * np.abs(b.displacement).max())
-    assert (a.pair_dmf[:, [0, 3]] == 0.0).all()          # the edge pairs stay out of contact
+    unloaded = ~np.isin(multi.pairs, [1, 2])
+    assert (a.pair_dmf[:, unloaded] == 0.0).all()        # only pairs 1 and 2 carry load
 
 
 def test_multi_point_mesh_is_periodic_over_one_mesh_cycle():
@@ -93,19 +107,24 @@ def test_multi_point_mesh_is_periodic_over_one_mesh_cycle():
         a, b = multi.at(theta), multi.at(theta + 4 * np.pi)
         np.testing.assert_allclose(b.k, a.k, rtol=1e-9, atol=1e-6)
         # the springs are the tooth's engagement at the pairs' tooth coordinates
-        psi = ROLL[0] + (theta + 2 * np.pi * PAIRS) / N_P
+        psi = ROLL[0] + (theta + 2 * np.pi * multi.pairs) / N_P
         np.testing.assert_allclose(a.k, engagement(psi), rtol=0, atol=1e-2 * a.k.max())  # linear interp.
     # continuous across the cycle boundary (pair p's end is pair p + 1's start)
     assert multi.at(2 * np.pi - 1e-9).k.sum() == pytest.approx(multi.at(0.0).k.sum(), rel=1e-6)
     # sample points are reproduced exactly
     st = multi.at(N_P * (ROLL[5] - ROLL[0]))
-    assert st.k[1] == pytest.approx(engagement(ROLL[5] + 2 * np.pi / N_P), rel=1e-12)
+    assert st.k[multi.pairs == 1][0] == pytest.approx(engagement(ROLL[5] + 2 * np.pi / N_P), rel=1e-12)
 
 
-def test_edge_pair_carrying_load_is_rejected():
-    table = tooth_table(lambda psi: np.full_like(psi, 1e8), common_te)
-    with pytest.raises(ValueError, match="edge tooth pair carries load"):
-        multi_point_mesh(table, N_P)
+def test_pairs_left_out_of_reach_carry_no_load():
+    """Rows the LTCA left out (pairs out of reach) are unloaded springs: same mesh as with them."""
+    full = tooth_table(engagement, common_te)
+    keep = (full.k_m > 0) | (full.pair == 1) | (full.pair == -1)
+    cut = MeshTable(*(getattr(full, f)[keep] for f in full.__dataclass_fields__))
+    a, b = (multi_point_mesh(t, N_P) for t in (full, cut))
+    assert a.pairs.tolist() == [-1, 0, 1, 2, 3, 4] and b.pairs.tolist() == [0, 1, 2, 3]
+    for theta in np.linspace(0, 2 * np.pi, 17):
+        assert b.at(theta).k.sum() == pytest.approx(a.at(theta).k.sum(), rel=1e-12)
 
 
 def test_multi_point_without_pair_rows_is_rejected():
@@ -155,7 +174,8 @@ def test_pair_springs_give_back_the_ltca_pair_forces_and_single_resultant():
         x[PINION[4]] = rotations[i]                     # rigid pinion approach, gear held
         f = st.k * (_mesh_matrix(st, x.size) @ x - st.eps0)
         single, pairs = states[i]
-        np.testing.assert_allclose(f, [pairs[p].force for p in PAIRS], rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(f, [pairs[p].force if p in pairs else 0.0 for p in multi.pairs],
+                                   rtol=1e-9, atol=1e-9)
         lines = st.h_pinion[:, :3]
         np.testing.assert_allclose(f @ lines, single.force * single.direction, rtol=1e-9)
         # torque balance up to the couple along L that a point force cannot carry (the wrench's

@@ -126,11 +126,13 @@ def excitation_from_table(table: MeshTable, pinion_teeth: int,
 def multi_point_mesh(table: MeshTable, pinion_teeth: int) -> MultiPointMesh:
     """The multi-point mesh of the per-pair rows: one tooth's engagement over psi = phi + 2 pi p / N_p.
 
-    The pairs' rows tile the tooth coordinate psi with the roll-angle spacing. Where a pair
-    carries no load (k_m = 0) its eps0 and mesh vectors are those of the nearest loaded sample,
-    so that a pair's force ramps in with its stiffness rather than with a jump of its reference
-    (the separation of an unloaded pair's closest cell has no meaning for the spring).
-    The first and last pair must carry no load, else the engagement is cut off.
+    The pairs' rows tile the tooth coordinate psi with the roll-angle spacing of the
+    single-point rows. A pair without a row at a roll angle (left out of the loaded TCA as out
+    of reach: none of its cells could close, which the LTCA checks) and the pairs next to the
+    labels present carry no load. Where a pair carries no load (k_m = 0) its eps0 and mesh
+    vectors are those of the nearest loaded sample, so that a pair's force ramps in with its
+    stiffness rather than with a jump of its reference (the separation of an unloaded pair's
+    closest cell has no meaning for the spring).
 
     Parameters
     ----------
@@ -138,32 +140,39 @@ def multi_point_mesh(table: MeshTable, pinion_teeth: int) -> MultiPointMesh:
         A table with multi-point rows (pair >= 0), e.g. of the loaded TCA.
     pinion_teeth : int
         N_p.
+
+    Returns
+    -------
+    MultiPointMesh
     """
-    pairs = np.unique(table.pair[table.pair != SINGLE_POINT])
-    if pairs.size == 0:
+    present = np.unique(table.pair[table.pair != SINGLE_POINT])
+    if present.size == 0:
         raise ValueError("mesh table has no multi-point rows (pair >= 0): the multi-point mesh "
                          "needs the loaded-TCA table")
-    rows = [table.rows(int(p)) for p in pairs]
-    roll = rows[0].roll_angle
-    if any(r.roll_angle.shape != roll.shape or not np.allclose(r.roll_angle, roll) for r in rows):
-        raise ValueError("mesh table: every tooth pair needs rows at the same roll angles")
-    psi = np.concatenate([roll + 2.0 * np.pi * p / pinion_teeth for p in pairs])
+    roll = table.rows().roll_angle
+    pairs = np.arange(present.min() - 1, present.max() + 2)
+    n = roll.size
+    k = np.zeros((pairs.size, n))
+    eps0 = np.zeros((pairs.size, n))
+    h_p, h_g = np.zeros((pairs.size, n, 6)), np.zeros((pairs.size, n, 6))
+    for j, p in enumerate(pairs):
+        if p not in present:
+            continue
+        r = table.rows(int(p))
+        at = np.argmin(np.abs(r.roll_angle[:, None] - roll[None]), axis=1)
+        if not np.allclose(roll[at], r.roll_angle, rtol=0, atol=1e-9 * np.ptp(roll)):
+            raise ValueError(f"mesh table pair {p}: roll angles off the single-point rows' grid")
+        k[j, at], eps0[j, at] = r.k_m, r.eps0
+        h_p[j, at], h_g[j, at] = mesh_vector(r.r_pinion, r.l_pinion), mesh_vector(r.r_gear, r.l_gear)
+    psi = (roll[None] + 2.0 * np.pi * pairs[:, None] / pinion_teeth).ravel()
     step = np.diff(psi)
     if not np.allclose(step, step[0], rtol=1e-6):
-        raise ValueError(f"mesh table pairs {pairs.tolist()} do not tile one tooth's engagement: "
-                         "expected consecutive pair labels and roll angles over one mesh cycle")
-    cat = {f: np.concatenate([getattr(r, f) for r in rows]) for f in ("k_m", "eps0")}
-    h_p = np.concatenate([mesh_vector(r.r_pinion, r.l_pinion) for r in rows])
-    h_g = np.concatenate([mesh_vector(r.r_gear, r.l_gear) for r in rows])
-    loaded = cat["k_m"] > 0.0
-    if not loaded.any() or np.isnan(cat["k_m"]).any():
+        raise ValueError("mesh table roll angles do not tile one tooth's engagement: expected "
+                         "equally spaced roll angles over one mesh cycle")
+    k, eps0, h_p, h_g = k.ravel(), eps0.ravel(), h_p.reshape(-1, 6), h_g.reshape(-1, 6)
+    if np.isnan(k).any() or not (k > 0.0).any():
         raise ValueError("mesh table: no tooth pair with a mesh stiffness > 0")
-    n = roll.size
-    for edge in (slice(0, n), slice(-n, None)):
-        if loaded[edge].any():
-            raise ValueError(f"mesh table: edge tooth pair carries load (pairs {pairs.tolist()}): "
-                             "widen tooth_contact.pairs so that the engagement is not cut off")
-    idx = np.flatnonzero(loaded)
+    idx = np.flatnonzero(k > 0.0)
     near = idx[np.argmin(np.abs(np.arange(psi.size)[:, None] - idx[None]), axis=1)]
-    return MultiPointMesh(pinion_teeth, pairs, float(roll[0]), psi, h_p[near], h_g[near],
-                          cat["k_m"], cat["eps0"][near])
+    return MultiPointMesh(pinion_teeth, pairs, float(roll[0]), psi, h_p[near], h_g[near], k,
+                          eps0[near])

@@ -2,8 +2,9 @@ description: >
   Chapter 7 housing flexibility on gear set B (Table 7.1, LTCA mesh at 350 N m and 3000 rpm, the
   shaft-bearing supports): the bearings grounded on a rigid housing, and the bearings on the
   Craig-Bampton model of the parametric housing (eq 7.14). Linear time-invariant response to the
-  TE harmonics over mesh frequencies to 2 kHz, modes, dynamic mesh and bearing forces.
-figures: [dynamics]
+  TE harmonics over mesh frequencies to 2 kHz, modes, dynamic mesh and bearing forces; TE and mesh stiffness over one mesh cycle; the
+  housing's own modes.
+figures: [dynamics, mesh_cycle, housing]
 common:
   gear_set: B
   mesh: {model: ltca}

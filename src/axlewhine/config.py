@@ -18,7 +18,8 @@ import yaml
 
 NAME = re.compile(r"^[a-z0-9_]+$")
 #: Figure families a study can ask for; each is one figure rule of the workflow.
-FIGURE_FAMILIES = ("dynamics", "bearings", "contact", "shaft", "housing", "mesh", "nonlinear_bearings")
+FIGURE_FAMILIES = ("dynamics", "bearings", "contact", "shaft", "housing", "mesh", "nonlinear_bearings",
+                   "mesh_cycle")
 
 
 class ConfigError(ValueError):

@@ -175,3 +175,17 @@ def test_bearing_forces_on_a_stiff_housing_tend_to_the_grounded_ones(shaft_beari
     assert np.abs(f_s - f_r).max() <= 3e-5 * np.abs(f_r).max()
     _, soft = rotors(shaft_bearing, 1.0)
     assert np.abs(forces(soft) - f_r).max() > 0.1 * np.abs(f_r).max()
+
+
+@pytest.mark.parametrize("scale", [1.0, 1e6])
+def test_gyroscopic_modes_one_per_coordinate(shaft_bearing, scale):
+    """The state-space modes count one per coordinate (the free drivetrain rotation once,
+    however round-off splits its double zero) and at zero speed equal the undamped modes."""
+    from axlewhine.dynamics.modal import gyroscopic_modes
+    _, rotor = rotors(shaft_bearing, scale)
+    f0 = undamped_modes(rotor).frequencies_hz
+    g0 = gyroscopic_modes(rotor, speed=0.0).frequencies_hz
+    assert g0.size == f0.size == rotor.M.shape[0]
+    np.testing.assert_allclose(g0[1:], f0[1:], rtol=1e-6)   # stiff housing: condition ~1e10
+    assert g0[0] < 1e-3 * f0[1]
+    assert gyroscopic_modes(rotor).frequencies_hz.size == f0.size

@@ -173,6 +173,7 @@ FIGURES = {
     "mesh": ("dmf_mesh_models", "multi_harmonic_dmf", "stiffness_torque", "multi_point"),
     "nonlinear_bearings": ("nonlinear_bearing_forces",),
     "housing": ("housing_modes",),
+    "mesh_cycle": ("mesh_cycle",),
     "bearings": (
         "bearing_stiffness_preload",
         "bearing_stiffness_time",

@@ -120,3 +120,23 @@ rule mesh_figures:
         "results/{study}/benchmarks/mesh_figures.tsv"
     script:
         "../../scripts/mesh_figures.py"
+
+
+rule mesh_cycle_figures:
+    input:
+        tables=case_files("results/{study}/{case}/mesh/mesh_table.csv"),
+    output:
+        **figure_outputs("mesh_cycle"),
+    params:
+        cases=lambda w: list(CASES[w.study]),
+        pinion_teeth=lambda w: next(
+            p["gear_sets"][p["gear_set"]]["pinion"]["teeth"] for p in CASES[w.study].values()
+        ),
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/logs/mesh_cycle_figures.log",
+    benchmark:
+        "results/{study}/benchmarks/mesh_cycle_figures.tsv"
+    script:
+        "../../scripts/mesh_cycle_figures.py"

@@ -50,9 +50,13 @@ def gyroscopic_modes(rotor: GearedRotor, speed: float | None = None) -> Modes:
                   [-np.linalg.solve(rotor.M, rotor.K), -np.linalg.solve(rotor.M, omega * rotor.G)]])
     s, v = eig(a)
     tol = 1e-9 * max(1.0, np.abs(s).max())
-    # a free rotation gives a double zero eigenvalue: one mode; oscillatory modes a conjugate pair
-    rigid = np.flatnonzero(np.abs(s) <= tol)[: int(np.sum(np.abs(s) <= tol)) // 2]
-    keep = np.r_[rigid, np.flatnonzero((s.imag > tol) & (np.abs(s) > tol))]
+    # oscillatory modes are conjugate pairs; a free rotation gives a double zero eigenvalue (in
+    # round-off a tiny real or imaginary pair): the n modes are the pairs' upper halves and,
+    # for the rest, the eigenvalues nearest zero
+    oscillatory = np.flatnonzero((s.imag > tol) & (np.abs(s) > tol))
+    others = np.setdiff1d(np.flatnonzero(s.imag >= -tol), oscillatory)
+    rigid = others[np.argsort(np.abs(s[others]))][: max(n - oscillatory.size, 0)]
+    keep = np.r_[rigid, oscillatory]
     order = keep[np.argsort(np.abs(s.imag[keep]))]
     return Modes(np.abs(s.imag[order]) / (2 * np.pi), v[:n, order])
 

@@ -189,3 +189,29 @@ def test_gyroscopic_modes_one_per_coordinate(shaft_bearing, scale):
     np.testing.assert_allclose(g0[1:], f0[1:], rtol=1e-6)   # stiff housing: condition ~1e10
     assert g0[0] < 1e-3 * f0[1]
     assert gyroscopic_modes(rotor).frequencies_hz.size == f0.size
+
+
+def test_time_integration_on_the_flexible_housing_matches_lti(shaft_bearing):
+    """Linear mesh, no backlash: started on the LTI orbit, the time response of the coupled
+    model keeps its DMF and two-port support forces (first harmonic, 1 %)."""
+    from axlewhine.dynamics.excitation import MeshExcitation
+    from axlewhine.dynamics.nonlinear import MeshLaw, integrate, static_equilibrium
+    _, rotor = rotors(shaft_bearing, 1.0)
+    teeth = CONFIG["gear_sets"]["A"]["pinion"]["teeth"]
+    f_mesh, amp = teeth * rotor.spin_speed / (2 * np.pi), 1e-6
+    lti = te_response(rotor, np.array([f_mesh]), amp)
+    w = 2 * np.pi * f_mesh
+    law = MeshLaw(linear=True)
+    x0 = static_equilibrium(rotor, law, rotor.static_load) + np.real(lti.displacement[0])
+    steps = 200
+    tr = integrate(rotor, MeshExcitation(teeth, rotor.k_mesh, np.zeros(0), np.array([amp])), law,
+                   mesh_cycles=30, steps_per_cycle=steps, x0=x0,
+                   v0=np.real(1j * w * lti.displacement[0]))
+    tail = slice(-10 * steps - 1, -1)
+    phase = np.exp(-1j * w * tr.time[tail])
+    for series, expected in ((tr.dmf, lti.dmf[0]), (tr.pinion_support[:, 0], lti.pinion_support[0, 0]),
+                             (tr.gear_support[:, 2], lti.gear_support[0, 2])):
+        x = series[tail]
+        first = 2 * np.mean((x - x.mean()) * phase)
+        assert abs(first) == pytest.approx(abs(expected), rel=0.01)
+        assert abs(np.angle(first / expected)) < 0.02

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .lumped import GEAR_SUPPORT, PINION_SUPPORT, GearedRotor
+from .lumped import GearedRotor
 
 
 @dataclass(frozen=True)
@@ -78,15 +78,8 @@ def te_response(rotor: GearedRotor, frequency_hz: np.ndarray, te_amplitude: comp
     rhs = (k_dyn * e)[:, None] * rotor.h[None, :]
     x = np.linalg.solve(dynamic_stiffness(rotor, omega, spin), rhs[..., None])[..., 0]
     dte = x @ rotor.h
-    forces, ports = {}, {}
-    for name, dofs in (("pinion", PINION_SUPPORT), ("gear", GEAR_SUPPORT)):
-        link = rotor.support_link(name)
-        if link is None:
-            sub = np.ix_(dofs, dofs)
-            z = rotor.K_structure[sub][None] + 1j * omega[:, None, None] * rotor.C_structure[sub][None]
-            forces[name], ports[name] = np.einsum("fij,fj->fi", z, x[:, dofs]), None
-        else:
-            forces[name] = link.body_force(x, 1j * omega[:, None] * x)
-            ports[name] = x @ link.ports.T
+    forces = {b: rotor.support_force(b, x, 1j * omega[:, None] * x) for b in ("pinion", "gear")}
+    ports = {b: None if (link := rotor.support_link(b)) is None else x @ link.ports.T
+             for b in ("pinion", "gear")}
     return ForcedResponse(f, x, dte, k_dyn * (dte - e), forces["pinion"], forces["gear"],
                           ports["pinion"], ports["gear"])

@@ -186,6 +186,23 @@ class GearedRotor:
         """The two-port support of ``body`` ("pinion" or "gear"), None when grounded."""
         return next((link for link in self.support_links if link.body == body), None)
 
+    def support_force(self, body: str, x: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Force and moment (x, y, z, th_x, th_z) ``body`` puts on its support: on the grounded
+        springs, or on the shaft-bearing two-port to a flexible housing [N, N m].
+
+        Parameters
+        ----------
+        body : {"pinion", "gear"}
+        x, v : ndarray (..., n)
+            Displacements [m, rad] and velocities [m/s, rad/s] (i w x for harmonics).
+        """
+        link = self.support_link(body)
+        if link is not None:
+            return link.body_force(x, v)
+        dofs = PINION_SUPPORT if body == "pinion" else GEAR_SUPPORT
+        sub = np.ix_(dofs, dofs)
+        return x[..., dofs] @ self.K_structure[sub].T + v[..., dofs] @ self.C_structure[sub].T
+
     @property
     def K(self) -> np.ndarray:
         """Total stiffness with the mean mesh spring k_m h h^T [N/m ...]."""

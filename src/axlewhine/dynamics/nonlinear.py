@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .excitation import MeshExcitation, MultiPointMesh, SinglePointMesh, SpringState
-from .lumped import GEAR, GEAR_SUPPORT, PINION, PINION_SUPPORT, GearedRotor
+from .lumped import GEAR, PINION, GearedRotor
 
 log = logging.getLogger(__name__)
 
@@ -265,12 +265,9 @@ def static_equilibrium(rotor: GearedRotor, law: MeshLaw, f_static: np.ndarray,
 
 
 def _response(rotor, t, xs, vs, fm, iterations, wall):
-    sup_p = np.ix_(PINION_SUPPORT, PINION_SUPPORT)
-    sup_g = np.ix_(GEAR_SUPPORT, GEAR_SUPPORT)
-    k, c = rotor.K_structure, rotor.C_structure
     return TimeResponse(
         time=t, displacement=xs, velocity=vs, dte=xs @ rotor.h, dmf=fm.sum(axis=1), pair_dmf=fm,
-        pinion_support=xs[:, PINION_SUPPORT] @ k[sup_p].T + vs[:, PINION_SUPPORT] @ c[sup_p].T,
-        gear_support=xs[:, GEAR_SUPPORT] @ k[sup_g].T + vs[:, GEAR_SUPPORT] @ c[sup_g].T,
+        pinion_support=rotor.support_force("pinion", xs, vs),
+        gear_support=rotor.support_force("gear", xs, vs),
         newton_iterations=iterations, wall_time=wall,
     )

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from axlewhine.dynamics.excitation import MultiPointMesh, SinglePointMesh
-from axlewhine.dynamics.lumped import PINION
+from axlewhine.dynamics.lumped import GEAR, PINION
 from axlewhine.dynamics.nonlinear import MeshLaw, _mesh_matrix, integrate
 from axlewhine.gears.condensation import condense, mesh_table
 from axlewhine.gears.contact_solver import solve_contact
@@ -172,7 +172,7 @@ def test_pair_springs_give_back_the_ltca_pair_forces_and_single_resultant():
         st = multi.at(N_P * (ROLL[i] - ROLL[0]))
         x = np.zeros(r.M.shape[0])
         x[PINION[4]] = rotations[i]                     # rigid pinion approach, gear held
-        f = st.k * (_mesh_matrix(st, x.size) @ x - st.eps0)
+        f = st.k * (_mesh_matrix(st, x.size, r.gear_spin_ratio) @ x - st.eps0)
         single, pairs = states[i]
         np.testing.assert_allclose(f, [pairs[p].force if p in pairs else 0.0 for p in multi.pairs],
                                    rtol=1e-9, atol=1e-9)
@@ -181,3 +181,16 @@ def test_pair_springs_give_back_the_ltca_pair_forces_and_single_resultant():
         # torque balance up to the couple along L that a point force cannot carry (the wrench's
         # pitch, dropped by eq 5.4): 0.02 % here
         assert f @ st.h_pinion[:, 4] == pytest.approx(torque, rel=1e-3)
+
+
+def test_rigid_drivetrain_rotation_deflects_no_pair_spring():
+    """The pairs' condensed arms are only nearly conjugate; the springs see relative rotation."""
+    states, _ = _ltca_states(300.0)
+    multi = multi_point_mesh(mesh_table(ROLL, states, PINION_Y, GEAR_X, OFFSET), N_P)
+    r = table_6_1_rotor()
+    x = np.zeros(r.M.shape[0])
+    x[[0, PINION[4]]] = 0.05                       # a static wind-up sized rigid rotation
+    x[[GEAR[4], 13]] = 0.05 * r.gear_spin_ratio
+    for theta in (0.0, 2.0, 5.0):
+        st = multi.at(theta)
+        assert np.abs(_mesh_matrix(st, x.size, r.gear_spin_ratio) @ x).max() < 1e-15

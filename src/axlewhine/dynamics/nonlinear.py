@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .excitation import MeshExcitation, MultiPointMesh, SinglePointMesh, SpringState
-from .lumped import GEAR, PINION, GearedRotor
+from .lumped import GEAR, PINION, SPIN, GearedRotor
 
 log = logging.getLogger(__name__)
 
@@ -112,10 +112,19 @@ class MeshLaw:
         return k * pen + c * r * u_dot, k + c * dr * u_dot, c * r
 
 
-def _mesh_matrix(state: SpringState, n_dof: int) -> np.ndarray:
-    """Rows {0, h_p, -h_g, 0, ...} of every spring: delta_j = H_j . x (eq 3.6), shape (P, n)."""
+def _mesh_matrix(state: SpringState, n_dof: int, gear_spin_ratio: float) -> np.ndarray:
+    """Rows {0, h_p, -h_g, 0, ...} of every spring: delta_j = H_j . x (eq 3.6), shape (P, n).
+
+    The gear spin arm of every spring is its pinion spin arm over the rotor's gear spin ratio,
+    lambda_gy = lambda_py / R, so that a rigid rotation of the drivetrain deflects no spring
+    (conjugate action). The condensed pair points of an LTCA meet this to about 0.2 %, which
+    times the static wind-up of the drivetrain (some 0.05 rad, carried by the spin coordinates)
+    would be microns of spurious deflection. For the single-point mesh it changes nothing
+    (R is defined by its arms).
+    """
     h = np.zeros((len(state.k), n_dof))
     h[:, PINION], h[:, GEAR] = state.h_pinion, -state.h_gear
+    h[:, GEAR[SPIN]] = -state.h_pinion[:, SPIN] / gear_spin_ratio
     return h
 
 
@@ -189,7 +198,8 @@ def integrate(rotor: GearedRotor, excitation, law: MeshLaw, mesh_cycles: int,
 
     def mesh_state(i):
         st = springs.at(w_mesh * i * dt)
-        return _mesh_matrix(st, m.shape[0]), st.k, st.eps0, st.eps0_slope * w_mesh
+        return (_mesh_matrix(st, m.shape[0], rotor.gear_spin_ratio), st.k, st.eps0,
+                st.eps0_slope * w_mesh)
 
     def forces(u, u_dot, k, c):
         out = np.array([law.force(*args) for args in zip(u, u_dot, k, c)])
@@ -257,7 +267,7 @@ def static_equilibrium(rotor: GearedRotor, law: MeshLaw, f_static: np.ndarray,
         k = rotor.K
         rhs = f_static + (0.0 if law.linear else rotor.k_mesh * law.backlash) * rotor.h
     else:
-        h = _mesh_matrix(springs, len(f_static))
+        h = _mesh_matrix(springs, len(f_static), rotor.gear_spin_ratio)
         shift = springs.eps0 + (0.0 if law.linear else law.backlash)
         k = rotor.K_structure + h.T @ (springs.k[:, None] * h)
         rhs = f_static + h.T @ (springs.k * shift)

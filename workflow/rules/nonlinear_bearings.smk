@@ -1,0 +1,39 @@
+# Dynamic bearing forces of the nonlinear time response (ch3): history and spectrum per case.
+
+
+rule nonlinear_bearing_forces:
+    input:
+        nonlinear="results/{study}/{case}/dynamics/nonlinear_response.npz",
+        shaft_bearing="results/{study}/{case}/bearings/shaft_bearing.npz",
+    output:
+        npz="results/{study}/{case}/bearings/nonlinear_bearing_forces.npz",
+        csv="results/{study}/{case}/bearings/nonlinear_bearing_spectrum.csv",
+    params:
+        # spec ch3: bearing-force spectra to 4 kHz
+        f_max_hz=4000.0,
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/{case}/logs/nonlinear_bearing_forces.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/nonlinear_bearing_forces.tsv"
+    script:
+        "../../scripts/nonlinear_bearing_forces.py"
+
+
+rule nonlinear_bearing_figures:
+    input:
+        histories=case_files("results/{study}/{case}/bearings/nonlinear_bearing_forces.npz"),
+        spectra=case_files("results/{study}/{case}/bearings/nonlinear_bearing_spectrum.csv"),
+    output:
+        **figure_outputs("nonlinear_bearings"),
+    params:
+        cases=lambda w: list(CASES[w.study]),
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/logs/nonlinear_bearing_figures.log",
+    benchmark:
+        "results/{study}/benchmarks/nonlinear_bearing_figures.tsv"
+    script:
+        "../../scripts/nonlinear_bearing_figures.py"

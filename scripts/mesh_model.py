@@ -29,7 +29,7 @@ def main(params: dict, table_path: str, summary_path: str, contact_path: str | N
         "pinion_radius_m": mesh.pinion_radius, "gear_radius_m": mesh.gear_radius,
         "loaded_flank": mesh.flank, "pressure_angle_rad": mesh.pressure_angle,
         "h_pinion": h_p, "h_gear": h_g, "kinematic_ratio": abs(h_g[4] / h_p[4]),
-        "mean_mesh_stiffness_N_per_m": float(np.mean(table.k_m)),
+        "mean_mesh_stiffness_N_per_m": float(np.mean(table.rows().k_m)),   # single-point rows
         "mean_mesh_force_N": params["operating"]["torque"] / abs(h_p[4]),
         "mesh_frequency_hz": system.mesh_frequency(params),
     }

@@ -47,7 +47,10 @@ def dmf_mesh_models(lti: dict[str, pd.DataFrame], cases: dict[str, tuple[str, st
 
 def multi_harmonic_dmf(lti: dict[str, pd.DataFrame], cases: dict[str, str], path: str,
                        speed_rpm: tuple[float, float] = (1000.0, 4000.0)) -> None:
-    """DMF of TE orders 1-3 and their total (rms sum) vs pinion speed, one panel per case.
+    """DMF of TE orders 1-3 and their total vs pinion speed, one panel per case.
+
+    The total is sqrt(sum_n A_n^2) over every order the LTI run holds (1-8 from a mesh table), the
+    amplitude of a single harmonic with the same rms.
 
     Parameters
     ----------
@@ -67,11 +70,13 @@ def multi_harmonic_dmf(lti: dict[str, pd.DataFrame], cases: dict[str, str], path
         d = d[(d["pinion_speed_rpm"] >= speed_rpm[0]) & (d["pinion_speed_rpm"] <= speed_rpm[1])]
         for n in (1, 2, 3):
             ax.semilogy(d["pinion_speed_rpm"], d[f"dmf_order{n}_N"], label=f"order {n}")
-        ax.semilogy(d["pinion_speed_rpm"], d["dmf_total_rms_N"], "k", lw=1.6, label="total")
+        # total as a peak-equivalent amplitude sqrt(sum A_n^2) (= sqrt 2 x the rms of the sum)
+        total = np.sqrt(2.0) * d["dmf_total_rms_N"]
+        ax.semilogy(d["pinion_speed_rpm"], total, "k", lw=1.6, label="total")
         ax.set_xlabel("pinion speed [rpm]")
         ax.set_title(title, fontsize=8)
-        rows.append(d[["pinion_speed_rpm", "dmf_order1_N", "dmf_order2_N", "dmf_order3_N",
-                       "dmf_total_rms_N"]].assign(case=case))
+        rows.append(d[["pinion_speed_rpm", "dmf_order1_N", "dmf_order2_N", "dmf_order3_N"]]
+                    .assign(dmf_total_N=total, case=case))
     axes[0, 0].set_ylabel("DMF amplitude [N]")
     axes[0, 0].legend(fontsize=7)
     save(fig, path, pd.concat(rows))
@@ -105,6 +110,19 @@ def _pair_curves(table: MeshTable, pinion_teeth: int) -> pd.DataFrame:
         frames.append(pd.DataFrame({"pair": int(p), "roll_angle_rad": t.roll_angle,
                                     "tooth_coordinate_rad": t.roll_angle + shift, "k_m_N_per_m": t.k_m}))
     return pd.concat(frames)
+
+
+def _tooth_forces(time: np.ndarray, spring_forces: np.ndarray, mesh_hz: float) -> dict[int, np.ndarray]:
+    """Spring forces regrouped per tooth: after each mesh cycle spring p + 1 carries the tooth
+    spring p carried (:class:`~axlewhine.dynamics.excitation.MultiPointMesh`), so the tooth
+    in spring p during mesh cycle c is p - c. NaN where the tooth is in no spring [N]."""
+    cycle = np.floor(np.asarray(time) * mesh_hz + 1e-6).astype(int)
+    out = {}
+    for p in range(spring_forces.shape[1]):
+        for c in np.unique(cycle):
+            f = out.setdefault(int(p - c), np.full(len(time), np.nan))
+            f[cycle == c] = spring_forces[cycle == c, p]
+    return out
 
 
 def multi_point(tables: dict[str, MeshTable], histories: dict[str, dict], pinion_teeth: int,
@@ -141,19 +159,21 @@ def multi_point(tables: dict[str, MeshTable], histories: dict[str, dict], pinion
         ax.legend(fontsize=6)
         rows.append(curves.assign(load=load, quantity="k_m"))
         h = histories[load]
+        teeth = _tooth_forces(h["time"], h["pair_dmf"], float(h["mesh_frequency_hz"]))
         t = h["time"] - h["time"][0]
         keep = t <= cycles / float(h["mesh_frequency_hz"])
         ax = axes[1, j]
-        loaded = [p for p in range(h["pair_dmf"].shape[1]) if np.any(h["pair_dmf"][keep, p] != 0)]
-        for p in loaded:
-            ax.plot(t[keep] * 1e3, h["pair_dmf"][keep, p] / 1e3, label=f"spring {p}")
+        loaded = sorted((k for k, f in teeth.items() if np.nansum(np.abs(f[keep])) > 0), reverse=True)
+        shown = {i + 1: teeth[k][keep] for i, k in enumerate(loaded)}   # in order of engagement
+        for k, f in shown.items():
+            ax.plot(t[keep] * 1e3, f / 1e3, label=f"tooth {k}")
         ax.plot(t[keep] * 1e3, h["dmf"][keep] / 1e3, "k", lw=1.5, label="sum")
         ax.set_xlabel("time [ms]")
         ax.set_title(f"{load} load: nonlinear DMF per tooth pair", fontsize=8)
-        ax.legend(fontsize=6)
+        ax.legend(fontsize=6, ncol=2)
         rows.append(pd.DataFrame({"load": load, "quantity": "dmf", "time_s": t[keep],
                                   "dmf_N": h["dmf"][keep],
-                                  **{f"pair{p}_dmf_N": h["pair_dmf"][keep, p] for p in loaded}}))
+                                  **{f"tooth{k}_dmf_N": f for k, f in shown.items()}}))
     axes[0, 0].set_ylabel("k_m [1e8 N/m]")
     axes[1, 0].set_ylabel("mesh force [kN]")
     save(fig, path, pd.concat(rows))

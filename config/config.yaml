@@ -116,6 +116,11 @@ tooth_contact:
   gear_addendum_fraction: 0.22   # chosen: gear addendum / working depth (Gleason c1 ~ 0.226 for 10x43)
   cutter_radius: {face_milled: 0.1143, face_hobbed: 0.088}   # chosen: blade radius at the mean point [m]
   blade_groups: 5                # chosen: face-hobbing cutter starts
+  # chosen: beyond, eq 2.2's tangency of the pitch cones (apexes beyond the mean point), which the
+  # pitch-cone model uses; its limit normal lies 24.8 deg off the pitch plane, so set A's 23 deg
+  # coast flank is refused. crossing: Gleason's layout (apexes near the crossing point, limit
+  # normal 1.2 deg off), both flanks regular; the mean point moves 5.8 mm (ch2 "gleason" cases).
+  pitch_apexes: beyond
   grid: {lengthwise: 21, profile: 11}   # pinion contact cells
   roll_angles: 21                # per mesh cycle, endpoint excluded
   pairs: [-2, -1, 0, 1, 2]       # tooth pairs in reach

@@ -6,15 +6,16 @@ import yaml
 
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.gear_flank import gear_flank_grid, gear_generator
-from axlewhine.gears.pinion_flank import meshing_residual, pinion_flank_grid, pinion_generator
+from axlewhine.gears.pinion_flank import (limit_pressure_angle, meshing_residual, pinion_flank_grid,
+                                          pinion_generator)
 from axlewhine.gears.pitch_cone import pitch_cone_mesh
 
 with open("config/config.yaml") as fh:
     GEAR_SETS = yaml.safe_load(fh)["gear_sets"]
 
 
-def blank(name="A", method="face_milled"):
-    return HypoidBlank.from_gear_set(GEAR_SETS[name], method=method)
+def blank(name="A", method="face_milled", pitch_apexes="beyond"):
+    return HypoidBlank.from_gear_set(GEAR_SETS[name], method=method, pitch_apexes=pitch_apexes)
 
 
 def fd_normals(grid):
@@ -124,9 +125,95 @@ def test_limit_normal_lies_in_the_pitch_plane_for_zero_offset():
 
 
 def test_coast_flank_near_the_limit_normal_is_rejected():
-    """Gear set A: the 23 deg coast normal is within ~2 deg of the hypoid's limit normal."""
-    with pytest.raises(ValueError, match="limit normal"):
+    """Gear set A on eq 2.2's branch: the 23 deg coast normal is 1.8 deg off the limit normal."""
+    with pytest.raises(ValueError, match="limit normal.*pitch_apexes = 'crossing'"):
         pinion_flank_grid(blank("A"), "convex")
+
+
+def closed_form_limit_angle(b):
+    """Limit pressure angle of the concave pinion flank from the cone data alone [rad].
+
+    n . K = 0 with K = w1 x v2 - w2 x v1 written in the pitch plane (generators e1, e2 at the
+    angle zeta, lengthwise tangent at the spiral angles b1, b2 from them, A the mean cone
+    distances, d the pitch angles in (0, pi/2)); s = +1 when both apexes lie on the same side of
+    R as the crossing point, -1 beyond (eq 2.2's branch)."""
+    r = b.mean_point
+    t = b.sliding_velocity(r) / np.linalg.norm(b.sliding_velocity(r))
+    pc, gc = b.pinion_cone(), b.gear_cone()
+    e1, e2 = (r - pc.apex) / pc.mean_cone_distance, (r - gc.apex) / gc.mean_cone_distance
+    b1, b2 = np.arccos(abs(e1 @ t)), np.arccos(abs(e2 @ t))
+    zeta = np.arccos(abs(e1 @ e2))
+    d1, d2 = (min(c.angle, np.pi - c.angle) for c in (pc, gc))
+    a1, a2 = pc.mean_cone_distance, gc.mean_cone_distance
+    s = 1.0 if b.pitch_apexes == "crossing" else -1.0
+    return -np.arctan(np.tan(d1) * np.tan(d2) * (a1 * np.sin(b1) - s * a2 * np.sin(b2))
+                      / (np.cos(zeta) * (a2 * np.tan(d2) + s * a1 * np.tan(d1))))
+
+
+@pytest.mark.parametrize("apexes,expected_deg", [("beyond", 24.76), ("crossing", 1.18)])
+def test_limit_pressure_angle_of_both_pitch_cone_branches(apexes, expected_deg):
+    """The limit normal at R: closed form from the cone data, the merged roots of the equation
+    of meshing at that pressure angle, and its distance from the pitch plane on each branch."""
+    import dataclasses
+    b = blank("A", pitch_apexes=apexes)
+    alpha = limit_pressure_angle(b, "convex")
+    assert limit_pressure_angle(b, "concave") == pytest.approx(-alpha, abs=1e-12)
+    assert -alpha == pytest.approx(closed_form_limit_angle(b), abs=1e-10)
+    assert np.degrees(alpha) == pytest.approx(expected_deg, abs=0.01)
+    at_limit = dataclasses.replace(b, pressure_angle_convex=alpha)
+    assert pinion_generator(at_limit, "convex").limit_ratio(np.zeros((1, 2)))[0] == pytest.approx(
+        1.0, abs=1e-12)
+
+
+def test_crossing_branch_apexes_and_radii():
+    """Gleason layout of set A: the table's pitch radii and pinion pitch angle at R, both
+    apexes within 10 mm of the crossing point, the gear pitch angle within 0.15 deg of the table."""
+    b = blank("A", pitch_apexes="crossing")
+    r, g = b.mean_point, GEAR_SETS["A"]
+    assert np.hypot(r[0], r[2]) == pytest.approx(g["pinion"]["pitch_radius"], abs=1e-12)
+    assert np.hypot(r[1], r[2] - b.offset) == pytest.approx(g["gear"]["pitch_radius"], abs=1e-12)
+    pc, gc = b.pinion_cone(), b.gear_cone()
+    assert pc.angle == pytest.approx(g["pinion"]["pitch_angle"], abs=1e-12)
+    assert abs(np.degrees(gc.angle - g["gear"]["pitch_angle"])) < 0.15
+    assert np.linalg.norm(pc.apex) < 0.01
+    assert np.linalg.norm(gc.apex - b.gear_axis_point) < 0.01
+    # eq 2.2's branch: the apexes beyond R, the gear cone of internal type
+    beyond = blank("A")
+    assert beyond.pinion_cone().apex[1] > r[1] and beyond.gear_cone().angle > np.pi / 2
+
+
+def shape_operator_curvatures(grid):
+    """Principal curvatures [1/m] of a flank grid from its points and normals (differences)."""
+    p, n = grid.points, grid.normals
+    dp = [np.gradient(p, axis=k) for k in (0, 1)]
+    dn = [np.gradient(n, axis=k) for k in (0, 1)]
+    first = np.stack([np.stack([np.sum(a * b, -1) for b in dp], -1) for a in dp], -2)
+    second = -np.stack([np.stack([np.sum(a * b, -1) for b in dn], -1) for a in dp], -2)
+    second = 0.5 * (second + np.swapaxes(second, -1, -2))
+    return np.real(np.linalg.eigvals(np.linalg.solve(first, second)))   # shape operator I^-1 II
+
+
+@pytest.mark.parametrize("method", ["face_milled", "face_hobbed"])
+@pytest.mark.parametrize("side", ["concave", "convex"])
+def test_gleason_layout_pinion_flanks_are_regular(method, side):
+    """Set A, crossing branch, drive and coast: the equation of meshing holds at every pinion
+    point, and the envelope map (gear surface parameters -> pinion flank) has a Jacobian of one
+    sign well away from 0 with finite principal curvatures (no edge of regression)."""
+    b = blank("A", method, "crossing")
+    gen = pinion_generator(b, side)
+    grid = pinion_flank_grid(b, side)
+    phi2 = gen.contact_angle(grid.params)[0]
+    assert np.abs(meshing_residual(b, grid.points, grid.normals, phi2 / b.ratio)).max() < 1e-15
+    assert gen.limit_ratio(grid.params).max() < 0.7
+    steps = (np.array([1e-6, 0.0]), np.array([0.0, 1e-7]))
+    dp = [(gen.points(grid.params + h) - gen.points(grid.params - h)) / (2 * h.sum()) for h in steps]
+    dg = [(gen.gear.points(grid.params + h) - gen.gear.points(grid.params - h)) / (2 * h.sum())
+          for h in steps]
+    _, n_g = gen.gear.surface(grid.params)
+    jac = (np.sum(np.cross(*dp) * grid.normals, -1) / np.sum(np.cross(*dg) * n_g, -1))
+    assert np.all(jac < 0) and 0.5 < np.abs(jac).min() and np.abs(jac).max() < 4.0
+    kappa = shape_operator_curvatures(grid)[1:-1, 1:-1]
+    assert np.abs(kappa).max() < 100.0          # radii of curvature > 10 mm everywhere
 
 
 @pytest.mark.parametrize("method", ["face_milled", "face_hobbed"])

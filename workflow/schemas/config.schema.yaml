@@ -167,7 +167,7 @@ properties:
     type: object
     additionalProperties: false
     required: [method, working_depth_factor, gear_addendum_fraction, cutter_radius, blade_groups,
-               grid, roll_angles, pairs, marking_compound, ease_off, misalignment]
+               pitch_apexes, grid, roll_angles, pairs, marking_compound, ease_off, misalignment]
     description: hypoid tooth surfaces and tooth contact analysis
     properties:
       method: {enum: [face_milled, face_hobbed], description: gear cutting method, unit: "-"}
@@ -182,6 +182,7 @@ properties:
           face_milled: {type: number, minimum: 0.02, maximum: 0.5, description: face-milling cutter radius, unit: m}
           face_hobbed: {type: number, minimum: 0.02, maximum: 0.5, description: face-hobbing cutter radius, unit: m}
       blade_groups: {type: integer, minimum: 1, maximum: 30, description: face-hobbing blade groups, unit: "-"}
+      pitch_apexes: {enum: [beyond, crossing], description: "tangency branch of the pitch cones of an offset pair: eq 2.2 (apexes beyond the mean point) or Gleason's layout (apexes near the crossing point)", unit: "-"}
       grid:
         type: object
         additionalProperties: false

@@ -12,18 +12,40 @@ a short gear addendum; Gleason's ``c1 = 0.21 + 0.29 (N1/N2)^2`` gives 0.226 for 
 cutter radius 0.1143 m (a 9-inch cutter), face-hobbed cutter radius 0.088 m with 5 blade groups.
 Face-milled teeth have tapered depth (all cones through the apex, depth proportional to ``L``),
 face-hobbed teeth uniform depth.
+
+Pitch cones of an offset pair (``pitch_apexes``): the mean point R is where both pitch cones touch
+the plane of the two bodies' velocities, and with the table's radii there are two such points,
+about 3 deg either side of the plane of the pinion axis and the common perpendicular. Eq 2.2
+gives the one whose apexes lie beyond R (``"beyond"``: set A's pinion apex at y = 0.324 m, gear
+apex at x = 0.101 m, the gear cone of internal type); Gleason's axle layout has both apexes near
+the crossing point (``"crossing"``: y = 0.0075 m and x = -0.004 m). The same relative motion, but a
+different contact geometry: at R the limit normal of the relative motion (``n . K = 0``,
+``K = w1 x v2 - w2 x v1``, where the two roots of the equation of meshing merge) makes 24.8 deg with
+the pitch plane on the beyond branch, within 2 deg of a 23 deg coast flank, and 1.2 deg on the
+crossing branch, where both flanks of 20-23 deg are regular. Closed form (from the cone data)::
+
+    tan(alpha_lim) = -tan(d1) tan(d2) (A1 sin(b1) - s A2 sin(b2)) / (cos(zeta) (A2 tan(d2) + s A1 tan(d1)))
+
+(s = +1 crossing, -1 beyond; d pitch angles, A mean cone distances, b spiral angles, zeta the
+angle between the generators; Litvin & Fuentes' envelope of contact lines on the generating
+surface, ``f_phi = 0``). The crossing point is solved at the table's pitch radii of both members
+and the pinion pitch angle; the gear pitch angle follows from the tangency.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import functools
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import brentq
 
 from axlewhine.gears.pitch_cone import mesh_point
 
 METHODS = ("face_milled", "face_hobbed")
+#: Tangency branches of the pitch cones of an offset pair (see the module docstring).
+PITCH_APEXES = ("beyond", "crossing")
 
 
 @dataclass(frozen=True)
@@ -59,6 +81,11 @@ class HypoidBlank:
         Gear addendum at the mean point [m].
     shaft_angle : float
         Shaft angle S [rad] (pi/2 for the axle layout).
+    pitch_apexes : {"beyond", "crossing"}
+        Tangency branch of the pitch cones of an offset pair: eq 2.2's (apexes beyond R) or
+        Gleason's layout (apexes near the crossing point); unused at zero offset.
+    pinion_pitch_radius : float or None
+        Pinion mean pitch radius [m]; needed for ``"crossing"`` with an offset.
     """
 
     pinion_teeth: int
@@ -78,6 +105,8 @@ class HypoidBlank:
     working_depth: float = 0.011
     gear_addendum: float = 0.0024
     shaft_angle: float = np.pi / 2
+    pitch_apexes: str = "beyond"
+    pinion_pitch_radius: float | None = None
 
     def __post_init__(self) -> None:
         positive = ("gear_pitch_radius", "pinion_face_width", "gear_face_width", "cutter_radius",
@@ -105,6 +134,12 @@ class HypoidBlank:
             raise ValueError(f"pitch angles {self.pinion_pitch_angle} + {self.gear_pitch_angle} "
                              f"rad with zero offset: expected their sum = shaft angle "
                              f"{self.shaft_angle} rad (within 1e-5)")
+        if self.pitch_apexes not in PITCH_APEXES:
+            raise ValueError(f"pitch_apexes = {self.pitch_apexes!r}: expected one of {PITCH_APEXES}")
+        if (self.offset > 0.0 and self.pitch_apexes == "crossing"
+                and not (self.pinion_pitch_radius or 0.0) > 0.0):
+            raise ValueError(f"pinion_pitch_radius = {self.pinion_pitch_radius}: expected > 0 m "
+                             "for pitch_apexes 'crossing' with an offset")
         if self.method == "face_hobbed" and self.blade_groups < 1:
             raise ValueError(f"blade_groups = {self.blade_groups}: expected >= 1 for face hobbing")
 
@@ -128,9 +163,13 @@ class HypoidBlank:
         """Mean normal module of the gear, 2 R_G cos(beta_G) / N2 [m]."""
         return 2.0 * self.gear_pitch_radius * np.cos(self.gear_spiral_angle) / self.gear_teeth
 
-    @property
+    @functools.cached_property
     def mean_point(self) -> np.ndarray:
-        """Mean point R of the pitch cones in the fixed frame [m] (eq 2.2; apex at 0 if E = 0)."""
+        """Mean point R of the pitch cones in the fixed frame [m] (eq 2.2, or the crossing-point
+        branch ``crossing_mean_point``; apexes at 0 if E = 0)."""
+        if self.offset > 0.0 and self.pitch_apexes == "crossing":
+            return crossing_mean_point(self.offset, self.gear_pitch_radius,
+                                       self.pinion_pitch_radius, self.pinion_pitch_angle)
         if self.offset > 0.0:
             return mesh_point(self.offset, self.gear_pitch_radius, self.pinion_pitch_angle,
                               self.gear_pitch_angle)
@@ -205,7 +244,8 @@ class HypoidBlank:
     def from_gear_set(cls, gear_set: dict, method: str = "face_milled",
                       cutter_radius: float | None = None, blade_groups: int = 5,
                       working_depth_factor: float = 1.7,
-                      gear_addendum_fraction: float = 0.22) -> "HypoidBlank":
+                      gear_addendum_fraction: float = 0.22,
+                      pitch_apexes: str = "beyond") -> "HypoidBlank":
         """Blank from a ``gear_sets.<name>`` config section (SI units, angles in rad/deg keys).
 
         Parameters
@@ -222,6 +262,8 @@ class HypoidBlank:
             Working depth in mean normal modules [-].
         gear_addendum_fraction : float
             Gear addendum as a fraction of the working depth [-].
+        pitch_apexes : {"beyond", "crossing"}
+            Tangency branch of the pitch cones (see ``HypoidBlank``).
         """
         p, g = gear_set["pinion"], gear_set["gear"]
         if cutter_radius is None:
@@ -233,10 +275,57 @@ class HypoidBlank:
             pinion_face_width=p["face_width"], gear_face_width=g["face_width"],
             pressure_angle_concave=np.radians(gear_set["pressure_angle_concave_deg"]),
             pressure_angle_convex=np.radians(gear_set["pressure_angle_convex_deg"]),
-            method=method, cutter_radius=cutter_radius, blade_groups=blade_groups)
+            method=method, cutter_radius=cutter_radius, blade_groups=blade_groups,
+            pitch_apexes=pitch_apexes, pinion_pitch_radius=p["pitch_radius"])
         depth = working_depth_factor * blank.mean_normal_module
         return dataclasses.replace(blank, working_depth=depth,
                                    gear_addendum=gear_addendum_fraction * depth)
+
+
+def crossing_mean_point(offset: float, gear_radius: float, pinion_radius: float,
+                        pinion_pitch_angle: float) -> np.ndarray:
+    """Mean point R of an offset pair whose pitch cones have their apexes near the crossing point.
+
+    R lies at ``pinion_radius`` from the pinion axis and ``gear_radius`` from the gear axis, at
+    the azimuth psi about the pinion axis where the plane of both velocities makes the pinion
+    pitch angle with the pinion axis; of the two such azimuths (either side of psi = 0) the one
+    whose pinion apex is nearer the crossing point.
+
+    Parameters
+    ----------
+    offset : float
+        Hypoid offset E [m], > 0.
+    gear_radius, pinion_radius : float
+        Mean pitch radii [m].
+    pinion_pitch_angle : float
+        Pinion pitch angle [rad].
+    """
+    e_y, e_x, g0 = np.array([0.0, 1.0, 0.0]), np.array([1.0, 0.0, 0.0]), np.array([0, 0, offset])
+
+    def point(psi):
+        z = pinion_radius * np.sin(psi)
+        if gear_radius ** 2 <= (z - offset) ** 2:
+            raise ValueError(f"pinion radius {pinion_radius} m, gear radius {gear_radius} m, offset "
+                             f"{offset} m: expected the gear radius to exceed |z - E| at R")
+        r = np.array([pinion_radius * np.cos(psi), np.sqrt(gear_radius ** 2 - (z - offset) ** 2), z])
+        c = np.cross(np.cross(e_y, r), np.cross(e_x, r - g0))
+        return r, c / np.linalg.norm(c)
+
+    def excess(psi):
+        return np.arcsin(abs(point(psi)[1][1])) - pinion_pitch_angle
+
+    best = None
+    for lo, hi in ((1e-9, np.pi / 3), (-np.pi / 3, -1e-9)):
+        if excess(lo) * excess(hi) > 0.0:
+            continue
+        r, c = point(brentq(excess, lo, hi, xtol=1e-15, rtol=1e-15))
+        apex = abs((r @ c) / c[1])
+        if best is None or apex < best[0]:
+            best = (apex, r)
+    if best is None:
+        raise ValueError(f"pinion pitch angle = {pinion_pitch_angle} rad: no mean point at radii "
+                         f"{pinion_radius}, {gear_radius} m with offset {offset} m has it")
+    return best[1]
 
 
 @dataclass(frozen=True)

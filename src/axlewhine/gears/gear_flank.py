@@ -153,6 +153,27 @@ def _spiral(blank: HypoidBlank, frame: np.ndarray, hand: float) -> tuple[float, 
     return float(np.arccos(t[0])), float(np.sign(t[1]))
 
 
+def machine_frame(blank: HypoidBlank) -> np.ndarray:
+    """Rows e_x (gear generator through R), e_y, e_z (pitch-plane normal c) in fixed axes."""
+    rm, c_n = blank.mean_point, blank.pitch_plane_normal
+    e_x = (rm - blank.gear_cone().apex) / np.linalg.norm(rm - blank.gear_cone().apex)
+    return np.array([e_x, np.cross(c_n, e_x), c_n])
+
+
+def profile_direction(beta: float, hand: float) -> np.ndarray:
+    """In-plane unit vector w normal to the lengthwise direction at R (machine frame); a flank
+    of pressure angle alpha has the normal ``sigma cos(alpha) w - sin(alpha) e_z`` there."""
+    return np.array([np.sin(beta), -hand * np.cos(beta), 0.0])
+
+
+def mean_normal_basis(blank: HypoidBlank, hand: float = RIGHT_HAND) -> tuple[np.ndarray,
+                                                                              np.ndarray]:
+    """w and e_z of ``profile_direction`` at R in fixed axes (the plane of the flank normals)."""
+    frame = machine_frame(blank)
+    beta, hand = _spiral(blank, frame, hand)
+    return profile_direction(beta, hand) @ frame, frame[2]
+
+
 def gear_side_sign(side: str) -> float:
     """sigma of a gear flank side: +1 convex, -1 concave."""
     if side not in ("convex", "concave"):
@@ -179,10 +200,8 @@ def gear_generator(blank: HypoidBlank, side: str, hand: float = RIGHT_HAND) -> G
     """
     sigma = gear_side_sign(side)
     alpha = blank.pressure_angle_concave if side == "convex" else blank.pressure_angle_convex
-    rm, c_n, cone = blank.mean_point, blank.pitch_plane_normal, blank.gear_cone()
-    apex = cone.apex
-    e_x = (rm - apex) / np.linalg.norm(rm - apex)
-    frame = np.array([e_x, np.cross(c_n, e_x), c_n])
+    rm, apex = blank.mean_point, blank.gear_cone().apex
+    frame = machine_frame(blank)
     axis_m = frame @ blank.gear_axis
     a_m = np.linalg.norm(rm - apex)
     beta, hand = _spiral(blank, frame, hand)
@@ -194,7 +213,7 @@ def gear_generator(blank: HypoidBlank, side: str, hand: float = RIGHT_HAND) -> G
         raise ValueError(f"cutter_radius = {blank.cutter_radius} m: too small for the spiral angle "
                          f"{beta} rad at cone distance {a_m} m with hob ratio {k}")
     c = -k * a_m * np.sin(beta) + np.sqrt(disc)
-    w = np.array([np.sin(beta), -hand * np.cos(beta), 0.0])
+    w = profile_direction(beta, hand)
     n_mean = sigma * np.cos(alpha) * w - np.sin(alpha) * E_Z
     lever = np.cross([1.0, 0.0, 0.0], n_mean)
     mean = np.array([a_m, 0.0, 0.0])

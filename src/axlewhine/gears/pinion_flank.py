@@ -20,7 +20,8 @@ import numpy as np
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid, blank_targets, solve_blank_points
 from axlewhine.gears.gear_flank import (RIGHT_HAND, GearGenerator, _nearest_root, gear_generator,
-                                        parameter_spans, rotate)
+                                        gear_side_sign, mean_normal_basis, parameter_spans,
+                                        rotate)
 
 E_Y = np.array([0.0, 1.0, 0.0])
 #: Fraction of the gear addendum that reaches the pinion flank (chosen: the last 15 % of the gear
@@ -193,9 +194,12 @@ def pinion_flank_grid(blank: HypoidBlank, side: str, n_l: int = 21, n_h: int = 1
         alpha = blank.pressure_angle_concave if side == "concave" else blank.pressure_angle_convex
         raise ValueError(
             f"pressure angle of the pinion {side} flank = {np.degrees(alpha):.2f} deg: its normal at "
-            f"the mean point is too close to the limit normal of the relative motion (meshing "
-            f"root ratio {margin:.3f} > {LIMIT_RATIO_MAX}), so the conjugate pinion has an edge "
-            "of regression there; expected a pressure angle farther from the limit normal")
+            f"the mean point is too close to the limit normal of the relative motion "
+            f"({np.degrees(limit_pressure_angle(blank, side, hand)):.2f} deg; meshing root ratio "
+            f"{margin:.3f} > {LIMIT_RATIO_MAX}): the gear flank's contact lines have their "
+            "envelope there and the conjugate pinion flank is not covered; expected a pressure "
+            "angle farther from the limit normal, or tooth_contact.pitch_apexes = 'crossing' "
+            f"(now {blank.pitch_apexes!r}), whose limit normal lies near the pitch plane")
     cone = blank.pinion_cone()
     cd, ht = blank_targets(cone, blank.pinion_face_width, -GEAR_TIP_REACH * blank.gear_addendum,
                            blank.working_depth - blank.gear_addendum,
@@ -204,6 +208,28 @@ def pinion_flank_grid(blank: HypoidBlank, side: str, n_l: int = 21, n_h: int = 1
     pts, nrm = gen.surface(params)
     return FlankGrid(points=pts, normals=nrm, cone_distance=cd, height=ht, params=params,
                      member="pinion", side=side)
+
+
+def limit_pressure_angle(blank: HypoidBlank, side: str, hand: float = RIGHT_HAND) -> float:
+    """Pressure angle of the pinion flank ``side`` whose normal at R is the limit normal [rad].
+
+    The derivative of the equation of meshing as the gear turns, ``d(n . v12)/dphi2 = n . K``
+    with ``K = w1 x v2 - w2 x v1`` (per unit gear turn; w the angular velocities, v the
+    velocities of R on each body), vanishes there: the two roots of the equation of meshing
+    merge and the contact lines on the gear flank have their envelope (Litvin & Fuentes, Gear
+    Geometry and Applied Theory, 2nd ed., sect. 6.4). The flank normals at R are
+    ``sigma cos(alpha) w - sin(alpha) c`` (``gear_flank.profile_direction``, sigma of the mating
+    gear flank); ``n . K = 0`` gives ``tan(alpha) = sigma (K . w) / (K . c)``. Zero for a
+    spiral-bevel pair (K along c); the flank is regular when its pressure angle is well away.
+    Parameters as ``pinion_generator`` (blank, pinion flank side, gear spiral sign).
+    """
+    sigma = gear_side_sign(pinion_side_to_gear(side))
+    w, c = mean_normal_basis(blank, hand)
+    r, g0, u = blank.mean_point, blank.gear_axis_point, -blank.gear_axis
+    v1 = np.cross(E_Y, r) / blank.ratio
+    v2 = np.cross(u, r - g0)
+    k = np.cross(E_Y / blank.ratio, v2) - np.cross(u, v1)
+    return float(np.arctan(sigma * (k @ w) / (k @ c)))
 
 
 def meshing_residual(blank: HypoidBlank, points: np.ndarray, normals: np.ndarray,

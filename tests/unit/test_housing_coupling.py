@@ -104,3 +104,31 @@ def test_bad_bearing_stiffness_rejected():
     M_h, K_h = housing(1.0)
     with pytest.raises(ValueError, match="stiffness"):
         couple_gear_housing(M1, K1, [bad], M_h, K_h)
+
+
+def test_fixed_interface_damping_leaves_the_boundary_undamped():
+    from axlewhine.housing.coupling import fixed_interface_damping
+    M_h, K_h = housing(1.0, 12)
+    C = fixed_interface_damping(M_h, K_h, 5, 0.03)
+    assert np.abs(C[:5]).max() == 0.0 and np.abs(C[:, :5]).max() == 0.0
+    lam, psi = sla.eigh(K_h[5:, 5:], M_h[5:, 5:])
+    np.testing.assert_allclose(psi.T @ C[5:, 5:] @ psi, np.diag(0.06 * np.sqrt(lam)),
+                               atol=1e-9 * np.sqrt(lam.max()))
+
+
+def test_two_port_link_matches_its_port_energy():
+    """A two-port link stores 1/2 v^T K v with v = [A x1; B q_h]."""
+    from axlewhine.housing.coupling import two_port_link
+    rng = np.random.default_rng(4)
+    L = rng.standard_normal((6, 6))
+    K2 = L @ L.T
+    A, B = rng.standard_normal((2, 14)), rng.standard_normal((4, 30))
+    link = two_port_link(K2, A, B, damping=0.1 * K2)
+    M1, K1, _ = gear_model()
+    M_h, K_h = housing(1.0)
+    c = couple_gear_housing(M1, K1, [link], M_h, K_h)
+    x = rng.standard_normal(44)
+    v = np.r_[A @ x[:14], B @ x[14:]]
+    added = c.K - sla.block_diag(K1, K_h)
+    assert x @ added @ x == pytest.approx(v @ K2 @ v, rel=1e-6)   # beside entries of 1e9
+    assert x @ c.C @ x == pytest.approx(0.1 * v @ K2 @ v, rel=1e-12)

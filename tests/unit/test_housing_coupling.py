@@ -106,16 +106,6 @@ def test_bad_bearing_stiffness_rejected():
         couple_gear_housing(M1, K1, [bad], M_h, K_h)
 
 
-def test_fixed_interface_damping_leaves_the_boundary_undamped():
-    from axlewhine.housing.coupling import fixed_interface_damping
-    M_h, K_h = housing(1.0, 12)
-    C = fixed_interface_damping(M_h, K_h, 5, 0.03)
-    assert np.abs(C[:5]).max() == 0.0 and np.abs(C[:, :5]).max() == 0.0
-    lam, psi = sla.eigh(K_h[5:, 5:], M_h[5:, 5:])
-    np.testing.assert_allclose(psi.T @ C[5:, 5:] @ psi, np.diag(0.06 * np.sqrt(lam)),
-                               atol=1e-9 * np.sqrt(lam.max()))
-
-
 def test_two_port_link_matches_its_port_energy():
     """A two-port link stores 1/2 v^T K v with v = [A x1; B q_h]."""
     from axlewhine.housing.coupling import two_port_link

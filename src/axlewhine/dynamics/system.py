@@ -7,7 +7,7 @@ from dataclasses import replace
 import numpy as np
 
 from ..fem.craig_bampton import CraigBamptonModel
-from ..housing.coupling import (couple_gear_housing, fixed_interface_damping, frame_rotation_map,
+from ..housing.coupling import (couple_gear_housing, frame_rotation_map, modal_damping_matrix,
                                 rigid_point_map, two_port_link)
 from ..shafts.coupled import couple_propeller_shaft
 from ..gears.frames import BodyMesh, mesh_vector, to_body_frames
@@ -218,8 +218,11 @@ def with_housing(params: dict, model: GearedRotor, shaft_bearing: dict,
     moving rigidly with sleeve centre k (offset from the sleeve centre to the bearing's load
     centre, rotated into the body frame). Damping: the rigid case's support damping C_SB acts
     on the body's motion relative to the quasi-static position its outer rings impose,
-    P v = x_c + K_SB^-1 K_co x_o, so a rigid housing gives back exactly the grounded model; the
-    housing's fixed-interface modes carry ``housing.modal_damping_ratio``.
+    P v = x_c + K_SB^-1 K_co x_o, so a rigid housing gives back exactly the grounded model. The
+    housing carries ``housing.modal_damping_ratio`` in each of its own normal modes (sleeve
+    centres free): its first modes are mostly interface motion, and damping only the
+    fixed-interface modes would leave them nearly undamped (0.00-0.06 % for the 9 modes of the
+    parametric housing below 1 kHz, against 2 %).
 
     Parameters
     ----------
@@ -262,7 +265,7 @@ def with_housing(params: dict, model: GearedRotor, shaft_bearing: dict,
         ports = np.zeros((k2.shape[0], n1 + M_h.shape[0]))
         ports[:5, :n1], ports[5:, n1:] = body_map, ring_map
         support_links.append(SupportLink(name, k2, c2, ports))
-    C_h = fixed_interface_damping(M_h, K_h, nb, params["housing"]["modal_damping_ratio"])
+    C_h = modal_damping_matrix(M_h, K_h, params["housing"]["modal_damping_ratio"])
     coupled = couple_gear_housing(model.M, model.K_structure, links, M_h, K_h,
                                   C1=model.C_structure, G1=model.G, C_h=C_h)
     h = np.zeros(coupled.M.shape[0])

@@ -200,32 +200,6 @@ def couple_gear_housing(
     return CoupledSystem(M=sla.block_diag(M1, M_h), K=0.5 * (K + K.T), C=C, G=G, n_gear=n1)
 
 
-def fixed_interface_damping(M: np.ndarray, K: np.ndarray, n_boundary: int,
-                            damping_ratio: float) -> np.ndarray:
-    """Craig-Bampton damping: ratio ``damping_ratio`` in each fixed-interface mode, boundary
-    coordinates undamped (as for the propeller shaft); what damps the boundary is the bearings.
-
-    Parameters
-    ----------
-    M, K : ndarray, shape (n, n)
-        Craig-Bampton mass (kg, ...) and stiffness (N/m, ...), boundary coordinates first.
-    n_boundary : int
-        Number of boundary coordinates (-).
-    damping_ratio : float
-        Modal damping ratio (-), >= 0.
-
-    Returns
-    -------
-    ndarray, shape (n, n)
-        Damping (N s/m, ...), non-zero only on the modal block.
-    """
-    C = np.zeros_like(np.asarray(M, dtype=float))
-    nb = int(n_boundary)
-    if nb < C.shape[0]:
-        C[nb:, nb:] = modal_damping_matrix(M[nb:, nb:], K[nb:, nb:], damping_ratio)
-    return C
-
-
 def modal_damping_matrix(M: np.ndarray, K: np.ndarray, damping_ratio: float) -> np.ndarray:
     """Viscous damping with the same ratio in every mode of (K, M): C = M Psi diag(2 zeta w)
     Psi^T M, Psi mass-normalized.

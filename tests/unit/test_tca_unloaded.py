@@ -175,3 +175,54 @@ def test_set_b_edge_contact_is_independent_of_the_cell_grid(set_b):
     np.testing.assert_allclose(fine.transmission_error, r.transmission_error[edge], atol=1e-12)
     np.testing.assert_allclose(fine.contact_blank, r.contact_blank[edge], atol=1e-7)
     assert fine.edge_contact.any(axis=1).all()
+
+
+@pytest.fixture(scope="module")
+def gleason():
+    """Set A on the crossing branch (Gleason layout): the conjugate and eased coast flank."""
+    b = HypoidBlank.from_gear_set(CFG["gear_sets"]["A"], pitch_apexes="crossing")
+    return b, {ease: unloaded_tca(b, "convex", ROLLS, ease, n_l=15, n_h=9)
+               for ease in (EaseOff(), EASE, EaseOff(2 * EASE.lengthwise, 2 * EASE.profile))}
+
+
+def test_gleason_coast_conjugate_flanks_have_zero_te_and_line_contact(gleason):
+    b, runs = gleason
+    r = runs[EaseOff()]
+    assert np.abs(r.transmission_error).max() < 1e-9
+    cap = np.hypot(np.ptp(r.pinion.cone_distance), np.ptp(r.pinion.height))
+    assert np.all(r.ellipse_axes[:, 0] > 0.5 * cap)
+    # the pinion drives this flank backwards: the gear arm of the contact normal is negative
+    assert np.all(r.gear_arm < 0)
+
+
+def test_gleason_coast_te_is_parabolic_and_follows_the_crowning(gleason):
+    """Coast: the eased pinion lets the gear run ahead (TE >= 0), a parabola over the same pair,
+    twice the crowning gives twice the TE, and TE = ease-off at the contact over the gear arm."""
+    b, runs = gleason
+    te, te2 = runs[EASE].transmission_error, runs[EaseOff(2 * EASE.lengthwise,
+                                                          2 * EASE.profile)].transmission_error
+    inner = np.abs(ROLLS) < 0.25
+    fit = np.polyfit(ROLLS[inner], te[inner], 2)
+    assert fit[0] > 0 and np.all(te > -1e-12)
+    assert np.abs(te[inner] - np.polyval(fit, ROLLS[inner])).max() < 0.02 * np.ptp(te[inner])
+    ratio = te2[inner] / np.where(te[inner] == 0, np.nan, te[inner])
+    np.testing.assert_allclose(ratio[np.isfinite(ratio)], 2.0, rtol=0.03)
+    a_m = b.pinion_cone().mean_cone_distance
+    c = runs[EASE]
+    ease = EASE(c.contact_blank[:, 0] - a_m, c.contact_blank[:, 1])
+    np.testing.assert_allclose(te[inner] * -c.gear_arm[inner], ease[inner], rtol=0.05, atol=2e-8)
+
+
+def test_gleason_mean_contact_at_the_pitch_point_with_the_coast_pressure_angle(gleason):
+    """Mean contact of the eased coast flank (ease-off zero at R): at R, the crossing-branch mean
+    point, its normal at the convex pressure angle to the pitch plane, normal to the sliding."""
+    b, runs = gleason
+    r = runs[EASE]
+    i = np.argmin(np.abs(ROLLS))
+    assert np.linalg.norm(r.contact_point[i] - b.mean_point) < 1e-4
+    n = r.contact_normal[i]
+    c = b.pitch_plane_normal
+    assert np.degrees(np.arcsin(abs(n @ c))) == pytest.approx(
+        CFG["gear_sets"]["A"]["pressure_angle_convex_deg"], abs=1e-3)
+    v = b.sliding_velocity(r.contact_point[i])
+    assert abs(n @ v) / np.linalg.norm(v) < 1e-4       # the eased normal, a few um off R

@@ -133,10 +133,13 @@ def test_coast_flank_near_the_limit_normal_is_rejected():
 def closed_form_limit_angle(b):
     """Limit pressure angle of the concave pinion flank from the cone data alone [rad].
 
-    n . K = 0 with K = w1 x v2 - w2 x v1 written in the pitch plane (generators e1, e2 at the
-    angle zeta, lengthwise tangent at the spiral angles b1, b2 from them, A the mean cone
-    distances, d the pitch angles in (0, pi/2)); s = +1 when both apexes lie on the same side of
-    R as the crossing point, -1 beyond (eq 2.2's branch)."""
+    Crossing branch (s = +1): the limit pressure angle of ISO 23509:2016 (bevel and hypoid gear
+    geometry, pitch-cone parameters), ``alpha_lim = -atan(tan(d1) tan(d2) / cos(zeta_mp)
+    (R_m1 sin(b_m1) - R_m2 sin(b_m2)) / (R_m1 tan(d1) + R_m2 tan(d2)))``, an independent published
+    closed form. Beyond branch (s = -1): the same from n . K = 0 (K = w1 x v2 - w2 x v1 in the
+    pitch plane) with both apexes beyond R, which flips the sign of the R_m2 terms. Here d are
+    the pitch angles in (0, pi/2), zeta the angle between the generators, b the spiral angles
+    of the lengthwise tangent (the sliding direction at R) from them."""
     r = b.mean_point
     t = b.sliding_velocity(r) / np.linalg.norm(b.sliding_velocity(r))
     pc, gc = b.pinion_cone(), b.gear_cone()
@@ -152,8 +155,9 @@ def closed_form_limit_angle(b):
 
 @pytest.mark.parametrize("apexes,expected_deg", [("beyond", 24.76), ("crossing", 1.18)])
 def test_limit_pressure_angle_of_both_pitch_cone_branches(apexes, expected_deg):
-    """The limit normal at R: closed form from the cone data, the merged roots of the equation
-    of meshing at that pressure angle, and its distance from the pitch plane on each branch."""
+    """The limit normal at R: ISO 23509's closed form from the cone data (crossing branch), the
+    merged roots of the equation of meshing at that pressure angle, and its distance from the
+    pitch plane on each branch (set A's 23 deg coast flank is 1.8 deg from it beyond R)."""
     import dataclasses
     b = blank("A", pitch_apexes=apexes)
     alpha = limit_pressure_angle(b, "convex")

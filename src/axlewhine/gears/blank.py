@@ -28,7 +28,9 @@ crossing branch, where both flanks of 20-23 deg are regular. Closed form (from t
 
 (s = +1 crossing, -1 beyond; d pitch angles, A mean cone distances, b spiral angles, zeta the
 angle between the generators; Litvin & Fuentes' envelope of contact lines on the generating
-surface, ``f_phi = 0``). The crossing point is solved at the table's pitch radii of both members
+surface, ``f_phi = 0``). With s = +1 it is the limit pressure angle of ISO 23509 (tests check
+both); set A there: -1.18 deg, and ISO's limit radius of curvature 0.140 m against the 0.1143 m
+face-milling cutter. The crossing point is solved at the table's pitch radii of both members
 and the pinion pitch angle; the gear pitch angle follows from the tangency.
 """
 

@@ -8,7 +8,8 @@ import pandas as pd
 from axlewhine import io, runlog
 from axlewhine.gears.flank_vtu import write_flank_vtu
 from axlewhine.gears.gear_flank import gear_flank_grid
-from axlewhine.gears.pinion_flank import pinion_flank_grid, pinion_side_to_gear
+from axlewhine.gears.pinion_flank import (limit_pressure_angle, pinion_flank_grid,
+                                          pinion_side_to_gear)
 from axlewhine.gears.tca_case import tca_case
 from axlewhine.plots.tca import flank_grids
 
@@ -19,6 +20,9 @@ def main(params: dict, method: str, pinion_vtu: str, gear_vtu: str, grid_csv: st
          figure_png: str) -> None:
     """Write the loaded pinion flank and its gear flank as VTU and CSV, and their figure."""
     case = tca_case(params, method)
+    log.info("pitch apexes %s, mean point %s m, limit pressure angle of the %s flank %.2f deg",
+             case.blank.pitch_apexes, case.blank.mean_point, case.side,
+             np.degrees(limit_pressure_angle(case.blank, case.side)))
     pinion = pinion_flank_grid(case.blank, case.side, case.n_l, case.n_h)
     gear = gear_flank_grid(case.blank, pinion_side_to_gear(case.side), case.n_l, case.n_h)
     write_flank_vtu(pinion_vtu, pinion)

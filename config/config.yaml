@@ -303,6 +303,12 @@ housing:
   flange_thickness: 0.012
   modal_damping_ratio: 0.02   # chosen: cast-iron housing with joints
   cutoff_hz: 2000.0
+  # chosen: 6 kHz, 1.5 x the highest spectrum line of any study (4 kHz, ch3), plus the residual
+  # flexibility of the 24 sleeve DOFs: 117 modes at mesh size 0.012 m; a 5 kHz basis differs from
+  # it by 3.7 % in the 1-4 kHz nose accelerance (0.35 % median), without the residual by 60 %
+  response_cutoff_hz: 6000.0
+  frf_max_hz: 4000.0          # chosen: the ch3 FRF band
+  frf_step_hz: 1.0            # chosen: >= 4 points per half-power band 2 zeta f of the first mode
 
 # Air and the ISO 3745 measurement sphere.
 acoustics:

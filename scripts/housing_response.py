@@ -1,92 +1,113 @@
-"""Housing stage 3: forced response of the full FE housing to the dynamic bearing forces (modal
-superposition with modes to twice the band plus residual flexibility): surface normal velocity
-on the BEM skin, pinion-nose acceleration and accelerance FRF, operating deflection shape VTU.
+"""Housing stage 3 (per case): forced response of the housing to the case's dynamic bearing
+forces at the lines of its spectrum, in the coordinates of the housing's response basis (no FE
+solve here: the basis and its modal inputs come from ``housing_modes``).
 
-Input forces NPZ: ``frequencies_hz`` (n_f,), ``forces`` (n_f, 4, 3) complex [N] acting ON the
-housing at bearings 1-4 in the fixed frame, optional ``moments`` (n_f, 4, 3) [N m].
-Output NPZ: ``frequencies_hz``, ``normal_velocity`` (n_f, n_bem_vertices) [m/s] at the BEM skin
-vertices (outward), ``nose_acceleration`` (n_f, 3) [m/s^2], ``nose_accelerance`` (n_f, 3, 24)
-[m/s^2/N or /N m] per unit load at the 24 sleeve DOFs.
+Inputs: the bearing forces NPZ (``mesh_frequency_hz`` (n_m,), ``orders`` (n_o,),
+``bearing_forces`` (n_o, n_m, 4, 6) body axes), the housing's skin basis and modal inputs NPZ.
+Outputs: ``response.npz`` with ``frequencies_hz``, ``orders``, ``mesh_frequency_hz`` (n_l,),
+``coordinates`` (n_l, n_modes + 24) complex [q, F] (e^{+i w t}) and ``nose_acceleration``
+(n_l, 3) complex [m/s^2]; a JSON summary (peak nose acceleration and its line); the operating
+deflection shape on the skin at that line (VTU, real and imaginary displacement [m]).
 """
 
 import logging
-import time
 
+import meshio
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.fem.eigen import modes_to_cutoff, spd_solver
-from axlewhine.housing.forced_response import modal_response, modal_transfer
-from axlewhine.housing.geometry import geometry_from_config, tet_mesh_from_arrays
-from axlewhine.housing.modes import housing_model, skin_normal_operator, write_vtu
-from axlewhine.housing.skin import SkinMesh
+from axlewhine.acoustics.lines import SpectrumLines, case_lines
+from axlewhine.housing.forced_response import (
+    basis_coordinates,
+    basis_output,
+    basis_transfer,
+    housing_loads,
+)
 
 log = logging.getLogger("housing_response")
 
-#: Modes are kept to this multiple of the highest excitation frequency (plus residual flexibility).
-MODE_FACTOR = 2.0
 
-
-def main(config: dict, mesh_path: str, skin_path: str, forces_path: str, out_path: str,
-         summary_path: str, vtu_path: str) -> None:
-    """Forced response of the housing.
+def line_loads(forces: dict[str, np.ndarray], lines: SpectrumLines, source: str = "bearing forces"
+               ) -> np.ndarray:
+    """Fixed-frame loads at the 24 sleeve DOFs for each spectrum line, (n_l, 24) [N, N m].
 
     Parameters
     ----------
-    config : dict
-        Merged case parameters (``housing`` material and ``modal_damping_ratio``, geometry keys).
-    mesh_path, skin_path, forces_path : str
-        FE mesh NPZ, BEM skin NPZ, bearing forces NPZ.
-    out_path, summary_path, vtu_path : str
-        Outputs (NPZ, JSON, VTU of the operating deflection shape at the peak nose response).
+    forces : dict
+        The bearing forces NPZ arrays (``orders``, ``mesh_frequency_hz``, ``bearing_forces``).
+    lines : SpectrumLines
+        The case's lines (TE order, index on the LTI mesh-frequency grid).
+    source : str
+        Name of the forces file, for messages.
     """
-    h = config["housing"]
-    g = geometry_from_config(config)
-    mesh = tet_mesh_from_arrays(io.read_npz(mesh_path))
-    skin_data = io.read_npz(skin_path)
-    skin = SkinMesh(skin_data["points"], skin_data["triangles"])
-    loads = io.read_npz(forces_path)
-    freqs = np.asarray(loads["frequencies_hz"], dtype=float)
-    wrench = np.concatenate([loads["forces"], loads.get("moments", np.zeros_like(
-        loads["forces"]))], axis=2).reshape(freqs.size, 24)
+    orders = [int(n) for n in np.asarray(forces["orders"])]
+    missing = sorted(set(lines.orders.tolist()) - set(orders))
+    if missing:
+        raise ValueError(f"acoustics.spectrum.orders: orders {missing} are not in the LTI "
+                         f"response ({source} has orders {orders}); the mesh model's TE "
+                         "harmonics set the orders available")
+    grid = np.asarray(forces["mesh_frequency_hz"], dtype=float)
+    if grid.size <= lines.mesh_index.max() or not np.allclose(
+            grid[lines.mesh_index], lines.mesh_frequency_hz, rtol=1e-9):
+        raise ValueError(f"dynamics: the mesh-frequency grid of {source} ({grid.size} points to "
+                         f"{grid[-1]:g} Hz) does not hold the lines' mesh frequencies; rerun the "
+                         "dynamics with the current dynamics.frequency_max_hz, n_frequencies")
+    row = np.array([orders.index(n) for n in lines.orders])
+    return housing_loads(np.asarray(forces["bearing_forces"])[row, lines.mesh_index])
 
-    t0 = time.perf_counter()
-    model = housing_model(mesh, h["youngs_modulus"], h["poisson_ratio"], h["density"],
-                          g.sleeve_centres)
-    modes = modes_to_cutoff(model.K, model.M, cutoff_hz=MODE_FACTOR * freqs.max())
-    inputs = model.master_dofs.ravel()
-    transfer = modal_transfer(modes, inputs, h["modal_damping_ratio"], K=model.K,
-                              solve=spd_solver(model.K))
-    t_setup = time.perf_counter() - t0
-    N = skin_normal_operator(model, skin.points, skin.vertex_normals)
-    nose = model.point_operator(mesh.groups["pinion_nose"])
+
+def main(params: dict, forces_path: str, basis_path: str, inputs_path: str, out_path: str,
+         summary_path: str, vtu_path: str) -> None:
+    """Basis coordinates and pinion-nose acceleration at every spectrum line of one case.
+
+    Parameters
+    ----------
+    params : dict
+        Case sections ``acoustics`` (``spectrum``), ``dynamics`` (mesh-frequency grid),
+        ``operating`` (speed), ``gear_set``, ``gear_sets`` (pinion teeth).
+    forces_path, basis_path, inputs_path : str
+        Dynamic bearing forces NPZ, skin basis NPZ, modal inputs NPZ.
+    out_path, summary_path, vtu_path : str
+        Outputs (NPZ, JSON, VTU).
+    """
+    lines = case_lines(params)
+    modal = io.read_npz(inputs_path)
+    freqs = lines.frequency_hz
+    top = float(modal["mode_frequencies_hz"].max())
+    if freqs.max() > top:
+        raise ValueError(f"housing.response_cutoff_hz: the basis holds modes to {top:.0f} Hz, "
+                         f"below the highest spectrum line {freqs.max():g} Hz; raise the cut-off")
+    loads = line_loads(io.read_npz(forces_path), lines, forces_path)
+    transfer = basis_transfer(modal["master_shapes"], modal["mode_frequencies_hz"],
+                              modal["damping_ratio"])
+    coords = basis_coordinates(transfer, freqs, loads)
     omega = 2.0 * np.pi * freqs
-    vn = 1j * omega[:, None] * modal_response(transfer, freqs, wrench, N @ modes.shapes,
-                                              N @ transfer.residual)
-    nose_shapes, nose_res = nose @ modes.shapes, nose @ transfer.residual
-    acc = -omega[:, None] ** 2 * modal_response(transfer, freqs, wrench, nose_shapes, nose_res)
-    frf = np.stack([-omega[:, None] ** 2 * modal_response(
-        transfer, freqs, np.tile(np.eye(24)[k], (freqs.size, 1)), nose_shapes, nose_res)
-        for k in range(24)], axis=2)
-    log.info("housing response: %d modes to %.0f Hz, %d frequencies, setup %.1f s, total %.1f s",
-             modes.frequencies_hz.size, MODE_FACTOR * freqs.max(), freqs.size, t_setup,
-             time.perf_counter() - t0)
-    io.write_npz(out_path, frequencies_hz=freqs, normal_velocity=vn, nose_acceleration=acc,
-                 nose_accelerance=frf)
-    peak = int(np.argmax(np.linalg.norm(acc, axis=1)))
-    q = modal_response(transfer, freqs[peak:peak + 1], wrench[peak:peak + 1],
-                       modes.shapes, transfer.residual)[0]
-    u = model.point_displacements(q)
-    write_vtu(vtu_path, mesh, {"ods_real": u.real, "ods_imag": u.imag})
+    acc = -omega[:, None] ** 2 * basis_output(coords, modal["nose_shapes"], modal["nose_residual"])
+    io.write_npz(out_path, frequencies_hz=freqs, orders=lines.orders,
+                 mesh_frequency_hz=lines.mesh_frequency_hz, coordinates=coords,
+                 nose_acceleration=acc)
+    level = np.linalg.norm(acc, axis=1)
+    peak = int(np.argmax(level))
+    basis = io.read_npz(basis_path)
+    shapes = basis["shapes"]
+    u = np.tensordot(coords[peak], shapes, axes=(0, 0))           # (n_s, 3) complex [m]
+    with io.atomic_path(vtu_path) as tmp:
+        meshio.write(tmp, meshio.Mesh(basis["points"], [("triangle", basis["triangles"])],
+                                      point_data={"ods_real": u.real, "ods_imag": u.imag,
+                                                  "ods_amplitude": np.abs(u)}))
+    log.info("housing response: %d lines (%g-%g Hz), %d modes + 24 residual shapes; peak nose "
+             "acceleration %.3g m/s^2 at %g Hz (order %d)", freqs.size, freqs.min(), freqs.max(),
+             transfer.frequencies_hz.size, level[peak], freqs[peak], lines.orders[peak])
     io.write_json(summary_path, {
-        "n_modes": modes.frequencies_hz.size, "mode_cutoff_hz": MODE_FACTOR * freqs.max(),
-        "n_frequencies": freqs.size, "peak_nose_frequency_hz": freqs[peak],
-        "peak_nose_acceleration_m_s2": float(np.linalg.norm(acc[peak])),
-        "max_normal_velocity_m_s": float(np.abs(vn).max())})
+        "n_lines": int(freqs.size), "n_modes": int(transfer.frequencies_hz.size),
+        "peak_nose_acceleration_m_s2": float(level[peak]),
+        "peak_frequency_hz": float(freqs[peak]), "peak_order": int(lines.orders[peak]),
+        "peak_mesh_frequency_hz": float(lines.mesh_frequency_hz[peak]),
+        "max_skin_displacement_at_peak_m": float(np.abs(u).max())})
 
 
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
-    main(sm.params.config, sm.input.mesh, sm.input.skin, sm.input.forces, sm.output.response,
-         sm.output.summary, sm.output.vtu)
+    main(sm.params.case, sm.input.forces, sm.input.skin_basis, sm.input.modal_inputs,
+         sm.output.response, sm.output.summary, sm.output.vtu)

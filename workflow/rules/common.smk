@@ -29,7 +29,8 @@ def housing_params(case):
         "bearings": case["bearings"],
         "gear_set": case["gear_set"],
         "gear_sets": {case["gear_set"]: case["gear_sets"][case["gear_set"]]},
-        "acoustics": case["acoustics"],
+        # the spectrum lines are the case's, not the housing's
+        "acoustics": {k: v for k, v in case["acoustics"].items() if k != "spectrum"},
         "dynamics": {"frequency_max_hz": case["dynamics"]["frequency_max_hz"]},
     }
 
@@ -145,7 +146,20 @@ def study_housing(wildcards):
     """Housing results of the study's first case (the housing figures show that housing)."""
     first = next(iter(CASES[wildcards.study].values()))
     stem = f"results/housing/{housing_id(first)}"
-    return {"modes": f"{stem}/modes.csv", "summary": f"{stem}/modes.json"}
+    return {
+        "modes": f"{stem}/modes.csv",
+        "summary": f"{stem}/modes.json",
+        "frf": f"{stem}/nose_frf.npz",
+    }
+
+
+def case_housing(wildcards):
+    """The response basis of the case's housing."""
+    stem = f"results/housing/{housing_id(case_of(wildcards))}"
+    return {
+        "skin_basis": f"{stem}/skin_basis.npz",
+        "modal_inputs": f"{stem}/modal_inputs.npz",
+    }
 
 
 def case_files(pattern):
@@ -172,7 +186,7 @@ FIGURES = {
     "shaft": ("campbell",),
     "mesh": ("dmf_mesh_models", "multi_harmonic_dmf", "stiffness_torque", "multi_point"),
     "nonlinear_bearings": ("nonlinear_bearing_forces",),
-    "housing": ("housing_modes",),
+    "housing": ("housing_modes", "nose_frf", "nose_acceleration"),
     "mesh_cycle": ("mesh_cycle",),
     "bearings": (
         "bearing_stiffness_preload",
@@ -227,4 +241,6 @@ def all_targets():
     for study, cases in CASES.items():
         targets += [f"results/{study}/{c}/params.json" for c in cases]
         targets += study_figures(study)
+        if "housing" in STUDIES[study].figures:
+            targets += [f"results/{study}/{c}/housing/response.npz" for c in cases]
     return targets

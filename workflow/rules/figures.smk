@@ -87,8 +87,15 @@ rule summary:
 rule housing_figures:
     input:
         unpack(study_housing),
+        responses=case_files("results/{study}/{case}/housing/response.npz"),
     output:
         **figure_outputs("housing"),
+    params:
+        cases=lambda w: list(CASES[w.study]),
+        mesh_frequency_hz=lambda w: next(
+            p["gear_sets"][p["gear_set"]]["pinion"]["teeth"] * p["operating"]["speed_rpm"] / 60.0
+            for p in CASES[w.study].values()
+        ),
     container:
         CONTAINERS["core"]
     log:

@@ -1,5 +1,6 @@
-# Parametric axle housing: gmsh geometry and meshes, FE modes and Craig-Bampton model (ch 3, 7).
-# Results are per housing geometry (a hash of its parameters), shared by every case that uses it.
+# Parametric axle housing: gmsh geometry and meshes, FE modes, Craig-Bampton model and response
+# basis (ch 3, 7), per housing geometry (a hash of its parameters), shared by every case that
+# uses it; the forced response to each case's bearing forces, from the basis, per case.
 
 
 rule housing_mesh:
@@ -29,6 +30,8 @@ rule housing_modes:
         modes="results/housing/{housing}/modes.csv",
         summary="results/housing/{housing}/modes.json",
         vtu="results/housing/{housing}/modes.vtu",
+        skin_basis="results/housing/{housing}/skin_basis.npz",
+        modal_inputs="results/housing/{housing}/modal_inputs.npz",
     params:
         config=lambda w: HOUSINGS[w.housing],
     threads: 2
@@ -42,3 +45,42 @@ rule housing_modes:
         "results/housing/{housing}/benchmarks/housing_modes.tsv"
     script:
         "../../scripts/housing_modes.py"
+
+
+rule housing_response:
+    input:
+        unpack(case_housing),
+        forces="results/{study}/{case}/bearings/dynamic_bearing_forces.npz",
+    output:
+        response="results/{study}/{case}/housing/response.npz",
+        summary="results/{study}/{case}/housing/response.json",
+        vtu="results/{study}/{case}/housing/ods.vtu",
+    params:
+        case=sections("acoustics", "dynamics", "operating", "gear_set", "gear_sets"),
+    resources:
+        mem_mb=2000,
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/{case}/logs/housing_response.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/housing_response.tsv"
+    script:
+        "../../scripts/housing_response.py"
+
+
+rule housing_frf:
+    input:
+        modal_inputs=rules.housing_modes.output.modal_inputs,
+    output:
+        frf="results/housing/{housing}/nose_frf.npz",
+    params:
+        housing=lambda w: HOUSINGS[w.housing]["housing"],
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/housing/{housing}/logs/housing_frf.log",
+    benchmark:
+        "results/housing/{housing}/benchmarks/housing_frf.tsv"
+    script:
+        "../../scripts/housing_frf.py"

@@ -349,7 +349,8 @@ properties:
     required: [youngs_modulus, poisson_ratio, density, bowl_inner_radius, bowl_length, bowl_centre_x,
                wall_thickness, nose_outer_radius, nose_length, tube_outer_radius, tube_length,
                mesh_size, end_wall_thickness, fillet_radius, seat_relief, shoulder_depth,
-               boss_thickness, flange_radius, flange_thickness, modal_damping_ratio, cutoff_hz]
+               boss_thickness, flange_radius, flange_thickness, modal_damping_ratio, cutoff_hz,
+               response_cutoff_hz, frf_max_hz, frf_step_hz]
     description: parametric axle housing (parameters.md "Housing")
     properties:
       youngs_modulus: {type: number, exclusiveMinimum: 0, maximum: 1.0e+12, description: Young's modulus, unit: Pa}
@@ -373,6 +374,9 @@ properties:
       flange_thickness: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: thickness of the nose end flange, unit: m}
       modal_damping_ratio: {type: number, minimum: 0, maximum: 1, description: modal damping ratio of the housing, unit: "-"}
       cutoff_hz: {type: number, exclusiveMinimum: 0, maximum: 100000, description: highest housing mode kept, unit: Hz}
+      response_cutoff_hz: {type: number, exclusiveMinimum: 0, maximum: 100000, description: highest housing mode of the forced-response basis (above the highest spectrum line with margin; residual flexibility covers the rest), unit: Hz}
+      frf_max_hz: {type: number, exclusiveMinimum: 0, maximum: 100000, description: highest frequency of the pinion-nose accelerance FRF (at most response_cutoff_hz), unit: Hz}
+      frf_step_hz: {type: number, exclusiveMinimum: 0, maximum: 100, description: frequency step of the pinion-nose accelerance FRF, unit: Hz}
   acoustics:
     type: object
     additionalProperties: false

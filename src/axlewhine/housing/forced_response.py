@@ -10,6 +10,10 @@ where R = K^-1 - sum_k phi_k phi_k^T / omega_k^2 is the residual (static) flexib
 modes left out (mode-acceleration correction), evaluated only for the loaded DOFs. Keeping modes
 well above the band plus R makes the truncation error small; :func:`direct_response` solves
 (K - omega^2 M + i omega C) u = F for the check. Velocity is i omega u, acceleration -omega^2 u.
+
+A case's response is stored in the coordinates of a fixed basis, [q (n_modes), F (n_inputs)]:
+the modal amplitudes and the loads themselves as coefficients of the residual shapes R, so any
+output is a linear map of those coordinates (:func:`basis_coordinates`, :func:`basis_output`).
 """
 
 from __future__ import annotations
@@ -22,7 +26,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from tqdm import tqdm
 
-from axlewhine.fem.eigen import Modes
+from axlewhine.gears.frames import GEAR_AXES
 
 log = logging.getLogger(__name__)
 
@@ -50,7 +54,7 @@ class ModalTransfer:
 
 
 def modal_transfer(
-    modes: Modes,
+    modes,
     input_dofs: np.ndarray,
     damping_ratio: float | np.ndarray,
     *,
@@ -61,7 +65,7 @@ def modal_transfer(
 
     Parameters
     ----------
-    modes : Modes
+    modes : axlewhine.fem.eigen.Modes
         Mass-normalized modes of the constrained model (K, M).
     input_dofs : ndarray of int, shape (n_inputs,)
         DOFs where loads act (e.g. the master DOFs of the bearing couplings).
@@ -70,8 +74,9 @@ def modal_transfer(
     K : sparse matrix, optional
         Stiffness (N/m); given, the residual flexibility of the omitted modes is included.
     solve : callable, optional
-        ``solve(b)`` applying K^-1 (e.g. :func:`axlewhine.fem.eigen.spd_solver`); built from K
-        when omitted.
+        ``solve(b)`` applying K^-1, e.g. :func:`axlewhine.fem.eigen.spd_solver` (PARDISO) for
+        large models; a SuperLU factorization of K when omitted. (This module imports no FE
+        package, so the per-case response runs in the core container.)
 
     Returns
     -------
@@ -89,9 +94,8 @@ def modal_transfer(
             raise ValueError("modes: the residual flexibility needs a constrained model "
                              "(no rigid-body modes)")
         if solve is None:
-            from axlewhine.fem.eigen import spd_solver
-
-            solve = spd_solver(K)
+            solve = spla.splu(sp.csc_matrix(K), permc_spec="MMD_AT_PLUS_A",
+                              options={"SymmetricMode": True}).solve
         unit = np.zeros((K.shape[0], inputs.size))
         unit[inputs, np.arange(inputs.size)] = 1.0
         static = solve(unit).reshape(unit.shape)
@@ -240,3 +244,135 @@ def rayleigh_damping_ratios(frequencies_hz: np.ndarray, alpha: float, beta: floa
     """
     w = 2.0 * np.pi * np.asarray(frequencies_hz, dtype=float)
     return alpha / (2.0 * w) + beta * w / 2.0
+
+
+def housing_loads(bearing_forces: np.ndarray) -> np.ndarray:
+    """Loads on the housing at the 4 sleeve centres, fixed frame, from the dynamic bearing forces.
+
+    ``bearing_forces`` are (Fx, Fy, Fz, Mx, My, Mz) at the bearing load centres (the sleeve
+    centres) in each body's axes (:mod:`axlewhine.bearings.bearing_forces`): the force the shaft
+    puts on the bearing, which the bearing passes to its seat, so it is the load ON the housing.
+    The pinion frame has the fixed axes; the gear frame X_g = -Y_f, Y_g = X_f, Z_g = Z_f
+    (:data:`axlewhine.gears.frames.GEAR_AXES`, a proper rotation, so moments turn like forces).
+
+    Parameters
+    ----------
+    bearing_forces : ndarray, shape (..., 4, 6)
+        Bearings 1, 2 (pinion) and 3, 4 (gear), body axes [N, N m].
+
+    Returns
+    -------
+    ndarray, shape (..., 24)
+        (u_x, u_y, u_z, theta_x, theta_y, theta_z)-conjugate loads of bearings 1-4, fixed frame
+        [N, N m].
+    """
+    f = np.asarray(bearing_forces)
+    if f.shape[-2:] != (4, 6):
+        raise ValueError(f"bearing_forces: expected shape (..., 4, 6), got {f.shape}")
+    fixed = f.copy()
+    # row vectors: v_fixed = GEAR_AXES^T v_body  <=>  v_fixed^T = v_body^T GEAR_AXES
+    fixed[..., 2:, :3] = f[..., 2:, :3] @ GEAR_AXES
+    fixed[..., 2:, 3:] = f[..., 2:, 3:] @ GEAR_AXES
+    return fixed.reshape(*f.shape[:-2], 24)
+
+
+def basis_transfer(master_shapes: np.ndarray, mode_frequencies_hz: np.ndarray,
+                   damping_ratio: float | np.ndarray) -> ModalTransfer:
+    """A :class:`ModalTransfer` from stored modal inputs (no residual: it is in the basis).
+
+    Parameters
+    ----------
+    master_shapes : ndarray, shape (n_modes, n_inputs)
+        Mass-normalized modes at the loaded DOFs (kg^-1/2).
+    mode_frequencies_hz : ndarray, shape (n_modes,)
+        Natural frequencies (Hz).
+    damping_ratio : float or ndarray, shape (n_modes,)
+        Modal damping ratio(s) (-), >= 0.
+    """
+    freqs = np.asarray(mode_frequencies_hz, dtype=float)
+    zeta = np.broadcast_to(np.asarray(damping_ratio, dtype=float), freqs.shape).copy()
+    if np.any(zeta < 0):
+        raise ValueError(f"damping_ratio: expected >= 0, got min {zeta.min()}")
+    shapes = np.asarray(master_shapes, dtype=float)
+    if shapes.shape[0] != freqs.size:
+        raise ValueError(f"master_shapes: expected {freqs.size} rows (one per mode), got "
+                         f"{shapes.shape}")
+    return ModalTransfer(frequencies_hz=freqs, damping_ratio=zeta, input_shapes=shapes.T,
+                         residual=None)
+
+
+def basis_coordinates(transfer: ModalTransfer, frequencies_hz: np.ndarray,
+                      loads: np.ndarray) -> np.ndarray:
+    """Response coordinates [q, F] in the basis [modes, residual shapes].
+
+    q_k = phi_k^T F / (w_k^2 - w^2 + 2 i zeta_k w_k w) (e^{+i w t}); the loads F are the
+    coordinates of the residual shapes.
+
+    Parameters
+    ----------
+    transfer : ModalTransfer
+        Modes at the loaded DOFs (e.g. :func:`basis_transfer`).
+    frequencies_hz : ndarray, shape (n_f,)
+        Excitation frequencies (Hz).
+    loads : ndarray, shape (n_f, n_inputs)
+        Complex loads (N, N m).
+
+    Returns
+    -------
+    ndarray, shape (n_f, n_modes + n_inputs), complex
+    """
+    loads = np.asarray(loads, dtype=complex)
+    return np.hstack([modal_coordinates(transfer, frequencies_hz, loads), loads])
+
+
+def basis_output(coordinates: np.ndarray, mode_outputs: np.ndarray,
+                 residual_outputs: np.ndarray) -> np.ndarray:
+    """Displacement outputs from basis coordinates: q Phi_out^T + F R_out^T.
+
+    Parameters
+    ----------
+    coordinates : ndarray, shape (n_f, n_modes + n_inputs)
+        From :func:`basis_coordinates`.
+    mode_outputs : ndarray, shape (n_modes, n_out)
+        The outputs of each mode (e.g. the nose displacement per modal coordinate).
+    residual_outputs : ndarray, shape (n_out, n_inputs)
+        The outputs of the residual flexibility (m/N, m/(N m)).
+
+    Returns
+    -------
+    ndarray, shape (n_f, n_out)
+        Complex displacements (m).
+    """
+    n_modes = np.shape(mode_outputs)[0]
+    return (coordinates[:, :n_modes] @ np.asarray(mode_outputs)
+            + coordinates[:, n_modes:] @ np.asarray(residual_outputs).T)
+
+
+def accelerance(transfer: ModalTransfer, frequencies_hz: np.ndarray, mode_outputs: np.ndarray,
+                residual_outputs: np.ndarray) -> np.ndarray:
+    """Acceleration per unit load, -w^2 [sum_k out_k phi_k^T / (w_k^2 - w^2 + 2 i zeta_k w_k w)
+    + R_out], at every input DOF.
+
+    Parameters
+    ----------
+    transfer : ModalTransfer
+        Modes at the loaded DOFs.
+    frequencies_hz : ndarray, shape (n_f,)
+        Frequencies (Hz).
+    mode_outputs : ndarray, shape (n_modes, n_out)
+        Output displacement of each mode.
+    residual_outputs : ndarray, shape (n_out, n_inputs)
+        Output of the residual flexibility.
+
+    Returns
+    -------
+    ndarray, shape (n_f, n_out, n_inputs), complex
+        Accelerance (m/s^2 per N, per N m).
+    """
+    f = np.asarray(frequencies_hz, dtype=float)
+    omega = 2.0 * np.pi * f
+    wk = 2.0 * np.pi * transfer.frequencies_hz
+    h = 1.0 / (wk[None] ** 2 - omega[:, None] ** 2
+               + 2j * transfer.damping_ratio[None] * wk[None] * omega[:, None])
+    disp = np.einsum("fm,mo,im->foi", h, np.asarray(mode_outputs), transfer.input_shapes)
+    return -omega[:, None, None] ** 2 * (disp + np.asarray(residual_outputs)[None])

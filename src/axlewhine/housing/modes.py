@@ -1,5 +1,6 @@
-"""Housing FE model with rigid bearing couplings: assembly, normal modes, Craig-Bampton, output
-operators (nodal displacements, skin normal displacement) and VTU export for ParaView.
+"""Housing FE model with rigid bearing couplings: assembly, normal modes, Craig-Bampton, the
+response basis (modes to a cut-off plus residual flexibility) on the FE skin, output operators
+(nodal displacements, skin normal displacement) and VTU export for ParaView.
 
 Reduced coordinates q (see :mod:`axlewhine.housing.rigid_coupling`): the free FE DOFs outside
 the seats, then 6 DOF (u_x, u_y, u_z, theta_x, theta_y, theta_z, fixed frame) per bearing-sleeve
@@ -16,11 +17,17 @@ import numpy as np
 import scipy.sparse as sp
 
 from axlewhine.fem.craig_bampton import CraigBamptonModel, craig_bampton
-from axlewhine.fem.eigen import Modes, modes_to_cutoff
+from axlewhine.fem.eigen import Modes, modes_to_cutoff, spd_solver
 from axlewhine.fem.elasticity import TetMesh, assemble_elasticity
+from axlewhine.housing.forced_response import ModalTransfer, modal_transfer
 from axlewhine.housing.geometry import SEAT_NAMES
 from axlewhine.housing.rigid_coupling import RigidCouplings, rigid_couplings
-from axlewhine.housing.skin import boundary_triangles, surface_interpolation
+from axlewhine.housing.skin import boundary_triangles, fe_skin, surface_interpolation
+
+#: Names of the 6 DOF of a sleeve centre (fixed frame).
+DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")
+#: Labels of the 24 master DOFs, bearings 1-4 in order, in the order of the reduced coordinates.
+MASTER_LABELS = tuple(f"bearing_{j + 1}_{d}" for j in range(len(SEAT_NAMES)) for d in DOF_NAMES)
 
 
 @dataclass(frozen=True, eq=False)
@@ -108,6 +115,95 @@ def housing_craig_bampton(model: HousingModel, cutoff_hz: float) -> CraigBampton
     """Craig-Bampton model with the 4 x 6 sleeve-centre DOFs as boundary, fixed-interface modes
     to ``cutoff_hz`` (Hz); reduced coordinates [bearing 1 (6), ..., bearing 4 (6), modes]."""
     return craig_bampton(model.M, model.K, model.master_dofs.ravel(), cutoff_hz=cutoff_hz)
+
+
+@dataclass(frozen=True, eq=False)
+class ResponseBasis:
+    """Basis of the harmonic response to loads at the 24 sleeve DOFs.
+
+    u(omega) = Phi q(omega) + R F(omega): the first ``n_modes`` mass-normalized modes (their
+    modal coordinates q) and the residual flexibility R of the omitted modes for unit loads at
+    the sleeve DOFs (static correction, coordinates the loads F themselves).
+
+    Attributes
+    ----------
+    modes : Modes
+        Mass-normalized modes to the response cut-off (shapes in the reduced coordinates).
+    transfer : ModalTransfer
+        The modes at the sleeve DOFs, the damping ratios and ``residual`` R, (n_q, 24)
+        (m/N, rad/N; m/(N m), rad/(N m)).
+    """
+
+    modes: Modes
+    transfer: ModalTransfer
+
+    @property
+    def n_modes(self) -> int:
+        """Number of modes in the basis."""
+        return int(self.modes.frequencies_hz.size)
+
+    def scalars(self) -> dict[str, np.ndarray]:
+        """``n_modes``, ``mode_frequencies_hz`` (Hz) and ``damping_ratio`` (-) as NPZ arrays."""
+        return {"n_modes": np.array(self.n_modes),
+                "mode_frequencies_hz": self.modes.frequencies_hz,
+                "damping_ratio": np.array(float(self.transfer.damping_ratio[0]))}
+
+    def at(self, operator: sp.spmatrix) -> np.ndarray:
+        """A linear output of every basis vector, shape (n_out, n_modes + 24): modes, then
+        residual shapes; ``operator`` maps the reduced coordinates to the outputs (n_out, n_q)."""
+        return np.hstack([operator @ self.modes.shapes, operator @ self.transfer.residual])
+
+
+def response_basis(model: HousingModel, cutoff_hz: float, damping_ratio: float) -> ResponseBasis:
+    """Modes of the coupled housing to ``cutoff_hz`` plus the residual flexibility of the rest.
+
+    Parameters
+    ----------
+    model : HousingModel
+    cutoff_hz : float
+        Highest mode kept (Hz); above the highest excitation frequency with margin, the residual
+        flexibility corrects the omitted modes' quasi-static share.
+    damping_ratio : float
+        Modal damping ratio of every mode (-), >= 0.
+
+    Returns
+    -------
+    ResponseBasis
+    """
+    modes = housing_modes(model, cutoff_hz)
+    transfer = modal_transfer(modes, model.master_dofs.ravel(), damping_ratio, K=model.K,
+                              solve=spd_solver(model.K))
+    return ResponseBasis(modes=modes, transfer=transfer)
+
+
+def skin_basis_arrays(model: HousingModel, basis: ResponseBasis) -> dict[str, np.ndarray]:
+    """The response basis of ``model`` on its FE outer skin (the BEM's input), as NPZ arrays:
+    ``points`` (n_s, 3) [m] skin corner nodes; ``triangles`` (n_t, 3) closed, outward;
+    ``shapes`` (n_b, n_s, 3) displacement per unit basis coordinate [m per modal coordinate
+    (kg^-1/2), m/N or m/(N m) for the residual shapes]; and :meth:`ResponseBasis.scalars`.
+    """
+    nodes, skin = fe_skin(model.mesh.points, model.mesh.tetra10, model.mesh.groups["skin"])
+    shapes = basis.at(model.point_operator(nodes))             # (3 n_s, n_b), point by point
+    return {"points": skin.points, "triangles": skin.triangles,
+            "shapes": shapes.reshape(len(nodes), 3, -1).transpose(2, 0, 1), **basis.scalars()}
+
+
+def modal_input_arrays(model: HousingModel, basis: ResponseBasis) -> dict[str, np.ndarray]:
+    """What a forced-response job of ``model`` needs without the FE model, as NPZ arrays:
+    ``master_shapes`` (n_modes, 24) modes at the sleeve DOFs [kg^-1/2, rad kg^-1/2];
+    ``master_residual`` (24, 24) residual flexibility there; ``nose_shapes`` (n_modes, 3) modes
+    at the pinion nose [kg^-1/2]; ``nose_residual`` (3, 24) residual flexibility at the nose
+    [m/N, m/(N m)]; ``nose_point`` (3,) [m]; ``master_labels`` (24,); and
+    :meth:`ResponseBasis.scalars`.
+    """
+    nose = model.point_operator(model.mesh.groups["pinion_nose"][:1])
+    masters = model.master_dofs.ravel()
+    return {"master_shapes": basis.transfer.input_shapes.T,
+            "master_residual": basis.transfer.residual[masters],
+            "nose_shapes": (nose @ basis.modes.shapes).T,
+            "nose_residual": nose @ basis.transfer.residual,
+            "nose_point": model.mesh.points[model.mesh.groups["pinion_nose"][0]],
+            "master_labels": np.array(MASTER_LABELS), **basis.scalars()}
 
 
 def skin_normal_operator(model: HousingModel, target_points: np.ndarray,

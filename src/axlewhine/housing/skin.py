@@ -265,3 +265,32 @@ def _closest_barycentric(p, a, b, c) -> np.ndarray:
     w = (d00 * d21 - d01 * d20) / den
     bary = np.clip(np.stack([1 - v - w, v, w], axis=-1), 0.0, None)
     return bary / bary.sum(axis=-1, keepdims=True)
+
+
+def fe_skin(points: np.ndarray, tetra10: np.ndarray, on_surface: np.ndarray
+            ) -> tuple[np.ndarray, SkinMesh]:
+    """The FE outer skin on its own corner nodes: closed, outward, compactly numbered.
+
+    The radiating surface the housing's own displacement lives on (no interpolation): the BEM
+    reads mode shapes at these vertices.
+
+    Parameters
+    ----------
+    points : ndarray, shape (n_points, 3)
+        FE mesh node coordinates (m).
+    tetra10 : ndarray of int, shape (n_elements, 10)
+        Quadratic tetrahedra (VTK order).
+    on_surface : ndarray of int
+        Point indices of the outer skin group.
+
+    Returns
+    -------
+    nodes : ndarray of int, shape (n_vertices,)
+        FE mesh point of each skin vertex.
+    skin : SkinMesh
+        Corner triangles over those vertices, normals outward.
+    """
+    tris = orient_outward(points, boundary_triangles(tetra10, on_surface))
+    nodes, local = np.unique(tris, return_inverse=True)
+    return nodes, SkinMesh(points=np.asarray(points, float)[nodes],
+                           triangles=local.reshape(tris.shape))

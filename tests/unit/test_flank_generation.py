@@ -130,6 +130,18 @@ def test_coast_flank_near_the_limit_normal_is_rejected():
         pinion_flank_grid(blank("A"), "convex")
 
 
+@pytest.mark.parametrize("change", [{"pressure_angle_convex": np.radians(10.0)},
+                                    {"pressure_angle_convex": np.radians(16.0)},
+                                    {"pressure_angle_convex": np.radians(30.0)},
+                                    {"cutter_radius": 0.06}, {"cutter_radius": 0.4}])
+def test_no_coast_pressure_angle_or_cutter_rescues_eq_2_2_branch(change):
+    """Beyond R the limit normal (24.8 deg) spoils the coast flank whatever its pressure angle or
+    cutter radius: each stops with a message naming the pitch-cone choice."""
+    import dataclasses
+    with pytest.raises(ValueError, match="pitch_apexes = 'crossing'"):
+        pinion_flank_grid(dataclasses.replace(blank("A"), **change), "convex", n_l=7, n_h=5)
+
+
 def closed_form_limit_angle(b):
     """Limit pressure angle of the concave pinion flank from the cone data alone [rad].
 

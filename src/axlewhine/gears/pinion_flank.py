@@ -191,23 +191,31 @@ def pinion_flank_grid(blank: HypoidBlank, side: str, n_l: int = 21, n_h: int = 1
     gen = pinion_generator(blank, side, hand)
     margin = float(gen.limit_ratio(np.zeros((1, 2)))[0])
     if margin > LIMIT_RATIO_MAX:
-        alpha = blank.pressure_angle_concave if side == "concave" else blank.pressure_angle_convex
-        raise ValueError(
-            f"pressure angle of the pinion {side} flank = {np.degrees(alpha):.2f} deg: its normal at "
-            f"the mean point is too close to the limit normal of the relative motion "
-            f"({np.degrees(limit_pressure_angle(blank, side, hand)):.2f} deg; meshing root ratio "
-            f"{margin:.3f} > {LIMIT_RATIO_MAX}): the gear flank's contact lines have their "
-            "envelope there and the conjugate pinion flank is not covered; expected a pressure "
-            "angle farther from the limit normal, or tooth_contact.pitch_apexes = 'crossing' "
-            f"(now {blank.pitch_apexes!r}), whose limit normal lies near the pitch plane")
+        raise _uncovered(blank, side, hand, f"its normal at the mean point is too close to the "
+                         f"limit normal (meshing root ratio {margin:.3f} > {LIMIT_RATIO_MAX})")
     cone = blank.pinion_cone()
     cd, ht = blank_targets(cone, blank.pinion_face_width, -GEAR_TIP_REACH * blank.gear_addendum,
                            blank.working_depth - blank.gear_addendum,
                            lambda x: blank.depth_scale(x, cone.mean_cone_distance), n_l, n_h)
-    params = solve_blank_points(gen.points, cone, cd, ht, *parameter_spans(blank))
+    try:
+        params = solve_blank_points(gen.points, cone, cd, ht, *parameter_spans(blank))
+    except (ValueError, RuntimeError) as err:
+        raise _uncovered(blank, side, hand, f"the envelope does not cover the active pinion "
+                         f"flank ({err})") from err
     pts, nrm = gen.surface(params)
     return FlankGrid(points=pts, normals=nrm, cone_distance=cd, height=ht, params=params,
                      member="pinion", side=side)
+
+
+def _uncovered(blank: HypoidBlank, side: str, hand: float, why: str) -> ValueError:
+    """The error of a pinion flank the conjugate envelope cannot give, naming the remedy."""
+    alpha = blank.pressure_angle_concave if side == "concave" else blank.pressure_angle_convex
+    return ValueError(
+        f"pressure angle of the pinion {side} flank = {np.degrees(alpha):.2f} deg, limit normal at "
+        f"{np.degrees(limit_pressure_angle(blank, side, hand)):.2f} deg: {why}; the conjugate "
+        "pinion has an edge of regression or leaves the flank uncovered. Expected a pressure "
+        "angle far from the limit normal, or tooth_contact.pitch_apexes = 'crossing' (now "
+        f"{blank.pitch_apexes!r}), whose limit normal lies near the pitch plane")
 
 
 def limit_pressure_angle(blank: HypoidBlank, side: str, hand: float = RIGHT_HAND) -> float:
@@ -217,7 +225,7 @@ def limit_pressure_angle(blank: HypoidBlank, side: str, hand: float = RIGHT_HAND
     with ``K = w1 x v2 - w2 x v1`` (per unit gear turn; w the angular velocities, v the
     velocities of R on each body), vanishes there: the two roots of the equation of meshing
     merge and the contact lines on the gear flank have their envelope (Litvin & Fuentes, Gear
-    Geometry and Applied Theory, 2nd ed., sect. 6.4). The flank normals at R are
+    Geometry and Applied Theory, 2nd ed., ch. 6). The flank normals at R are
     ``sigma cos(alpha) w - sin(alpha) c`` (``gear_flank.profile_direction``, sigma of the mating
     gear flank); ``n . K = 0`` gives ``tan(alpha) = sigma (K . w) / (K . c)``. Zero for a
     spiral-bevel pair (K along c); the flank is regular when its pressure angle is well away.

@@ -226,3 +226,21 @@ def test_gleason_mean_contact_at_the_pitch_point_with_the_coast_pressure_angle(g
         CFG["gear_sets"]["A"]["pressure_angle_convex_deg"], abs=1e-3)
     v = b.sliding_velocity(r.contact_point[i])
     assert abs(n @ v) / np.linalg.norm(v) < 1e-4       # the eased normal, a few um off R
+
+
+@pytest.mark.parametrize("side,direction", [("concave", "drive"), ("convex", "coast")])
+def test_spiral_bevel_mean_contact_is_the_closed_form_pitch_point_and_line_of_action(side,
+                                                                                    direction):
+    """Spiral-bevel limit (set B, E = 0), both flanks: the eased TCA's mean contact lies at the
+    closed-form pitch point (eq 2.2's E -> 0 limit, apexes at the crossing point) and its normal
+    along eq 2.4's line of action, to 0.05 mm and 0.05 deg: the envelope, generated
+    numerically, and the closed form agree."""
+    g = CFG["gear_sets"]["B"]
+    b = blank("B")
+    r = unloaded_tca(b, side, np.array([0.0]), EASE, pairs=(0,), n_l=11, n_h=7)
+    pc = pitch_cone_mesh(g["offset"], g["gear"]["pitch_radius"], g["pinion"]["pitch_angle"],
+                         g["gear"]["pitch_angle"], g["pinion"]["spiral_angle"],
+                         np.radians(g["pressure_angle_concave_deg"]),
+                         np.radians(g["pressure_angle_convex_deg"]), "left", direction)
+    assert np.linalg.norm(r.contact_point[0] - pc.point) < 5e-5
+    assert np.degrees(np.arccos(min(1.0, r.contact_normal[0] @ pc.line_of_action))) < 0.05

@@ -1,18 +1,26 @@
 """Benchmark of the housing stage: mesh + assembly + eigen-solution to the cut-off of the default
-housing, then the forced response at 100 frequencies (skin normal velocity on the BEM mesh and
-the pinion-nose accelerance). Writes benchmarks/results/bench_housing.json, PNG pictures of the
-mesh and two mode shapes, and a VTU of the first modes.
+housing, the response basis (modes to ``housing.response_cutoff_hz`` plus 24 residual shapes,
+once per housing), then the per-case forced response at 100 frequencies from the stored basis
+(``scripts/housing_response.py`` end to end in a fresh process, with its own peak memory, and the
+skin normal velocity of all 100 lines, as the BEM stage forms it). Writes
+benchmarks/results/bench_housing.json, PNG pictures of the mesh and two mode shapes, and a VTU of
+the first modes.
 
 Usage: .venv/bin/python benchmarks/bench_housing.py [mesh_size_m]
 (a mesh size given on the command line suffixes the output names with _h<size>)
+       .venv/bin/python benchmarks/bench_housing.py --response results/housing/<id>
+(the per-case response only, from a housing's skin_basis.npz and modal_inputs.npz; writes
+bench_housing_response.json)
 """
 
 from __future__ import annotations
 
 import json
 import logging
+import multiprocessing
 import resource
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -24,25 +32,22 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
-from axlewhine.fem.eigen import spd_solver  # noqa: E402
-from axlewhine.housing.forced_response import modal_response, modal_transfer  # noqa: E402
+from axlewhine import io  # noqa: E402
 from axlewhine.housing.geometry import geometry_from_config, mesh_housing  # noqa: E402
 from axlewhine.housing.modes import (  # noqa: E402
     housing_model,
     housing_modes,
-    skin_normal_operator,
+    modal_input_arrays,
+    response_basis,
+    skin_basis_arrays,
     write_vtu,
 )
-from axlewhine.housing.skin import (  # noqa: E402
-    SkinMesh,
-    boundary_triangles,
-    mesh_skin,
-    orient_outward,
-    skin_element_size,
-)
+from axlewhine.housing.skin import SkinMesh, boundary_triangles, orient_outward  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "results"
+sys.path.insert(0, str(ROOT / "scripts"))
+N_LINES = 100
 
 
 def peak_mb() -> float:
@@ -100,26 +105,18 @@ def main(mesh_size: float | None = None) -> dict:
     result["first_ten_hz"] = modes.frequencies_hz[:10].round(2).tolist()
     result["peak_memory_after_eigen_mb"] = peak_mb()
 
-    # forced response: unit loads at the 4 x 6 sleeve DOFs, 100 frequencies to the cut-off
+    # response basis, once per housing
     t0 = time.perf_counter()
-    freqs = np.linspace(20.0, h["cutoff_hz"], 100)
-    inputs = model.master_dofs.ravel()
-    transfer = modal_transfer(modes, inputs, h["modal_damping_ratio"], K=model.K,
-                              solve=spd_solver(model.K))
-    ac = config["acoustics"]
-    bem = mesh_skin(g, skin_element_size(h["cutoff_hz"], ac["sound_speed"],
-                                         ac["elements_per_wavelength"]))
-    N = skin_normal_operator(model, bem.points, bem.vertex_normals)
-    nose = model.point_operator(mesh.groups["pinion_nose"])
-    forces = np.tile(np.where(np.arange(inputs.size) % 6 < 3, 1000.0, 0.0), (freqs.size, 1))
-    vn = 2j * np.pi * freqs[:, None] * modal_response(transfer, freqs, forces, N @ modes.shapes,
-                                                      N @ transfer.residual)
-    acc = -(2 * np.pi * freqs[:, None]) ** 2 * modal_response(
-        transfer, freqs, forces, nose @ modes.shapes, nose @ transfer.residual)
-    result["forced_response_100_s"] = time.perf_counter() - t0
-    result["n_bem_vertices"] = int(len(bem.points))
-    result["max_normal_velocity_m_s"] = float(np.abs(vn).max())
-    result["max_nose_acceleration_m_s2"] = float(np.abs(acc).max())
+    basis = response_basis(model, h["response_cutoff_hz"], h["modal_damping_ratio"])
+    result["response_basis_s"] = time.perf_counter() - t0
+    result["response_cutoff_hz"] = h["response_cutoff_hz"]
+    result["response_modes"] = basis.n_modes
+    result["peak_memory_after_basis_mb"] = peak_mb()
+    with tempfile.TemporaryDirectory() as tmp:
+        paths = (Path(tmp) / "skin_basis.npz", Path(tmp) / "modal_inputs.npz")
+        io.write_npz(paths[0], **skin_basis_arrays(model, basis))
+        io.write_npz(paths[1], **modal_input_arrays(model, basis))
+        result.update(bench_response(*paths))
     result["peak_memory_mb"] = peak_mb()
 
     # pictures and VTU
@@ -147,5 +144,67 @@ def main(mesh_size: float | None = None) -> dict:
     return result
 
 
+def _response_job(basis_path: str, inputs_path: str, workdir: str, queue) -> None:
+    """The per-case job on N_LINES synthetic lines, in a fresh process: its timings."""
+    import housing_response
+
+    rng = np.random.default_rng(0)
+    top = 4000.0
+    mesh_hz = np.linspace(top / N_LINES, top, N_LINES)
+    forces = 1e3 * (rng.standard_normal((1, N_LINES, 4, 6)) + 1j * rng.standard_normal(
+        (1, N_LINES, 4, 6)))
+    forces[..., 3:] *= 0.05          # moments [N m]
+    work = Path(workdir)
+    io.write_npz(work / "forces.npz", mesh_frequency_hz=mesh_hz, orders=np.array([1]),
+                 bearing_forces=forces)
+    params = {"acoustics": {"spectrum": {"orders": [1], "band_hz": [mesh_hz[0], top],
+                                         "step_hz": top / N_LINES, "at_operating_speed": False}},
+              "dynamics": {"frequency_max_hz": top, "n_frequencies": N_LINES},
+              "operating": {"speed_rpm": 3000.0}, "gear_set": "A",
+              "gear_sets": {"A": {"pinion": {"teeth": 10}}}}
+    t0 = time.perf_counter()
+    housing_response.main(params, str(work / "forces.npz"), basis_path, inputs_path,
+                          str(work / "response.npz"), str(work / "response.json"),
+                          str(work / "ods.vtu"))
+    t_case = time.perf_counter() - t0
+    # what the BEM stage forms from it: outward normal velocity at the skin vertices, all lines
+    t0 = time.perf_counter()
+    basis, response = io.read_npz(basis_path), io.read_npz(str(work / "response.npz"))
+    skin = SkinMesh(basis["points"], basis["triangles"])
+    normal_shapes = np.einsum("bsc,sc->bs", basis["shapes"], skin.vertex_normals)
+    v_n = 2j * np.pi * response["frequencies_hz"][:, None] * (response["coordinates"]
+                                                              @ normal_shapes)
+    queue.put({"forced_response_100_s": t_case, "skin_velocity_100_s": time.perf_counter() - t0,
+               "n_lines": int(response["frequencies_hz"].size),
+               "n_skin_vertices": int(len(basis["points"])),
+               "n_basis_vectors": int(basis["shapes"].shape[0]),
+               "max_normal_velocity_m_s": float(np.abs(v_n).max()),
+               "max_nose_acceleration_m_s2": float(np.abs(response["nose_acceleration"]).max())})
+
+
+def bench_response(basis_path: str | Path, inputs_path: str | Path) -> dict:
+    """Time the per-case forced response of N_LINES lines in a child process (its peak memory is
+    the job's, not this benchmark's FE model)."""
+    ctx = multiprocessing.get_context("spawn")
+    queue = ctx.Queue()
+    with tempfile.TemporaryDirectory() as work:
+        job = ctx.Process(target=_response_job, args=(str(basis_path), str(inputs_path), work,
+                                                      queue))
+        job.start()
+        out = queue.get()
+        job.join()
+    out["forced_response_peak_memory_mb"] = (resource.getrusage(resource.RUSAGE_CHILDREN)
+                                             .ru_maxrss / 1024.0)
+    return out
+
+
 if __name__ == "__main__":
-    main(float(sys.argv[1]) if len(sys.argv) > 1 else None)
+    if len(sys.argv) > 2 and sys.argv[1] == "--response":
+        stem = Path(sys.argv[2])
+        res = {"housing": stem.name, **bench_response(stem / "skin_basis.npz",
+                                                      stem / "modal_inputs.npz")}
+        OUT.mkdir(parents=True, exist_ok=True)
+        (OUT / "bench_housing_response.json").write_text(json.dumps(res, indent=2))
+        print(json.dumps(res, indent=2))
+    else:
+        main(float(sys.argv[1]) if len(sys.argv) > 1 else None)

@@ -57,7 +57,10 @@ def test_spur_stiffness_in_iso_range_with_contact_steps(cycle):
     assert 12.0 <= single.mean() <= 22.0
     c_th = iso_single_stiffness(20, 40)
     assert single.mean() == pytest.approx(c_th, rel=0.15)
-    # Mean mesh stiffness against c_gamma_alpha,th = c'_th (0.75 eps + 0.25).
+    # Mean mesh stiffness against c_gamma_alpha,th = c'_th (0.75 eps + 0.25): 24.0 N/(mm um)
+    # here, above ISO's 12-22 for real gears, which carry C_M = 0.8 and C_B = 0.975 (-> 18.7).
+    # The FE rim segment is clamped on its radial cuts (rigid neighbours, no foundation
+    # compliance), the theoretical model's assumption; with free cuts it drops to about 8.
     c_gamma = c_th * (0.75 * PAIR.contact_ratio + 0.25)
     assert k.mean() == pytest.approx(c_gamma, rel=0.15)
     # Steps: double contact far stiffer than single contact.

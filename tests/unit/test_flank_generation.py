@@ -222,7 +222,8 @@ def test_gleason_layout_pinion_flanks_are_regular(method, side):
     assert np.abs(meshing_residual(b, grid.points, grid.normals, phi2 / b.ratio)).max() < 1e-15
     assert gen.limit_ratio(grid.params).max() < 0.7
     steps = (np.array([1e-6, 0.0]), np.array([0.0, 1e-7]))
-    dp = [(gen.points(grid.params + h) - gen.points(grid.params - h)) / (2 * h.sum()) for h in steps]
+    dp = [(gen.points(grid.params + h) - gen.points(grid.params - h)) / (2 * h.sum())
+          for h in steps]
     dg = [(gen.gear.points(grid.params + h) - gen.gear.points(grid.params - h)) / (2 * h.sum())
           for h in steps]
     _, n_g = gen.gear.surface(grid.params)

@@ -15,7 +15,7 @@ face-hobbed teeth uniform depth.
 
 Pitch cones of an offset pair (``pitch_apexes``): the mean point R is where both pitch cones touch
 the plane of the two bodies' velocities, and with the table's radii there are two such points,
-about 3 deg either side of the plane of the pinion axis and the common perpendicular. Eq 2.2
+about 3 deg either side of the plane through the pinion axis parallel to the gear axis. Eq 2.2
 gives the one whose apexes lie beyond R (``"beyond"``: set A's pinion apex at y = 0.324 m, gear
 apex at x = 0.101 m, the gear cone of internal type); Gleason's axle layout has both apexes near
 the crossing point (``"crossing"``: y = 0.0075 m and x = -0.004 m). The same relative motion, but a
@@ -24,7 +24,8 @@ different contact geometry: at R the limit normal of the relative motion (``n . 
 the pitch plane on the beyond branch, within 2 deg of a 23 deg coast flank, and 1.2 deg on the
 crossing branch, where both flanks of 20-23 deg are regular. Closed form (from the cone data)::
 
-    tan(alpha_lim) = -tan(d1) tan(d2) (A1 sin(b1) - s A2 sin(b2)) / (cos(zeta) (A2 tan(d2) + s A1 tan(d1)))
+    tan(alpha_lim) = -tan(d1) tan(d2) (A1 sin(b1) - s A2 sin(b2))
+                     / (cos(zeta) (A2 tan(d2) + s A1 tan(d1)))
 
 (s = +1 crossing, -1 beyond; d pitch angles, A mean cone distances, b spiral angles, zeta the
 angle between the generators; Litvin & Fuentes' envelope of contact lines on the generating
@@ -137,7 +138,8 @@ class HypoidBlank:
                              f"rad with zero offset: expected their sum = shaft angle "
                              f"{self.shaft_angle} rad (within 1e-5)")
         if self.pitch_apexes not in PITCH_APEXES:
-            raise ValueError(f"pitch_apexes = {self.pitch_apexes!r}: expected one of {PITCH_APEXES}")
+            raise ValueError(f"pitch_apexes = {self.pitch_apexes!r}: expected one of "
+                             f"{PITCH_APEXES}")
         if (self.offset > 0.0 and self.pitch_apexes == "crossing"
                 and not (self.pinion_pitch_radius or 0.0) > 0.0):
             raise ValueError(f"pinion_pitch_radius = {self.pinion_pitch_radius}: expected > 0 m "
@@ -307,9 +309,10 @@ def crossing_mean_point(offset: float, gear_radius: float, pinion_radius: float,
     def point(psi):
         z = pinion_radius * np.sin(psi)
         if gear_radius ** 2 <= (z - offset) ** 2:
-            raise ValueError(f"pinion radius {pinion_radius} m, gear radius {gear_radius} m, offset "
-                             f"{offset} m: expected the gear radius to exceed |z - E| at R")
-        r = np.array([pinion_radius * np.cos(psi), np.sqrt(gear_radius ** 2 - (z - offset) ** 2), z])
+            raise ValueError(f"pinion radius {pinion_radius} m, gear radius {gear_radius} m, "
+                             f"offset {offset} m: expected the gear radius to exceed |z - E| at R")
+        y = np.sqrt(gear_radius ** 2 - (z - offset) ** 2)
+        r = np.array([pinion_radius * np.cos(psi), y, z])
         c = np.cross(np.cross(e_y, r), np.cross(e_x, r - g0))
         return r, c / np.linalg.norm(c)
 

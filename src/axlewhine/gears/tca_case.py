@@ -58,7 +58,8 @@ def tca_case(params: dict, method: str | None = None) -> TcaCase:
     blank = HypoidBlank.from_gear_set(
         gear_set, method=method, cutter_radius=tc["cutter_radius"][method],
         blade_groups=tc["blade_groups"], working_depth_factor=tc["working_depth_factor"],
-        gear_addendum_fraction=tc["gear_addendum_fraction"], pitch_apexes=tc["pitch_apexes"])
+        gear_addendum_fraction=tc["gear_addendum_fraction"],
+        pitch_apexes=tc["pitch_apexes"])
     return TcaCase(blank=blank, side="concave" if direction == "drive" else "convex",
                    ease_off=EaseOff(**tc["ease_off"]), misalignment=Misalignment(**tc["misalignment"]),
                    n_l=tc["grid"]["lengthwise"], n_h=tc["grid"]["profile"],

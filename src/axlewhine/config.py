@@ -168,6 +168,10 @@ def case_params(config: dict, study: Study, case: str, schema: dict) -> dict:
     where = f"study '{study.name}', case '{case}'"
     params = merge(config, study.cases[case], where)
     validate(params, schema, where)
+    if params["dynamics"]["nonlinear"]["mesh_points"] == "multi" and params["mesh"]["model"] != "ltca":
+        raise ConfigError(f"{where}: dynamics.nonlinear.mesh_points = 'multi' with mesh.model = "
+                          f"{params['mesh']['model']!r}: expected mesh.model 'ltca' (only the "
+                          "loaded TCA condenses per tooth pair)")
     params.pop("run")
     return params
 

@@ -117,3 +117,12 @@ def test_schema_uses_only_known_keywords():
             for value in node:
                 walk(value, False)
     walk(SCHEMA, False)
+
+
+def test_multi_point_mesh_without_ltca_is_named():
+    study = Study("s", "", {"c": {"dynamics": {"nonlinear": {"mesh_points": "multi"}}}})
+    with pytest.raises(ConfigError, match=r"mesh_points = 'multi' with mesh.model = 'pitch_cone'"):
+        case_params(BASE, study, "c", SCHEMA)
+    ok = Study("s", "", {"c": {"dynamics": {"nonlinear": {"mesh_points": "multi"}},
+                               "mesh": {"model": "ltca"}}})
+    assert case_params(BASE, ok, "c", SCHEMA)["dynamics"]["nonlinear"]["mesh_points"] == "multi"

@@ -244,3 +244,18 @@ def test_spiral_bevel_mean_contact_is_the_closed_form_pitch_point_and_line_of_ac
                          np.radians(g["pressure_angle_convex_deg"]), "left", direction)
     assert np.linalg.norm(r.contact_point[0] - pc.point) < 5e-5
     assert np.degrees(np.arccos(min(1.0, r.contact_normal[0] @ pc.line_of_action))) < 0.05
+
+
+def test_gleason_layout_v_and_h_checks_of_the_hypoid():
+    """Gleason's V and H checks on the hypoid set A (crossing branch, both flanks): +0.1 mm of
+    offset moves the drive pattern toward the toe and the coast pattern toward the heel (2.3 mm
+    each); withdrawing the pinion 0.1 mm moves both patterns toward the pinion root (1.0 mm)."""
+    b = HypoidBlank.from_gear_set(CFG["gear_sets"]["A"], pitch_apexes="crossing")
+    out = Misalignment(pinion_axial=-1e-4 * np.sign(b.pitch_plane_normal[1]))
+    move = {}
+    for side in ("concave", "convex"):
+        run = [unloaded_tca(b, side, np.array([0.0]), EASE, m, pairs=(0,), n_l=11, n_h=7)
+               .contact_blank[0] for m in (Misalignment(), Misalignment(offset=1e-4), out)]
+        move[side] = (run[1] - run[0], run[2] - run[0])
+    assert move["concave"][0][0] < -1.5e-3 and move["convex"][0][0] > 1.5e-3
+    assert move["concave"][1][1] < -5e-4 and move["convex"][1][1] < -5e-4

@@ -75,7 +75,8 @@ class Misalignment:
         Delta E, gear axis moved along +Z_f (offset increase) [m].
     pinion_axial : float
         Delta H, pinion moved along +Y_f [m]. With the eq 2.2 mean point the pinion apex lies
-        beyond R at +y, so +Y_f moves the pinion into mesh (mounting distance decrease).
+        beyond R at +y, so +Y_f moves the pinion into mesh (mounting distance decrease); on the
+        crossing branch (``HypoidBlank.pitch_apexes``) the apex lies below R and +Y_f moves it out.
     gear_axial : float
         Delta Q (Gleason G), gear moved along +a_g [m].
     shaft_angle : float

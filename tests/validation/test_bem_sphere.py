@@ -81,16 +81,11 @@ def test_no_spike_at_first_interior_resonance():
 
 @pytest.fixture(scope="module")
 def oscillating():
-    """Rigid sphere oscillating along z at ka = 1, normal velocity per element (DP0).
-
-    The faceted sphere moves rigidly, so the velocity of each flat element is n_e . e_z.
-    """
+    """Rigid sphere oscillating along z at ka = 1, P1 normal velocity n . e_z = z / a at the vertices."""
     vertices, triangles = sphere_mesh(A, MAX_SIZE)
-    a, b, c = (vertices[triangles[:, i]] for i in range(3))
-    normals = np.cross(b - a, c - a)
-    v_n = (normals[:, 2] / np.linalg.norm(normals, axis=1)).astype(complex)
+    v_n = (vertices[:, 2] / A).astype(complex)
     f = frequency_of(1.0)
-    problem = assemble_exterior_problem(vertices, triangles, f, RHO, C, velocity_on="elements")
+    problem = assemble_exterior_problem(vertices, triangles, f, RHO, C)
     mics = microphone_positions(1.0)
     return problem, v_n, mics, solve_radiation(problem, v_n, np.vstack([POINTS, mics]))
 

@@ -1,4 +1,4 @@
-"""Exterior Neumann Helmholtz problem by a Burton-Miller boundary element method (bempp-cl).
+"""Exterior Neumann Helmholtz problem by a Burton-Miller boundary element method.
 
 Formulation (bempp-cl operator definitions, normal n out of the body into the air): the
 exterior Calderon identities for a radiating field p with Neumann data g = dp/dn give
@@ -10,14 +10,17 @@ and their Burton-Miller combination with coupling eta = i/k,
 
     (1/2 I - K + eta W) p = -(V + eta (1/2 I + K')) g,
 
-which is uniquely solvable at every frequency (no irregular frequencies). Pressure and data are
-continuous piecewise-linear (P1) on the skin; the normal velocity may be P1 (per vertex) or
-piecewise constant (DP0, per element). The field at exterior points is p(x) = (D p)(x) - (S g)(x).
+which is uniquely solvable at every frequency (no irregular frequencies). Pressure and normal
+velocity are continuous piecewise-linear (P1, one value per skin vertex), so K' = K^T. The
+Galerkin matrices come from `assembly` (bempp-cl's operator definitions and quadrature rules,
+assembled in one cached pass). The system is solved by one LU factorisation per frequency,
+which then serves any number of right-hand sides (modes, cases) without iterations. The field
+at exterior points is p(x) = (D p)(x) - (S g)(x).
 
-Time convention: the project writes u(t) = Re(U e^{+i w t}); bempp-cl's kernel e^{ikr}/(4 pi r)
-belongs to e^{-i w t}. A physical field has amplitude conj(U) in the bempp convention, so the
-module conjugates the velocity on the way in and the pressure on the way out. With e^{-i w t},
-the momentum equation gives dp/dn = i w rho v_n.
+Time convention: the project writes u(t) = Re(U e^{+i w t}); the kernel e^{ikr}/(4 pi r)
+belongs to e^{-i w t}. A physical field has amplitude conj(U) in that convention, so the module
+conjugates the velocity on the way in and the pressure on the way out. With e^{-i w t}, the
+momentum equation gives dp/dn = i w rho v_n.
 """
 
 from __future__ import annotations
@@ -25,15 +28,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
+import scipy.sparse
 
+from axlewhine.acoustics.assembly import helmholtz_matrices, p1_geometry
 from axlewhine.acoustics.meshes import check_closed_surface
 
-VELOCITY_LOCATIONS = {"vertices": ("P", 1), "elements": ("DP", 0)}
 
-
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class ExteriorProblem:
-    """Burton-Miller operators of one closed skin at one frequency (bempp-cl objects inside).
+    """Burton-Miller system of one closed skin at one frequency, LU-factorised.
 
     Attributes
     ----------
@@ -47,12 +51,12 @@ class ExteriorProblem:
         Speed of sound in m/s.
     vertices, triangles : numpy.ndarray
         The skin mesh, (n, 3) in m and (m, 3).
-    velocity_on : str
-        "vertices" (P1 velocity) or "elements" (DP0 velocity).
-    pressure_space, velocity_space : bempp_cl.api.space.Space
-        P1 space of the surface pressure and space of the normal velocity.
-    lhs, rhs : bempp_cl.api.assembly.BoundaryOperator
-        Burton-Miller operator acting on p, and the operator acting on g on the right-hand side.
+    lu : tuple
+        scipy LU factors of the Burton-Miller matrix A (acting on the P1 surface pressure).
+    rhs : numpy.ndarray
+        B, shape (n, n): A p = B g (bempp-cl convention, g = dp/dn at the vertices).
+    mass : scipy.sparse.csr_matrix
+        P1 mass matrix in m^2.
     """
 
     frequency: float
@@ -61,16 +65,14 @@ class ExteriorProblem:
     sound_speed: float
     vertices: np.ndarray
     triangles: np.ndarray
-    velocity_on: str
-    pressure_space: object
-    velocity_space: object
-    lhs: object
-    rhs: object
+    lu: tuple
+    rhs: np.ndarray
+    mass: scipy.sparse.csr_matrix
 
     @property
-    def n_velocity(self) -> int:
-        """Number of normal-velocity values (vertices or elements)."""
-        return int(self.velocity_space.global_dof_count)
+    def n_vertices(self) -> int:
+        """Number of skin vertices (P1 DOFs)."""
+        return int(len(self.vertices))
 
 
 @dataclass(frozen=True)
@@ -87,26 +89,18 @@ class RadiationSolution:
         Complex pressure amplitude at the field points in Pa, shape (n_points,).
     power : float
         Radiated sound power by the surface intensity, 1/2 Re int p v_n^* dS, in W.
-    iterations : int
-        GMRES iterations used.
     """
 
     frequency: float
     surface_pressure: np.ndarray
     field_pressure: np.ndarray
     power: float
-    iterations: int
 
 
 def assemble_exterior_problem(
-    vertices: np.ndarray,
-    triangles: np.ndarray,
-    frequency: float,
-    density: float,
-    sound_speed: float,
-    velocity_on: str = "vertices",
+    vertices: np.ndarray, triangles: np.ndarray, frequency: float, density: float, sound_speed: float
 ) -> ExteriorProblem:
-    """Build the Burton-Miller operators of a closed skin at one frequency.
+    """Assemble and LU-factorise the Burton-Miller system of a closed skin at one frequency.
 
     Parameters
     ----------
@@ -120,48 +114,31 @@ def assemble_exterior_problem(
         Air density in kg/m^3 (> 0).
     sound_speed : float
         Speed of sound in m/s (> 0).
-    velocity_on : str
-        "vertices" for a P1 normal velocity, "elements" for one value per triangle.
 
     Returns
     -------
     ExteriorProblem
-        Operators ready for `solve_radiation` and `atv.transfer_matrix` (assembled lazily by
-        bempp-cl on first use, then kept).
+        The factorised system.
     """
-    import bempp_cl.api as bempp
-    from bempp_cl.api.operators.boundary import helmholtz, sparse
-
     for name, value in (("frequency", frequency), ("density", density), ("sound_speed", sound_speed)):
         if not value > 0.0:
             raise ValueError(f"{name}: expected > 0, got {value}")
-    if velocity_on not in VELOCITY_LOCATIONS:
-        raise ValueError(f"velocity_on: expected one of {sorted(VELOCITY_LOCATIONS)}, got {velocity_on!r}")
     vertices = np.ascontiguousarray(vertices, dtype=float)
-    triangles = np.ascontiguousarray(triangles, dtype=np.uint32)
-    check_closed_surface(vertices, triangles.astype(np.int64))
+    triangles = np.ascontiguousarray(triangles, dtype=np.int64)
+    check_closed_surface(vertices, triangles)
     k = 2.0 * np.pi * frequency / sound_speed
-    grid = bempp.Grid(vertices.T.copy(), triangles.T.copy())
-    p1 = bempp.function_space(grid, "P", 1)
-    vel = bempp.function_space(grid, *VELOCITY_LOCATIONS[velocity_on])
+    ops = helmholtz_matrices(vertices, triangles, k)
     eta = 1j / k
-    lhs = 0.5 * sparse.identity(p1, p1, p1) - helmholtz.double_layer(p1, p1, p1, k) + eta * helmholtz.hypersingular(p1, p1, p1, k)
-    rhs = -helmholtz.single_layer(vel, p1, p1, k) - eta * (
-        0.5 * sparse.identity(vel, p1, p1) + helmholtz.adjoint_double_layer(vel, p1, p1, k)
-    )
-    return ExteriorProblem(
-        frequency=float(frequency),
-        wavenumber=float(k),
-        density=float(density),
-        sound_speed=float(sound_speed),
-        vertices=vertices,
-        triangles=triangles.astype(np.int64),
-        velocity_on=velocity_on,
-        pressure_space=p1,
-        velocity_space=vel,
-        lhs=lhs,
-        rhs=rhs,
-    )
+    half_mass = 0.5 * ops.mass.toarray()
+    lhs = ops.hypersingular
+    lhs *= eta
+    lhs -= ops.double
+    lhs += half_mass
+    rhs = ops.single
+    rhs *= -1.0
+    rhs -= eta * (half_mass + ops.double.T)
+    lu = scipy.linalg.lu_factor(lhs, overwrite_a=True, check_finite=False)
+    return ExteriorProblem(float(frequency), float(k), float(density), float(sound_speed), vertices, triangles, lu, rhs, ops.mass)
 
 
 def neumann_data(problem: ExteriorProblem, normal_velocity: np.ndarray) -> np.ndarray:
@@ -172,69 +149,68 @@ def neumann_data(problem: ExteriorProblem, normal_velocity: np.ndarray) -> np.nd
     problem : ExteriorProblem
         The assembled problem.
     normal_velocity : numpy.ndarray
-        Complex outward normal velocity amplitude (e^{+i w t}) in m/s, per vertex or element.
+        Complex outward normal velocity amplitude (e^{+i w t}) in m/s at the vertices, shape
+        (n_vertices,) or (n_vertices, n_rhs).
 
     Returns
     -------
     numpy.ndarray
-        g = i w rho conj(v_n) in Pa/m.
+        g = i w rho conj(v_n) in Pa/m, same shape.
     """
     v = np.asarray(normal_velocity)
-    if v.shape != (problem.n_velocity,):
-        raise ValueError(f"normal_velocity: expected shape ({problem.n_velocity},) on the {problem.velocity_on}, got {v.shape}")
+    if v.shape[0] != problem.n_vertices or v.ndim > 2:
+        raise ValueError(f"normal_velocity: expected shape ({problem.n_vertices},) or ({problem.n_vertices}, n) at the vertices, got {v.shape}")
     omega = 2.0 * np.pi * problem.frequency
     return 1j * omega * problem.density * np.conj(v)
 
 
-def solve_radiation(
-    problem: ExteriorProblem, normal_velocity: np.ndarray, points: np.ndarray, tol: float = 1e-8, maxiter: int = 500
-) -> RadiationSolution:
-    """Solve the exterior problem for one normal velocity (GMRES) and evaluate the field.
+def surface_pressure_bempp(problem: ExteriorProblem, g: np.ndarray) -> np.ndarray:
+    """Surface pressure in the bempp convention for Neumann data g (one LU back-substitution).
 
     Parameters
     ----------
     problem : ExteriorProblem
-        The assembled problem.
+        The factorised problem.
+    g : numpy.ndarray
+        Neumann data in Pa/m, shape (n_vertices,) or (n_vertices, n_rhs).
+
+    Returns
+    -------
+    numpy.ndarray
+        P1 surface pressure coefficients in Pa, same shape.
+    """
+    return scipy.linalg.lu_solve(problem.lu, problem.rhs @ g, check_finite=False)
+
+
+def solve_radiation(problem: ExteriorProblem, normal_velocity: np.ndarray, points: np.ndarray) -> RadiationSolution:
+    """Solve the exterior problem for one normal velocity and evaluate the field.
+
+    Parameters
+    ----------
+    problem : ExteriorProblem
+        The factorised problem.
     normal_velocity : numpy.ndarray
-        Complex outward normal velocity amplitude (e^{+i w t}) in m/s, per vertex or element.
+        Complex outward normal velocity amplitude (e^{+i w t}) in m/s at the vertices.
     points : numpy.ndarray
         Exterior field points, shape (n_points, 3), in m.
-    tol : float
-        Relative residual of GMRES (mass-matrix preconditioned strong form).
-    maxiter : int
-        Largest number of GMRES iterations.
 
     Returns
     -------
     RadiationSolution
         Surface pressure, field pressure (e^{+i w t} amplitudes) and intensity power.
-
-    Raises
-    ------
-    RuntimeError
-        If GMRES does not reach `tol` within `maxiter` iterations.
     """
-    import bempp_cl.api as bempp
-    from bempp_cl.api.operators.potential import helmholtz as potential
-
-    g = bempp.GridFunction(problem.velocity_space, coefficients=neumann_data(problem, normal_velocity))
-    p_fun, info, iterations = bempp.gmres(
-        problem.lhs, problem.rhs * g, tol=tol, maxiter=maxiter, restart=maxiter, use_strong_form=True, return_iteration_count=True
-    )
-    if info != 0:
-        raise RuntimeError(f"GMRES: no convergence to tol={tol} in maxiter={maxiter} iterations at {problem.frequency} Hz (info {info})")
-    pts = check_field_points(points)
-    k = problem.wavenumber
-    field = potential.double_layer(problem.pressure_space, pts.T, k).evaluate(p_fun) - potential.single_layer(
-        problem.velocity_space, pts.T, k
-    ).evaluate(g)
-    surface = np.conj(p_fun.coefficients)
+    v = np.asarray(normal_velocity)
+    if v.shape != (problem.n_vertices,):
+        raise ValueError(f"normal_velocity: expected shape ({problem.n_vertices},) at the vertices, got {v.shape}")
+    g = neumann_data(problem, v)
+    p_s = surface_pressure_bempp(problem, g)
+    double, single = potential_matrices(problem, points)
+    surface = np.conj(p_s)
     return RadiationSolution(
         frequency=problem.frequency,
         surface_pressure=surface,
-        field_pressure=np.conj(field.ravel()),
-        power=intensity_power(problem, surface, normal_velocity),
-        iterations=int(iterations),
+        field_pressure=np.conj(double @ p_s - single @ g),
+        power=intensity_power(problem, surface, v),
     )
 
 
@@ -244,21 +220,66 @@ def intensity_power(problem: ExteriorProblem, surface_pressure: np.ndarray, norm
     Parameters
     ----------
     problem : ExteriorProblem
-        The problem giving the mesh and spaces.
+        The problem giving the mesh (mass matrix).
     surface_pressure : numpy.ndarray
         Complex P1 pressure amplitude at the vertices in Pa.
     normal_velocity : numpy.ndarray
-        Complex outward normal velocity amplitude in m/s, per vertex or element.
+        Complex outward normal velocity amplitude at the vertices in m/s.
 
     Returns
     -------
     float
         Power in W.
     """
-    from bempp_cl.api.operators.boundary import sparse
+    return 0.5 * float(np.real(np.conj(np.asarray(normal_velocity)) @ (problem.mass @ np.asarray(surface_pressure))))
 
-    mass = sparse.identity(problem.pressure_space, problem.velocity_space, problem.velocity_space).weak_form()
-    return 0.5 * float(np.real(np.conj(np.asarray(normal_velocity)) @ (mass @ np.asarray(surface_pressure))))
+
+def potential_matrices(problem: ExteriorProblem, points: np.ndarray, chunk: int = 64) -> tuple[np.ndarray, np.ndarray]:
+    """Double- and single-layer potential matrices of the P1 basis at exterior points.
+
+    Integrated with bempp-cl's regular Gauss rule (order 4), as its potential operators are.
+
+    Parameters
+    ----------
+    problem : ExteriorProblem
+        The problem (mesh, wavenumber).
+    points : numpy.ndarray
+        Exterior points, shape (n_p, 3), in m, away from the skin (smooth integrands).
+    chunk : int
+        Points handled per vectorised block.
+
+    Returns
+    -------
+    double : numpy.ndarray
+        D[j, i] = int dG(x_j, y)/dn_y phi_i(y) dS, shape (n_p, n_vertices), bempp convention.
+    single : numpy.ndarray
+        S[j, i] = int G(x_j, y) phi_i(y) dS, shape (n_p, n_vertices).
+    """
+    from bempp_cl.api.integration import triangle_gauss
+
+    pts = check_field_points(points)
+    (s, t), weights = triangle_gauss.rule(4)
+    geo = p1_geometry(problem.vertices, problem.triangles)
+    basis = np.stack([1.0 - s - t, s, t], axis=1)  # (nq, 3)
+    y = np.einsum("qa,mac->mqc", basis, geo["corners"]).reshape(-1, 3)
+    w = (2.0 * geo["areas"][:, None] * weights[None, :]).ravel()
+    n_y = np.repeat(geo["normals"], len(weights), axis=0)
+    n_q, n_v = len(weights), problem.n_vertices
+    rows = np.repeat(np.arange(len(y)), 3)
+    cols = np.repeat(geo["elements"], n_q, axis=0).ravel()
+    to_dofs = scipy.sparse.csr_matrix((np.tile(basis, (len(geo["elements"]), 1)).ravel(), (rows, cols)), shape=(len(y), n_v))
+    k = problem.wavenumber
+    double = np.empty((len(pts), n_v), dtype=complex)
+    single = np.empty((len(pts), n_v), dtype=complex)
+    for start in range(0, len(pts), chunk):
+        x = pts[start : start + chunk]
+        diff = y[None, :, :] - x[:, None, :]
+        r = np.linalg.norm(diff, axis=2)
+        green = np.exp(1j * k * r) / (4.0 * np.pi * r) * w
+        dgreen = green * (1j * k - 1.0 / r) * np.einsum("pqi,qi->pq", diff, n_y) / r
+        double[start : start + chunk] = (to_dofs.T @ dgreen.T).T
+        single[start : start + chunk] = (to_dofs.T @ green.T).T
+    return double, single
 
 
 def check_field_points(points: np.ndarray) -> np.ndarray:

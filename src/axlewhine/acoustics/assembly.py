@@ -1,0 +1,413 @@
+"""Dense Galerkin matrices of the Helmholtz boundary operators on P1, in one fused, cached pass.
+
+Why: bempp-cl's numba assembler evaluates the single-layer (V), double-layer (K), adjoint
+double-layer (K') and hypersingular (W) operators in four separate passes over all element
+pairs, and its kernels take bempp's jitclass grid data, which numba cannot cache on disk, so
+every process pays ~80-120 s of JIT compilation. This module computes the *regular* part (pairs
+of elements sharing no vertex) of V, K and W in one pass, sharing r and e^{ikr} between them:
+
+    V_ij = int int G phi_i phi_j,   K_ij = int int dG/dn_y phi_i phi_j,
+    W_ij = int int G [curl phi_i . curl phi_j - k^2 (n_x . n_y) phi_i phi_j],
+
+with G = e^{ikr} / (4 pi r) (bempp-cl's operator definitions, e^{-i w t}). With identical P1
+trial and test spaces the adjoint double layer is K' = K^T (swap x and y), so it is not
+assembled. For P1 the surface curls are constant per element, so W costs one extra product per
+element pair. The singular part (pairs sharing a vertex: coincident, edge and vertex adjacent)
+uses bempp-cl's Duffy quadrature rules with the kernels evaluated here. All kernels are plain-array
+numba functions with ``cache=True``: compiled once per machine (NUMBA_CACHE_DIR), then loaded.
+
+Quadrature: bempp-cl's Gauss rule of order ``near_order`` (its default, 4: six points) for pairs
+whose centroids are closer than ``near_factor`` element diameters, and of order ``far_order``
+for the rest, where the integrand is smooth on the scale of one element. With
+``far_order = near_order`` the result equals bempp-cl's to rounding (tested).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+import scipy.sparse
+
+#: Gauss rule orders (bempp-cl's triangle rules) for near and far element pairs, and the
+#: centroid distance, in element diameters, below which a pair counts as near.
+NEAR_ORDER = 4
+FAR_ORDER = 2
+NEAR_FACTOR = 3.0
+
+
+@dataclass(frozen=True)
+class HelmholtzMatrices:
+    """Galerkin matrices of the Helmholtz operators on one P1 space (bempp-cl conventions).
+
+    Attributes
+    ----------
+    single : numpy.ndarray
+        V, shape (n, n), complex, in m (per unit density; bempp-cl units).
+    double : numpy.ndarray
+        K, shape (n, n), complex, dimensionless.
+    hypersingular : numpy.ndarray
+        W, shape (n, n), complex, in 1/m.
+    mass : scipy.sparse.csr_matrix
+        P1 mass matrix M, shape (n, n), in m^2.
+    """
+
+    single: np.ndarray
+    double: np.ndarray
+    hypersingular: np.ndarray
+    mass: scipy.sparse.csr_matrix
+
+
+def p1_geometry(vertices: np.ndarray, triangles: np.ndarray) -> dict:
+    """Element corners, normals, areas and surface curls of a P1 space on a triangle mesh.
+
+    The P1 DOFs are the vertices (global DOF i = vertex i), as in bempp-cl's P1 space.
+
+    Parameters
+    ----------
+    vertices : numpy.ndarray
+        Shape (n, 3), in m.
+    triangles : numpy.ndarray
+        Shape (m, 3), vertex indices, normals (b - a) x (c - a) outward.
+
+    Returns
+    -------
+    dict
+        ``corners`` (m, 3, 3) in m, ``normals`` (m, 3), ``areas`` (m,) in m^2, ``curls`` (m, 3, 3)
+        (curl of local basis a at row a) in 1/m, ``elements`` (m, 3), ``diameters`` (m,) in m.
+    """
+    elements = np.ascontiguousarray(triangles, dtype=np.int64)
+    corners = np.ascontiguousarray(np.asarray(vertices, dtype=float)[elements])
+    e1, e2 = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]
+    cross = np.cross(e1, e2)
+    two_area = np.linalg.norm(cross, axis=1)
+    normals = cross / two_area[:, None]
+    # gradients of the barycentric basis: grad phi_a = n x (opposite edge) / (2 A), curl = n x grad
+    opposite = np.stack([corners[:, 2] - corners[:, 1], corners[:, 0] - corners[:, 2], corners[:, 1] - corners[:, 0]], axis=1)
+    grads = np.cross(normals[:, None, :], opposite) / two_area[:, None, None]
+    curls = np.cross(normals[:, None, :], grads)
+    return {
+        "corners": corners,
+        "normals": normals,
+        "areas": 0.5 * two_area,
+        "curls": np.ascontiguousarray(curls),
+        "elements": elements,
+        "diameters": np.max(np.linalg.norm(opposite, axis=2), axis=1),
+    }
+
+
+def element_adjacency(triangles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Edge- and vertex-adjacent element pairs in bempp-cl's layout (both orders of each pair).
+
+    Parameters
+    ----------
+    triangles : numpy.ndarray
+        Shape (m, 3), vertex indices.
+
+    Returns
+    -------
+    edge : numpy.ndarray
+        Shape (6, n_edge_pairs): elements e0, e1, the local indices in e0 of the two shared
+        vertices, then their local indices in e1 (ordered so that the latter ascend).
+    vertex : numpy.ndarray
+        Shape (4, n_vertex_pairs): elements e0, e1, the local index of the shared vertex in each.
+    """
+    tri = np.asarray(triangles, dtype=np.int64)
+    m = len(tri)
+    incidence = scipy.sparse.csr_matrix((np.ones(3 * m), (np.repeat(np.arange(m), 3), tri.ravel())))
+    shared = (incidence @ incidence.T).tocoo()
+    out = []
+    for count in (2, 1):
+        keep = shared.data == count
+        e0, e1 = shared.row[keep], shared.col[keep]
+        order = np.lexsort((e1, e0))
+        e0, e1 = e0[order], e1[order]
+        equal = tri[e0][:, :, None] == tri[e1][:, None, :]
+        _, i, j = np.nonzero(equal)  # row-major: ascending local index in e0 per pair
+        i, j = i.reshape(-1, count), j.reshape(-1, count)
+        if count == 2:
+            swap = j[:, 1] < j[:, 0]
+            i[swap], j[swap] = i[swap][:, ::-1], j[swap][:, ::-1]
+        out.append(np.vstack([e0, e1, i.T, j.T]).astype(np.int32))
+    return out[0], out[1]
+
+
+def element_colours(triangles: np.ndarray) -> list[np.ndarray]:
+    """Greedy colouring of the elements: no two elements of one colour share a vertex.
+
+    Parameters
+    ----------
+    triangles : numpy.ndarray
+        Shape (m, 3), vertex indices.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Element indices of each colour (int64).
+    """
+    tri = np.asarray(triangles, dtype=np.int64)
+    vertex_colours = [set() for _ in range(int(tri.max()) + 1)]
+    colour = np.empty(len(tri), dtype=np.int64)
+    for e, (a, b, c) in enumerate(tri):
+        used = vertex_colours[a] | vertex_colours[b] | vertex_colours[c]
+        k = 0
+        while k in used:
+            k += 1
+        colour[e] = k
+        for v in (a, b, c):
+            vertex_colours[v].add(k)
+    return [np.flatnonzero(colour == k) for k in range(int(colour.max()) + 1)]
+
+
+def p1_mass(geometry: dict, n_dofs: int) -> scipy.sparse.csr_matrix:
+    """Exact P1 mass matrix, M_e = A_e / 12 (1 + delta_ab) per element.
+
+    Parameters
+    ----------
+    geometry : dict
+        From `p1_geometry`.
+    n_dofs : int
+        Number of global P1 DOFs.
+
+    Returns
+    -------
+    scipy.sparse.csr_matrix
+        M in m^2, shape (n_dofs, n_dofs).
+    """
+    local = (np.ones((3, 3)) + np.eye(3)) / 12.0
+    tri = geometry["elements"]
+    vals = geometry["areas"][:, None, None] * local[None]
+    rows = np.broadcast_to(tri[:, :, None], vals.shape)
+    cols = np.broadcast_to(tri[:, None, :], vals.shape)
+    return scipy.sparse.csr_matrix((vals.ravel(), (rows.ravel(), cols.ravel())), shape=(n_dofs, n_dofs))
+
+
+def _rule(order: int) -> tuple[np.ndarray, np.ndarray]:
+    """bempp-cl's Gauss rule on the reference triangle: P1 basis values (nq, 3), weights (nq,)."""
+    from bempp_cl.api.integration import triangle_gauss
+
+    (s, t), w = triangle_gauss.rule(order)
+    return np.ascontiguousarray(np.stack([1.0 - s - t, s, t], axis=1)), np.ascontiguousarray(w, dtype=float)
+
+
+@numba.njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
+def _regular_kernel(
+    test_elements, near_x, near_jw, far_x, far_jw, near_phi, far_phi, normals, curls, centroids,
+    near_dist2, elements, k, single, double, hyper,
+):  # pragma: no cover - compiled
+    """Add the regular part of V, K, W for one colour of test elements (no shared rows)."""
+    n_elem = normals.shape[0]
+    inv4pi = 1.0 / (4.0 * np.pi)
+    k2 = k * k
+    for it in numba.prange(test_elements.shape[0]):
+        i = test_elements[it]
+        sl = np.zeros((3, 3), dtype=np.complex128)
+        dl = np.zeros((3, 3), dtype=np.complex128)
+        ub = np.zeros(3, dtype=np.complex128)
+        vb = np.zeros(3, dtype=np.complex128)
+        for j in range(n_elem):
+            if (elements[i, 0] == elements[j, 0] or elements[i, 0] == elements[j, 1] or elements[i, 0] == elements[j, 2]
+                    or elements[i, 1] == elements[j, 0] or elements[i, 1] == elements[j, 1] or elements[i, 1] == elements[j, 2]
+                    or elements[i, 2] == elements[j, 0] or elements[i, 2] == elements[j, 1] or elements[i, 2] == elements[j, 2]):
+                continue
+            dc = 0.0
+            for c in range(3):
+                dc += (centroids[i, c] - centroids[j, c]) ** 2
+            if dc < near_dist2[i] + near_dist2[j]:
+                xs, jws, phis = near_x, near_jw, near_phi
+            else:
+                xs, jws, phis = far_x, far_jw, far_phi
+            nq = phis.shape[0]
+            nj0, nj1, nj2 = normals[j, 0], normals[j, 1], normals[j, 2]
+            gsum = 0.0 + 0.0j
+            for a in range(3):
+                for b in range(3):
+                    sl[a, b] = 0.0
+                    dl[a, b] = 0.0
+            for p in range(nq):
+                for b in range(3):
+                    ub[b] = 0.0
+                    vb[b] = 0.0
+                x0, x1, x2 = xs[i, p, 0], xs[i, p, 1], xs[i, p, 2]
+                wp = jws[i, p]
+                for q in range(nq):
+                    d0 = xs[j, q, 0] - x0
+                    d1 = xs[j, q, 1] - x1
+                    d2 = xs[j, q, 2] - x2
+                    r2 = d0 * d0 + d1 * d1 + d2 * d2
+                    r = np.sqrt(r2)
+                    kr = k * r
+                    g = (np.cos(kr) + 1j * np.sin(kr)) * (wp * jws[j, q] * inv4pi / r)
+                    dn = (d0 * nj0 + d1 * nj1 + d2 * nj2) / r2
+                    d = g * (1j * kr - 1.0) * dn
+                    gsum += g
+                    for b in range(3):
+                        ub[b] += phis[q, b] * g
+                        vb[b] += phis[q, b] * d
+                for a in range(3):
+                    for b in range(3):
+                        sl[a, b] += phis[p, a] * ub[b]
+                        dl[a, b] += phis[p, a] * vb[b]
+            nn = normals[i, 0] * nj0 + normals[i, 1] * nj1 + normals[i, 2] * nj2
+            for a in range(3):
+                for b in range(3):
+                    cc = curls[i, a, 0] * curls[j, b, 0] + curls[i, a, 1] * curls[j, b, 1] + curls[i, a, 2] * curls[j, b, 2]
+                    row = elements[i, a]
+                    col = elements[j, b]
+                    single[row, col] += sl[a, b]
+                    double[row, col] += dl[a, b]
+                    hyper[row, col] += cc * gsum - k2 * nn * sl[a, b]
+
+
+def _quadrature_points(corners: np.ndarray, areas: np.ndarray, phi: np.ndarray, weights: np.ndarray):
+    """Global quadrature points (m, nq, 3) and weights times integration element (m, nq)."""
+    x = np.einsum("qa,mac->mqc", phi, corners)
+    return np.ascontiguousarray(x), np.ascontiguousarray(2.0 * areas[:, None] * weights[None, :])
+
+
+def regular_part(
+    geometry: dict, wavenumber: float, near_order: int = NEAR_ORDER, far_order: int = FAR_ORDER, near_factor: float = NEAR_FACTOR
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Regular part (element pairs sharing no vertex) of V, K and W on a P1 space.
+
+    Parameters
+    ----------
+    geometry : dict
+        From `p1_geometry`.
+    wavenumber : float
+        k in rad/m (> 0).
+    near_order, far_order : int
+        bempp-cl Gauss rule orders for near and far element pairs.
+    near_factor : float
+        Pairs whose centroids are closer than near_factor x (r.m.s. of their two diameters) are near.
+
+    Returns
+    -------
+    single, double, hypersingular : numpy.ndarray
+        Dense complex (n, n) matrices, bempp-cl conventions.
+    """
+    geo = geometry
+    near_phi, near_w = _rule(near_order)
+    far_phi, far_w = _rule(far_order)
+    near_x, near_jw = _quadrature_points(geo["corners"], geo["areas"], near_phi, near_w)
+    far_x, far_jw = _quadrature_points(geo["corners"], geo["areas"], far_phi, far_w)
+    centroids = geo["corners"].mean(axis=1)
+    # near if |c_i - c_j|^2 < f^2 (d_i^2 + d_j^2) / 2: a symmetric criterion on both diameters
+    near_dist2 = np.ascontiguousarray(0.5 * near_factor**2 * geo["diameters"] ** 2)
+    n = int(geo["elements"].max()) + 1
+    single, double, hyper = (np.zeros((n, n), dtype=np.complex128) for _ in range(3))
+    for colour in element_colours(geo["elements"]):
+        _regular_kernel(
+            colour, near_x, near_jw, far_x, far_jw, near_phi, far_phi, geo["normals"], geo["curls"], centroids,
+            near_dist2, geo["elements"], float(wavenumber), single, double, hyper,
+        )
+    return single, double, hyper
+
+
+@numba.njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
+def _singular_kernel(
+    test_points, trial_points, weights, test_elements, trial_elements, test_offsets, trial_offsets,
+    weights_offsets, n_points, corners, normals, curls, areas, k, single, double, hyper,
+):  # pragma: no cover - compiled
+    """V, K, W of each singular element pair (Duffy points given), one (3, 3) block per pair."""
+    inv4pi = 1.0 / (4.0 * np.pi)
+    k2 = k * k
+    for index in numba.prange(test_elements.shape[0]):
+        i, j = test_elements[index], trial_elements[index]
+        jac = 4.0 * areas[i] * areas[j]
+        nn = normals[i, 0] * normals[j, 0] + normals[i, 1] * normals[j, 1] + normals[i, 2] * normals[j, 2]
+        for p in range(n_points[index]):
+            s_x, t_x = test_points[0, test_offsets[index] + p], test_points[1, test_offsets[index] + p]
+            s_y, t_y = trial_points[0, trial_offsets[index] + p], trial_points[1, trial_offsets[index] + p]
+            phi_x = (1.0 - s_x - t_x, s_x, t_x)
+            phi_y = (1.0 - s_y - t_y, s_y, t_y)
+            d = np.zeros(3)
+            for c in range(3):
+                x = corners[i, 0, c] + s_x * (corners[i, 1, c] - corners[i, 0, c]) + t_x * (corners[i, 2, c] - corners[i, 0, c])
+                y = corners[j, 0, c] + s_y * (corners[j, 1, c] - corners[j, 0, c]) + t_y * (corners[j, 2, c] - corners[j, 0, c])
+                d[c] = y - x
+            r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
+            r = np.sqrt(r2)
+            kr = k * r
+            g = (np.cos(kr) + 1j * np.sin(kr)) * (weights[weights_offsets[index] + p] * jac * inv4pi / r)
+            dg = g * (1j * kr - 1.0) * (d[0] * normals[j, 0] + d[1] * normals[j, 1] + d[2] * normals[j, 2]) / r2
+            for a in range(3):
+                for b in range(3):
+                    cc = curls[i, a, 0] * curls[j, b, 0] + curls[i, a, 1] * curls[j, b, 1] + curls[i, a, 2] * curls[j, b, 2]
+                    pp = phi_x[a] * phi_y[b]
+                    single[index, a, b] += g * pp
+                    double[index, a, b] += dg * pp
+                    hyper[index, a, b] += g * (cc - k2 * nn * pp)
+
+
+def singular_part(geometry: dict, wavenumber: float, order: int = NEAR_ORDER) -> tuple[scipy.sparse.csr_matrix, ...]:
+    """Singular part (pairs sharing a vertex) of V, K, W with bempp-cl's Duffy quadrature rules.
+
+    The rules (coincident, edge- and vertex-adjacent pairs, remapped to each pair's shared
+    vertices) come from bempp-cl's singular assembler; the kernels are evaluated here.
+
+    Parameters
+    ----------
+    geometry : dict
+        From `p1_geometry`.
+    wavenumber : float
+        k in rad/m.
+    order : int
+        bempp-cl's singular quadrature order (its default, 4).
+
+    Returns
+    -------
+    single, double, hypersingular : scipy.sparse.csr_matrix
+        Sparse complex (n, n) matrices.
+    """
+    from types import SimpleNamespace
+
+    from bempp_cl.core.singular_assembler import _SingularQuadratureRuleInterfaceGalerkin
+
+    geo = geometry
+    tri = geo["elements"]
+    edge, vertex = element_adjacency(tri)
+    support = np.ones(len(tri), dtype=bool)
+    grid = SimpleNamespace(edge_adjacency=edge, vertex_adjacency=vertex, number_of_elements=len(tri))
+    rule = _SingularQuadratureRuleInterfaceGalerkin(grid, order, support, support)
+    test_pts, trial_pts, weights, test_el, trial_el, test_off, trial_off, w_off, n_pts = rule.get_arrays()
+    blocks = [np.zeros((len(test_el), 3, 3), dtype=np.complex128) for _ in range(3)]
+    _singular_kernel(
+        np.ascontiguousarray(test_pts, dtype=float), np.ascontiguousarray(trial_pts, dtype=float),
+        np.ascontiguousarray(weights, dtype=float), *(np.ascontiguousarray(a, dtype=np.int64) for a in (test_el, trial_el, test_off, trial_off, w_off, n_pts)),
+        geo["corners"], geo["normals"], geo["curls"], geo["areas"], float(wavenumber), *blocks,
+    )
+    rows = np.broadcast_to(tri[test_el][:, :, None], (len(test_el), 3, 3)).ravel()
+    cols = np.broadcast_to(tri[trial_el][:, None, :], (len(test_el), 3, 3)).ravel()
+    n = int(tri.max()) + 1
+    return tuple(scipy.sparse.csr_matrix((b.ravel(), (rows, cols)), shape=(n, n)) for b in blocks)
+
+
+def helmholtz_matrices(vertices: np.ndarray, triangles: np.ndarray, wavenumber: float, **quadrature) -> HelmholtzMatrices:
+    """V, K, W and the mass matrix of the P1 space of a mesh at one wavenumber.
+
+    Parameters
+    ----------
+    vertices : numpy.ndarray
+        Shape (n, 3), in m; every vertex used by a triangle.
+    triangles : numpy.ndarray
+        Shape (m, 3), outward oriented.
+    wavenumber : float
+        k in rad/m (> 0).
+    **quadrature
+        ``near_order``, ``far_order``, ``near_factor`` of `regular_part`.
+
+    Returns
+    -------
+    HelmholtzMatrices
+        The assembled matrices (regular plus singular part).
+    """
+    if not wavenumber > 0.0:
+        raise ValueError(f"wavenumber: expected > 0 rad/m, got {wavenumber}")
+    geo = p1_geometry(vertices, triangles)
+    single, double, hyper = regular_part(geo, wavenumber, **quadrature)
+    for dense, sparse in zip((single, double, hyper), singular_part(geo, wavenumber)):
+        coo = sparse.tocoo()
+        np.add.at(dense, (coo.row, coo.col), coo.data)
+    return HelmholtzMatrices(single, double, hyper, p1_mass(geo, len(vertices)))

@@ -8,6 +8,10 @@ common:
   gear_set: A
   operating: {torque: 320.0, speed_rpm: 3000.0}
   system: {support_model: shaft_bearing}
+  # chosen: the loaded-TCA mesh (k_m, TE and mesh geometry at 320 N m): its TE carries all 8
+  # harmonics, where the configured pitch-cone TE stops at order 3 and leaves the 4x-6x mesh
+  # harmonics, where the housing modes cluster, unexcited
+  mesh: {model: ltca}
   # chosen: the mesh harmonics at the operating speed in the spec's 1-4 kHz sound-power band;
   # the LTI grid (dynamics.frequency_max_hz 2 kHz, 1 Hz steps) holds the 500 Hz mesh frequency
   acoustics:

@@ -25,6 +25,7 @@ include: "workflow/rules/bearings.smk"
 include: "workflow/rules/nonlinear_bearings.smk"
 include: "workflow/rules/shafts.smk"
 include: "workflow/rules/housing.smk"
+include: "workflow/rules/acoustics.smk"
 include: "workflow/rules/figures.smk"
 
 

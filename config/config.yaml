@@ -325,3 +325,16 @@ acoustics:
     band_hz: [20.0, 2000.0]
     step_hz: 20.0
     at_operating_speed: false
+  bem:
+    # chosen: 0.04 m: 1305 skin vertices, 31 elements round the bowl (r 0.2 m); the skin mesher
+    # refines the nose and tube radii by curvature. 6 elements per wavelength need finer meshes
+    # above c / (6 x 0.04 m) = 1429 Hz.
+    max_element_size: 0.04
+    # chosen: 1.2: a band's mesh over-resolves its lowest line by at most 1.2^4 = 2.1x in cost
+    band_ratio: 1.2
+  maps:
+    # chosen: 1 kHz (a line of the baseline sweep); studies set their own
+    frequencies_hz: [1000.0]
+    # chosen: 18 x 36 points, 10 degree spacing: integrates |p|^2 of sound fields to degree 35
+    n_polar: 18
+    n_azimuth: 36

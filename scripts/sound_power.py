@@ -1,55 +1,88 @@
-"""Sound power spectra of one case by ISO 3745 (rule sound_power), with the intensity cross-check.
+"""Sound power of one case by ISO 3745 from the modal ATVs of its housing (rule sound_power).
 
-Reads the microphone pressures written by bem_radiation and writes L_W (dB) and L_WA (dB(A))
-per analysis frequency, and, at the map frequencies, the ISO level beside the levels of the
-surface-intensity power and of the far-field sphere integral.
+Per spectrum line: p_mic = ATV (i w q) with the case's basis coordinates q, L_W and L_WA
+(IEC 61672 A-weighting, C1 and C2 of ISO 3745), and the overall L_WA over the lines. At the map
+frequencies: the surface-intensity power and the far-field sphere power beside the ISO level (a
+cross-check), the sphere SPL and the surface pressure as VTU.
 """
 
 import logging
 
+import meshio
 import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.acoustics.sound_power import iso3745_sound_power_level, power_level_db, total_level_db
+from axlewhine.acoustics.radiation import case_sound_power
+from axlewhine.acoustics.sound_power import pressure_level_db, total_level_db
+from axlewhine.housing.skin import surface_interpolation
 
 log = logging.getLogger("sound_power")
 
 
-def main(radiation_path: str, spectrum_path: str, check_path: str, acoustics: dict) -> None:
-    """Write the sound power spectrum (CSV) and the cross-check table (CSV) of one case.
+def sphere_cells(n_polar: int, n_azimuth: int) -> np.ndarray:
+    """Quadrilaterals joining the tensor-grid points of `sphere_grid` (azimuth wraps around)."""
+    i, j = np.meshgrid(np.arange(n_polar - 1), np.arange(n_azimuth), indexing="ij")
+    jn = (j + 1) % n_azimuth
+    return np.stack([i * n_azimuth + j, i * n_azimuth + jn, (i + 1) * n_azimuth + jn, (i + 1) * n_azimuth + j], axis=-1).reshape(-1, 4)
+
+
+def main(band_paths: list[str], response_path: str, skin_basis_path: str, out: dict, acoustics: dict) -> None:
+    """Write the sound power CSV/JSON, the map pressures (NPZ) and the sphere and surface VTUs.
 
     Parameters
     ----------
-    radiation_path : str
-        NPZ of bem_radiation (frequencies, microphone_pressure, map_frequencies, intensity_power,
-        far_field_power).
-    spectrum_path : str
-        Output CSV: frequency_hz, lw_db, lwa_dba.
-    check_path : str
-        Output CSV: frequency_hz, lw_iso_db, lw_intensity_db, lw_far_field_db.
+    band_paths : list of str
+        Band NPZs of the case's housing and study (rule acoustic_transfer).
+    response_path : str
+        The case's ``housing/response.npz`` (frequencies_hz, orders, coordinates (n_l, n_b)).
+    skin_basis_path : str
+        The housing's ``skin_basis.npz``: its FE skin carries the surface pressure of every map
+        frequency (interpolated from each band mesh) in one VTU.
+    out : dict
+        Paths: ``csv``, ``json``, ``maps`` (NPZ), ``sphere_vtu``, ``surface_vtu``.
     acoustics : dict
-        Config section ``acoustics`` (sphere_radius, pressure, temperature_c).
+        Config section ``acoustics`` (sphere_radius [m], pressure [Pa], temperature_c [degC],
+        density [kg/m^3], sound_speed [m/s]).
     """
-    rad = io.read_npz(radiation_path)
-    f, p = rad["frequencies"], rad["microphone_pressure"]
-    args = (acoustics["sphere_radius"], acoustics["pressure"], acoustics["temperature_c"])
-    lw = iso3745_sound_power_level(f, p, *args, a_weighted=False)
-    lwa = iso3745_sound_power_level(f, p, *args, a_weighted=True)
-    io.write_csv(spectrum_path, pd.DataFrame({"frequency_hz": f, "lw_db": lw, "lwa_dba": lwa}))
-    index = [int(np.argmin(np.abs(f - fm))) for fm in rad["map_frequencies"]]
-    check = pd.DataFrame(
-        {
-            "frequency_hz": rad["map_frequencies"],
-            "lw_iso_db": lw[index],
-            "lw_intensity_db": power_level_db(rad["intensity_power"]),
-            "lw_far_field_db": power_level_db(rad["far_field_power"]),
-        }
+    resp = io.read_npz(response_path)
+    result = case_sound_power([io.read_npz(p) for p in band_paths], resp["frequencies_hz"], resp["coordinates"], acoustics)
+    table = pd.DataFrame({"frequency_hz": result["frequency_hz"], "order": resp["orders"], "lw_db": result["lw_db"], "lwa_dba": result["lwa_dba"]})
+    for col in ("lw_intensity_db", "lw_far_field_db"):
+        table[col] = np.nan
+        for m in result["maps"]:
+            table.loc[np.isclose(table["frequency_hz"], m["frequency_hz"]), col] = m[col]
+    io.write_csv(out["csv"], table)
+    summary = {
+        "overall_lwa_dba": float(total_level_db(result["lwa_dba"])),
+        "overall_lw_db": float(total_level_db(result["lw_db"])),
+        "peak_lwa_dba": float(np.max(result["lwa_dba"])),
+        "peak_at_hz": float(result["frequency_hz"][np.argmax(result["lwa_dba"])]),
+        "maps": [{k: m[k] for k in ("frequency_hz", "lw_iso_db", "lw_intensity_db", "lw_far_field_db")} for m in result["maps"]],
+    }
+    io.write_json(out["json"], summary)
+    maps = result["maps"]
+    first = maps[0]
+    io.write_npz(
+        out["maps"], frequencies_hz=np.array([m["frequency_hz"] for m in maps]), grid_points=first["grid_points"],
+        grid_shape=first["grid_shape"], grid_pressure=np.array([m["grid_pressure"] for m in maps]),
     )
-    io.write_csv(check_path, check)
-    log.info("overall L_WA over %d lines: %.1f dB(A)\n%s", f.size, total_level_db(lwa), check.to_string())
+    fields = {f"spl_{m['frequency_hz']:.0f}Hz": pressure_level_db(m["grid_pressure"]) for m in maps}
+    with io.atomic_path(out["sphere_vtu"], suffix=".vtu") as tmp:
+        meshio.write(tmp, meshio.Mesh(first["grid_points"], [("quad", sphere_cells(*first["grid_shape"]))], point_data=fields))
+    skin = io.read_npz(skin_basis_path)
+    surface = {}
+    for m in maps:
+        p = surface_interpolation(m["vertices"], m["triangles"], skin["points"]) @ m["surface_pressure"]
+        tag = f"{m['frequency_hz']:.0f}Hz"
+        surface.update({f"p_real_{tag}": p.real, f"p_imag_{tag}": p.imag, f"spl_{tag}": pressure_level_db(p)})
+    with io.atomic_path(out["surface_vtu"], suffix=".vtu") as tmp:
+        meshio.write(tmp, meshio.Mesh(skin["points"], [("triangle", skin["triangles"])], point_data=surface))
+    log.info("overall L_WA %.1f dB(A) over %d lines; map checks %s", summary["overall_lwa_dba"], len(table), summary["maps"])
 
 
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
-    main(snakemake.input.radiation, snakemake.output.spectrum, snakemake.output.check, snakemake.params.acoustics)  # noqa: F821
+    sm = snakemake  # noqa: F821
+    out = {k: getattr(sm.output, k) for k in ("csv", "json", "maps", "sphere_vtu", "surface_vtu")}
+    main(list(sm.input.bands), sm.input.response, sm.input.skin_basis, out, sm.params.acoustics["acoustics"])

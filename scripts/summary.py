@@ -28,9 +28,14 @@ def case_row(study: str, case: str, modes: str, lti: str, dbf: str) -> dict:
 
 
 def main(labels: list[tuple[str, str]], modes: list[str], lti: list[str], dbf: list[str],
-         output: str) -> None:
-    """Write ``results/summary.csv`` with one row per (study, case)."""
+         output: str, sound_power: dict | None = None) -> None:
+    """Write ``results/summary.csv`` with one row per (study, case); ``sound_power`` maps
+    (study, case) to its ``acoustics/sound_power.json`` (overall L_WA in dB(A)) where it has one."""
     rows = [case_row(s, c, m, d, b) for (s, c), m, d, b in zip(labels, modes, lti, dbf)]
+    for row in rows:
+        path = (sound_power or {}).get((row["study"], row["case"]))
+        if path:
+            row["overall_lwa_dba"] = io.read_json(path)["overall_lwa_dba"]
     io.write_csv(output, pd.DataFrame(rows))
     log.info("summary of %d cases", len(rows))
 
@@ -38,4 +43,5 @@ def main(labels: list[tuple[str, str]], modes: list[str], lti: list[str], dbf: l
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
-    main(sm.params.labels, sm.input.modes, sm.input.lti, sm.input.dbf, sm.output[0])
+    main(sm.params.labels, sm.input.modes, sm.input.lti, sm.input.dbf, sm.output[0],
+         {tuple(k): v for k, v in zip(sm.params.sound_power_labels, sm.input.sound_power)})

@@ -3,7 +3,7 @@ description: >
   supports: modes, DTE/DMF, nonlinear mesh and bearing forces, the housing's FE modes, the
   pinion-nose accelerance FRF to 4 kHz and the housing forced response at the mesh harmonics
   (TE orders 2-8 of the 500 Hz mesh frequency fall in the 1-4 kHz band).
-figures: [dynamics, nonlinear_bearings, housing]
+figures: [dynamics, nonlinear_bearings, housing, acoustics]
 common:
   gear_set: A
   operating: {torque: 320.0, speed_rpm: 3000.0}
@@ -17,5 +17,7 @@ common:
   acoustics:
     spectrum: {orders: [1, 2, 3, 4, 5, 6, 7, 8], band_hz: [1000.0, 4000.0], step_hz: 20.0,
                at_operating_speed: true}
+    # the spec's far-field SPL map at 6x the mesh frequency
+    maps: {frequencies_hz: [3000.0], n_polar: 18, n_azimuth: 36}
 cases:
   baseline: {}

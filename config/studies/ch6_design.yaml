@@ -3,9 +3,15 @@ description: >
   pinion bending inertia 2x; case 2 raises the pinion bearing translational (lateral and axial)
   and rotational stiffness 10x and the pinion bending inertia 3x. Gyroscopic moments and the
   propeller shaft are included in every case.
+figures: [dynamics, acoustics]
 common:
   system: {gyroscopic: true}
   propeller_shaft: {coupled: true}
+  # the spec's sound power band: order 1 swept over 600-1200 Hz in 20 Hz steps; SPL maps at the
+  # ~660 Hz (pinion bending) and ~1 kHz peaks
+  acoustics:
+    spectrum: {orders: [1], band_hz: [600.0, 1200.0], step_hz: 20.0, at_operating_speed: false}
+    maps: {frequencies_hz: [660.0, 1020.0], n_polar: 18, n_azimuth: 36}
 cases:
   baseline: {}
   case1:

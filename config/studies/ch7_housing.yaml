@@ -4,7 +4,7 @@ description: >
   Craig-Bampton model of the parametric housing (eq 7.14). Linear time-invariant response to the
   TE harmonics over mesh frequencies to 2 kHz, modes, dynamic mesh and bearing forces; TE and mesh stiffness over one mesh cycle; the
   housing's own modes.
-figures: [dynamics, mesh_cycle, housing]
+figures: [dynamics, mesh_cycle, housing, acoustics]
 common:
   gear_set: B
   mesh: {model: ltca}

@@ -19,7 +19,7 @@ import yaml
 NAME = re.compile(r"^[a-z0-9_]+$")
 #: Figure families a study can ask for; each is one figure rule of the workflow.
 FIGURE_FAMILIES = ("dynamics", "bearings", "contact", "shaft", "housing", "mesh", "nonlinear_bearings",
-                   "mesh_cycle")
+                   "mesh_cycle", "acoustics")
 
 
 class ConfigError(ValueError):

@@ -53,10 +53,17 @@ def test_element_size_rule_and_bands():
     with pytest.raises(ValueError, match="elements_per_wavelength"):
         element_size_for_frequency(1000.0, 343.0, 4.0, 1.0)
     f = np.arange(20.0, 2001.0, 20.0)
-    bands = frequency_bands(f, 343.0, 6.0, 0.08)
+    bands = frequency_bands(f, 343.0, 6.0, 0.08, 1.25)
     covered = np.sort(np.concatenate([idx for _, idx in bands]))
     np.testing.assert_array_equal(covered, np.arange(f.size))
+    f_cap = 343.0 / (6.0 * 0.08)
+    assert bands[0][0] == 0.08 and f[bands[0][1]].max() <= f_cap
     for size, idx in bands:
         needed = np.array([element_size_for_frequency(x, 343.0, 6.0, 0.08) for x in f[idx]])
-        assert np.all(size <= needed * (1 + 1e-12)) and np.all(size > needed / 2.0)
+        # every frequency resolved; no band spans more than the ratio above the cap
+        assert np.all(size <= needed * (1 + 1e-12))
+        if size < 0.08:
+            assert f[idx].max() / f[idx].min() < 1.25
     assert [b[0] for b in bands] == sorted((b[0] for b in bands), reverse=True)
+    with pytest.raises(ValueError, match="ratio"):
+        frequency_bands(f, 343.0, 6.0, 0.08, 1.0)

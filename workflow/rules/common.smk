@@ -1,7 +1,13 @@
 # Shared helpers: the table of studies and cases, wildcard constraints, case parameters.
+import functools
 import hashlib
 import json
 import os
+
+import numpy as np
+
+from axlewhine.acoustics.lines import case_lines
+from axlewhine.acoustics.meshes import frequency_bands
 
 from axlewhine.config import ConfigError, case_params, load_studies
 
@@ -29,8 +35,10 @@ def housing_params(case):
         "bearings": case["bearings"],
         "gear_set": case["gear_set"],
         "gear_sets": {case["gear_set"]: case["gear_sets"][case["gear_set"]]},
-        # the spectrum lines are the case's, not the housing's
-        "acoustics": {k: v for k, v in case["acoustics"].items() if k != "spectrum"},
+        # the spectrum lines are the case's, the BEM bands and maps the acoustics stage's
+        "acoustics": {
+            k: v for k, v in case["acoustics"].items() if k not in ("spectrum", "bem", "maps")
+        },
         "dynamics": {"frequency_max_hz": case["dynamics"]["frequency_max_hz"]},
     }
 
@@ -49,6 +57,7 @@ HOUSINGS = {
 wildcard_constraints:
     study="|".join(STUDIES),
     housing="[0-9a-f]{12}",
+    band="[0-9]+",
     case="[a-z0-9_]+",
     method="face_milled|face_hobbed",
 
@@ -188,6 +197,7 @@ FIGURES = {
     "nonlinear_bearings": ("nonlinear_bearing_forces",),
     "housing": ("housing_modes", "nose_frf", "nose_acceleration"),
     "mesh_cycle": ("mesh_cycle",),
+    "acoustics": ("sound_power", "spl_maps"),
     "bearings": (
         "bearing_stiffness_preload",
         "bearing_stiffness_time",
@@ -244,3 +254,84 @@ def all_targets():
         if "housing" in STUDIES[study].figures:
             targets += [f"results/{study}/{c}/housing/response.npz" for c in cases]
     return targets
+
+
+# Acoustics (acoustics.smk): BEM bands per housing and study, shared by the cases.
+
+
+def acoustic_studies():
+    """Studies whose figures include the acoustics family."""
+    return [s for s in STUDIES if "acoustics" in STUDIES[s].figures]
+
+
+@functools.lru_cache(maxsize=None)
+def acoustic_bands(study, housing):
+    """BEM bands of a housing in a study: element size, line and map frequencies of each.
+
+    Every case of the study on this housing must have the same spectrum lines and maps (the ATVs
+    are shared); the map frequencies must be lines.
+    """
+    cases = {c: p for c, p in CASES[study].items() if housing_id(p) == housing}
+    if not cases:
+        raise ConfigError(f"study '{study}': no case uses housing {housing}")
+    lines = {c: case_lines(p).frequency_hz for c, p in cases.items()}
+    first = next(iter(cases))
+    f = lines[first]
+    ac = cases[first]["acoustics"]
+    for c, p in cases.items():
+        if lines[c].shape != f.shape or not np.allclose(lines[c], f, rtol=0.0, atol=1e-6):
+            raise ConfigError(
+                f"study '{study}': cases '{first}' and '{c}' share housing {housing} but their "
+                f"acoustics.spectrum lines differ ({f.size} vs {lines[c].size} lines); "
+                "the cases of one housing must have the same lines"
+            )
+        if p["acoustics"]["maps"] != ac["maps"] or p["acoustics"]["bem"] != ac["bem"]:
+            raise ConfigError(
+                f"study '{study}': cases '{first}' and '{c}' share housing {housing} but their "
+                "acoustics.maps or acoustics.bem differ; expected the same values"
+            )
+    maps = []
+    for fm in ac["maps"]["frequencies_hz"]:
+        hit = np.flatnonzero(np.isclose(f, fm, rtol=0.0, atol=1e-6))
+        if hit.size == 0:
+            raise ConfigError(
+                f"study '{study}': acoustics.maps.frequencies_hz = {fm}: expected a line of the "
+                f"spectrum ({f.min():g}-{f.max():g} Hz, {f.size} lines)"
+            )
+        maps.append(float(f[hit[0]]))
+    bands = frequency_bands(
+        f,
+        ac["sound_speed"],
+        ac["elements_per_wavelength"],
+        ac["bem"]["max_element_size"],
+        ac["bem"]["band_ratio"],
+    )
+    return tuple(
+        {
+            "element_size": float(size),
+            "frequencies_hz": [float(x) for x in f[index]],
+            "map_frequencies_hz": [m for m in maps if np.any(np.isclose(f[index], m, rtol=0.0, atol=1e-6))],
+        }
+        for size, index in bands
+    )
+
+
+def study_acoustics(study, housing):
+    """Acoustics section of the study's first case on the housing (shared, checked)."""
+    return next(p for p in CASES[study].values() if housing_id(p) == housing)["acoustics"]
+
+
+def band_files(wildcards):
+    """The band ATV files of the case's housing in its study."""
+    housing = housing_id(case_of(wildcards))
+    n = len(acoustic_bands(wildcards.study, housing))
+    return [
+        f"results/housing/{housing}/acoustics/{wildcards.study}/band{b}.npz" for b in range(n)
+    ]
+
+
+def band_memory_mb(wildcards):
+    """Memory of a band job: four dense complex matrices of the band's vertex count."""
+    size = acoustic_bands(wildcards.study, wildcards.housing)[int(wildcards.band)]["element_size"]
+    n_vertices = 1300.0 * (0.04 / size) ** 2  # the housing skin: 1305 vertices at 0.04 m
+    return int(1000 + 4 * 16 * n_vertices**2 / 1e6)

@@ -66,6 +66,11 @@ rule summary:
         modes=all_cases("results/{study}/{case}/dynamics/modes.csv"),
         lti=all_cases("results/{study}/{case}/dynamics/lti_response.csv"),
         dbf=all_cases("results/{study}/{case}/bearings/dynamic_bearing_forces.csv"),
+        sound_power=[
+            f"results/{s}/{c}/acoustics/sound_power.json"
+            for s in acoustic_studies()
+            for c in CASES[s]
+        ],
     output:
         report(
             "results/summary.csv",
@@ -74,6 +79,7 @@ rule summary:
         ),
     params:
         labels=[(s, c) for s, cases in CASES.items() for c in cases],
+        sound_power_labels=[(s, c) for s in acoustic_studies() for c in CASES[s]],
     container:
         CONTAINERS["core"]
     log:

@@ -380,7 +380,7 @@ properties:
   acoustics:
     type: object
     additionalProperties: false
-    required: [density, sound_speed, pressure, temperature_c, sphere_radius, elements_per_wavelength, spectrum]
+    required: [density, sound_speed, pressure, temperature_c, sphere_radius, elements_per_wavelength, spectrum, bem, maps]
     description: air and the ISO 3745 measurement sphere
     properties:
       density: {type: number, exclusiveMinimum: 0, maximum: 10, description: air density, unit: kg/m^3}
@@ -410,3 +410,25 @@ properties:
             unit: Hz
           step_hz: {type: number, exclusiveMinimum: 0, maximum: 1000, description: frequency step of a sweep (ignored at the operating speed), unit: Hz}
           at_operating_speed: {type: boolean, description: "true: the harmonics of the operating mesh frequency; false: a sweep over the band", unit: "-"}
+      bem:
+        type: object
+        additionalProperties: false
+        required: [max_element_size, band_ratio]
+        description: "frequency bands of the BEM skin meshes (one mesh, one job per band)"
+        properties:
+          max_element_size: {type: number, exclusiveMinimum: 0, maximum: 1, description: "largest BEM element size (geometric fidelity of the coarse low-frequency mesh; finer meshes follow elements_per_wavelength)", unit: m}
+          band_ratio: {type: number, exclusiveMinimum: 1, maximum: 4, description: "top-to-bottom frequency ratio of a band above the coarse mesh's range; each band is meshed for its highest line", unit: "-"}
+      maps:
+        type: object
+        additionalProperties: false
+        required: [frequencies_hz, n_polar, n_azimuth]
+        description: "SPL maps on the measurement sphere and surface pressure fields, with the intensity cross-check of the ISO level"
+        properties:
+          frequencies_hz:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, maximum: 2.0e+4}
+            description: "map frequencies; each must be a line of the spectrum"
+            unit: Hz
+          n_polar: {type: integer, minimum: 2, maximum: 200, description: Gauss-Legendre polar angles of the sphere grid, unit: "-"}
+          n_azimuth: {type: integer, minimum: 3, maximum: 400, description: uniform azimuths of the sphere grid, unit: "-"}

@@ -86,12 +86,15 @@ def element_size_for_frequency(
 
 
 def frequency_bands(
-    frequencies: np.ndarray, sound_speed: float, elements_per_wavelength: float, max_size: float
+    frequencies: np.ndarray, sound_speed: float, elements_per_wavelength: float, max_size: float, ratio: float
 ) -> list[tuple[float, np.ndarray]]:
-    """Group frequencies into bands sharing one mesh, element sizes halving from band to band.
+    """Group frequencies into bands that share one mesh, sized for each band's top frequency.
 
-    A mesh of size h serves every frequency up to c / (h n), so sizes max_size, max_size/2, ...
-    give few meshes (one per octave) that are coarse at low frequency.
+    Frequencies up to f_cap = c / (n max_size) share the coarsest mesh (max_size); above it band
+    edges rise geometrically, f_cap ratio^j, and each band's element size resolves the highest
+    frequency it holds. The BEM cost per frequency grows as h^-4 (dense assembly of N ~ h^-2
+    DOF), so a small ratio wastes little on over-resolved low ends of bands, at the price of
+    more meshes (jobs).
 
     Parameters
     ----------
@@ -100,19 +103,28 @@ def frequency_bands(
     sound_speed : float
         Speed of sound in m/s.
     elements_per_wavelength : float
-        Minimum number of elements per wavelength.
+        Minimum number of elements per wavelength (>= 6).
     max_size : float
-        Largest element size in m.
+        Largest element size in m (geometric fidelity at low frequency).
+    ratio : float
+        Top-to-bottom frequency ratio of a band (> 1).
 
     Returns
     -------
     list of (float, numpy.ndarray)
-        (element size in m, indices into `frequencies` meshed with it), coarsest first.
+        (element size in m, indices into `frequencies`), coarsest first; only non-empty bands.
     """
     frequencies = np.asarray(frequencies, dtype=float)
+    if not ratio > 1.0:
+        raise ValueError(f"ratio: expected > 1, got {ratio}")
     needed = np.array([element_size_for_frequency(f, sound_speed, elements_per_wavelength, max_size) for f in frequencies])
-    level = np.ceil(np.log2(max_size / needed) - 1e-12).astype(int)
-    return [(max_size / 2.0**lev, np.flatnonzero(level == lev)) for lev in np.unique(level)]
+    f_cap = sound_speed / (elements_per_wavelength * max_size)
+    level = np.where(needed >= max_size, 0, 1 + np.floor(np.log(np.maximum(frequencies, f_cap) / f_cap) / np.log(ratio) - 1e-12)).astype(int)
+    bands = []
+    for lev in np.unique(level):
+        index = np.flatnonzero(level == lev)
+        bands.append((float(needed[index].min()), index))
+    return bands
 
 
 def sphere_mesh(radius: float, element_size: float, centre: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:

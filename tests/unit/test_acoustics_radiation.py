@@ -1,0 +1,108 @@
+"""Modal radiation of a response basis: band ATVs and per-case sound power against the sphere modes,
+and the two scripts of the acoustics stage on a synthetic basis in the housing's file format."""
+
+import importlib.util
+import json
+from pathlib import Path
+
+import meshio
+import numpy as np
+import pandas as pd
+import pytest
+
+from axlewhine import io
+from axlewhine.acoustics.iso3745 import microphone_positions
+from axlewhine.acoustics.meshes import sphere_mesh
+from axlewhine.acoustics.radiation import band_transfer, case_sound_power, normal_shapes, vertex_normals
+from axlewhine.acoustics.sound_power import power_level_db
+from axlewhine.acoustics.sphere_grid import sphere_grid
+from axlewhine.acoustics.sphere_solutions import sphere_mode_power
+from axlewhine.housing.skin import surface_interpolation
+
+A, RHO, C = 0.1, 1.21, 343.0
+ROOT = Path(__file__).resolve().parents[2]
+AIR = {"sphere_radius": 1.0, "pressure": 101325.0, "temperature_c": 20.0, "density": RHO, "sound_speed": C}
+
+
+def sphere_basis(element_size):
+    """A 'FE skin' of a sphere with two basis shapes: radial breathing (1 m per unit
+    coordinate) and rigid translation along z (1 m), in the skin_basis.npz layout."""
+    v, t = sphere_mesh(A, element_size)
+    radial = v / A
+    shapes = np.stack([radial, np.tile([0.0, 0.0, 1.0], (len(v), 1))])
+    return {"points": v, "triangles": t, "shapes": shapes}
+
+
+@pytest.fixture(scope="module")
+def band():
+    """Band ATVs of the sphere at two lines (one a map frequency), on its own (finer) BEM mesh."""
+    basis = sphere_basis(0.015)  # fine "FE skin": the interpolation sag is 0.4 %
+    v, t = sphere_mesh(A, 0.025)  # another mesh: the shapes are interpolated, as for the housing
+    shapes = normal_shapes(surface_interpolation(basis["points"], basis["triangles"], v), basis["shapes"], vertex_normals(v, t))
+    grid = sphere_grid(1.0, 8, 16)
+    data = band_transfer(v, t, shapes, np.array([300.0, 550.0]), np.array([550.0]), microphone_positions(1.0), grid.points, RHO, C)
+    data.update(vertices=v, triangles=t, grid_points=grid.points, grid_weights=grid.weights, grid_shape=np.array([8, 16]))
+    return basis, data
+
+
+def test_normal_shapes_of_breathing_and_translation(band):
+    basis, _ = band
+    v, t = sphere_mesh(A, 0.025)
+    shapes = normal_shapes(surface_interpolation(basis["points"], basis["triangles"], v), basis["shapes"], vertex_normals(v, t))
+    # breathing v_n = 1, up to the linear interpolation's chord sag inside the sphere, about
+    # h^2 / (6 a^2) = 0.4 % at h = 0.015 m (1 % at the largest facets); translation v_n = z / a,
+    # up to the area-weighted vertex normals of the 0.025 m BEM mesh (a few degrees)
+    np.testing.assert_allclose(shapes[:, 0], 1.0, atol=0.012)
+    np.testing.assert_allclose(shapes[:, 1], v[:, 2] / A, atol=0.04)
+    with pytest.raises(ValueError, match="shapes"):
+        normal_shapes(surface_interpolation(basis["points"], basis["triangles"], v), basis["shapes"][:, :-1], vertex_normals(v, t))
+
+
+def test_case_power_matches_the_sphere_modes(band):
+    _, data = band
+    f = data["frequencies_hz"]
+    coordinates = np.array([[1e-6, 0.0], [2e-7, 3e-7j]])  # m: breathing at 300 Hz, both at 550 Hz
+    result = case_sound_power([data], f, coordinates, AIR)
+    k = 2.0 * np.pi * f / C
+    velocity = 1j * 2.0 * np.pi * f[:, None] * coordinates
+    exact = np.array([sphere_mode_power(0, A, velocity[i, 0], k[i], RHO, C) + sphere_mode_power(1, A, velocity[i, 1], k[i], RHO, C) for i in range(2)])
+    # ISO 3745 on 20 microphones within 1 dB of the exact power (compact source, ka < 1)
+    np.testing.assert_allclose(result["lw_db"], power_level_db(exact), atol=1.0)
+    m = result["maps"][0]
+    assert m["frequency_hz"] == 550.0
+    # surface intensity and far-field integral: within 3 % (0.13 dB) of the exact power
+    assert m["lw_intensity_db"] == pytest.approx(power_level_db(exact[1]), abs=0.13)
+    assert m["lw_far_field_db"] == pytest.approx(power_level_db(exact[1]), abs=0.13)
+    # the case's lines are checked against the bands'
+    with pytest.raises(ValueError, match="frequencies_hz"):
+        case_sound_power([data], f + 20.0, coordinates, AIR)
+    with pytest.raises(ValueError, match="coordinates"):
+        case_sound_power([data], f, coordinates[:, :1], AIR)
+
+
+def test_map_frequencies_must_be_lines(band):
+    _, data = band
+    with pytest.raises(ValueError, match="map_frequencies"):
+        band_transfer(data["vertices"], data["triangles"], np.ones((len(data["vertices"]), 1)), np.array([300.0]), np.array([310.0]), microphone_positions(), data["grid_points"], RHO, C)
+
+
+def test_sound_power_script_writes_table_maps_and_fields(band, tmp_path):
+    spec = importlib.util.spec_from_file_location("sound_power", ROOT / "scripts" / "sound_power.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    basis, data = band
+    io.write_npz(tmp_path / "band0.npz", **data)
+    io.write_npz(tmp_path / "skin_basis.npz", **basis)
+    coordinates = np.array([[1e-6, 0.0], [2e-7, 3e-7j]])
+    io.write_npz(tmp_path / "response.npz", frequencies_hz=data["frequencies_hz"], orders=np.array([1, 1]), mesh_frequency_hz=data["frequencies_hz"], coordinates=coordinates)
+    out = {k: str(tmp_path / name) for k, name in [("csv", "sp.csv"), ("json", "sp.json"), ("maps", "maps.npz"), ("sphere_vtu", "sphere.vtu"), ("surface_vtu", "surface.vtu")]}
+    script.main([str(tmp_path / "band0.npz")], str(tmp_path / "response.npz"), str(tmp_path / "skin_basis.npz"), out, AIR)
+    table = pd.read_csv(out["csv"])
+    assert list(table["frequency_hz"]) == [300.0, 550.0] and np.isnan(table["lw_intensity_db"][0])
+    summary = json.loads(open(out["json"]).read())
+    assert summary["overall_lwa_dba"] == pytest.approx(10 * np.log10(np.sum(10 ** (table["lwa_dba"] / 10))), abs=1e-9)
+    assert abs(summary["maps"][0]["lw_iso_db"] - summary["maps"][0]["lw_intensity_db"]) < 1.0
+    surface = meshio.read(out["surface_vtu"])
+    assert len(surface.points) == len(basis["points"]) and "spl_550Hz" in surface.point_data
+    assert "spl_550Hz" in meshio.read(out["sphere_vtu"]).point_data
+    assert io.read_npz(out["maps"])["grid_pressure"].shape == (1, 8 * 16)

@@ -1,0 +1,72 @@
+# Sound radiation (ch 3, 6, 7): modal ATVs of each housing per study and frequency band (one BEM
+# skin per band, Burton-Miller, one LU per line frequency), then per case the ISO 3745 sound power
+# from its housing-response coordinates (dot products only), and the study's acoustics figures.
+# The BEM jobs depend on the housing and the study's lines, never on a case.
+# The helpers (acoustic_bands, band_files, ...) are in common.smk.
+
+
+rule acoustic_transfer:
+    input:
+        skin_basis="results/housing/{housing}/skin_basis.npz",
+    output:
+        atv="results/housing/{housing}/acoustics/{study}/band{band}.npz",
+    params:
+        config=lambda w: {
+            **HOUSINGS[w.housing],
+            "acoustics": study_acoustics(w.study, w.housing),
+        },
+        band=lambda w: acoustic_bands(w.study, w.housing)[int(w.band)],
+    threads: 2
+    resources:
+        mem_mb=band_memory_mb,
+    container:
+        CONTAINERS["bem"]
+    log:
+        "results/housing/{housing}/logs/acoustic_transfer_{study}_band{band}.log",
+    benchmark:
+        "results/housing/{housing}/benchmarks/acoustic_transfer_{study}_band{band}.tsv"
+    script:
+        "../../scripts/acoustic_transfer.py"
+
+
+rule sound_power:
+    input:
+        bands=band_files,
+        response="results/{study}/{case}/housing/response.npz",
+        skin_basis=lambda w: case_housing(w)["skin_basis"],
+    output:
+        csv="results/{study}/{case}/acoustics/sound_power.csv",
+        json="results/{study}/{case}/acoustics/sound_power.json",
+        maps="results/{study}/{case}/acoustics/maps.npz",
+        sphere_vtu="results/{study}/{case}/acoustics/sphere_spl.vtu",
+        surface_vtu="results/{study}/{case}/acoustics/surface_pressure.vtu",
+    params:
+        acoustics=sections("acoustics"),
+    resources:
+        mem_mb=2000,
+    container:
+        CONTAINERS["bem"]
+    log:
+        "results/{study}/{case}/logs/sound_power.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/sound_power.tsv"
+    script:
+        "../../scripts/sound_power.py"
+
+
+rule acoustics_figures:
+    input:
+        spectra=case_files("results/{study}/{case}/acoustics/sound_power.csv"),
+        maps=case_files("results/{study}/{case}/acoustics/maps.npz"),
+    output:
+        **figure_outputs("acoustics"),
+    params:
+        cases=lambda w: list(CASES[w.study]),
+    container:
+        CONTAINERS["core"]
+    log:
+        "results/{study}/logs/acoustics_figures.log",
+    benchmark:
+        "results/{study}/benchmarks/acoustics_figures.tsv"
+    script:
+        "../../scripts/acoustics_figures.py"

@@ -106,3 +106,38 @@ def test_sound_power_script_writes_table_maps_and_fields(band, tmp_path):
     assert len(surface.points) == len(basis["points"]) and "spl_550Hz" in surface.point_data
     assert "spl_550Hz" in meshio.read(out["sphere_vtu"]).point_data
     assert io.read_npz(out["maps"])["grid_pressure"].shape == (1, 8 * 16)
+
+
+@pytest.mark.slow
+def test_band_script_on_the_housing_cad_conserves_energy(tmp_path):
+    """acoustic_transfer on the parametric housing with a synthetic basis in skin_basis.npz
+    format: rigid translations of an independently meshed skin. The intensity power on the skin
+    and the |p|^2 / (2 rho c) power on the sphere grid agree up to the dipole's near-field term
+    1 + 1/(kr)^2 at r = 1 m (energy conservation), the ISO level of the compact source is within
+    1 dB of the grid's, and a translation radiates as a compact dipole: efficiency ~ (ka)^4, so
+    at fixed displacement W ~ U^2 k^4 ~ f^6."""
+    from axlewhine.config import load_yaml
+    from axlewhine.housing.geometry import geometry_from_config
+    from axlewhine.housing.skin import mesh_skin
+
+    spec = importlib.util.spec_from_file_location("acoustic_transfer", ROOT / "scripts" / "acoustic_transfer.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    config = load_yaml(ROOT / "config" / "config.yaml")
+    fe_skin = mesh_skin(geometry_from_config(config), 0.03)
+    shapes = np.stack([np.tile(e, (len(fe_skin.points), 1)) for e in np.eye(3)])
+    io.write_npz(tmp_path / "skin_basis.npz", points=fe_skin.points, triangles=fe_skin.triangles, shapes=shapes)
+    band = {"element_size": 0.06, "frequencies_hz": [100.0, 200.0], "map_frequencies_hz": [100.0, 200.0]}
+    config["acoustics"]["maps"] = {"frequencies_hz": [100.0, 200.0], "n_polar": 12, "n_azimuth": 24}
+    script.main(config, str(tmp_path / "skin_basis.npz"), str(tmp_path / "band0.npz"), band, threads=2)
+    data = io.read_npz(tmp_path / "band0.npz")
+    assert data["microphone_atv"].shape == (2, 20, 3) and data["surface_atv"].shape[1:] == (len(data["vertices"]), 3)
+    coordinates = np.array([[0.0, 1e-6, 2e-6], [0.0, 1e-6, 2e-6]])
+    result = case_sound_power([data], data["frequencies_hz"], coordinates, AIR)
+    for m in result["maps"]:
+        kr = 2.0 * np.pi * m["frequency_hz"] / C * 1.0
+        near_field_db = 10.0 * np.log10(1.0 + 1.0 / kr**2)  # 1.1 dB at 100 Hz, 0.3 dB at 200 Hz
+        assert m["lw_far_field_db"] - m["lw_intensity_db"] == pytest.approx(near_field_db, abs=0.2)
+        assert m["lw_iso_db"] == pytest.approx(m["lw_far_field_db"], abs=1.0)
+    # same displacement, twice the frequency: +60 lg 2 = 18.1 dB (less as ka -> 1: ka = 0.7 at 200 Hz)
+    assert result["maps"][1]["lw_intensity_db"] - result["maps"][0]["lw_intensity_db"] == pytest.approx(18.06, abs=1.0)

@@ -176,7 +176,7 @@ def case_sound_power(bands: list[dict], frequencies_hz: np.ndarray, coordinates:
     if q.shape != (f.size, n_b):
         raise ValueError(f"coordinates: expected shape ({f.size}, {n_b}) (lines, basis), got {q.shape}")
     by_f = np.argsort(f)
-    qdot = np.empty_like(q)
+    qdot = np.empty(q.shape, dtype=complex)
     qdot[by_f] = (1j * 2.0 * np.pi * f[by_f])[:, None] * q[by_f]
     atv = np.concatenate([b["microphone_atv"] for b in bands])[order]
     p_sorted = modal_pressure(atv, qdot[by_f])

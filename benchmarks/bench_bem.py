@@ -18,6 +18,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import scipy.linalg
 
 from axlewhine.acoustics.assembly import helmholtz_matrices
 from axlewhine.acoustics.atv import modal_transfer
@@ -47,7 +48,12 @@ def per_frequency(element_size: float) -> dict:
     mics = microphone_positions(1.0)
     k = 2.0 * np.pi * FREQUENCY / C
     t0 = time.perf_counter()
-    helmholtz_matrices(vertices, triangles, k)
+    ops = helmholtz_matrices(vertices, triangles, k)
+    t_asm = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    scipy.linalg.lu_factor(ops.hypersingular, overwrite_a=True, check_finite=False)
+    t_lu = time.perf_counter() - t0
+    del ops
     t1 = time.perf_counter()
     problem = assemble_exterior_problem(vertices, triangles, FREQUENCY, RHO, C)
     t2 = time.perf_counter()
@@ -60,9 +66,9 @@ def per_frequency(element_size: float) -> dict:
         "dofs": len(vertices),
         "elements": len(triangles),
         "elements_per_wavelength": C / FREQUENCY / element_size,
-        "assembly_s": t1 - t0,
+        "assembly_s": t_asm,
+        "lu_s": t_lu,
         "assembly_and_lu_s": t2 - t1,
-        "lu_s": (t2 - t1) - (t1 - t0),
         f"modal_atv_{N_MODES}_modes_20_mics_s": t3 - t2,
         "total_s": t3 - t1,
         "pulsating_sphere_rel_error": float(np.max(np.abs(solution.field_pressure - exact)) / np.max(np.abs(exact))),

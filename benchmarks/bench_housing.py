@@ -174,7 +174,13 @@ def _response_job(basis_path: str, inputs_path: str, workdir: str, queue) -> Non
     normal_shapes = np.einsum("bsc,sc->bs", basis["shapes"], skin.vertex_normals)
     v_n = 2j * np.pi * response["frequencies_hz"][:, None] * (response["coordinates"]
                                                               @ normal_shapes)
-    queue.put({"forced_response_100_s": t_case, "skin_velocity_100_s": time.perf_counter() - t0,
+    t_skin = time.perf_counter() - t0
+    # the high-water mark of this process's own memory map (ru_maxrss would include the parent's
+    # pages at fork time)
+    hwm = next(int(line.split()[1]) for line in Path("/proc/self/status").read_text().splitlines()
+               if line.startswith("VmHWM:"))
+    queue.put({"forced_response_100_s": t_case, "skin_velocity_100_s": t_skin,
+               "forced_response_peak_memory_mb": hwm / 1024.0,
                "n_lines": int(response["frequencies_hz"].size),
                "n_skin_vertices": int(len(basis["points"])),
                "n_basis_vectors": int(basis["shapes"].shape[0]),
@@ -193,8 +199,6 @@ def bench_response(basis_path: str | Path, inputs_path: str | Path) -> dict:
         job.start()
         out = queue.get()
         job.join()
-    out["forced_response_peak_memory_mb"] = (resource.getrusage(resource.RUSAGE_CHILDREN)
-                                             .ru_maxrss / 1024.0)
     return out
 
 

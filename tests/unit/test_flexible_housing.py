@@ -120,17 +120,25 @@ def test_strain_energy_split_sums_to_one_with_a_housing_group(shaft_bearing):
     modes = undamped_modes(flexible)
     nh = N_H
     k_h = housing_cb(1.0)["K"]
-    fractions = []
+    fractions, lowest = [], []
     for i in range(1, 30):
         phi = modes.shapes[:, i]
         split = strain_energy_split(flexible, phi)
         assert set(split) == set(ENERGY_GROUPS)
         assert sum(split.values()) == pytest.approx(1.0, abs=1e-9)
         q = phi[-nh:]
-        expected = 0.5 * q @ k_h @ q / (0.5 * phi @ flexible.K @ phi)
+        coupling = 0.0   # shaft and bearings strained by the seats moving against each other
+        for link in flexible.support_links:
+            v, k = link.ports @ phi, link.stiffness
+            s_oo = k[5:, 5:] - k[5:, :5] @ np.linalg.solve(k[:5, :5], k[:5, 5:])
+            coupling += 0.5 * v[5:] @ s_oo @ v[5:]
+            assert 0.5 * v[5:] @ s_oo @ v[5:] >= -1e-12 * abs(0.5 * phi @ flexible.K @ phi)
+        expected = (0.5 * q @ k_h @ q + coupling) / (0.5 * phi @ flexible.K @ phi)
         assert split["substructure"] == pytest.approx(expected, rel=1e-6, abs=1e-9)
         fractions.append(split["substructure"])
+        lowest.append(min(split.values()))
     assert max(fractions) > 0.5            # housing modes are in the band
+    assert min(lowest) > -0.05   # rows of the whole two-port: -0.07 here, -0.45 on ch7
     # a stiff housing stores almost nothing and leaves the rigid-housing split
     rigid, stiff = rotors(shaft_bearing, 1e6)
     for i in range(1, 14):

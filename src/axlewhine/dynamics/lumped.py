@@ -129,6 +129,20 @@ class SupportLink:
     damping: np.ndarray
     ports: np.ndarray
 
+    def support_motion(self, x: np.ndarray) -> np.ndarray:
+        """Body-centre motion relative to the quasi-static position its outer rings impose,
+        P v = x_c + K_SB^-1 K_co x_o [m, rad]; 1/2 (P v)^T K_SB (P v) is the two-port energy
+        less 1/2 x_o^T (K_oo - K_oc K_SB^-1 K_co) x_o >= 0, and P v = x_c on a rigid housing.
+
+        Parameters
+        ----------
+        x : ndarray (..., n)
+            Model displacements [m, rad].
+        """
+        v = x @ self.ports.T
+        k = self.stiffness
+        return v[..., :5] + np.linalg.solve(k[:5, :5], k[:5, 5:] @ v[..., 5:].T).T
+
     def body_force(self, x: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Force and moment (x, y, z, th_x, th_z) the body puts on its support [N, N m].
 

@@ -67,10 +67,12 @@ def strain_energy_split(rotor: GearedRotor, shape: np.ndarray) -> dict[str, floa
     Each element's energy 1/2 phi^T K_e phi is split by rows, 1/2 sum_{i in group} phi_i (K_e phi)_i,
     so the groups add up exactly to the total; translational rows of a support go to the
     translational group, tilt rows to bending, torsional shaft springs to torsional. On a
-    flexible housing a body's support is its shaft-bearing two-port, split the same way over its
-    body and outer-ring rows. What the lumped elements do not hold (an attached shaft, the
-    housing's Craig-Bampton stiffness) is the substructure group. A rigid-body mode gives NaN
-    fractions.
+    flexible housing a body's two-port energy is 1/2 (P v)^T K_SB (P v) + 1/2 x_o^T S x_o
+    (:meth:`SupportLink.support_motion`): the first, the support strained by the body's motion
+    relative to its outer rings, is split by rows as on a rigid housing; the second, the shaft
+    and bearings strained by the seats moving against each other, is coupling energy. What the
+    lumped elements do not hold (an attached shaft, the housing and its coupling) is the
+    substructure group. A rigid-body mode gives NaN fractions.
 
     Parameters
     ----------
@@ -84,13 +86,12 @@ def strain_energy_split(rotor: GearedRotor, shape: np.ndarray) -> dict[str, floa
     for name, block, sup in (("pinion", PINION, PINION_SUPPORT), ("gear", GEAR, GEAR_SUPPORT)):
         link = rotor.support_link(name)
         if link is None:
-            ports, k_link = phi[sup], k_s[np.ix_(sup, sup)]
-        else:   # two-port to the housing: body and outer-ring rows, (x, y, z, th_x, th_z) each
-            ports, k_link = link.ports @ phi, link.stiffness
-        rows = 0.5 * ports * (k_link @ ports)
-        translational = np.arange(ports.size) % 5 < 3
-        energy[f"{name}_translational"] += float(rows[translational].sum())
-        energy[f"{name}_bending"] += float(rows[~translational].sum())
+            q, k_sup = phi[sup], k_s[np.ix_(sup, sup)]
+        else:   # two-port: the support strained by the body's motion relative to its rings
+            q, k_sup = link.support_motion(phi), link.stiffness[:5, :5]
+        rows = 0.5 * q * (k_sup @ q)
+        energy[f"{name}_translational"] += float(rows[:3].sum())
+        energy[f"{name}_bending"] += float(rows[3:].sum())
         twin = 0 if name == "pinion" else 13
         k_t = -k_s[twin, block[SPIN]]
         energy[f"{name}_torsional"] += 0.5 * k_t * float(phi[twin] - phi[block[SPIN]]) ** 2

@@ -56,14 +56,16 @@ def spl_maps(maps: dict[str, dict], path: str) -> None:
     for r, case in enumerate(cases):
         m = maps[case]
         n_polar, n_azimuth = (int(v) for v in m["grid_shape"])
-        pts = m["grid_points"] - m["grid_points"].mean(axis=0)
-        polar = np.degrees(np.arccos(np.clip(pts[:, 2] / np.linalg.norm(pts, axis=1), -1, 1))).reshape(n_polar, n_azimuth)
-        azimuth = np.degrees(np.mod(np.arctan2(pts[:, 1], pts[:, 0]), 2 * np.pi)).reshape(n_polar, n_azimuth)
+        # the grid of `sphere_grid`: polar index slowest, azimuths 360 j / n_azimuth from +x
+        pts = (m["grid_points"] - m["grid_points"].mean(axis=0)).reshape(n_polar, n_azimuth, 3)
+        polar_1d = np.degrees(np.arccos(np.clip(pts[:, 0, 2] / np.linalg.norm(pts[:, 0], axis=1), -1, 1)))
+        azimuth, polar = np.meshgrid(360.0 * np.arange(n_azimuth) / n_azimuth, polar_1d)
         for c, f in enumerate(m["frequencies_hz"]):
             spl = pressure_level_db(m["grid_pressure"][c]).reshape(n_polar, n_azimuth)
             ax = axes[r, c]
-            cs = ax.contourf(azimuth, polar, spl, levels=16, cmap="viridis")
-            fig.colorbar(cs, ax=ax, label="SPL (dB)")
+            levels = np.linspace(spl.min(), spl.max() + 1e-9, 17)  # every point inside a level band
+            cs = ax.contourf(azimuth, polar, spl, levels=levels, cmap="viridis")
+            fig.colorbar(cs, ax=ax, label="SPL (dB)", format="%.0f")
             ax.set_title(f"{case}, {f:.0f} Hz", fontsize=8)
             if r == len(cases) - 1:
                 ax.set_xlabel("azimuth (deg)")

@@ -32,7 +32,7 @@ def study_costs(study: str) -> dict:
     bem = {p.stem: seconds(p) for p in bands}
     per_case = {p.parent.parent.name: seconds(p) for p in cases}
     atv = sum(bem.values())
-    one = atv + min(per_case.values())
+    one = atv + sum(per_case.values()) / len(per_case)  # the mean case job
     every = atv + sum(per_case.values())
     return {
         "bem_jobs_s": bem,

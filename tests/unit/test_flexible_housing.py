@@ -223,3 +223,34 @@ def test_time_integration_on_the_flexible_housing_matches_lti(shaft_bearing):
         first = 2 * np.mean((x - x.mean()) * phase)
         assert abs(first) == pytest.approx(abs(expected), rel=0.01)
         assert abs(np.angle(first / expected)) < 0.02
+
+
+def test_rigid_motion_of_bodies_and_housing_strains_no_bearing(shaft_bearing):
+    """Bodies and bearing-sleeve centres moving as one rigid body (fixed-frame translation t,
+    rotation theta): every two-port is unstrained, which checks the sleeve-to-bearing offsets
+    and the fixed-to-body-frame rotations of the outer-ring maps."""
+    from axlewhine.gears.frames import GEAR_AXES, gear_origin, pinion_origin
+    from axlewhine.housing.coupling import rigid_point_map
+    _, rotor = rotors(shaft_bearing, 1.0)
+    cb = housing_cb(1.0)
+    lay = CONFIG["layout"]
+    origins = {"pinion": (pinion_origin(lay["pinion_body_centre_y"]), np.eye(3), 1),
+               "gear": (gear_origin(lay["gear_body_centre_x"], CONFIG["gear_sets"]["A"]["offset"]),
+                        GEAR_AXES, 7)}
+    rng = np.random.default_rng(2)
+    for _ in range(3):
+        rigid = np.r_[rng.normal(size=3) * 1e-6, rng.normal(size=3) * 1e-5]   # (t, theta) at 0
+        x = np.zeros(rotor.M.shape[0])
+        for origin, axes, first in origins.values():
+            u = rigid_point_map(origin) @ rigid                  # (u, theta) at the body centre
+            x[first:first + 6] = np.r_[axes @ u[:3], axes @ u[3:]]
+        for j, centre in enumerate(cb["sleeve_centres"]):
+            x[14 + 6 * j:20 + 6 * j] = rigid_point_map(centre) @ rigid
+        for link in rotor.support_links:
+            v = link.ports @ x
+            force = link.stiffness @ v
+            assert np.abs(force).max() <= 1e-9 * np.abs(link.stiffness).max() * np.abs(v).max()
+        # the same motion with the housing held strains the bearings
+        x[14:] = 0.0
+        assert np.abs(rotor.support_links[0].stiffness @ (rotor.support_links[0].ports @ x)).max() > (
+            1e-3 * np.abs(rotor.support_links[0].stiffness).max() * 1e-6)

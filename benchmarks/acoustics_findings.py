@@ -85,14 +85,22 @@ def ch7() -> dict:
 
 
 def ch3() -> dict:
-    """Lines ranked by L_WA, with the housing modes within +-10 % of each line."""
-    t = spectrum("ch3_integrated", "baseline").sort_values("lwa_dba", ascending=False)
-    modes_path = next(RESULTS.glob("housing/*/modes.csv"), None)
-    summary = json.loads((RESULTS / "ch3_integrated" / "baseline" / "housing" / "response.json").read_text()) if (RESULTS / "ch3_integrated" / "baseline" / "housing" / "response.json").exists() else {}
-    out = {"lines": [{"order": int(r.order), "frequency_hz": float(r.frequency_hz), "lwa_dba": float(r.lwa_dba)} for r in t.itertuples()]}
-    out["response_summary_keys"] = sorted(summary)[:10]
-    out["modes_file"] = str(modes_path) if modes_path else None
-    return out
+    """Per harmonic: L_WA, the bearing-force level at the operating mesh frequency, L_W per unit
+    force (the housing's radiation transfer) and the housing modes within +-250 Hz of the line."""
+    t = spectrum("ch3_integrated", "baseline")
+    forces = np.load(RESULTS / "ch3_integrated" / "baseline" / "bearings" / "dynamic_bearing_forces.npz")
+    resp = np.load(RESULTS / "ch3_integrated" / "baseline" / "housing" / "response.npz")
+    f_mesh = float(np.atleast_1d(resp["mesh_frequency_hz"])[0])
+    i = int(np.argmin(np.abs(forces["mesh_frequency_hz"] - f_mesh)))
+    band = next(RESULTS.glob("housing/*/acoustics/ch3_integrated/band0.npz"))
+    modes = np.load(band.parents[2] / "skin_basis.npz")["mode_frequencies_hz"]
+    lines = []
+    for r in t.itertuples():
+        order = int(r.order)
+        f_db = float(20 * np.log10(np.linalg.norm(forces["bearing_forces"][list(forces["orders"]).index(order), i, :, :3])))
+        lines.append({"order": order, "frequency_hz": float(r.frequency_hz), "lwa_dba": float(r.lwa_dba), "bearing_force_db_re_1N": f_db,
+                      "lw_per_unit_force_db": float(r.lw_db) - f_db, "housing_modes_within_250_hz": int(np.sum(np.abs(modes - r.frequency_hz) <= 250.0))})
+    return {"mesh_frequency_hz": f_mesh, "lines": lines}
 
 
 def main() -> dict:

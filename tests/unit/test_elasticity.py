@@ -10,8 +10,8 @@ from axlewhine.fem.elasticity import (
     eliminate_dofs,
     expand,
     solve_static,
-    tet10_mesh_from_gmsh,
 )
+from axlewhine.fem.tet_mesh import tet10_mesh_from_gmsh
 
 E, NU, RHO = 2.1e11, 0.3, 7850.0
 LX, LY, LZ = 0.2, 0.04, 0.03

@@ -29,7 +29,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 from skfem import ElementTetP2, FacetBasis, Functional, LinearForm, asm
 
-from axlewhine.fem.elasticity import assemble_elasticity, solve_static, tet10_mesh_from_gmsh
+from axlewhine.fem.elasticity import assemble_elasticity, solve_static
+from axlewhine.fem.tet_mesh import tet10_mesh_from_gmsh
 from axlewhine.gears.hertz import halfspace_compliance
 
 LOG = logging.getLogger(__name__)

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import gmsh
 import numpy as np
 
-from axlewhine.fem.elasticity import TetMesh, tet10_mesh_from_gmsh
+from axlewhine.fem.tet_mesh import TetMesh, tet10_mesh_from_gmsh
 
 SEAT_NAMES = ("seat_1", "seat_2", "seat_3", "seat_4")
 

@@ -18,7 +18,8 @@ import scipy.sparse as sp
 
 from axlewhine.fem.craig_bampton import CraigBamptonModel, craig_bampton
 from axlewhine.fem.eigen import Modes, modes_to_cutoff, spd_solver
-from axlewhine.fem.elasticity import TetMesh, assemble_elasticity
+from axlewhine.fem.elasticity import assemble_elasticity
+from axlewhine.fem.tet_mesh import TetMesh
 from axlewhine.housing.forced_response import ModalTransfer, modal_transfer
 from axlewhine.housing.geometry import SEAT_NAMES
 from axlewhine.housing.rigid_coupling import RigidCouplings, rigid_couplings

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from axlewhine.acoustics.meshes import element_size_for_frequency
 from axlewhine.housing.geometry import HousingGeometry, mesh_housing
 from axlewhine.housing.skin import (
     SkinMesh,
@@ -10,7 +11,6 @@ from axlewhine.housing.skin import (
     edge_use_counts,
     mesh_skin,
     orient_outward,
-    skin_element_size,
     surface_interpolation,
 )
 
@@ -78,7 +78,7 @@ def test_fe_skin_closed_outward_and_encloses_housing(housing):
 
 
 def test_bem_skin_closed_with_band_element_size():
-    size = skin_element_size(1000.0, 343.0, 6.0)
+    size = element_size_for_frequency(1000.0, 343.0, 6.0, max_size=0.1)
     assert size == pytest.approx(343.0 / 6000.0)
     skin = mesh_skin(GEOMETRY, size)
     assert np.all(edge_use_counts(skin.triangles) == 2)

@@ -28,18 +28,18 @@ CASES = {
 
 
 def housing_params(case):
-    """The parameters the housing geometry, mesh and modes depend on."""
+    """The parameters the housing geometry, mesh and modes depend on, and no others, so that an
+    edit elsewhere (a bearing preload, a gear's teeth, the dynamics band) keeps the housing's FE."""
+    seats = ("pinion_head", "pinion_tail", "gear")
     return {
         "housing": case["housing"],
-        "layout": case["layout"],
-        "bearings": case["bearings"],
-        "gear_set": case["gear_set"],
-        "gear_sets": {case["gear_set"]: case["gear_sets"][case["gear_set"]]},
-        # the spectrum lines are the case's, the BEM bands and maps the acoustics stage's
-        "acoustics": {
-            k: v for k, v in case["acoustics"].items() if k not in ("spectrum", "bem", "maps")
+        "layout": {k: case["layout"][k] for k in ("pinion_bearing_y", "gear_bearing_x")},
+        "bearings": {
+            b: {k: case["bearings"][b][k] for k in ("outer_raceway_diameter", "width")}
+            for b in seats
         },
-        "dynamics": {"frequency_max_hz": case["dynamics"]["frequency_max_hz"]},
+        "gear_set": case["gear_set"],
+        "gear_sets": {case["gear_set"]: {"offset": case["gear_sets"][case["gear_set"]]["offset"]}},
     }
 
 

@@ -6,7 +6,6 @@
 rule housing_mesh:
     output:
         mesh="results/housing/{housing}/mesh.npz",
-        skin="results/housing/{housing}/skin.npz",
         summary="results/housing/{housing}/mesh.json",
     params:
         config=lambda w: HOUSINGS[w.housing],

@@ -123,34 +123,6 @@ def orient_outward(points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     return tris
 
 
-def skin_element_size(frequency_max_hz: float, sound_speed: float,
-                      elements_per_wavelength: float) -> float:
-    """BEM element size for a band: the acoustic wavelength at its top over the element count.
-
-    Parameters
-    ----------
-    frequency_max_hz : float
-        Highest frequency of the band (Hz), > 0.
-    sound_speed : float
-        Speed of sound (m/s), > 0.
-    elements_per_wavelength : float
-        Elements per wavelength, >= 6 for P1/DP0 BEM accuracy of a few per cent.
-
-    Returns
-    -------
-    float
-        Element size (m).
-    """
-    if not frequency_max_hz > 0:
-        raise ValueError(f"frequency_max_hz: expected > 0 Hz, got {frequency_max_hz}")
-    if not sound_speed > 0:
-        raise ValueError(f"acoustics.sound_speed: expected > 0 m/s, got {sound_speed}")
-    if not elements_per_wavelength >= 6:
-        raise ValueError(f"acoustics.elements_per_wavelength: expected >= 6, got "
-                         f"{elements_per_wavelength}")
-    return sound_speed / (frequency_max_hz * elements_per_wavelength)
-
-
 def mesh_skin(g: HousingGeometry, element_size: float) -> SkinMesh:
     """Triangulate only the outer skin of the housing at a given element size.
 
@@ -159,7 +131,7 @@ def mesh_skin(g: HousingGeometry, element_size: float) -> SkinMesh:
     g : HousingGeometry
         Dimensions (m).
     element_size : float
-        Target triangle size (m), > 0; see :func:`skin_element_size`.
+        Target triangle size (m), > 0; see :func:`axlewhine.acoustics.meshes.element_size_for_frequency`.
 
     Returns
     -------

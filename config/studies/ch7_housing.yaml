@@ -10,6 +10,9 @@ common:
   mesh: {model: ltca}
   tooth_contact: {method: face_milled}
   operating: {torque: 350.0, speed_rpm: 3000.0}
+  # chosen: the response basis to 1.5 x the 2 kHz band top (the baseline's 6 kHz serves ch3's
+  # 4 kHz lines); the nose FRF over the study's band
+  housing: {response_cutoff_hz: 3000.0, frf_max_hz: 2000.0}
   system:
     support_model: shaft_bearing
     pinion: {polar_inertia: 0.06, bending_inertia: 0.5, shaft_torsional_stiffness: 1.24e+4}

@@ -180,3 +180,27 @@ def test_shaft_cms_script_outputs(tmp_path, shaft_cfg):
     at_speed = table[table.speed_rpm == 3000.0]
     assert list(at_speed.whirl[:4]) == ["backward", "forward", "backward", "forward"]
     assert io.read_json(out["summary"])["cb_max_relative_error"] < 5e-3
+
+
+def test_shaft_cb_accuracy_up_to_its_cutoff_needs_modes_to_twice_the_band(shaft, shaft_cfg):
+    """Craig-Bampton is a Rayleigh-Ritz model: system modes just below the fixed-interface cut-off
+    are poor (24 % at 3.9 kHz with modes to 4 kHz). Modes kept to twice a band reproduce the
+    full model's whirl frequencies in that band to 0.5 %, and the error falls as the cut-off rises."""
+    k = shaft_cfg["coupling_stiffness"]
+    K_full = shaft.K.copy()
+    K_full[0, 0] += k
+    K_full[1, 1] += k
+    nodes = np.arange(shaft.n_nodes)
+    full = whirl_modes(shaft.M, K_full, shaft.G, SPIN, 4 * nodes, 4 * nodes + 1)
+    band = full.frequencies_hz[full.frequencies_hz < shaft_cfg["cutoff_hz"]]
+    errors = []
+    for factor in (1.0, 1.5, 2.0):
+        cb = reduce_shaft(shaft, factor * shaft_cfg["cutoff_hz"])
+        K_red = cb.K.copy()
+        K_red[0, 0] += k
+        K_red[1, 1] += k
+        red = whirl_modes(cb.M, K_red, cb.G, SPIN, [0, 2], [1, 3])
+        errors.append(np.abs(red.frequencies_hz[:band.size] / band - 1.0).max())
+    assert errors[0] > 0.05                       # the truncated basis near its own cut-off
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[2] < 5e-3

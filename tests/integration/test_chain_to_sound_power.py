@@ -1,0 +1,81 @@
+"""The whole chain on a tiny configuration: dynamics -> bearing forces -> housing FE response ->
+BEM -> ISO 3745 sound power of the three ch6 design cases; then an edit of one case's pinion
+inertia reruns that case's dynamics and everything downstream of them, and no BEM or housing FE job.
+
+The housing is meshed coarsely (0.03 m) and the spectrum has three lines at 600-700 Hz, so the run
+takes a few minutes; the physics of each stage is checked by its own tests.
+"""
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+STUDY = "ch6_design"
+TINY = {
+    "run": {"studies": [STUDY]},
+    "dynamics": {"n_frequencies": 200, "nonlinear": {"mesh_cycles": 12, "settle_cycles": 8, "steps_per_cycle": 64}},
+    "housing": {"mesh_size": 0.03, "cutoff_hz": 1000.0, "response_cutoff_hz": 1500.0, "frf_max_hz": 1000.0, "frf_step_hz": 10.0},
+    "propeller_shaft": {"cutoff_hz": 2000.0},
+}
+STUDY_ACOUSTICS = (
+    "    spectrum: {orders: [1], band_hz: [600.0, 1200.0], step_hz: 20.0, at_operating_speed: false}\n"
+    "    maps: {frequencies_hz: [660.0, 1020.0], n_polar: 18, n_azimuth: 36}\n",
+    "    spectrum: {orders: [1], band_hz: [600.0, 700.0], step_hz: 50.0, at_operating_speed: false}\n"
+    "    maps: {frequencies_hz: [650.0], n_polar: 6, n_azimuth: 12}\n",
+)
+
+
+def job_counts(out: str) -> dict[str, int]:
+    """Job counts of a Snakemake dry run's last "Job stats" table."""
+    table = out[out.rindex("Job stats:"):]
+    table = table[: table.index("Reasons:")] if "Reasons:" in table else table
+    return {line.split()[0]: int(line.split()[1]) for line in table.splitlines()
+            if len(line.split()) == 2 and line.split()[1].isdigit()}
+
+
+def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):
+    for item in ("Snakefile", "workflow", "config", "scripts"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / item)
+    study = tmp_path / f"config/studies/{STUDY}.yaml"
+    assert STUDY_ACOUSTICS[0] in study.read_text()
+    study.write_text(study.read_text().replace(*STUDY_ACOUSTICS))
+    cfg = tmp_path / "tiny.yaml"
+    cfg.write_text(yaml.safe_dump(TINY))
+    base = [sys.executable, "-m", "snakemake", "-s", str(tmp_path / "Snakefile"), "-d", str(tmp_path),
+            "--configfile", str(cfg)]
+    run = subprocess.run([*base, "--cores", "2"], capture_output=True, text=True, cwd=tmp_path, timeout=1500)
+    assert run.returncode == 0, (run.stdout + run.stderr)[-4000:]
+
+    cases = ("baseline", "case1", "case2")
+    for case in cases:
+        power = pd.read_csv(tmp_path / f"results/{STUDY}/{case}/acoustics/sound_power.csv")
+        assert list(power["frequency_hz"]) == [600, 650, 700]
+        assert np.all(np.isfinite(power[["lw_db", "lwa_dba"]].to_numpy()))
+        overall = json.loads((tmp_path / f"results/{STUDY}/{case}/acoustics/sound_power.json").read_text())
+        assert 0.0 < overall["overall_lwa_dba"] < 200.0
+        # ISO 3745 microphones against the surface-intensity power at the map frequency
+        (check,) = overall["maps"]
+        assert abs(check["lw_iso_db"] - check["lw_intensity_db"]) < 1.5
+    for name in ("sound_power", "spl_maps"):
+        assert (tmp_path / f"results/{STUDY}/figures/{name}.png").stat().st_size > 0
+    summary = pd.read_csv(tmp_path / "results/summary.csv")
+    assert summary["overall_lwa_dba"].notna().sum() == 3
+
+    study.write_text(study.read_text().replace("bending_inertia: 0.992", "bending_inertia: 1.1"))
+    dry = subprocess.run([*base, "-n"], capture_output=True, text=True, cwd=tmp_path, timeout=600)
+    assert dry.returncode == 0, dry.stderr[-2000:]
+    jobs = job_counts(dry.stdout + dry.stderr)
+    assert not {"acoustic_transfer", "housing_mesh", "housing_modes", "housing_frf", "shaft_cms"} & set(jobs), jobs
+    for rule in ("dynamics_modes", "dynamics_lti", "bearing_forces", "housing_response", "sound_power"):
+        assert jobs.get(rule) == 1, jobs
+    outputs = [line for line in (dry.stdout + dry.stderr).splitlines() if line.strip().startswith("output:")]
+    per_case = [line for line in outputs if f"results/{STUDY}/" in line and "/figures/" not in line]
+    assert per_case and all("/case1/" in line for line in per_case)

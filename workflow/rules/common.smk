@@ -208,6 +208,23 @@ FIGURES = {
 CASE_FIGURES = {"contact": ("flanks", "pattern", "unloaded_te")}
 
 
+#: Report sections: a chapter of the source each, its studies as subcategories; a study whose
+#: name does not start with a known chapter gets a section of its own.
+CHAPTERS = {
+    "ch2": "Chapter 2: tooth contact and mesh models",
+    "ch3": "Chapter 3: integrated end-to-end analysis",
+    "ch4": "Chapter 4: tapered roller bearing preload",
+    "ch5": "Chapter 5: component flexibility",
+    "ch6": "Chapter 6: gear-shaft coupling and gyroscopic moments",
+    "ch7": "Chapter 7: housing flexibility",
+}
+
+
+def report_chapter(wildcards):
+    """Report category of a study's result: the chapter its name starts with (``ch6_...``)."""
+    return CHAPTERS.get(wildcards.study.split("_")[0], wildcards.study)
+
+
 def figure_outputs(family):
     """Output dict of a figure rule: one report-registered PNG per figure, PDFs and CSVs."""
     names = FIGURES[family]
@@ -215,8 +232,9 @@ def figure_outputs(family):
         name: report(
             f"results/{{study}}/figures/{name}.png",
             caption=f"../report/{name}.rst",
-            category="{study}",
-            subcategory=family,
+            category=report_chapter,
+            subcategory="{study}",
+            labels={"figure": name.replace("_", " "), "family": family},
         )
         for name in names
     }

@@ -11,8 +11,9 @@ rule tooth_surfaces:
         figure=report(
             "results/{study}/{case}/contact/{method}/flanks.png",
             caption="../report/flanks.rst",
-            category="{study}",
-            subcategory="tooth contact",
+            category=report_chapter,
+            subcategory="{study}",
+            labels={"figure": "flanks", "case": "{case}", "method": "{method}"},
         ),
     params:
         case=sections(*CONTACT_KEYS),
@@ -34,14 +35,16 @@ rule unloaded_tca:
         pattern=report(
             "results/{study}/{case}/contact/{method}/pattern.png",
             caption="../report/pattern.rst",
-            category="{study}",
-            subcategory="tooth contact",
+            category=report_chapter,
+            subcategory="{study}",
+            labels={"figure": "pattern", "case": "{case}", "method": "{method}"},
         ),
         te=report(
             "results/{study}/{case}/contact/{method}/unloaded_te.png",
             caption="../report/unloaded_te.rst",
-            category="{study}",
-            subcategory="tooth contact",
+            category=report_chapter,
+            subcategory="{study}",
+            labels={"figure": "unloaded te", "case": "{case}", "method": "{method}"},
         ),
     params:
         case=sections(*CONTACT_KEYS),

@@ -38,6 +38,11 @@ def _pressure_ratio(pressure: float) -> float:
     return float(pressure) / REFERENCE_BAROMETRIC
 
 
+def _air_correction(pressure: float, temperature_c: float, weight: float, theta_ref: float) -> float:
+    """-10 lg(B/B0) + weight lg[(273.15 + theta)/theta_ref] in dB, the form of C1 and C2."""
+    return -10.0 * np.log10(_pressure_ratio(pressure)) + weight * np.log10(_absolute_temperature(temperature_c) / theta_ref)
+
+
 def c1_correction(pressure: float, temperature_c: float) -> float:
     """Reference-quantity correction C1 of ISO 3745:2012 in dB.
 
@@ -53,7 +58,7 @@ def c1_correction(pressure: float, temperature_c: float) -> float:
     float
         C1 = -10 lg(B/B0) + 5 lg[(273.15 + theta)/314] in dB.
     """
-    return -10.0 * np.log10(_pressure_ratio(pressure)) + 5.0 * np.log10(_absolute_temperature(temperature_c) / THETA_0)
+    return _air_correction(pressure, temperature_c, 5.0, THETA_0)
 
 
 def c2_correction(pressure: float, temperature_c: float) -> float:
@@ -71,7 +76,7 @@ def c2_correction(pressure: float, temperature_c: float) -> float:
     float
         C2 = -10 lg(B/B0) + 15 lg[(273.15 + theta)/296] in dB.
     """
-    return -10.0 * np.log10(_pressure_ratio(pressure)) + 15.0 * np.log10(_absolute_temperature(temperature_c) / THETA_1)
+    return _air_correction(pressure, temperature_c, 15.0, THETA_1)
 
 
 def pressure_level_db(pressure_amplitude: np.ndarray) -> np.ndarray:

@@ -19,6 +19,8 @@ from packaging.version import Version
 
 ROOT = Path(__file__).resolve().parents[2]
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())
+#: Top-level module -> distributions providing it, read once (a scan of site-packages).
+DISTRIBUTIONS = packages_distributions()
 RULE = re.compile(r"^rule (\w+):\n(.*?)(?=^rule |\Z)", re.S | re.M)
 
 
@@ -35,7 +37,7 @@ def family_requirements() -> dict[str, list[Requirement]]:
 def import_names(requirements: list[Requirement]) -> set[str]:
     """Top-level module names the requirements' distributions provide."""
     wanted = {r.name.lower().replace("_", "-") for r in requirements}
-    return {module for module, dists in packages_distributions().items()
+    return {module for module, dists in DISTRIBUTIONS.items()
             if any(d.lower().replace("_", "-") in wanted for d in dists)}
 
 

@@ -6,6 +6,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from job_stats import job_counts
+
 ROOT = Path(__file__).resolve().parents[2]
 TARGET = "results/ch6_design/figures/sound_power.png"
 
@@ -28,8 +30,7 @@ def test_one_bem_job_per_band_for_three_cases(tmp_path):
     proc = dry_run(private_copy(tmp_path), tmp_path)
     assert proc.returncode == 0, proc.stderr[-2000:]
     out = proc.stdout + proc.stderr
-    table = out[out.rindex("Job stats:"):]
-    jobs = {line.split()[0]: int(line.split()[1]) for line in table.splitlines() if len(line.split()) == 2 and line.split()[1].isdigit()}
+    jobs = job_counts(out)
     # 600-1200 Hz lies below c / (6 x 0.04 m) = 1429 Hz: one band, one BEM job for the 3 cases
     assert jobs["acoustic_transfer"] == 1 and jobs["sound_power"] == 3 and jobs["acoustics_figures"] == 1
 

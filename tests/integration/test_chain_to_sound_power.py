@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import yaml
+from job_stats import job_counts
 
 ROOT = Path(__file__).resolve().parents[2]
 STUDY = "ch6_design"
@@ -30,14 +31,6 @@ STUDY_ACOUSTICS = (
     "    spectrum: {orders: [1], band_hz: [600.0, 700.0], step_hz: 50.0, at_operating_speed: false}\n"
     "    maps: {frequencies_hz: [650.0], n_polar: 6, n_azimuth: 12}\n",
 )
-
-
-def job_counts(out: str) -> dict[str, int]:
-    """Job counts of a Snakemake dry run's last "Job stats" table."""
-    table = out[out.rindex("Job stats:"):]
-    table = table[: table.index("Reasons:")] if "Reasons:" in table else table
-    return {line.split()[0]: int(line.split()[1]) for line in table.splitlines()
-            if len(line.split()) == 2 and line.split()[1].isdigit()}
 
 
 def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):

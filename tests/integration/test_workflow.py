@@ -9,6 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from job_stats import job_counts
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile")]
@@ -92,9 +93,7 @@ def test_editing_one_case_reruns_only_that_case(tmp_path):
     study.write_text(study.read_text().replace("bending_inertia: 1.0}", "bending_inertia: 1.2}"))
     dry = subprocess.run([*base, "-n"], check=True, capture_output=True, text=True, cwd=tmp_path)
     out = dry.stdout + dry.stderr
-    table = out[out.rindex("Job stats:"):out.rindex("Reasons:")]
-    jobs = {line.split()[0]: int(line.split()[1]) for line in table.splitlines()
-            if len(line.split()) == 2 and line.split()[1].isdigit()}
+    jobs = job_counts(out)
     # the edited case's record, dynamics and bearing forces, the study's figures and the summary;
     # not its mesh model, shaft-bearing model or any other case
     assert jobs == {"all": 1, "case_params": 1, "dynamics_modes": 1, "dynamics_lti": 1,

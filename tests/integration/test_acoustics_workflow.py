@@ -1,23 +1,13 @@
 """The acoustics rules: the BEM jobs are per housing, study and band (never per case), and the
 cases of one housing must share their spectrum lines and maps (a clear stop otherwise)."""
 
-import shutil
 import subprocess
 import sys
 from pathlib import Path
 
-from job_stats import job_counts
+from workflow_runs import job_counts, private_copy
 
-ROOT = Path(__file__).resolve().parents[2]
 TARGET = "results/ch6_design/figures/sound_power.png"
-
-
-def private_copy(dest: Path) -> Path:
-    """A copy of the workflow sources whose study files a test may edit."""
-    for item in ("Snakefile", "workflow", "config", "scripts"):
-        src = ROOT / item
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / item)
-    return dest / "Snakefile"
 
 
 def dry_run(snakefile: Path, workdir: Path) -> subprocess.CompletedProcess:

@@ -7,17 +7,14 @@ takes a few minutes; the physics of each stage is checked by its own tests.
 """
 
 import json
-import shutil
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import yaml
-from job_stats import job_counts
+from workflow_runs import job_counts, private_copy
 
-ROOT = Path(__file__).resolve().parents[2]
 STUDY = "ch6_design"
 TINY = {
     "run": {"studies": [STUDY]},
@@ -34,9 +31,7 @@ STUDY_ACOUSTICS = (
 
 
 def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):
-    for item in ("Snakefile", "workflow", "config", "scripts"):
-        src = ROOT / item
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, tmp_path / item)
+    private_copy(tmp_path)
     study = tmp_path / f"config/studies/{STUDY}.yaml"
     assert STUDY_ACOUSTICS[0] in study.read_text()
     study.write_text(study.read_text().replace(*STUDY_ACOUSTICS))

@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from job_stats import job_counts
+from workflow_runs import job_counts, private_copy
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile")]
@@ -75,17 +75,8 @@ def test_test_config_runs_end_to_end(tmp_path):
     assert "Nothing to be done" in again.stdout + again.stderr
 
 
-def copy_workflow(dest):
-    """A private copy of the workflow sources, so a test can edit its study files."""
-    import shutil
-    for item in ("Snakefile", "workflow", "config", "scripts"):
-        src = ROOT / item
-        (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / item)
-    return dest / "Snakefile"
-
-
 def test_editing_one_case_reruns_only_that_case(tmp_path):
-    snakefile = copy_workflow(tmp_path)
+    snakefile = private_copy(tmp_path)
     base = [sys.executable, "-m", "snakemake", "-s", str(snakefile), "-d", str(tmp_path),
             "--configfile", str(ROOT / "config/test/config.yaml")]
     subprocess.run([*base, "--cores", "2"], check=True, capture_output=True, cwd=tmp_path)

@@ -1,0 +1,22 @@
+"""Helpers of the workflow tests: a private copy of the workflow, the job counts of a dry run."""
+
+import shutil
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def private_copy(dest: Path) -> Path:
+    """Copy the workflow sources to ``dest`` so a test can edit its study files; the Snakefile path."""
+    for item in ("Snakefile", "workflow", "config", "scripts"):
+        src = ROOT / item
+        (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / item)
+    return dest / "Snakefile"
+
+
+def job_counts(out: str) -> dict[str, int]:
+    """Rule name -> job count (and "total") from the output of ``snakemake -n``."""
+    table = out[out.rindex("Job stats:"):]
+    table = table[: table.index("Reasons:")] if "Reasons:" in table else table
+    return {line.split()[0]: int(line.split()[1]) for line in table.splitlines()
+            if len(line.split()) == 2 and line.split()[1].isdigit()}

@@ -332,6 +332,13 @@ acoustics:
     max_element_size: 0.04
     # chosen: 1.2: a band's mesh over-resolves its lowest line by at most 1.2^4 = 2.1x in cost
     band_ratio: 1.2
+    interpolation:
+      # chosen: 100 Hz, 0.02. On the housing's bands of the full reproduction (20-2000 Hz, all
+      # 20 Hz lines solved), the leave-one-out test at 0.02 keeps 9 of 31 (ch6) and 19 of 71 (ch7,
+      # 20-1420 Hz) lines as nodes; the splined ATVs then differ from the solved ones by at most
+      # 0.35 % (0.03 dB). At the coarse end it refines itself where the ATVs grow fastest (< 100 Hz).
+      node_spacing_hz: 100.0
+      tolerance: 0.02
   maps:
     # chosen: 1 kHz (a line of the baseline sweep); studies set their own
     frequencies_hz: [1000.0]

@@ -2,9 +2,10 @@
 
 The band's BEM skin is meshed from the housing CAD at the band's element size; the housing's
 response basis (FE skin shapes per unit coordinate) is interpolated to its vertices and projected
-on the outward normal; then one Burton-Miller LU per line frequency gives the modal ATVs of the
-ISO 3745 microphones and, at the map frequencies, of the far-field sphere grid and the skin. The
-job does not depend on any case: every case of the study that uses the housing reads it.
+on the outward normal; then one Burton-Miller LU per BEM node gives the modal ATVs of the ISO 3745
+microphones (splined in frequency between the nodes, acoustics.bem.interpolation) and, at the map
+frequencies, of the far-field sphere grid and the skin. The job does not depend on any case:
+every case of the study that uses the housing reads it.
 """
 
 import logging
@@ -54,13 +55,13 @@ def main(config: dict, skin_basis_path: str, out_path: str, band: dict, threads:
     log.info("band %.0f-%.0f Hz: skin %d vertices at %.4f m, %d basis shapes", min(band["frequencies_hz"]), max(band["frequencies_hz"]), len(skin.points), band["element_size"], shapes.shape[1])
     data = band_transfer(
         skin.points, skin.triangles, shapes, np.array(band["frequencies_hz"]), np.array(band["map_frequencies_hz"]),
-        mics, grid.points, ac["density"], ac["sound_speed"],
+        mics, grid.points, ac["density"], ac["sound_speed"], ac["bem"]["interpolation"],
     )
     io.write_npz(
         out_path, vertices=skin.points, triangles=skin.triangles, normal_shapes=shapes, element_size=np.array(band["element_size"]),
         microphones=mics, grid_points=grid.points, grid_weights=grid.weights, grid_shape=np.array([ac["maps"]["n_polar"], ac["maps"]["n_azimuth"]]), **data,
     )
-    log.info("BEM band total %.1f s over %d frequencies", data["seconds"].sum(), data["seconds"].size)
+    log.info("BEM band total %.1f s: solved at %d of %d lines", data["seconds"].sum(), data["solved"].sum(), data["seconds"].size)
 
 
 if __name__ == "__main__":

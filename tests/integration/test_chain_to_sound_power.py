@@ -56,6 +56,8 @@ def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):
         assert (tmp_path / f"results/{STUDY}/figures/{name}.png").stat().st_size > 0
     summary = pd.read_csv(tmp_path / "results/summary.csv")
     assert summary["overall_lwa_dba"].notna().sum() == 3
+    # every case has a rigid housing: the housing's Craig-Bampton model is never built
+    assert not list(tmp_path.glob("results/housing/*/cb.npz"))
 
     study.write_text(study.read_text().replace("bending_inertia: 0.992", "bending_inertia: 1.1"))
     dry = subprocess.run([*base, "-n"], capture_output=True, text=True, cwd=tmp_path, timeout=600)
@@ -67,3 +69,11 @@ def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):
     outputs = [line for line in (dry.stdout + dry.stderr).splitlines() if line.strip().startswith("output:")]
     per_case = [line for line in outputs if f"results/{STUDY}/" in line and "/figures/" not in line]
     assert per_case and all("/case1/" in line for line in per_case)
+
+    # a flexible housing in one case asks for the Craig-Bampton model, once, and no other housing FE
+    study.write_text(study.read_text().replace("system: {pinion: {bending_inertia: 1.1",
+                                               "system: {housing: flexible, pinion: {bending_inertia: 1.1"))
+    dry = subprocess.run([*base, "-n"], capture_output=True, text=True, cwd=tmp_path, timeout=600)
+    assert dry.returncode == 0, dry.stderr[-2000:]
+    jobs = job_counts(dry.stdout + dry.stderr)
+    assert jobs.get("housing_cb") == 1 and not {"housing_mesh", "housing_modes", "acoustic_transfer"} & set(jobs), jobs

@@ -25,7 +25,6 @@ rule housing_modes:
     input:
         mesh=rules.housing_mesh.output.mesh,
     output:
-        cb="results/housing/{housing}/cb.npz",
         modes="results/housing/{housing}/modes.csv",
         summary="results/housing/{housing}/modes.json",
         vtu="results/housing/{housing}/modes.vtu",
@@ -44,6 +43,26 @@ rule housing_modes:
         "results/housing/{housing}/benchmarks/housing_modes.tsv"
     script:
         "../../scripts/housing_modes.py"
+
+
+rule housing_cb:
+    input:
+        mesh=rules.housing_mesh.output.mesh,
+    output:
+        cb="results/housing/{housing}/cb.npz",
+    params:
+        config=lambda w: HOUSINGS[w.housing],
+    threads: 2
+    resources:
+        mem_mb=6000,
+    container:
+        CONTAINERS["fem"]
+    log:
+        "results/housing/{housing}/logs/housing_cb.log",
+    benchmark:
+        "results/housing/{housing}/benchmarks/housing_cb.tsv"
+    script:
+        "../../scripts/housing_cb.py"
 
 
 rule housing_response:

@@ -413,9 +413,17 @@ properties:
       bem:
         type: object
         additionalProperties: false
-        required: [max_element_size, band_ratio]
+        required: [max_element_size, band_ratio, interpolation]
         description: "frequency bands of the BEM skin meshes (one mesh, one job per band)"
         properties:
+          interpolation:
+            type: object
+            additionalProperties: false
+            required: [node_spacing_hz, tolerance]
+            description: "frequency interpolation of the microphone ATVs within a band: the BEM is solved at nodes (and every map frequency), the other lines are splined after removing the propagation delay; nodes are added until each node is predicted from the others within the tolerance"
+            properties:
+              node_spacing_hz: {type: number, exclusiveMinimum: 0, maximum: 1.0e+4, description: initial spacing of the BEM nodes in a band, unit: Hz}
+              tolerance: {type: number, minimum: 0, maximum: 1, description: "largest leave-one-out relative error (Frobenius norm over microphones and basis shapes) of a node's ATVs; 0 solves the BEM at every line", unit: "-"}
           max_element_size: {type: number, exclusiveMinimum: 0, maximum: 1, description: "largest BEM element size (geometric fidelity of the coarse low-frequency mesh; finer meshes follow elements_per_wavelength)", unit: m}
           band_ratio: {type: number, exclusiveMinimum: 1, maximum: 4, description: "top-to-bottom frequency ratio of a band above the coarse mesh's range; each band is meshed for its highest line", unit: "-"}
       maps:

@@ -17,6 +17,7 @@ import numpy as np
 
 from axlewhine.acoustics.atv import modal_transfer
 from axlewhine.acoustics.bem import assemble_exterior_problem
+from axlewhine.acoustics.frequency_interpolation import interpolate_adaptively, propagation_delay
 
 LOG = logging.getLogger(__name__)
 
@@ -78,8 +79,14 @@ def band_transfer(
     grid_points: np.ndarray,
     density: float,
     sound_speed: float,
+    interpolation: dict | None = None,
 ) -> dict[str, np.ndarray]:
     """Modal ATVs of one band mesh at its line frequencies (and map data at its map frequencies).
+
+    The BEM is solved at the map frequencies and at nodes chosen by
+    :func:`~axlewhine.acoustics.frequency_interpolation.interpolate_adaptively`; the microphone
+    ATVs of the other lines are splined from the nodes once the propagation delay from the skin's
+    centroid is removed.
 
     Parameters
     ----------
@@ -99,43 +106,60 @@ def band_transfer(
         Air density in kg/m^3.
     sound_speed : float
         Speed of sound in m/s.
+    interpolation : dict, optional
+        ``node_spacing_hz`` [Hz] and ``tolerance`` [-] (leave-one-out relative error of the
+        nodes' microphone ATVs; 0 solves every line). Default: every line is solved.
 
     Returns
     -------
     dict of numpy.ndarray
         ``frequencies_hz`` (n_f,), ``microphone_atv`` (n_f, 20, n_b) in Pa s, ``map_frequencies_hz``
         (n_m,), ``grid_atv`` (n_m, n_g, n_b) in Pa s, ``surface_atv`` (n_m, n_v, n_b) in Pa s,
-        ``power_matrix`` (n_m, n_b, n_b) in W s^2, ``seconds`` (n_f,) wall time per frequency.
+        ``power_matrix`` (n_m, n_b, n_b) in W s^2, ``seconds`` (n_f,) wall time per line
+        (0 at interpolated and repeated lines), ``solved`` (n_f,) True where the BEM was solved,
+        ``leave_one_out_error`` (n_f,) the nodes' leave-one-out relative error (NaN elsewhere).
     """
     frequencies = np.asarray(frequencies, dtype=float)
     maps = np.asarray(map_frequencies, dtype=float)
-    is_map = np.array([np.any(np.isclose(maps, f, rtol=0.0, atol=1e-6)) for f in frequencies])
-    if is_map.sum() != maps.size:
+    # lines of two orders may share a frequency: solve each frequency once
+    unique_f, first, line_of = np.unique(frequencies, return_index=True, return_inverse=True)
+    unique_map = np.array([np.any(np.isclose(maps, f, rtol=0.0, atol=1e-6)) for f in unique_f])
+    if unique_map.sum() != maps.size:
         raise ValueError(f"map_frequencies: {maps} Hz must be line frequencies of the band ({frequencies} Hz)")
     n_b = shapes.shape[1]
-    mic_atv = np.empty((frequencies.size, len(microphones), n_b), dtype=complex)
-    grid_atv, surface_atv, power = [], [], []
-    seconds = np.empty(frequencies.size)
-    for i, f in enumerate(frequencies):
+    delay = propagation_delay(unique_f, microphones, np.mean(vertices, axis=0), sound_speed)
+    maps_data: dict[int, tuple] = {}
+    seconds = np.zeros(unique_f.size)
+
+    def solve(i: int) -> np.ndarray:
         t0 = time.perf_counter()
-        problem = assemble_exterior_problem(vertices, triangles, f, density, sound_speed)
-        modal = modal_transfer(problem, shapes, [microphones, grid_points] if is_map[i] else [microphones])
-        mic_atv[i] = modal.field[0]
-        if is_map[i]:
-            grid_atv.append(modal.field[1])
-            surface_atv.append(modal.surface)
-            power.append(modal.power)
+        problem = assemble_exterior_problem(vertices, triangles, unique_f[i], density, sound_speed)
+        modal = modal_transfer(problem, shapes, [microphones, grid_points] if unique_map[i] else [microphones])
+        if unique_map[i]:
+            maps_data[i] = (modal.field[1], modal.surface, modal.power)
         seconds[i] = time.perf_counter() - t0
-        LOG.info("BEM %d/%d: %.0f Hz, %d vertices, %d modes, %.1f s%s", i + 1, frequencies.size, f, len(vertices), n_b, seconds[i], " (map)" if is_map[i] else "")
+        LOG.info("BEM at %.0f Hz (frequency %d of %d, solve %d): %d vertices, %d modes, %.1f s%s", unique_f[i], i + 1, unique_f.size, np.count_nonzero(seconds), len(vertices), n_b, seconds[i], " (map)" if unique_map[i] else "")
+        return modal.field[0] / delay[i][:, None]
+
+    settings = interpolation or {"node_spacing_hz": 1.0, "tolerance": 0.0}
+    slow, solved, loo = interpolate_adaptively(
+        unique_f, solve, required=unique_map, spacing=settings["node_spacing_hz"], tolerance=settings["tolerance"]
+    )
+    LOG.info("BEM solved at %d of %d frequencies; largest leave-one-out error of a node %.2e (tolerance %g)", solved.sum(), unique_f.size, np.nanmax(np.append(loo, 0.0)), settings["tolerance"])
     n_g, n_v = len(grid_points), len(vertices)
+    on_maps = [maps_data[i] for i in np.flatnonzero(unique_map)]
+    line_seconds = np.zeros(frequencies.size)
+    line_seconds[first] = seconds
     return {
         "frequencies_hz": frequencies,
-        "microphone_atv": mic_atv,
-        "map_frequencies_hz": frequencies[is_map],
-        "grid_atv": np.array(grid_atv).reshape(-1, n_g, n_b),
-        "surface_atv": np.array(surface_atv).reshape(-1, n_v, n_b),
-        "power_matrix": np.array(power).reshape(-1, n_b, n_b),
-        "seconds": seconds,
+        "microphone_atv": (slow * delay[:, :, None])[line_of],
+        "map_frequencies_hz": unique_f[unique_map],
+        "grid_atv": np.array([m[0] for m in on_maps]).reshape(-1, n_g, n_b),
+        "surface_atv": np.array([m[1] for m in on_maps]).reshape(-1, n_v, n_b),
+        "power_matrix": np.array([m[2] for m in on_maps]).reshape(-1, n_b, n_b),
+        "seconds": line_seconds,
+        "solved": solved[line_of],
+        "leave_one_out_error": loo[line_of],
     }
 
 

@@ -1,6 +1,7 @@
 # Sound radiation (ch 3, 6, 7): modal ATVs of each housing per study and frequency band (one BEM
-# skin per band, Burton-Miller, one LU per line frequency), then per case the ISO 3745 sound power
-# from its housing-response coordinates (dot products only), and the study's acoustics figures.
+# skin per band, Burton-Miller, one LU per BEM node, the lines between nodes splined in
+# frequency), then per case the ISO 3745 sound power from its housing-response coordinates (dot
+# products only), and the study's acoustics figures.
 # The BEM jobs depend on the housing and the study's lines, never on a case.
 # The helpers (acoustic_bands, band_files, ...) are in common.smk.
 
@@ -17,6 +18,7 @@ rule acoustic_transfer:
         },
         band=lambda w: acoustic_bands(w.study, w.housing)[int(w.band)],
     threads: 2
+    priority: 2
     resources:
         mem_mb=band_memory_mb,
     container:

@@ -1,6 +1,7 @@
-# Parametric axle housing: gmsh geometry and meshes, FE modes, Craig-Bampton model and response
-# basis (ch 3, 7), per housing geometry (a hash of its parameters), shared by every case that
-# uses it; the forced response to each case's bearing forces, from the basis, per case.
+# Parametric axle housing: gmsh geometry and meshes, FE modes and response basis (ch 3, 7), and
+# the Craig-Bampton model when a flexible-housing case asks for it, per housing geometry (a hash
+# of its parameters), shared by every case that uses it; the forced response to each case's
+# bearing forces, from the basis, per case.
 
 
 rule housing_mesh:
@@ -9,6 +10,7 @@ rule housing_mesh:
         summary="results/housing/{housing}/mesh.json",
     params:
         config=lambda w: HOUSINGS[w.housing],
+    priority: 2
     resources:
         mem_mb=4000,
     container:
@@ -33,6 +35,7 @@ rule housing_modes:
     params:
         config=lambda w: HOUSINGS[w.housing],
     threads: 2
+    priority: 2
     resources:
         mem_mb=8000,
     container:
@@ -53,6 +56,7 @@ rule housing_cb:
     params:
         config=lambda w: HOUSINGS[w.housing],
     threads: 2
+    priority: 2
     resources:
         mem_mb=6000,
     container:

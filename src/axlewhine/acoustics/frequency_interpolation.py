@@ -109,7 +109,7 @@ def interpolate_adaptively(
         add: set[int] = set()
         for j in range(1, len(order) - 1):
             others = order[:j] + order[j + 1:]
-            if len(others) < 4:
+            if len(others) < 3:  # a leave-one-out test needs a parabola at least
                 add |= set(range(n)) - nodes
                 break
             spline = CubicSpline(x[others], np.stack([known[i] for i in others]), axis=0)

@@ -6,8 +6,8 @@ propagation delay from the radiator is removed: ATV(f) exp(+i k r) (e^{+i w t}) 
 k x (radiator size), not k x (microphone distance). The BEM is then solved at a subset of the
 band's lines (nodes) and the rest is read from a cubic spline through the nodes. Nodes are added
 where a leave-one-out test fails: the spline through the other nodes must predict each node within
-the tolerance. That test sees twice the local node spacing, so for a cubic spline (error ~ h^4) it
-overestimates the error of the final interpolation roughly tenfold.
+the tolerance. That test sees twice the local node spacing, so it overestimates the error of the
+final interpolation: by 4-7x on the housing's bands (cubic spline error ~ h^4 would give 16x).
 """
 
 from __future__ import annotations

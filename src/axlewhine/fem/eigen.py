@@ -5,7 +5,8 @@ structures factorize too. With PARDISO, the inertia of K - omega_c^2 M counts th
 cut-off, and a block shift-invert Lanczos finds exactly those: a factorized solve with a few
 right-hand sides reads the factor once for all of them (memory-bound triangular solves): on the
 272k-DOF housing a block of 8 costs 0.27 s per vector against 0.6 s for one, and the 117 modes
-below 6 kHz take 105 s instead of ARPACK's 198 s, equal to 1e-11. Without PARDISO,
+below 6 kHz take 101 s instead of ARPACK's 204 s, equal to 7.5e-12 (benchmarks/bench_eigen.py).
+Without PARDISO,
 ARPACK's shift-invert Lanczos runs with the number of requested modes doubled until the cut-off
 is passed.
 """

@@ -8,11 +8,11 @@ ch7 the change between rigid and flexible housing per band; ch3 the lines ranked
 to the housing modes in their neighbourhood. Writes benchmarks/results/acoustics_findings.json.
 """
 
-import json
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"
@@ -111,9 +111,7 @@ def main() -> dict:
             result[name] = fn()
         except FileNotFoundError as err:
             result[name] = {"missing": str(err)}
-    out = ROOT / "benchmarks" / "results" / "acoustics_findings.json"
-    out.write_text(json.dumps(result, indent=2) + "\n")
-    print(json.dumps(result, indent=2))
+    write_result("acoustics_findings", result)
     return result
 
 

@@ -8,11 +8,11 @@ is computed once per housing and band, so the ratio stays near 1). Writes
 benchmarks/results/bench_acoustics_workflow.json.
 """
 
-import json
 import os
 from pathlib import Path
 
 import pandas as pd
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 STUDIES = ("ch6_design", "ch7_housing", "ch3_integrated")
@@ -49,9 +49,7 @@ def main() -> dict:
     """Collect the records and write the JSON."""
     result = {"load_average": os.getloadavg(), "studies": {s: study_costs(s) for s in STUDIES}}
     result["bem_total_s"] = sum(v.get("bem_total_s", 0.0) for v in result["studies"].values())
-    out = ROOT / "benchmarks" / "results" / "bench_acoustics_workflow.json"
-    out.write_text(json.dumps(result, indent=2) + "\n")
-    print(json.dumps(result, indent=2))
+    write_result("bench_acoustics_workflow", result)
     return result
 
 

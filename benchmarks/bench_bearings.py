@@ -5,7 +5,6 @@ Targets (issue 3): equilibrium + stiffness of one bearing under 50 ms; the full 
 Writes benchmarks/results/bench_bearings.json and prints it.
 """
 
-import json
 import os
 import platform
 import time
@@ -28,6 +27,7 @@ from axlewhine.bearings.tapered_roller import (
     solve_bearing_equilibrium,
 )
 from axlewhine.gears.pitch_cone import pitch_cone_mesh
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 #: Keys proposed for config/config.yaml (issue 3 report), used until the lead adds them.
@@ -97,10 +97,7 @@ def main() -> dict:
     results["preload_study_s"] = time.perf_counter() - t0
     results["preload_study_system_solves"] = int(len(study.steps) / 2)
     results["targets_s"] = {"bearing_equilibrium_and_stiffness": 0.05, "preload_study": 60.0}
-    out = ROOT / "benchmarks" / "results" / "bench_bearings.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(results, indent=2) + "\n")
-    print(json.dumps(results, indent=2))
+    write_result("bench_bearings", results)
     return results
 
 

@@ -15,7 +15,6 @@ import subprocess
 import sys
 import tempfile
 import time
-from pathlib import Path
 
 import numpy as np
 import scipy.linalg
@@ -26,8 +25,8 @@ from axlewhine.acoustics.bem import assemble_exterior_problem, solve_radiation
 from axlewhine.acoustics.iso3745 import microphone_positions
 from axlewhine.acoustics.meshes import sphere_mesh
 from axlewhine.acoustics.sphere_solutions import sphere_mode_pressure
+from bench_record import write_result
 
-ROOT = Path(__file__).resolve().parents[1]
 RHO, C, RADIUS = 1.21, 343.0, 0.2
 FREQUENCY = 1000.0  # Hz, ka = 3.7
 ELEMENT_SIZES = [0.2 / 5.5, 0.2 / 8.5, 0.2 / 13.5]  # about 500, 1200, 3000 vertices
@@ -99,10 +98,7 @@ def main() -> dict:
         "total_exponent_vs_dofs": float(np.polyfit(np.log(dofs), np.log([s["total_s"] for s in sizes]), 1)[0]),
         "largest_under_60_s": bool(sizes[-1]["total_s"] < 60.0),
     }
-    out = ROOT / "benchmarks" / "results" / "bench_bem.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=2) + "\n")
-    print(json.dumps(result, indent=2))
+    write_result("bench_bem", result)
     return result
 
 

@@ -9,7 +9,6 @@ Usage: .venv/bin/python benchmarks/bench_bem_interpolation.py results/housing/<i
 (the skin basis of a workflow run)
 """
 
-import json
 import logging
 import os
 import sys
@@ -25,9 +24,9 @@ from axlewhine.acoustics.radiation import band_transfer, normal_shapes, vertex_n
 from axlewhine.acoustics.sphere_grid import sphere_grid
 from axlewhine.housing.geometry import geometry_from_config
 from axlewhine.housing.skin import mesh_skin, surface_interpolation
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
-OUT = ROOT / "benchmarks" / "results"
 LINES = np.arange(600.0, 1200.1, 20.0)
 MAP = np.array([1020.0])
 
@@ -61,9 +60,7 @@ def main(basis_path: str) -> dict:
         "max_leave_one_out_error": float(np.nanmax(fast["leave_one_out_error"])),
         "load_average": os.getloadavg()[0],
     }
-    OUT.mkdir(parents=True, exist_ok=True)
-    (OUT / "bench_bem_interpolation.json").write_text(json.dumps(result, indent=2))
-    print(json.dumps(result, indent=2))
+    write_result("bench_bem_interpolation", result)
     return result
 
 

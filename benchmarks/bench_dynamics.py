@@ -4,7 +4,6 @@ Targets (issue 2): sweep < 0.2 s, nonlinear 100 mesh cycles < 30 s, on 2 cores.
 Writes benchmarks/results/bench_dynamics.json.
 """
 
-import json
 import time
 from pathlib import Path
 
@@ -14,6 +13,7 @@ from axlewhine.config import load_yaml
 from axlewhine.dynamics import system
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -41,10 +41,7 @@ def main():
         "nonlinear_100_mesh_cycles_s": {"best": nl_best, "median": nl_median, "target": 30.0,
                                         "steps_per_cycle": nl["steps_per_cycle"]},
     }
-    out = ROOT / "benchmarks/results/bench_dynamics.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=2))
-    print(json.dumps(result, indent=2))
+    write_result("bench_dynamics", result)
 
 
 if __name__ == "__main__":

@@ -7,7 +7,6 @@ Writes benchmarks/results/bench_eigen.json and prints it.
 Usage: .venv/bin/python benchmarks/bench_eigen.py
 """
 
-import json
 import logging
 import os
 import time
@@ -21,9 +20,9 @@ import yaml
 from axlewhine.fem.eigen import block_lanczos, count_modes_below, spd_solver
 from axlewhine.housing.geometry import mesh_housing, geometry_from_config
 from axlewhine.housing.modes import configured_housing_model
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
-OUT = ROOT / "benchmarks" / "results"
 
 
 def main() -> dict:
@@ -60,9 +59,7 @@ def main() -> dict:
         "max_relative_frequency_difference": float(np.max(np.abs(f_block / f_arpack - 1.0))),
         "load_average": os.getloadavg()[0],
     }
-    OUT.mkdir(parents=True, exist_ok=True)
-    (OUT / "bench_eigen.json").write_text(json.dumps(result, indent=2))
-    print(json.dumps(result, indent=2))
+    write_result("bench_eigen", result)
     return result
 
 

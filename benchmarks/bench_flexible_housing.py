@@ -6,7 +6,6 @@ housing's Craig-Bampton model (``snakemake --nolock results/ch7_housing/flexible
 dynamics/modes.csv``). Writes benchmarks/results/bench_flexible_housing.json.
 """
 
-import json
 import sys
 import time
 from pathlib import Path
@@ -19,6 +18,7 @@ from axlewhine.dynamics import system
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.modal import gyroscopic_modes, undamped_modes
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 STUDY = "ch7_housing"
@@ -54,10 +54,7 @@ def main(housing_cb: str):
         result[case] = {"n_dof": rotor.M.shape[0], "build_s": build, "modes_s": modes,
                         "lti_sweep_4000_frequencies_s": {"best": sweep, "median": sweep_med},
                         "nonlinear_100_mesh_cycles_s": nl}
-    out = ROOT / "benchmarks/results/bench_flexible_housing.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=2))
-    print(json.dumps(result, indent=2))
+    write_result("bench_flexible_housing", result)
 
 
 if __name__ == "__main__":

@@ -15,7 +15,6 @@ bench_housing_response.json)
 
 from __future__ import annotations
 
-import json
 import logging
 import multiprocessing
 import resource
@@ -43,6 +42,7 @@ from axlewhine.housing.modes import (  # noqa: E402
     write_vtu,
 )
 from axlewhine.housing.skin import SkinMesh, boundary_triangles, orient_outward  # noqa: E402
+from bench_record import write_result  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "results"
@@ -139,8 +139,7 @@ def main(mesh_size: float | None = None) -> dict:
         fig.savefig(OUT / f"housing_mode_{k + 1}{tag}.png", dpi=150)
         plt.close(fig)
     write_vtu(OUT / f"housing_modes{tag}.vtu", mesh, fields)
-    (OUT / f"bench_housing{tag}.json").write_text(json.dumps(result, indent=2))
-    print(json.dumps(result, indent=2))
+    write_result(f"bench_housing{tag}", result)
     return result
 
 
@@ -207,8 +206,6 @@ if __name__ == "__main__":
         stem = Path(sys.argv[2])
         res = {"housing": stem.name, **bench_response(stem / "skin_basis.npz",
                                                       stem / "modal_inputs.npz")}
-        OUT.mkdir(parents=True, exist_ok=True)
-        (OUT / "bench_housing_response.json").write_text(json.dumps(res, indent=2))
-        print(json.dumps(res, indent=2))
+        write_result("bench_housing_response", res)
     else:
         main(float(sys.argv[1]) if len(sys.argv) > 1 else None)

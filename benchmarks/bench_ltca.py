@@ -7,7 +7,6 @@ gear set A (hypoid, virtual normal-section teeth, production settings of scripts
 the unloaded TCA is timed apart). Writes benchmarks/results/bench_ltca.json.
 """
 
-import json
 import tempfile
 import time
 from pathlib import Path
@@ -22,6 +21,7 @@ from axlewhine.gears.tca import unloaded_tca
 from axlewhine.gears.tca_case import tca_case
 from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles
 from axlewhine.gears.tooth_compliance import tooth_compliance
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 E, NU = 2.06e11, 0.3
@@ -94,10 +94,7 @@ def main():
         "mean_mesh_stiffness_N_per_mm_um": float(k.mean() / 0.02 / 1e9),
     }
     result = {"spur_limit": spur, "gear_set_A": hypoid}
-    out = ROOT / "benchmarks/results/bench_ltca.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=2))
-    print(json.dumps(result, indent=2))
+    write_result("bench_ltca", result)
 
 
 if __name__ == "__main__":

@@ -7,7 +7,6 @@ workflow's cache (results/cache/tooth_compliance) when present, else they are bu
 apart). Writes benchmarks/results/bench_ltca_sweep.json.
 """
 
-import json
 import time
 from pathlib import Path
 
@@ -15,6 +14,7 @@ import numpy as np
 
 from axlewhine.config import load_yaml
 from axlewhine.gears.ltca_case import ltca_case
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 CACHE = ROOT / "results/cache/tooth_compliance"
@@ -42,10 +42,7 @@ def main():
         "sweep_total_s": sum(v["ltca_21_roll_angles_s"] for v in per_torque.values()),
         "torques": per_torque,
     }
-    out = ROOT / "benchmarks/results/bench_ltca_sweep.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=2))
-    print(json.dumps(result, indent=2))
+    write_result("bench_ltca_sweep", result)
 
 
 if __name__ == "__main__":

@@ -6,7 +6,6 @@ solves (K - w² M + i w (C + Omega G)) x = f for a unit TE harmonic on the mesh 
 Writes benchmarks/results/bench_shaft.json.
 """
 
-import json
 import time
 from pathlib import Path
 
@@ -16,6 +15,7 @@ from axlewhine.config import load_yaml
 from axlewhine.dynamics import system
 from axlewhine.shafts.coupled import couple_propeller_shaft, coupled_modes, harmonic_response
 from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 ELEMENT_LENGTH = 0.025  # m, the stage default (mesh-converged to < 0.5 % below 2 kHz)
@@ -65,10 +65,7 @@ def main():
         "coupled_modes_below_2khz": int(np.count_nonzero(modes.frequencies_hz < 2000.0)),
         "finite_response": bool(np.all(np.isfinite(response))),
     }
-    out = ROOT / "benchmarks/results/bench_shaft.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=2))
-    print(json.dumps(result, indent=2))
+    write_result("bench_shaft", result)
 
 
 if __name__ == "__main__":

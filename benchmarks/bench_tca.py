@@ -6,7 +6,6 @@ Writes benchmarks/results/bench_tca.json and prints it. Target: under 20 s on 2 
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
 
@@ -17,6 +16,7 @@ from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.gear_flank import gear_flank_grid
 from axlewhine.gears.pinion_flank import EaseOff, pinion_flank_grid, pinion_side_to_gear
 from axlewhine.gears.tca import unloaded_tca
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -44,10 +44,7 @@ def main() -> dict:
             out[key] = {"flank_generation_s": t1 - t0, "unloaded_tca_21_rolls_s": t2 - t1,
                         "total_s": t2 - t0,
                         "te_peak_to_peak_rad": float(np.ptp(res.transmission_error))}
-    path = ROOT / "benchmarks" / "results" / "bench_tca.json"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(out, indent=2))
-    print(json.dumps(out, indent=2))
+    write_result("bench_tca", out)
     return out
 
 

@@ -5,10 +5,10 @@ under ``results/`` into per-rule totals and writes benchmarks/results/bench_work
 Markdown table for the README. Run it after ``snakemake --cores 2``.
 """
 
-import json
 from pathlib import Path
 
 import pandas as pd
+from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -34,9 +34,7 @@ def main():
     result = {"jobs": int(len(jobs)), "sum_of_job_wall_times_s": float(jobs["s"].sum()),
               "peak_rss_mb": float(jobs["max_rss_mb"].max()),
               "per_rule": per_rule.reset_index().to_dict(orient="records")}
-    out = ROOT / "benchmarks/results/bench_workflow.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=2))
+    write_result("bench_workflow", result, echo=False)
     print(per_rule.round(1).to_markdown())
     print(f"\n{len(jobs)} jobs, {jobs['s'].sum():.0f} s of job wall time, peak RSS "
           f"{jobs['max_rss_mb'].max():.0f} MB")

@@ -5,7 +5,7 @@ import os
 
 from snakemake.utils import min_version
 
-from axlewhine.config import load_yaml, validate
+from axlewhine.case.loading import load_yaml, validate
 
 min_version("9.0")
 

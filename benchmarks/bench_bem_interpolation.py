@@ -22,7 +22,7 @@ from axlewhine import io
 from axlewhine.acoustics.iso3745 import microphone_positions
 from axlewhine.acoustics.radiation import band_transfer, normal_shapes, vertex_normals
 from axlewhine.acoustics.sphere_grid import sphere_grid
-from axlewhine.housing.geometry import geometry_from_config
+from axlewhine.case.housing import housing_geometry
 from axlewhine.housing.skin import mesh_skin, surface_interpolation
 from bench_record import write_result
 
@@ -36,7 +36,7 @@ def main(basis_path: str) -> dict:
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     ac = config["acoustics"]
     basis = io.read_npz(basis_path)
-    skin = mesh_skin(geometry_from_config(config), ac["bem"]["max_element_size"])
+    skin = mesh_skin(housing_geometry(config), ac["bem"]["max_element_size"])
     shapes = normal_shapes(surface_interpolation(basis["points"], basis["triangles"], skin.points), basis["shapes"],
                            vertex_normals(skin.points, skin.triangles))
     grid = sphere_grid(ac["sphere_radius"], 6, 12)

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
-from axlewhine.config import load_yaml
-from axlewhine.dynamics import system
+from axlewhine.case.loading import load_yaml
+from axlewhine.case import rotor as system
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
 from bench_record import write_result

@@ -18,8 +18,9 @@ import scipy.sparse.linalg as spla
 import yaml
 
 from axlewhine.fem.eigen import block_lanczos, count_modes_below, spd_solver
-from axlewhine.housing.geometry import mesh_housing, geometry_from_config
-from axlewhine.housing.modes import configured_housing_model
+from axlewhine.case.housing import housing_geometry
+from axlewhine.housing.geometry import mesh_housing
+from axlewhine.case.housing import housing_fe_model
 from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -30,7 +31,7 @@ def main() -> dict:
     logging.getLogger("skfem").setLevel(logging.WARNING)
     config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     cutoff = config["housing"]["response_cutoff_hz"]
-    model = configured_housing_model(mesh_housing(geometry_from_config(config), config["housing"]["mesh_size"]), config)
+    model = housing_fe_model(mesh_housing(housing_geometry(config), config["housing"]["mesh_size"]), config)
     K, M = sp.csr_matrix(model.K), sp.csr_matrix(model.M)
     sigma = -(2.0 * np.pi * 0.1 * cutoff) ** 2  # the shift of modes_to_cutoff
     n_below = count_modes_below(K, M, cutoff)

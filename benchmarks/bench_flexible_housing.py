@@ -13,11 +13,12 @@ from pathlib import Path
 import numpy as np
 
 from axlewhine import io
-from axlewhine.config import case_params, load_studies, load_yaml
-from axlewhine.dynamics import system
+from axlewhine.case.loading import case_params, load_studies, load_yaml
+from axlewhine.case import rotor as system
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.modal import gyroscopic_modes, undamped_modes
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
+from axlewhine.gears.mesh_table import read_mesh_table
 from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -41,7 +42,7 @@ def main(housing_cb: str):
     for case in ("rigid_housing", "flexible_housing"):
         params = case_params(config, study, case, schema)
         stem = ROOT / "results" / STUDY / case
-        table = io.read_mesh_table(stem / "mesh/mesh_table.csv")
+        table = read_mesh_table(stem / "mesh/mesh_table.csv")
         sub = {"shaft_bearing": io.read_npz(stem / "bearings/shaft_bearing.npz")}
         if params["system"]["housing"] == "flexible":
             sub["housing_cb"] = io.read_npz(housing_cb)

@@ -32,7 +32,8 @@ import yaml  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
 from axlewhine import io  # noqa: E402
-from axlewhine.housing.geometry import geometry_from_config, mesh_housing  # noqa: E402
+from axlewhine.case.housing import housing_geometry  # noqa: E402
+from axlewhine.housing.geometry import mesh_housing  # noqa: E402
 from axlewhine.housing.modes import (  # noqa: E402
     housing_model,
     housing_modes,
@@ -80,7 +81,7 @@ def main(mesh_size: float | None = None) -> dict:
     h = config["housing"]
     tag = "" if mesh_size is None else f"_h{mesh_size:g}"  # non-default mesh: own file names
     mesh_size = h["mesh_size"] if mesh_size is None else mesh_size
-    g = geometry_from_config(config)
+    g = housing_geometry(config)
     OUT.mkdir(parents=True, exist_ok=True)
     result = {"mesh_size_m": mesh_size, "cutoff_hz": h["cutoff_hz"]}
 

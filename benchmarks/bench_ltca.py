@@ -13,12 +13,12 @@ from pathlib import Path
 
 import numpy as np
 
-from axlewhine.config import load_yaml
+from axlewhine.case.loading import load_yaml
 from axlewhine.gears.hertz import contact_modulus
 from axlewhine.gears.ltca import hypoid_cells, loaded_tca
 from axlewhine.gears.spur_limit import SpurGear, SpurPair, virtual_pair
 from axlewhine.gears.tca import unloaded_tca
-from axlewhine.gears.tca_case import tca_case
+from axlewhine.case.contact import tca_case
 from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles
 from axlewhine.gears.tooth_compliance import tooth_compliance
 from bench_record import write_result

@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from axlewhine.config import load_yaml
-from axlewhine.gears.ltca_case import ltca_case
+from axlewhine.case.loading import load_yaml
+from axlewhine.case.contact import ltca_case
 from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
-from axlewhine.config import load_yaml
-from axlewhine.dynamics import system
-from axlewhine.shafts.coupled import couple_propeller_shaft, coupled_modes, harmonic_response
+from axlewhine.case.loading import load_yaml
+from axlewhine.case import rotor as system
+from axlewhine.dynamics.shaft_coupling import couple_propeller_shaft, coupled_modes, harmonic_response
 from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
 from bench_record import write_result
 

@@ -17,7 +17,7 @@ from axlewhine import io, runlog
 from axlewhine.acoustics.iso3745 import microphone_positions
 from axlewhine.acoustics.radiation import band_transfer, normal_shapes, vertex_normals
 from axlewhine.acoustics.sphere_grid import sphere_grid
-from axlewhine.housing.geometry import geometry_from_config
+from axlewhine.case.housing import housing_geometry
 from axlewhine.housing.skin import mesh_skin, surface_interpolation
 
 log = logging.getLogger("acoustic_transfer")
@@ -47,7 +47,7 @@ def main(config: dict, skin_basis_path: str, out_path: str, band: dict, threads:
     numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
     ac = config["acoustics"]
     basis = io.read_npz(skin_basis_path)
-    skin = mesh_skin(geometry_from_config(config), float(band["element_size"]))
+    skin = mesh_skin(housing_geometry(config), float(band["element_size"]))
     interp = surface_interpolation(basis["points"], basis["triangles"], skin.points)
     shapes = normal_shapes(interp, basis["shapes"], vertex_normals(skin.points, skin.triangles))
     mics = microphone_positions(ac["sphere_radius"])

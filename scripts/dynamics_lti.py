@@ -7,11 +7,12 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.dynamics import system
-from axlewhine.dynamics.system import substructure_inputs
+from axlewhine.case import lines, rotor as system
+from axlewhine.case.rotor import substructure_inputs
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.spectra import rms_of_harmonics
+from axlewhine.gears.mesh_table import read_mesh_table
 
 log = logging.getLogger("dynamics_lti")
 
@@ -25,11 +26,11 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
     and moments the body puts on its support [N, N m]) and, on a flexible housing,
     ``pinion_ports`` / ``gear_ports`` (15 two-port coordinates [m, rad]).
     """
-    rotor, excitation = system.rotor(params, io.read_mesh_table(table_path),
+    rotor, excitation = system.rotor(params, read_mesh_table(table_path),
                                      **io.read_npz_inputs(substructures or {}))
     dyn = params["dynamics"]
     teeth = excitation.pinion_teeth
-    f_mesh = system.mesh_frequency_grid(dyn)
+    f_mesh = lines.mesh_frequency_grid(dyn)
     orders = excitation.orders[np.abs(excitation.te_harmonics) > 0]
     t0 = time.perf_counter()
     results = {}

@@ -6,12 +6,12 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.dynamics import system
-from axlewhine.dynamics.system import substructure_inputs
+from axlewhine.case import lines, rotor as system
+from axlewhine.case.rotor import substructure_inputs
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
 from axlewhine.dynamics.spectra import amplitude_spectrum
-from axlewhine.gears.mesh_table import multi_point_mesh
+from axlewhine.gears.mesh_table import multi_point_mesh, read_mesh_table
 
 log = logging.getLogger("dynamics_nonlinear")
 
@@ -19,7 +19,7 @@ log = logging.getLogger("dynamics_nonlinear")
 def main(params: dict, table_path: str, npz_path: str, csv_path: str,
          substructures: dict[str, str] | None = None) -> None:
     """Integrate to a steady state; keep the cycles after the transient and their spectra."""
-    table = io.read_mesh_table(table_path)
+    table = read_mesh_table(table_path)
     rotor, excitation = system.rotor(params, table, **io.read_npz_inputs(substructures or {}))
     nl = params["dynamics"]["nonlinear"]
     # single: one spring at the mean mesh point; multi: one spring per tooth pair (eq 5.1-5.5)
@@ -36,7 +36,7 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
     keep = slice(nl["settle_cycles"] * nl["steps_per_cycle"], -1)   # whole cycles, end excluded
     t = resp.time[keep]
     io.write_npz(npz_path, time=t, dte=resp.dte[keep], dmf=resp.dmf[keep],
-                 pair_dmf=resp.pair_dmf[keep], mesh_frequency_hz=system.mesh_frequency(params),
+                 pair_dmf=resp.pair_dmf[keep], mesh_frequency_hz=lines.mesh_frequency(params),
                  pinion_support=resp.pinion_support[keep], gear_support=resp.gear_support[keep],
                  displacement=resp.displacement[keep], wall_time=resp.wall_time)
     dt = t[1] - t[0]

@@ -15,8 +15,9 @@ import numpy as np
 
 from axlewhine import io, runlog
 from axlewhine.housing.coupling import modal_damping_matrix
-from axlewhine.housing.geometry import geometry_from_config, tet_mesh_from_arrays
-from axlewhine.housing.modes import MASTER_LABELS, configured_housing_model, housing_craig_bampton
+from axlewhine.case.housing import housing_fe_model, housing_geometry
+from axlewhine.housing.geometry import tet_mesh_from_arrays
+from axlewhine.housing.modes import MASTER_LABELS, housing_craig_bampton
 
 log = logging.getLogger("housing_cb")
 
@@ -36,13 +37,13 @@ def main(config: dict, mesh_path: str, cb_path: str) -> None:
     """
     h = config["housing"]
     t0 = time.perf_counter()
-    model = configured_housing_model(tet_mesh_from_arrays(io.read_npz(mesh_path)), config)
+    model = housing_fe_model(tet_mesh_from_arrays(io.read_npz(mesh_path)), config)
     cb = housing_craig_bampton(model, h["cutoff_hz"])
     C = modal_damping_matrix(cb.M, cb.K, h["modal_damping_ratio"])
     log.info("housing: %d DOF, CB %d + %d modes below %.0f Hz in %.1f s", model.K.shape[0],
              cb.n_boundary, cb.n_modes, h["cutoff_hz"], time.perf_counter() - t0)
     io.write_npz(cb_path, M=cb.M, K=cb.K, C=C, boundary_labels=np.array(MASTER_LABELS),
-                 n_boundary=np.array(cb.n_boundary), sleeve_centres=geometry_from_config(config).sleeve_centres,
+                 n_boundary=np.array(cb.n_boundary), sleeve_centres=housing_geometry(config).sleeve_centres,
                  modal_frequencies_hz=cb.modal_frequencies_hz)
 
 

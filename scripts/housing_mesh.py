@@ -8,7 +8,8 @@ import logging
 import time
 
 from axlewhine import io, runlog
-from axlewhine.housing.geometry import geometry_from_config, mesh_housing, tet_mesh_arrays
+from axlewhine.case.housing import housing_geometry
+from axlewhine.housing.geometry import mesh_housing, tet_mesh_arrays
 
 log = logging.getLogger("housing_mesh")
 
@@ -24,7 +25,7 @@ def main(config: dict, mesh_path: str, summary_path: str) -> None:
     mesh_path, summary_path : str
         Outputs (NPZ, JSON).
     """
-    g = geometry_from_config(config)
+    g = housing_geometry(config)
     t0 = time.perf_counter()
     mesh = mesh_housing(g, float(config["housing"]["mesh_size"]))
     t_mesh = time.perf_counter() - t0

@@ -16,9 +16,9 @@ import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.fem.eigen import Modes
+from axlewhine.case.housing import housing_fe_model
 from axlewhine.housing.geometry import tet_mesh_from_arrays
 from axlewhine.housing.modes import (
-    configured_housing_model,
     housing_modes,
     modal_input_arrays,
     response_basis,
@@ -48,7 +48,7 @@ def main(config: dict, mesh_path: str, out: dict[str, str]) -> None:
     """
     h = config["housing"]
     t0 = time.perf_counter()
-    model = configured_housing_model(tet_mesh_from_arrays(io.read_npz(mesh_path)), config)
+    model = housing_fe_model(tet_mesh_from_arrays(io.read_npz(mesh_path)), config)
     t_asm = time.perf_counter() - t0
     basis = response_basis(model, h["response_cutoff_hz"], h["modal_damping_ratio"])
     t_basis = time.perf_counter() - t0 - t_asm

@@ -16,7 +16,8 @@ import meshio
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.acoustics.lines import SpectrumLines, case_lines
+from axlewhine.acoustics.lines import SpectrumLines
+from axlewhine.case.lines import case_lines
 from axlewhine.housing.forced_response import (
     basis_coordinates,
     basis_output,

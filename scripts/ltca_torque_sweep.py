@@ -12,8 +12,8 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.dynamics.excitation import harmonics_from_samples
-from axlewhine.gears.ltca_case import ltca_case
+from axlewhine.gears.excitation import harmonics_from_samples
+from axlewhine.case.contact import ltca_case
 
 log = logging.getLogger("ltca_torque_sweep")
 

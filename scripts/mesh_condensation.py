@@ -10,8 +10,9 @@ import logging
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.dynamics.excitation import harmonics_from_samples
+from axlewhine.gears.excitation import harmonics_from_samples
 from axlewhine.gears.condensation import condense, mesh_table
+from axlewhine.gears.mesh_table import write_mesh_table
 
 log = logging.getLogger("mesh_condensation")
 
@@ -54,7 +55,7 @@ def main(params: dict, cells_path: str, table_path: str, summary_path: str) -> N
         "mean_mesh_point_fixed_m": np.mean([s.point for s in single], axis=0),
         "mean_line_of_action_fixed": np.mean([s.direction for s in single], axis=0),
     }
-    io.write_mesh_table(table_path, table)
+    write_mesh_table(table_path, table)
     io.write_json(summary_path, summary)
     log.info("k_m mean %.3e N/m, TE p-p %.3e m, pairs %s", k_mean, np.ptp(e_l),
              summary["loaded_pairs_min_max"])

@@ -2,16 +2,17 @@
 
 import logging
 
-from axlewhine import io, runlog
+from axlewhine import runlog
 from axlewhine.plots.mesh_cycle import mesh_cycle
 from axlewhine.plots.style import figure_paths
+from axlewhine.gears.mesh_table import read_mesh_table
 
 log = logging.getLogger("mesh_cycle_figures")
 
 
 def main(cases: list[str], tables: list[str], pinion_teeth: int, out: dict[str, str]) -> None:
     """Draw ``mesh_cycle`` from each case's mesh table (paths in the order of ``cases``)."""
-    mesh_cycle({c: io.read_mesh_table(p) for c, p in zip(cases, tables)}, pinion_teeth,
+    mesh_cycle({c: read_mesh_table(p) for c, p in zip(cases, tables)}, pinion_teeth,
                out["mesh_cycle"])
     log.info("mesh-cycle figure for cases %s", cases)
 

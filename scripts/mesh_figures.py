@@ -8,6 +8,7 @@ import pandas as pd
 from axlewhine import io, runlog
 from axlewhine.plots import mesh as plots
 from axlewhine.plots.style import figure_paths
+from axlewhine.gears.mesh_table import read_mesh_table
 
 log = logging.getLogger("mesh_figures")
 #: Rated pinion torque of gear set A [N m]: cases below it are "light", above "heavy".
@@ -28,7 +29,7 @@ def main(cases: dict[str, dict], lti: list[str], tables: list[str], nonlinear: l
                                       for c in single if cases[c]["model"] == "ltca"},
                              out["multi_harmonic_dmf"])
     plots.stiffness_torque(pd.read_csv(sweep), out["stiffness_torque"])
-    plots.multi_point({lv: io.read_mesh_table(tables[i]) for lv, i in sorted(multi.items(), reverse=True)},
+    plots.multi_point({lv: read_mesh_table(tables[i]) for lv, i in sorted(multi.items(), reverse=True)},
                       {lv: io.read_npz(nonlinear[i]) for lv, i in multi.items()}, pinion_teeth,
                       out["multi_point"])
     log.info("mesh figures for cases %s", names)

@@ -5,8 +5,9 @@ import logging
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.dynamics import system
-from axlewhine.gears.frames import mesh_vector
+from axlewhine.case import lines, rotor as system
+from axlewhine.frames import mesh_vector
+from axlewhine.gears.mesh_table import read_mesh_table, write_mesh_table
 
 log = logging.getLogger("mesh_model")
 
@@ -20,7 +21,7 @@ def main(params: dict, table_path: str, summary_path: str, contact_path: str | N
     reports the pitch-cone mean point beside it for comparison.
     """
     mesh, body = system.pitch_cone(params)
-    table = system.mesh_table(params, *(io.read_mesh_table(p) if p else None
+    table = system.mesh_table(params, *(read_mesh_table(p) if p else None
                                         for p in (contact_path, ltca_path)))
     h_p, h_g = mesh_vector(body.r_pinion, body.l_pinion), mesh_vector(body.r_gear, body.l_gear)
     summary = {
@@ -31,9 +32,9 @@ def main(params: dict, table_path: str, summary_path: str, contact_path: str | N
         "h_pinion": h_p, "h_gear": h_g, "kinematic_ratio": abs(h_g[4] / h_p[4]),
         "mean_mesh_stiffness_N_per_m": float(np.mean(table.rows().k_m)),   # single-point rows
         "mean_mesh_force_N": params["operating"]["torque"] / abs(h_p[4]),
-        "mesh_frequency_hz": system.mesh_frequency(params),
+        "mesh_frequency_hz": lines.mesh_frequency(params),
     }
-    io.write_mesh_table(table_path, table)
+    write_mesh_table(table_path, table)
     io.write_json(summary_path, summary)
     log.info("mesh point %s m, L %s, ratio %.4f", mesh.point, mesh.line_of_action,
              summary["kinematic_ratio"])

@@ -8,7 +8,7 @@ from axlewhine import io, runlog
 from axlewhine.bearings.axle_layout import body_mesh_loads, layout_model, layouts_from_params
 from axlewhine.bearings.misalignment import mesh_misalignments
 from axlewhine.bearings.shaft_bearing import point_load, resultant_about_centre, solve_shaft_bearing
-from axlewhine.gears.frames import GEAR_AXES, gear_origin, pinion_origin
+from axlewhine.frames import GEAR_AXES, gear_origin, pinion_origin
 
 log = logging.getLogger("shaft_bearing")
 

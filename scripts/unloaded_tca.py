@@ -8,9 +8,10 @@ import pandas as pd
 from axlewhine import io, runlog
 from axlewhine.gears.flank_vtu import write_flank_vtu
 from axlewhine.gears.tca import unloaded_tca
-from axlewhine.gears.tca_case import tca_case
+from axlewhine.case.contact import tca_case
 from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles, tca_mesh_table
 from axlewhine.plots.tca import contact_pattern, unloaded_te
+from axlewhine.gears.mesh_table import write_mesh_table
 
 log = logging.getLogger("unloaded_tca")
 
@@ -23,7 +24,7 @@ def main(params: dict, method: str, table_path: str, path_csv: str, pattern_vtu:
     res = unloaded_tca(case.blank, case.side, rolls, case.ease_off, case.misalignment,
                        case.pairs, case.n_l, case.n_h, case.compound)
     layout = params["layout"]
-    io.write_mesh_table(table_path, tca_mesh_table(res, layout["pinion_body_centre_y"],
+    write_mesh_table(table_path, tca_mesh_table(res, layout["pinion_body_centre_y"],
                                                    layout["gear_body_centre_x"],
                                                    case.blank.offset))
     io.write_csv(path_csv, pd.DataFrame({

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from axlewhine import io
-from axlewhine.config import load_yaml, merge
+from axlewhine.case.loading import load_yaml, merge
 
 ROOT = Path(__file__).resolve().parents[2]
 

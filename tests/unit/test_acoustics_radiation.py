@@ -116,15 +116,15 @@ def test_band_script_on_the_housing_cad_conserves_energy(tmp_path):
     1 + 1/(kr)^2 at r = 1 m (energy conservation), the ISO level of the compact source is within
     1 dB of the grid's, and a translation radiates as a compact dipole: efficiency ~ (ka)^4, so
     at fixed displacement W ~ U^2 k^4 ~ f^6."""
-    from axlewhine.config import load_yaml
-    from axlewhine.housing.geometry import geometry_from_config
+    from axlewhine.case.loading import load_yaml
+    from axlewhine.case.housing import housing_geometry
     from axlewhine.housing.skin import mesh_skin
 
     spec = importlib.util.spec_from_file_location("acoustic_transfer", ROOT / "scripts" / "acoustic_transfer.py")
     script = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(script)
     config = load_yaml(ROOT / "config" / "config.yaml")
-    fe_skin = mesh_skin(geometry_from_config(config), 0.03)
+    fe_skin = mesh_skin(housing_geometry(config), 0.03)
     shapes = np.stack([np.tile(e, (len(fe_skin.points), 1)) for e in np.eye(3)])
     io.write_npz(tmp_path / "skin_basis.npz", points=fe_skin.points, triangles=fe_skin.triangles, shapes=shapes)
     band = {"element_size": 0.06, "frequencies_hz": [100.0, 200.0], "map_frequencies_hz": [100.0, 200.0]}

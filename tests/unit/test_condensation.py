@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from axlewhine.gears.condensation import condense, mesh_state, mesh_table, resultant
-from axlewhine.io import mesh_table_frame
+from axlewhine.gears.mesh_table import mesh_table_frame
 
 COLUMNS = [
     "roll_angle", "pair", "Rp_x", "Rp_y", "Rp_z", "Lp_x", "Lp_y", "Lp_z",

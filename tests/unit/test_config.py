@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from axlewhine.config import (ConfigError, Study, case_params, load_studies, load_study,
+from axlewhine.case.loading import (ConfigError, Study, case_params, load_studies, load_study,
                               load_yaml, merge, validate)
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -97,7 +97,7 @@ def test_study_without_cases_is_rejected(tmp_path):
 
 
 def test_config_readme_lists_every_key():
-    from axlewhine.config import key_table
+    from axlewhine.case.loading import key_table
     assert key_table(SCHEMA) in (ROOT / "config/README.md").read_text()
 
 

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from axlewhine import io
-from axlewhine.dynamics import system
+from axlewhine.case import rotor as system
 from axlewhine.dynamics.forced import dynamic_stiffness, te_response
 from axlewhine.dynamics.modal import ENERGY_GROUPS, strain_energy_split, undamped_modes
 
@@ -202,7 +202,7 @@ def test_gyroscopic_modes_one_per_coordinate(shaft_bearing, scale):
 def test_time_integration_on_the_flexible_housing_matches_lti(shaft_bearing):
     """Linear mesh, no backlash: started on the LTI orbit, the time response of the coupled
     model keeps its DMF and two-port support forces (first harmonic, 1 %)."""
-    from axlewhine.dynamics.excitation import MeshExcitation
+    from axlewhine.gears.excitation import MeshExcitation
     from axlewhine.dynamics.nonlinear import MeshLaw, integrate, static_equilibrium
     _, rotor = rotors(shaft_bearing, 1.0)
     teeth = CONFIG["gear_sets"]["A"]["pinion"]["teeth"]
@@ -229,7 +229,7 @@ def test_rigid_motion_of_bodies_and_housing_strains_no_bearing(shaft_bearing):
     """Bodies and bearing-sleeve centres moving as one rigid body (fixed-frame translation t,
     rotation theta): every two-port is unstrained, which checks the sleeve-to-bearing offsets
     and the fixed-to-body-frame rotations of the outer-ring maps."""
-    from axlewhine.gears.frames import GEAR_AXES, gear_origin, pinion_origin
+    from axlewhine.frames import GEAR_AXES, gear_origin, pinion_origin
     from axlewhine.housing.coupling import rigid_point_map
     _, rotor = rotors(shaft_bearing, 1.0)
     cb = housing_cb(1.0)

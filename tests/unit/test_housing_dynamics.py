@@ -227,7 +227,7 @@ def test_skin_basis_surface_and_reciprocity(model, basis):
 def test_housing_loads_turn_gear_frame_into_fixed_frame():
     """Gear-bearing components in the gear frame come back to fixed-frame vectors the frame
     module sends into the gear frame; pinion components (fixed axes) are unchanged."""
-    from axlewhine.gears.frames import to_body_frames
+    from axlewhine.frames import to_body_frames
     from axlewhine.housing.forced_response import housing_loads
 
     rng = np.random.default_rng(3)

@@ -128,11 +128,11 @@ def test_geometry_from_project_config_matches_test_geometry():
 
     import yaml
 
-    from axlewhine.housing.geometry import geometry_from_config
+    from axlewhine.case.housing import housing_geometry
 
     root = Path(__file__).resolve().parents[2]
     config = yaml.safe_load((root / "config" / "config.yaml").read_text())
-    g = geometry_from_config(config)
+    g = housing_geometry(config)
     g.validate()
     assert g.pinion_seat_radius == pytest.approx((0.055, 0.040))
     assert g.gear_seat_radius == pytest.approx(0.0725)

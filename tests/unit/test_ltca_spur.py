@@ -8,7 +8,7 @@ coefficients of its Table 9.1; mesh stiffness c_gamma_alpha = c' (0.75 eps_alpha
 import numpy as np
 import pytest
 
-from axlewhine.dynamics.excitation import harmonics_from_samples
+from axlewhine.gears.excitation import harmonics_from_samples
 from axlewhine.gears.hertz import contact_modulus
 from axlewhine.gears.ltca import loaded_tca, torque_sweep
 from axlewhine.gears.spur_limit import SpurGear, SpurPair

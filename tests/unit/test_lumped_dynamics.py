@@ -4,14 +4,14 @@ import numpy as np
 import pytest
 from scipy.linalg import eig
 
-from axlewhine.dynamics.excitation import MeshExcitation
+from axlewhine.gears.excitation import MeshExcitation
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.lumped import (Body, PINION, build_rotor, critical_damping,
                                        diagonal_support)
 from axlewhine.dynamics.modal import (ENERGY_GROUPS, gyroscopic_modes, strain_energy_split,
                                       undamped_modes)
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate, static_equilibrium
-from axlewhine.gears.frames import mesh_vector, to_body_frames
+from axlewhine.frames import mesh_vector, to_body_frames
 from axlewhine.gears.pitch_cone import pitch_cone_mesh
 
 N_P = 10

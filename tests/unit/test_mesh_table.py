@@ -5,12 +5,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from axlewhine import io
-from axlewhine.config import load_yaml, merge
-from axlewhine.dynamics import system
-from axlewhine.dynamics.excitation import MeshExcitation
-from axlewhine.gears.frames import mesh_vector
-from axlewhine.gears.mesh_table import excitation_from_table, pitch_cone_table
+from axlewhine.case.loading import load_yaml, merge
+from axlewhine.case import rotor as system
+from axlewhine.gears.excitation import MeshExcitation
+from axlewhine.frames import mesh_vector
+from axlewhine.gears.mesh_table import excitation_from_table, pitch_cone_table, read_mesh_table, write_mesh_table
 
 ROOT = Path(__file__).resolve().parents[2]
 BASE = load_yaml(ROOT / "config/config.yaml")
@@ -22,8 +21,8 @@ def test_harmonics_survive_the_table_round_trip(tmp_path):
                          np.array([1e-6 * np.exp(-0.5j), 0.3e-6, 0.1e-6]))
     table = pitch_cone_table(body, exc, 1.1e4, n_samples=64)
     path = tmp_path / "t.csv"
-    io.write_mesh_table(path, table)
-    h_p, h_g, back = excitation_from_table(io.read_mesh_table(path), 10, 8)
+    write_mesh_table(path, table)
+    h_p, h_g, back = excitation_from_table(read_mesh_table(path), 10, 8)
     assert back.k_mean == pytest.approx(2e8, rel=1e-9)
     np.testing.assert_allclose(back.stiffness_harmonics[:2], exc.stiffness_harmonics, atol=1e-9)
     np.testing.assert_allclose(back.te_harmonics[:3], exc.te_harmonics, atol=1e-15)

@@ -5,12 +5,12 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from axlewhine.dynamics.excitation import MultiPointMesh, SinglePointMesh
+from axlewhine.gears.excitation import MultiPointMesh, SinglePointMesh
 from axlewhine.dynamics.lumped import GEAR, PINION
 from axlewhine.dynamics.nonlinear import MeshLaw, _mesh_matrix, integrate
 from axlewhine.gears.condensation import condense, mesh_table
 from axlewhine.gears.contact_solver import solve_contact
-from axlewhine.gears.frames import to_body_frames
+from axlewhine.frames import to_body_frames
 from axlewhine.gears.mesh_table import MeshTable, multi_point_mesh
 from axlewhine.gears.pitch_cone import pitch_cone_mesh
 from test_lumped_dynamics import N_P, table_6_1_rotor

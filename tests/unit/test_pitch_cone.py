@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from axlewhine.gears.frames import mesh_vector, to_body_frames
+from axlewhine.frames import mesh_vector, to_body_frames
 from axlewhine.gears.pitch_cone import mesh_point, pitch_cone_mesh
 
 SET_A = dict(offset=0.0318, gear_pitch_radius=0.168, pinion_pitch_angle=0.295,

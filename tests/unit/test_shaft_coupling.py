@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 from axlewhine.dynamics.lumped import LABELS
-from axlewhine.shafts.coupled import (PINION_LATERAL, couple_propeller_shaft, coupled_modes,
+from axlewhine.dynamics.shaft_coupling import (PINION_LATERAL, couple_propeller_shaft, coupled_modes,
                                       harmonic_response)
 from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
 from axlewhine.shafts.ujoint import ujoint_kinematics, ujoint_stiffness

@@ -6,10 +6,10 @@ import os
 
 import numpy as np
 
-from axlewhine.acoustics.lines import case_lines
+from axlewhine.case.lines import case_lines
 from axlewhine.acoustics.meshes import frequency_bands
 
-from axlewhine.config import ConfigError, case_params, load_studies
+from axlewhine.case.loading import ConfigError, case_params, load_studies
 
 #: Apptainer images per stage family (build them as containers/README.md says; used with
 #: `--sdm apptainer`, ignored otherwise).

@@ -96,11 +96,3 @@ def spectrum_lines(spectrum: dict, grid_hz: np.ndarray, operating_mesh_hz: float
     rows.sort()
     freqs, orders, index = (np.array(col) for col in zip(*rows))
     return SpectrumLines(orders=orders.astype(int), mesh_index=index.astype(int), mesh_frequency_hz=grid_hz[index], frequency_hz=freqs.astype(float))
-
-
-def case_lines(params: dict) -> SpectrumLines:
-    """Spectrum lines of one case from its merged parameters (dynamics grid, operating speed)."""
-    from axlewhine.dynamics.system import mesh_frequency, mesh_frequency_grid
-
-    grid = mesh_frequency_grid(params["dynamics"])
-    return spectrum_lines(params["acoustics"]["spectrum"], grid, mesh_frequency(params))

@@ -33,7 +33,7 @@ from axlewhine.bearings.shaft_bearing import (
 )
 from axlewhine.bearings.tapered_roller import mount_bearing
 from axlewhine.fem.beam3d import ShaftSegment
-from axlewhine.gears.frames import to_body_frames
+from axlewhine.frames import to_body_frames
 
 #: Chosen pinion shaft, fixed-frame y [m]: (start, end, outer diameter, bore).
 PINION_SHAFT = ((0.130, 0.200, 0.075, 0.0), (0.200, 0.250, 0.050, 0.0),

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from axlewhine.gears.frames import GEAR_AXES
+from axlewhine.frames import GEAR_AXES
 
 
 @dataclass(frozen=True)

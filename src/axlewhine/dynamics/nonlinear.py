@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .excitation import MeshExcitation, MultiPointMesh, SinglePointMesh, SpringState
+from ..gears.excitation import MeshExcitation, MultiPointMesh, SinglePointMesh, SpringState
 from .lumped import GEAR, PINION, SPIN, GearedRotor
 
 log = logging.getLogger(__name__)

@@ -3,7 +3,7 @@
 Single-point mesh model: all cells of all tooth pairs condensed at once. Multi-point mesh model:
 each tooth pair condensed on its own, one (R, L, k_m, eps0) set per pair; the net mesh force is
 the sum over pairs. :func:`mesh_table` gives the :class:`~axlewhine.gears.mesh_table.MeshTable`
-the dynamics stage reads (its harmonics: ``axlewhine.dynamics.excitation.harmonics_from_samples``).
+the dynamics stage reads (its harmonics: ``axlewhine.gears.excitation.harmonics_from_samples``).
 """
 
 from __future__ import annotations
@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from axlewhine.gears.frames import to_body_frames
-from axlewhine.gears.mesh_table import SINGLE_POINT, MeshTable
+from axlewhine.frames import to_body_frames
+from axlewhine.gears.mesh_table import MeshTable, SINGLE_POINT, mesh_table_frame
 
 SPIN_AXIS = np.array([0.0, 1.0, 0.0])  # y is the spin axis of every body frame
 
@@ -228,7 +228,7 @@ def mesh_table(
 ) -> MeshTable:
     """Mesh table for the dynamics stage, one row per roll angle and tooth pair.
 
-    ``axlewhine.io.mesh_table_frame`` turns it into the DataFrame with the documented columns
+    ``axlewhine.mesh_table_frame`` turns it into the DataFrame with the documented columns
     (roll_angle, pair, Rp_*, Lp_*, Rg_*, Lg_*, k_m, eps0, e_L).
 
     Parameters

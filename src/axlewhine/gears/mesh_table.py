@@ -11,9 +11,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 
-from ..dynamics.excitation import MeshExcitation, MultiPointMesh, harmonics_from_samples
-from .frames import BodyMesh, mesh_vector
+from .. import io
+from .excitation import MeshExcitation, MultiPointMesh, harmonics_from_samples
+from ..frames import BodyMesh, mesh_vector
 
 #: Pair index of single-point rows.
 SINGLE_POINT = -1
@@ -176,3 +178,41 @@ def multi_point_mesh(table: MeshTable, pinion_teeth: int) -> MultiPointMesh:
     near = idx[np.argmin(np.abs(np.arange(psi.size)[:, None] - idx[None]), axis=1)]
     return MultiPointMesh(pinion_teeth, pairs, float(roll[0]), psi, h_p[near], h_g[near], k,
                           eps0[near])
+
+
+#: Column prefixes of the body vectors in the mesh-table CSV.
+VECTOR_COLUMNS = {"r_pinion": "Rp", "l_pinion": "Lp", "r_gear": "Rg", "l_gear": "Lg"}
+
+
+def mesh_table_frame(table: MeshTable) -> pd.DataFrame:
+    """The mesh table as a DataFrame with the documented column names."""
+    cols = {"roll_angle": table.roll_angle, "pair": table.pair}
+    for field, prefix in VECTOR_COLUMNS.items():
+        v = getattr(table, field)
+        for i, axis in enumerate("xyz"):
+            cols[f"{prefix}_{axis}"] = v[:, i]
+    cols.update(k_m=table.k_m, eps0=table.eps0, e_L=table.e_L)
+    return pd.DataFrame(cols)
+
+
+def mesh_table_from_frame(frame: pd.DataFrame) -> MeshTable:
+    """Mesh table from a DataFrame; a missing column is an error naming it."""
+    need = ["roll_angle", "pair", "k_m", "eps0", "e_L"] + [
+        f"{p}_{a}" for p in VECTOR_COLUMNS.values() for a in "xyz"]
+    missing = [c for c in need if c not in frame.columns]
+    if missing:
+        raise ValueError(f"mesh table lacks columns {missing}")
+    vec = {f: frame[[f"{p}_{a}" for a in "xyz"]].to_numpy(float) for f, p in VECTOR_COLUMNS.items()}
+    return MeshTable(frame["roll_angle"].to_numpy(float), frame["pair"].to_numpy(int), **vec,
+                     k_m=frame["k_m"].to_numpy(float), eps0=frame["eps0"].to_numpy(float),
+                     e_L=frame["e_L"].to_numpy(float))
+
+
+def write_mesh_table(path: str | Path, table: MeshTable) -> None:
+    """Write the condensed mesh table as CSV."""
+    io.write_csv(path, mesh_table_frame(table))
+
+
+def read_mesh_table(path: str | Path) -> MeshTable:
+    """Read the condensed mesh table CSV."""
+    return mesh_table_from_frame(io.read_csv(path))

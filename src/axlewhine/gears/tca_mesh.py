@@ -12,9 +12,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from axlewhine import io
-from axlewhine.gears.frames import to_body_frames
-from axlewhine.gears.mesh_table import SINGLE_POINT, MeshTable
+from axlewhine.frames import to_body_frames
+from axlewhine.gears.mesh_table import MeshTable, SINGLE_POINT, mesh_table_frame
 from axlewhine.gears.tca import TcaResult
 
 
@@ -53,4 +52,4 @@ def tca_mesh_table(result: TcaResult, pinion_centre_y: float, gear_centre_x: flo
 def tca_mesh_frame(result: TcaResult, pinion_centre_y: float, gear_centre_x: float,
                    offset: float) -> pd.DataFrame:
     """The unloaded-TCA mesh table as a DataFrame (columns roll_angle, pair, Rp_x ... e_L)."""
-    return io.mesh_table_frame(tca_mesh_table(result, pinion_centre_y, gear_centre_x, offset))
+    return mesh_table_frame(tca_mesh_table(result, pinion_centre_y, gear_centre_x, offset))

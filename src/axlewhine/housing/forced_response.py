@@ -26,7 +26,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from tqdm import tqdm
 
-from axlewhine.gears.frames import GEAR_AXES
+from axlewhine.frames import GEAR_AXES
 
 log = logging.getLogger(__name__)
 
@@ -253,7 +253,7 @@ def housing_loads(bearing_forces: np.ndarray) -> np.ndarray:
     centres) in each body's axes (:mod:`axlewhine.bearings.bearing_forces`): the force the shaft
     puts on the bearing, which the bearing passes to its seat, so it is the load ON the housing.
     The pinion frame has the fixed axes; the gear frame X_g = -Y_f, Y_g = X_f, Z_g = Z_f
-    (:data:`axlewhine.gears.frames.GEAR_AXES`, a proper rotation, so moments turn like forces).
+    (:data:`axlewhine.frames.GEAR_AXES`, a proper rotation, so moments turn like forces).
 
     Parameters
     ----------

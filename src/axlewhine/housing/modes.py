@@ -21,7 +21,7 @@ from axlewhine.fem.eigen import Modes, modes_to_cutoff, spd_solver
 from axlewhine.fem.elasticity import assemble_elasticity
 from axlewhine.fem.tet_mesh import TetMesh
 from axlewhine.housing.forced_response import ModalTransfer, modal_transfer
-from axlewhine.housing.geometry import SEAT_NAMES, geometry_from_config
+from axlewhine.housing.geometry import SEAT_NAMES
 from axlewhine.housing.rigid_coupling import RigidCouplings, rigid_couplings
 from axlewhine.housing.skin import boundary_triangles, fe_skin, surface_interpolation
 
@@ -105,14 +105,6 @@ def housing_model(
                          sleeve_centres, fixed)
     return HousingModel(mesh=mesh, point_dofs=fe.point_dofs, couplings=rc, K=rc.reduce(fe.K),
                         M=rc.reduce(fe.M))
-
-
-def configured_housing_model(mesh: TetMesh, config: dict) -> HousingModel:
-    """:func:`housing_model` of a case: material from ``housing`` (``youngs_modulus`` [Pa],
-    ``poisson_ratio``, ``density`` [kg/m^3]), sleeve centres from the housing geometry keys."""
-    h = config["housing"]
-    return housing_model(mesh, h["youngs_modulus"], h["poisson_ratio"], h["density"],
-                         geometry_from_config(config).sleeve_centres)
 
 
 def housing_modes(model: HousingModel, cutoff_hz: float) -> Modes:

@@ -114,7 +114,7 @@ def _pair_curves(table: MeshTable, pinion_teeth: int) -> pd.DataFrame:
 
 def _tooth_forces(time: np.ndarray, spring_forces: np.ndarray, mesh_hz: float) -> dict[int, np.ndarray]:
     """Spring forces regrouped per tooth: after each mesh cycle spring p + 1 carries the tooth
-    spring p carried (:class:`~axlewhine.dynamics.excitation.MultiPointMesh`), so the tooth
+    spring p carried (:class:`~axlewhine.gears.excitation.MultiPointMesh`), so the tooth
     in spring p during mesh cycle c is p - c. NaN where the tooth is in no spring [N]."""
     cycle = np.floor(np.asarray(time) * mesh_hz + 1e-6).astype(int)
     out = {}

@@ -9,14 +9,14 @@ import numpy as np
 from ..fem.craig_bampton import CraigBamptonModel
 from ..housing.coupling import (couple_gear_housing, frame_rotation_map, modal_damping_matrix,
                                 rigid_point_map, two_port_link)
-from ..shafts.coupled import couple_propeller_shaft
-from ..gears.frames import BodyMesh, mesh_vector, to_body_frames
+from ..dynamics.shaft_coupling import couple_propeller_shaft
+from ..frames import BodyMesh, mesh_vector, to_body_frames
 from ..gears.mesh_table import MeshTable, excitation_from_table, pitch_cone_table
 from ..gears.pitch_cone import PitchConeMesh, pitch_cone_mesh
-from .excitation import MeshExcitation, harmonics_from_entries
-from .lumped import (GEAR_SUPPORT, PINION_SUPPORT, Body, GearedRotor, SupportLink,
+from ..gears.excitation import MeshExcitation, harmonics_from_entries
+from ..dynamics.lumped import (GEAR_SUPPORT, PINION_SUPPORT, Body, GearedRotor, SupportLink,
                      build_rotor, critical_damping, diagonal_support)
-from ..gears.frames import GEAR_AXES
+from ..frames import GEAR_AXES
 
 #: Mesh harmonics carried from the mesh table into the dynamics.
 N_HARMONICS = 8
@@ -37,16 +37,6 @@ def gear_set(params: dict) -> dict:
 def spin_speed(params: dict) -> float:
     """Pinion speed Omega [rad/s]."""
     return params["operating"]["speed_rpm"] * np.pi / 30.0
-
-
-def mesh_frequency(params: dict) -> float:
-    """Mesh frequency N_p Omega / 2 pi [Hz]."""
-    return gear_set(params)["pinion"]["teeth"] * params["operating"]["speed_rpm"] / 60.0
-
-
-def mesh_frequency_grid(dynamics: dict) -> np.ndarray:
-    """Mesh frequencies of the LTI sweep [Hz]: k f_max / n for k = 1..n (``dynamics`` section)."""
-    return np.linspace(0.0, dynamics["frequency_max_hz"], dynamics["n_frequencies"] + 1)[1:]
 
 
 def pitch_cone(params: dict) -> tuple[PitchConeMesh, BodyMesh]:

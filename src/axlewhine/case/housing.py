@@ -1,0 +1,50 @@
+"""The housing of one case from its merged parameters: the CAD dimensions and the FE model."""
+
+from __future__ import annotations
+
+from axlewhine.fem.tet_mesh import TetMesh
+from axlewhine.housing.geometry import HousingGeometry
+from axlewhine.housing.modes import HousingModel, housing_model
+
+
+def housing_geometry(config: dict) -> HousingGeometry:
+    """Housing dimensions from the project configuration (plain dict of the YAML).
+
+    Uses ``housing`` (sizes, fillet), ``layout`` (bearing positions), ``bearings`` (outer-raceway
+    diameters and widths for the seats) and the offset of the active gear set.
+
+    Parameters
+    ----------
+    config : dict
+        Merged configuration (SI units).
+
+    Returns
+    -------
+    HousingGeometry
+    """
+    h, lay, b = config["housing"], config["layout"], config["bearings"]
+    details = {k: h[k] for k in ("end_wall_thickness", "fillet_radius", "seat_relief", "shoulder_depth",
+                                 "boss_thickness", "flange_radius", "flange_thickness")}
+    return HousingGeometry(
+        offset=config["gear_sets"][config["gear_set"]]["offset"],
+        bowl_inner_radius=h["bowl_inner_radius"], bowl_length=h["bowl_length"],
+        bowl_centre_x=h["bowl_centre_x"], wall_thickness=h["wall_thickness"],
+        nose_outer_radius=h["nose_outer_radius"], nose_length=h["nose_length"],
+        tube_outer_radius=h["tube_outer_radius"], tube_length=h["tube_length"],
+        pinion_bearing_y=tuple(lay["pinion_bearing_y"]),
+        pinion_seat_radius=(0.5 * b["pinion_head"]["outer_raceway_diameter"],
+                            0.5 * b["pinion_tail"]["outer_raceway_diameter"]),
+        pinion_seat_width=(b["pinion_head"]["width"], b["pinion_tail"]["width"]),
+        gear_bearing_x=tuple(lay["gear_bearing_x"]),
+        gear_seat_radius=0.5 * b["gear"]["outer_raceway_diameter"],
+        gear_seat_width=b["gear"]["width"],
+        **details,
+    )
+
+
+def housing_fe_model(mesh: TetMesh, config: dict) -> HousingModel:
+    """:func:`housing_model` of a case: material from ``housing`` (``youngs_modulus`` [Pa],
+    ``poisson_ratio``, ``density`` [kg/m^3]), sleeve centres from the housing geometry keys."""
+    h = config["housing"]
+    return housing_model(mesh, h["youngs_modulus"], h["poisson_ratio"], h["density"],
+                         housing_geometry(config).sleeve_centres)

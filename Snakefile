@@ -10,11 +10,13 @@ from axlewhine.case.loading import load_yaml, validate
 min_version("9.0")
 
 
-configfile: os.path.join(workflow.basedir, "config/config.yaml")
+configfile: os.path.join(workflow.current_basedir, "config", "config.yaml")
 
 
 # Stops before any job with a message naming every wrong key (dotted path, value, expectation).
-SCHEMA = load_yaml(os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml"))
+SCHEMA = load_yaml(
+    os.path.join(workflow.current_basedir, "workflow", "schemas", "config.schema.yaml")
+)
 validate(config, SCHEMA, "config")
 
 

@@ -18,7 +18,7 @@ from axlewhine.gears.hertz import contact_modulus
 from axlewhine.gears.ltca import hypoid_cells, loaded_tca
 from axlewhine.gears.spur_limit import SpurGear, SpurPair, virtual_pair
 from axlewhine.gears.tca import unloaded_tca
-from axlewhine.case.contact import tca_case
+from axlewhine.case.tooth_contact import tca_case
 from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles
 from axlewhine.gears.tooth_compliance import tooth_compliance
 from bench_record import write_result

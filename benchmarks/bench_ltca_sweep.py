@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from axlewhine.case.loading import load_yaml
-from axlewhine.case.contact import ltca_case
+from axlewhine.case.loaded_contact import ltca_case
 from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]

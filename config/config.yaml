@@ -177,6 +177,8 @@ dynamics:
   n_frequencies: 2000
   # Gyroscopic matrix at the operating speed (fixed) or at the speed of each mesh frequency.
   gyro_speed: fixed
+  # Spectra of the nonlinear response and its bearing forces to 4 kHz (ch3, Figs 3.9-3.12).
+  spectrum_max_hz: 4000.0
   nonlinear:
     # Mesh springs of the time integration: single (one at the mean mesh point, k_m and eps0 of
     # the single-point rows) or multi (one per tooth pair, each with its own mesh point, line of

@@ -8,7 +8,7 @@ import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.case import lines, rotor as system
-from axlewhine.case.rotor import substructure_inputs
+from axlewhine.case.case import substructure_files
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.spectra import rms_of_harmonics
@@ -27,7 +27,7 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
     ``pinion_ports`` / ``gear_ports`` (15 two-port coordinates [m, rad]).
     """
     rotor, excitation = system.rotor(params, read_mesh_table(table_path),
-                                     **io.read_npz_inputs(substructures or {}))
+                                     io.read_npz_inputs(substructures or {}))
     dyn = params["dynamics"]
     teeth = excitation.pinion_teeth
     f_mesh = lines.mesh_frequency_grid(dyn)
@@ -67,4 +67,4 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     main(snakemake.params.case, snakemake.input.table, snakemake.output.npz,  # noqa: F821
-         snakemake.output.csv, substructure_inputs(snakemake.input))  # noqa: F821
+         snakemake.output.csv, substructure_files(snakemake.input))  # noqa: F821

@@ -7,7 +7,7 @@ import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.case import rotor as system
-from axlewhine.case.rotor import substructure_inputs
+from axlewhine.case.case import substructure_files
 from axlewhine.dynamics.lumped import LABELS
 from axlewhine.dynamics.modal import gyroscopic_modes, strain_energy_split, undamped_modes
 from axlewhine.gears.mesh_table import read_mesh_table
@@ -19,7 +19,7 @@ def main(params: dict, table_path: str, output: str,
          substructures: dict[str, str] | None = None) -> None:
     """Write one row per mode: frequencies, the shape (max |.| = 1) and the energy fractions."""
     rotor, _ = system.rotor(params, read_mesh_table(table_path),
-                           **io.read_npz_inputs(substructures or {}))
+                           io.read_npz_inputs(substructures or {}))
     modes = undamped_modes(rotor)
     gyro = gyroscopic_modes(rotor)
     lumped = modes.shapes[:len(LABELS)]   # the 14 lumped coordinates (shafts append theirs)
@@ -42,4 +42,4 @@ def main(params: dict, table_path: str, output: str,
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     main(snakemake.params.case, snakemake.input.table, snakemake.output[0],  # noqa: F821
-         substructure_inputs(snakemake.input))  # noqa: F821
+         substructure_files(snakemake.input))  # noqa: F821

@@ -7,7 +7,7 @@ import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.case import lines, rotor as system
-from axlewhine.case.rotor import substructure_inputs
+from axlewhine.case.case import substructure_files
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
 from axlewhine.dynamics.spectra import amplitude_spectrum
@@ -20,14 +20,11 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
          substructures: dict[str, str] | None = None) -> None:
     """Integrate to a steady state; keep the cycles after the transient and their spectra."""
     table = read_mesh_table(table_path)
-    rotor, excitation = system.rotor(params, table, **io.read_npz_inputs(substructures or {}))
+    rotor, excitation = system.rotor(params, table, io.read_npz_inputs(substructures or {}))
     nl = params["dynamics"]["nonlinear"]
     # single: one spring at the mean mesh point; multi: one spring per tooth pair (eq 5.1-5.5)
     mesh = (excitation if nl["mesh_points"] == "single"
             else multi_point_mesh(table, excitation.pinion_teeth))
-    if nl["settle_cycles"] >= nl["mesh_cycles"]:
-        raise ValueError(f"dynamics.nonlinear.settle_cycles = {nl['settle_cycles']} must be below "
-                         f"mesh_cycles = {nl['mesh_cycles']}")
     backlash = 0.5 * system.gear_set(params)["backlash_mm"] * 1e-3   # b_c is half the backlash
     resp = integrate(rotor, mesh, MeshLaw(backlash=backlash), nl["mesh_cycles"],
                      nl["steps_per_cycle"])
@@ -57,4 +54,4 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     main(snakemake.params.case, snakemake.input.table, snakemake.output.npz,  # noqa: F821
-         snakemake.output.csv, substructure_inputs(snakemake.input))  # noqa: F821
+         snakemake.output.csv, substructure_files(snakemake.input))  # noqa: F821

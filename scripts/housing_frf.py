@@ -56,4 +56,4 @@ def main(housing: dict, inputs_path: str, out_path: str) -> None:
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
-    main(sm.params.housing, sm.input.modal_inputs, sm.output.frf)
+    main(sm.params.config["housing"], sm.input.modal_inputs, sm.output.frf)

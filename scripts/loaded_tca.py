@@ -1,7 +1,7 @@
 """Loaded TCA of one case over one mesh cycle: contact cells, forces and TE per roll angle (NPZ).
 
 Inputs from the merged case parameters: the unloaded-TCA keys (``tooth_contact``, see
-``axlewhine.case.contact``) and ``loaded_contact`` (documented in config/config.yaml).
+``axlewhine.case.loaded_contact``) and ``loaded_contact`` (documented in config/config.yaml).
 """
 
 import logging
@@ -9,7 +9,7 @@ import logging
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.case.contact import ltca_case
+from axlewhine.case.loaded_contact import ltca_case
 
 log = logging.getLogger("loaded_tca")
 

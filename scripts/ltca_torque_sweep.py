@@ -13,7 +13,7 @@ import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.gears.excitation import harmonics_from_samples
-from axlewhine.case.contact import ltca_case
+from axlewhine.case.loaded_contact import ltca_case
 
 log = logging.getLogger("ltca_torque_sweep")
 

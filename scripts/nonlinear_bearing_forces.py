@@ -48,4 +48,4 @@ def main(nonlinear_path: str, shaft_bearing_path: str, npz_path: str, csv_path: 
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     main(snakemake.input.nonlinear, snakemake.input.shaft_bearing, snakemake.output.npz,  # noqa: F821
-         snakemake.output.csv, snakemake.params.f_max_hz)  # noqa: F821
+         snakemake.output.csv, snakemake.params.case["dynamics"]["spectrum_max_hz"])  # noqa: F821

@@ -71,5 +71,6 @@ def main(shaft: dict, speeds_rpm, npz_path: str, campbell_path: str, summary_pat
 
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
-    main(snakemake.params.shaft, snakemake.params.shaft["campbell_speeds_rpm"],  # noqa: F821
+    main(snakemake.params.case["propeller_shaft"],
+         snakemake.params.case["propeller_shaft"]["campbell_speeds_rpm"],  # noqa: F821
          snakemake.output.npz, snakemake.output.campbell, snakemake.output.summary)  # noqa: F821

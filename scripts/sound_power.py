@@ -85,4 +85,4 @@ if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
     out = {k: getattr(sm.output, k) for k in ("csv", "json", "maps", "sphere_vtu", "surface_vtu")}
-    main(list(sm.input.bands), sm.input.response, sm.input.skin_basis, out, sm.params.acoustics["acoustics"])
+    main(list(sm.input.bands), sm.input.response, sm.input.skin_basis, out, sm.params.case["acoustics"])

@@ -8,7 +8,7 @@ import pandas as pd
 from axlewhine import io, runlog
 from axlewhine.gears.flank_vtu import write_flank_vtu
 from axlewhine.gears.tca import unloaded_tca
-from axlewhine.case.contact import tca_case
+from axlewhine.case.tooth_contact import tca_case
 from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles, tca_mesh_table
 from axlewhine.plots.tca import contact_pattern, unloaded_te
 from axlewhine.gears.mesh_table import write_mesh_table

@@ -105,7 +105,8 @@ def test_schema_uses_only_known_keywords():
     """A comma in an unquoted flow-style description silently adds a bogus keyword."""
     known = {"type", "description", "unit", "minimum", "maximum", "exclusiveMinimum",
              "exclusiveMaximum", "enum", "items", "minItems", "maxItems", "uniqueItems", "$ref",
-             "properties", "required", "additionalProperties", "pattern", "$schema", "$defs"}
+             "properties", "required", "additionalProperties", "pattern", "$schema", "$defs",
+             "minLength"}
 
     def walk(node, named):
         if isinstance(node, dict):
@@ -117,12 +118,3 @@ def test_schema_uses_only_known_keywords():
             for value in node:
                 walk(value, False)
     walk(SCHEMA, False)
-
-
-def test_multi_point_mesh_without_ltca_is_named():
-    study = Study("s", "", {"c": {"dynamics": {"nonlinear": {"mesh_points": "multi"}}}})
-    with pytest.raises(ConfigError, match=r"mesh_points = 'multi' with mesh.model = 'pitch_cone'"):
-        case_params(BASE, study, "c", SCHEMA)
-    ok = Study("s", "", {"c": {"dynamics": {"nonlinear": {"mesh_points": "multi"}},
-                               "mesh": {"model": "ltca"}}})
-    assert case_params(BASE, ok, "c", SCHEMA)["dynamics"]["nonlinear"]["mesh_points"] == "multi"

@@ -71,9 +71,9 @@ def housing_cb(scale: float, sleeve_shift: float = 0.004) -> dict:
 
 def rotors(shaft_bearing, scale, **kw):
     table = system.mesh_table(CONFIG)
-    rigid, _ = system.rotor(case("rigid"), table, shaft_bearing=shaft_bearing)
-    flexible, _ = system.rotor(case("flexible"), table, shaft_bearing=shaft_bearing,
-                               housing_cb=housing_cb(scale, **kw))
+    rigid, _ = system.rotor(case("rigid"), table, {"shaft_bearing": shaft_bearing})
+    flexible, _ = system.rotor(case("flexible"), table, {"shaft_bearing": shaft_bearing,
+                                                         "housing_cb": housing_cb(scale, **kw)})
     return rigid, flexible
 
 
@@ -153,9 +153,9 @@ def test_flexible_housing_needs_the_shaft_bearing_supports(shaft_bearing):
     params = case("flexible")
     params["system"]["support_model"] = "table"
     with pytest.raises(ValueError, match="support_model"):
-        system.rotor(params, system.mesh_table(CONFIG), housing_cb=housing_cb(1.0))
-    with pytest.raises(ValueError, match="Craig-Bampton"):
-        system.rotor(case("flexible"), system.mesh_table(CONFIG), shaft_bearing=shaft_bearing)
+        system.rotor(params, system.mesh_table(CONFIG), {"housing_cb": housing_cb(1.0)})
+    with pytest.raises(ValueError, match="housing_cb"):
+        system.rotor(case("flexible"), system.mesh_table(CONFIG), {"shaft_bearing": shaft_bearing})
 
 
 def lti_arrays(rotor, freqs):

@@ -132,7 +132,7 @@ def test_unloaded_te_is_the_ease_off_at_the_contact_over_the_gear_arm(eased):
 @pytest.fixture(scope="module", params=["face_milled", "face_hobbed"])
 def set_b(request):
     """Unloaded TCA of gear set B over one mesh cycle with the config's tooth_contact values."""
-    from axlewhine.case.contact import tca_case
+    from axlewhine.case.tooth_contact import tca_case
     c = tca_case({**CFG, "gear_set": "B"}, request.param)
     rolls = mesh_cycle_roll_angles(c.blank.pinion_teeth, c.n_roll)
     return c, unloaded_tca(c.blank, c.side, rolls, c.ease_off, c.misalignment, c.pairs, c.n_l,

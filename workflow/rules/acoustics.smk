@@ -3,7 +3,7 @@
 # frequency), then per case the ISO 3745 sound power from its housing-response coordinates (dot
 # products only), and the study's acoustics figures.
 # The BEM jobs depend on the housing and the study's lines, never on a case.
-# The helpers (acoustic_bands, band_files, ...) are in common.smk.
+# The bands are planned by the case layer (axlewhine.case.plan.Plan.acoustic_bands).
 
 
 rule acoustic_transfer:
@@ -12,15 +12,13 @@ rule acoustic_transfer:
     output:
         atv="results/housing/{housing}/acoustics/{study}/band{band}.npz",
     params:
-        config=lambda w: {
-            **HOUSINGS[w.housing],
-            "acoustics": study_acoustics(w.study, w.housing),
-        },
-        band=lambda w: acoustic_bands(w.study, w.housing)[int(w.band)],
+        config=lambda w: PLAN.study_acoustics(w.study, w.housing).stage("acoustic_transfer"),
+        band=lambda w: PLAN.acoustic_bands(w.study, w.housing)[int(w.band)],
+        code=code("acoustic_transfer"),
     threads: 2
     priority: 2
     resources:
-        mem_mb=band_memory_mb,
+        mem_mb=lambda w: PLAN.band_memory_mb(w.study, w.housing, int(w.band)),
     container:
         CONTAINERS["bem"]
     log:
@@ -43,7 +41,8 @@ rule sound_power:
         sphere_vtu="results/{study}/{case}/acoustics/sphere_spl.vtu",
         surface_vtu="results/{study}/{case}/acoustics/surface_pressure.vtu",
     params:
-        acoustics=sections("acoustics"),
+        case=stage("sound_power"),
+        code=code("sound_power"),
     resources:
         mem_mb=2000,
     container:
@@ -63,7 +62,8 @@ rule acoustics_figures:
     output:
         **figure_outputs("acoustics"),
     params:
-        cases=lambda w: list(CASES[w.study]),
+        cases=study_cases,
+        code=code("acoustics_figures"),
     container:
         CONTAINERS["core"]
     log:

@@ -1,16 +1,5 @@
 # Tapered roller bearings and the statically indeterminate shaft-bearing systems (ch 4, 5).
 
-BEARING_KEYS = (
-    "gear_set",
-    "gear_sets",
-    "operating",
-    "layout",
-    "bearings",
-    "housing",
-    "shaft_bearing",
-)
-
-
 rule shaft_bearing:
     input:
         mesh_summary=rules.mesh_model.output.summary,
@@ -18,7 +7,8 @@ rule shaft_bearing:
         npz="results/{study}/{case}/bearings/shaft_bearing.npz",
         summary="results/{study}/{case}/bearings/shaft_bearing.json",
     params:
-        case=sections(*BEARING_KEYS),
+        case=stage("shaft_bearing"),
+        code=code("shaft_bearing"),
     container:
         CONTAINERS["core"]
     log:
@@ -36,7 +26,8 @@ rule bearing_stiffness:
         steps="results/{study}/{case}/bearings/stiffness_steps.csv",
         summary="results/{study}/{case}/bearings/stiffness_summary.csv",
     params:
-        case=sections(*BEARING_KEYS),
+        case=stage("bearing_stiffness"),
+        code=code("bearing_stiffness"),
     container:
         CONTAINERS["core"]
     log:
@@ -54,6 +45,8 @@ rule bearing_forces:
     output:
         npz="results/{study}/{case}/bearings/dynamic_bearing_forces.npz",
         csv="results/{study}/{case}/bearings/dynamic_bearing_forces.csv",
+    params:
+        code=code("bearing_forces"),
     container:
         CONTAINERS["core"]
     log:

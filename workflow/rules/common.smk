@@ -1,15 +1,11 @@
-# Shared helpers: the table of studies and cases, wildcard constraints, case parameters.
-import functools
-import hashlib
-import json
+# Paths, wildcard constraints and the report registry. Everything that depends on the config
+# (the cases, what each stage reads, the housings, the BEM bands) comes from the case layer,
+# axlewhine.case, built here once when the DAG is built: any config error stops before a job.
 import os
 
-import numpy as np
-
-from axlewhine.case.lines import case_lines
-from axlewhine.acoustics.meshes import frequency_bands
-
-from axlewhine.case.loading import ConfigError, case_params, load_studies
+from axlewhine.case.code import code_digest
+from axlewhine.case.figures import CASE_FIGURES, STUDY_FIGURES
+from axlewhine.case.plan import Plan
 
 #: Apptainer images per stage family (build them as containers/README.md says; used with
 #: `--sdm apptainer`, ignored otherwise).
@@ -18,44 +14,16 @@ CONTAINERS = {
     "fem": "containers/fem.sif",
     "bem": "containers/bem.sif",
 }
+#: The workflow's own folder (a module's, when deployed as a Snakemake module).
+WORKFLOW_DIR = os.path.normpath(os.path.join(workflow.current_basedir, "..", ".."))
+STUDY_DIR = config["run"].get("study_dir") or os.path.join(WORKFLOW_DIR, "config", "studies")
 
-STUDIES = load_studies(config, os.path.join(workflow.basedir, "config/studies"))
-# Every case is merged and validated here, before any job starts.
-CASES = {
-    name: {c: case_params(config, study, c, SCHEMA) for c in study.cases}
-    for name, study in STUDIES.items()
-}
-
-
-def housing_params(case):
-    """The parameters the housing geometry, mesh and modes depend on, and no others, so that an
-    edit elsewhere (a bearing preload, a gear's teeth, the dynamics band) keeps the housing's FE."""
-    seats = ("pinion_head", "pinion_tail", "gear")
-    return {
-        "housing": case["housing"],
-        "layout": {k: case["layout"][k] for k in ("pinion_bearing_y", "gear_bearing_x")},
-        "bearings": {
-            b: {k: case["bearings"][b][k] for k in ("outer_raceway_diameter", "width")}
-            for b in seats
-        },
-        "gear_set": case["gear_set"],
-        "gear_sets": {case["gear_set"]: {"offset": case["gear_sets"][case["gear_set"]]["offset"]}},
-    }
-
-
-def housing_id(case):
-    """Short hash naming a housing geometry: cases with the same housing share its FE results."""
-    text = json.dumps(housing_params(case), sort_keys=True)
-    return hashlib.sha256(text.encode()).hexdigest()[:12]
-
-
-HOUSINGS = {
-    housing_id(c): housing_params(c) for cases in CASES.values() for c in cases.values()
-}
+PLAN = Plan.load(config, STUDY_DIR, SCHEMA)
+CASES = PLAN.cases
 
 
 wildcard_constraints:
-    study="|".join(STUDIES),
+    study="|".join(PLAN.studies),
     housing="[0-9a-f]{12}",
     band="[0-9]+",
     case="[a-z0-9_]+",
@@ -63,98 +31,71 @@ wildcard_constraints:
 
 
 def case_of(wildcards):
-    """Merged parameters of the case named by the wildcards; an unknown case is an error."""
-    cases = CASES[wildcards.study]
-    if wildcards.case not in cases:
-        raise ConfigError(
-            f"study '{wildcards.study}': unknown case '{wildcards.case}' "
-            f"(expected one of {sorted(cases)})"
-        )
-    return cases[wildcards.case]
+    """The case named by the wildcards."""
+    return PLAN.case(wildcards.study, wildcards.case)
 
 
-def sections(*keys):
-    """Params function: only these top-level sections of the case, so that an edit elsewhere
-    does not rerun the job."""
-
-    def select(wildcards):
-        case = case_of(wildcards)
-        return {k: case[k] for k in keys}
-
-    return select
+def stage(name):
+    """Params function: exactly the case parameters stage ``name`` reads."""
+    return lambda w: case_of(w).stage(name, w.get("method"))
 
 
-def dynamics_params(wildcards):
-    """Params of the dynamics jobs: DYNAMICS_KEYS (dynamics.smk), and the housing section on a flexible housing
-    (its modal damping), so a housing edit reruns only the flexible-housing cases."""
-    flexible = case_of(wildcards)["system"]["housing"] == "flexible"
-    return sections(*DYNAMICS_KEYS, *(("housing",) if flexible else ()))(wildcards)
+def housing_stage(name):
+    """Params function of a per-housing stage: the parameters it reads of the housing."""
+    return lambda w: PLAN.housings[w.housing].stage(name)
+
+
+def code(name):
+    """Digest of the package modules the script of rule ``name`` imports (code edits rerun)."""
+    return code_digest(os.path.join(WORKFLOW_DIR, "scripts", f"{name}.py"))
+
+
+def study_cases(wildcards):
+    """Names of the study's cases, in order."""
+    return list(CASES[wildcards.study])
+
+
+#: Files of the dynamics' optional inputs, by role (axlewhine.case.case.SUBSTRUCTURE_ROLES).
+SUBSTRUCTURE_FILES = {
+    "shaft_bearing": "results/{study}/{case}/bearings/shaft_bearing.npz",
+    "shaft_cb": "results/{study}/{case}/shafts/shaft_cb.npz",
+    "housing_cb": "results/housing/{housing}/cb.npz",
+}
+#: Files of the mesh model's contact inputs, by role (axlewhine.case.case.contact_roles).
+CONTACT_FILES = {
+    "contact": "results/{study}/{case}/contact/{method}/{table}_mesh_table.csv",
+    "ltca": "results/{study}/{case}/contact/{method}/ltca_mesh_table.csv",
+}
 
 
 def substructure_input(wildcards):
-    """Optional inputs of the dynamics: the shaft-bearing supports, the propeller shaft and the
-    flexible housing's Craig-Bampton model."""
+    """The dynamics' optional inputs of the case, by role."""
     case = case_of(wildcards)
-    out = {}
-    if case["system"]["support_model"] == "shaft_bearing":
-        out["shaft_bearing"] = "results/{study}/{case}/bearings/shaft_bearing.npz"
-    if case["propeller_shaft"]["coupled"]:
-        out["shaft_cb"] = "results/{study}/{case}/shafts/shaft_cb.npz"
-    if case["system"]["housing"] == "flexible":
-        out["housing_cb"] = f"results/housing/{housing_id(case)}/cb.npz"
-    return {k: v.format(**wildcards) for k, v in out.items()}
+    return {
+        role: SUBSTRUCTURE_FILES[role].format(housing=case.housing_key, **wildcards)
+        for role in case.substructures
+    }
 
 
 def contact_input(wildcards):
-    """The contact stage's mesh tables: of the TCA-based mesh models, and the loaded TCA's
-    for ``mesh.excitation: ltca``."""
+    """The mesh model's contact tables of the case, by role."""
     case = case_of(wildcards)
-    method = case["tooth_contact"]["method"]
-    stem = f"results/{wildcards.study}/{wildcards.case}/contact/{method}"
-    model = case["mesh"]["model"]
-    table = {
-        "unloaded_tca": f"{stem}/unloaded_mesh_table.csv",
-        "ltca": f"{stem}/ltca_mesh_table.csv",
-    }.get(model)
-    out = {"contact": table} if table else {}
-    if case["mesh"]["excitation"] == "ltca" and model != "ltca":
-        out["ltca"] = f"{stem}/ltca_mesh_table.csv"  # k_m (and TE) from the loaded TCA
-    return out
-
-
-def ltca_params(wildcards):
-    """The loaded TCA's sections without the torque sweep's torques (an edit of those reruns
-    only the sweep)."""
-    case = sections(*CONTACT_KEYS, "loaded_contact")(wildcards)
-    lc = {k: v for k, v in case["loaded_contact"].items() if k != "sweep_torques"}
-    return {**case, "loaded_contact": lc}
-
-
-def mesh_cases(wildcards):
-    """Mesh model, mesh points and torque of every case of the study (ch2 figures)."""
+    table = "ltca" if case.params["mesh"]["model"] == "ltca" else "unloaded"
     return {
-        c: {
-            "model": p["mesh"]["model"],
-            "points": p["dynamics"]["nonlinear"]["mesh_points"],
-            "torque": p["operating"]["torque"],
-        }
-        for c, p in CASES[wildcards.study].items()
+        role: CONTACT_FILES[role].format(method=case.method, table=table, **wildcards)
+        for role in case.contact_tables
     }
 
 
 def torque_sweep_input(wildcards):
     """The k_m(T) sweep of the study's first loaded-TCA case."""
-    for c, p in CASES[wildcards.study].items():
-        if p["mesh"]["model"] == "ltca":
-            method = p["tooth_contact"]["method"]
-            return f"results/{wildcards.study}/{c}/contact/{method}/ltca_torque_sweep.csv"
-    raise ConfigError(f"study '{wildcards.study}': the mesh figures need an ltca case")
+    case = PLAN.torque_sweep_case(wildcards.study)
+    return f"results/{case.study}/{case.name}/contact/{case.method}/ltca_torque_sweep.csv"
 
 
 def study_housing(wildcards):
     """Housing results of the study's first case (the housing figures show that housing)."""
-    first = next(iter(CASES[wildcards.study].values()))
-    stem = f"results/housing/{housing_id(first)}"
+    stem = f"results/housing/{PLAN.first(wildcards.study).housing_key}"
     return {
         "modes": f"{stem}/modes.csv",
         "summary": f"{stem}/modes.json",
@@ -164,7 +105,7 @@ def study_housing(wildcards):
 
 def case_housing(wildcards):
     """The response basis of the case's housing."""
-    stem = f"results/housing/{housing_id(case_of(wildcards))}"
+    stem = f"results/housing/{case_of(wildcards).housing_key}"
     return {
         "skin_basis": f"{stem}/skin_basis.npz",
         "modal_inputs": f"{stem}/modal_inputs.npz",
@@ -173,39 +114,19 @@ def case_housing(wildcards):
 
 def case_files(pattern):
     """Input function: ``pattern`` (with {study} and {case}) for every case of the study."""
-
-    def expand_cases(wildcards):
-        return [
-            pattern.format(study=wildcards.study, case=c) for c in CASES[wildcards.study]
-        ]
-
-    return expand_cases
+    return lambda w: [pattern.format(study=w.study, case=c) for c in CASES[w.study]]
 
 
-FIGURES = {
-    "dynamics": (
-        "modal_frequencies",
-        "mode_shapes",
-        "strain_energy",
-        "dte_dmf",
-        "support_forces",
-        "bearing_forces",
-        "nonlinear_dmf",
-    ),
-    "shaft": ("campbell",),
-    "mesh": ("dmf_mesh_models", "multi_harmonic_dmf", "stiffness_torque", "multi_point"),
-    "nonlinear_bearings": ("nonlinear_bearing_forces",),
-    "housing": ("housing_modes", "nose_frf", "nose_acceleration"),
-    "mesh_cycle": ("mesh_cycle",),
-    "acoustics": ("sound_power", "spl_maps"),
-    "bearings": (
-        "bearing_stiffness_preload",
-        "bearing_stiffness_time",
-        "contact_stress_preload",
-    ),
-}
-#: Figures drawn per case (not per study) by the tooth-contact rules.
-CASE_FIGURES = {"contact": ("flanks", "pattern", "unloaded_te")}
+def all_cases(pattern):
+    """``pattern`` (with {study} and {case}) for every case of every study."""
+    return [pattern.format(study=s, case=c) for s, cases in CASES.items() for c in cases]
+
+
+def band_files(wildcards):
+    """The band ATV files of the case's housing in its study."""
+    housing = case_of(wildcards).housing_key
+    n = len(PLAN.acoustic_bands(wildcards.study, housing))
+    return [f"results/housing/{housing}/acoustics/{wildcards.study}/band{b}.npz" for b in range(n)]
 
 
 #: Report sections: a chapter of the source each, its studies as subcategories; a study whose
@@ -227,7 +148,7 @@ def report_chapter(wildcards):
 
 def figure_outputs(family):
     """Output dict of a figure rule: one report-registered PNG per figure, PDFs and CSVs."""
-    names = FIGURES[family]
+    names = STUDY_FIGURES[family]
     out = {
         name: report(
             f"results/{{study}}/figures/{name}.png",
@@ -246,21 +167,16 @@ def figure_outputs(family):
 def study_figures(study):
     """PNG paths of a study's figures (PDF and CSV are written beside them)."""
     paths = []
-    for family in STUDIES[study].figures:
+    for family in PLAN.studies[study].figures:
         if family in CASE_FIGURES:
             paths += [
-                f"results/{study}/{case}/contact/{params['tooth_contact']['method']}/{name}.png"
-                for case, params in CASES[study].items()
-                for name in CASE_FIGURES[family]
+                f"results/{study}/{name}/contact/{case.method}/{figure}.png"
+                for name, case in CASES[study].items()
+                for figure in CASE_FIGURES[family]
             ]
         else:
-            paths += [f"results/{study}/figures/{name}.png" for name in FIGURES[family]]
+            paths += [f"results/{study}/figures/{name}.png" for name in STUDY_FIGURES[family]]
     return paths
-
-
-def all_cases(pattern):
-    """``pattern`` (with {study} and {case}) for every case of every study."""
-    return [pattern.format(study=s, case=c) for s, cases in CASES.items() for c in cases]
 
 
 def all_targets():
@@ -269,87 +185,6 @@ def all_targets():
     for study, cases in CASES.items():
         targets += [f"results/{study}/{c}/params.json" for c in cases]
         targets += study_figures(study)
-        if "housing" in STUDIES[study].figures:
+        if "housing" in PLAN.studies[study].figures:
             targets += [f"results/{study}/{c}/housing/response.npz" for c in cases]
     return targets
-
-
-# Acoustics (acoustics.smk): BEM bands per housing and study, shared by the cases.
-
-
-def acoustic_studies():
-    """Studies whose figures include the acoustics family."""
-    return [s for s in STUDIES if "acoustics" in STUDIES[s].figures]
-
-
-@functools.lru_cache(maxsize=None)
-def acoustic_bands(study, housing):
-    """BEM bands of a housing in a study: element size, line and map frequencies of each.
-
-    Every case of the study on this housing must have the same spectrum lines and maps (the ATVs
-    are shared); the map frequencies must be lines.
-    """
-    cases = {c: p for c, p in CASES[study].items() if housing_id(p) == housing}
-    if not cases:
-        raise ConfigError(f"study '{study}': no case uses housing {housing}")
-    lines = {c: case_lines(p).frequency_hz for c, p in cases.items()}
-    first = next(iter(cases))
-    f = lines[first]
-    ac = cases[first]["acoustics"]
-    for c, p in cases.items():
-        if lines[c].shape != f.shape or not np.allclose(lines[c], f, rtol=0.0, atol=1e-6):
-            raise ConfigError(
-                f"study '{study}': cases '{first}' and '{c}' share housing {housing} but their "
-                f"acoustics.spectrum lines differ ({f.size} vs {lines[c].size} lines); "
-                "the cases of one housing must have the same lines"
-            )
-        if p["acoustics"]["maps"] != ac["maps"] or p["acoustics"]["bem"] != ac["bem"]:
-            raise ConfigError(
-                f"study '{study}': cases '{first}' and '{c}' share housing {housing} but their "
-                "acoustics.maps or acoustics.bem differ; expected the same values"
-            )
-    maps = []
-    for fm in ac["maps"]["frequencies_hz"]:
-        hit = np.flatnonzero(np.isclose(f, fm, rtol=0.0, atol=1e-6))
-        if hit.size == 0:
-            raise ConfigError(
-                f"study '{study}': acoustics.maps.frequencies_hz = {fm}: expected a line of the "
-                f"spectrum ({f.min():g}-{f.max():g} Hz, {f.size} lines)"
-            )
-        maps.append(float(f[hit[0]]))
-    bands = frequency_bands(
-        f,
-        ac["sound_speed"],
-        ac["elements_per_wavelength"],
-        ac["bem"]["max_element_size"],
-        ac["bem"]["band_ratio"],
-    )
-    return tuple(
-        {
-            "element_size": float(size),
-            "frequencies_hz": [float(x) for x in f[index]],
-            "map_frequencies_hz": [m for m in maps if np.any(np.isclose(f[index], m, rtol=0.0, atol=1e-6))],
-        }
-        for size, index in bands
-    )
-
-
-def study_acoustics(study, housing):
-    """Acoustics section of the study's first case on the housing (shared, checked)."""
-    return next(p for p in CASES[study].values() if housing_id(p) == housing)["acoustics"]
-
-
-def band_files(wildcards):
-    """The band ATV files of the case's housing in its study."""
-    housing = housing_id(case_of(wildcards))
-    n = len(acoustic_bands(wildcards.study, housing))
-    return [
-        f"results/housing/{housing}/acoustics/{wildcards.study}/band{b}.npz" for b in range(n)
-    ]
-
-
-def band_memory_mb(wildcards):
-    """Memory of a band job: four dense complex matrices of the band's vertex count."""
-    size = acoustic_bands(wildcards.study, wildcards.housing)[int(wildcards.band)]["element_size"]
-    n_vertices = 1300.0 * (0.04 / size) ** 2  # the housing skin: 1305 vertices at 0.04 m
-    return int(1000 + 4 * 16 * n_vertices**2 / 1e6)

@@ -1,8 +1,5 @@
 # Hypoid tooth surfaces and unloaded tooth contact analysis (ch 2), per cutting method.
 
-CONTACT_KEYS = ("gear_set", "gear_sets", "operating", "layout", "tooth_contact")
-
-
 rule tooth_surfaces:
     output:
         pinion_vtu="results/{study}/{case}/contact/{method}/pinion_flank.vtu",
@@ -16,7 +13,8 @@ rule tooth_surfaces:
             labels={"figure": "flanks", "case": "{case}", "method": "{method}"},
         ),
     params:
-        case=sections(*CONTACT_KEYS),
+        case=stage("tooth_surfaces"),
+        code=code("tooth_surfaces"),
     container:
         CONTAINERS["fem"]
     log:
@@ -47,7 +45,8 @@ rule unloaded_tca:
             labels={"figure": "unloaded te", "case": "{case}", "method": "{method}"},
         ),
     params:
-        case=sections(*CONTACT_KEYS),
+        case=stage("unloaded_tca"),
+        code=code("unloaded_tca"),
     container:
         CONTAINERS["fem"]
     log:
@@ -62,7 +61,8 @@ rule loaded_tca:
     output:
         cells="results/{study}/{case}/contact/{method}/ltca_cells.npz",
     params:
-        case=ltca_params,
+        case=stage("loaded_tca"),
+        code=code("loaded_tca"),
         # influence matrices are cached across cases, keyed by a hash of the tooth geometry
         cache_dir="results/cache/tooth_compliance",
     threads: 2
@@ -85,7 +85,8 @@ rule mesh_condensation:
         table="results/{study}/{case}/contact/{method}/ltca_mesh_table.csv",
         summary="results/{study}/{case}/contact/{method}/ltca_summary.json",
     params:
-        case=sections("layout"),
+        case=stage("mesh_condensation"),
+        code=code("mesh_condensation"),
     container:
         CONTAINERS["fem"]
     log:
@@ -100,7 +101,8 @@ rule ltca_torque_sweep:
     output:
         csv="results/{study}/{case}/contact/{method}/ltca_torque_sweep.csv",
     params:
-        case=sections(*CONTACT_KEYS, "loaded_contact"),
+        case=stage("ltca_torque_sweep"),
+        code=code("ltca_torque_sweep"),
         cache_dir=rules.loaded_tca.params.cache_dir,
     threads: 2
     resources:

@@ -1,14 +1,11 @@
 # The mesh model and the 14-DOF geared rotor dynamics of every case.
 
-MESH_KEYS = ("gear_set", "gear_sets", "operating", "layout", "mesh")
-DYNAMICS_KEYS = ("gear_set", "gear_sets", "operating", "system", "dynamics", "propeller_shaft")
-
-
 rule case_params:
     output:
         "results/{study}/{case}/params.json",
     params:
-        case=case_of,
+        case=stage("case_params"),
+        code=code("case_params"),
     container:
         CONTAINERS["core"]
     log:
@@ -26,7 +23,8 @@ rule mesh_model:
         table="results/{study}/{case}/mesh/mesh_table.csv",
         summary="results/{study}/{case}/mesh/mesh_summary.json",
     params:
-        case=sections(*MESH_KEYS),
+        case=stage("mesh_model"),
+        code=code("mesh_model"),
     container:
         CONTAINERS["core"]
     log:
@@ -44,7 +42,8 @@ rule dynamics_modes:
     output:
         "results/{study}/{case}/dynamics/modes.csv",
     params:
-        case=dynamics_params,
+        case=stage("dynamics_modes"),
+        code=code("dynamics_modes"),
     container:
         CONTAINERS["core"]
     log:
@@ -63,7 +62,8 @@ rule dynamics_lti:
         npz="results/{study}/{case}/dynamics/lti_response.npz",
         csv="results/{study}/{case}/dynamics/lti_response.csv",
     params:
-        case=dynamics_params,
+        case=stage("dynamics_lti"),
+        code=code("dynamics_lti"),
     container:
         CONTAINERS["core"]
     log:
@@ -82,7 +82,8 @@ rule dynamics_nonlinear:
         npz="results/{study}/{case}/dynamics/nonlinear_response.npz",
         csv="results/{study}/{case}/dynamics/nonlinear_spectrum.csv",
     params:
-        case=dynamics_params,
+        case=stage("dynamics_nonlinear"),
+        code=code("dynamics_nonlinear"),
     container:
         CONTAINERS["core"]
     log:

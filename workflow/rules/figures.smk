@@ -12,7 +12,8 @@ rule dynamics_figures:
     output:
         **figure_outputs("dynamics"),
     params:
-        cases=lambda w: list(CASES[w.study]),
+        code=code("dynamics_figures"),
+        cases=study_cases,
     container:
         CONTAINERS["core"]
     log:
@@ -30,10 +31,9 @@ rule bearing_figures:
     output:
         **figure_outputs("bearings"),
     params:
-        cases=lambda w: list(CASES[w.study]),
-        clearance_mm=lambda w: [
-            c["bearings"]["axial_clearance_mm"] for c in CASES[w.study].values()
-        ],
+        code=code("bearing_figures"),
+        cases=study_cases,
+        clearance_mm=lambda w: PLAN.clearances_mm(w.study),
     container:
         CONTAINERS["core"]
     log:
@@ -50,7 +50,8 @@ rule shaft_figures:
     output:
         **figure_outputs("shaft"),
     params:
-        cases=lambda w: list(CASES[w.study]),
+        code=code("shaft_figures"),
+        cases=study_cases,
     container:
         CONTAINERS["core"]
     log:
@@ -68,7 +69,7 @@ rule summary:
         dbf=all_cases("results/{study}/{case}/bearings/dynamic_bearing_forces.csv"),
         sound_power=[
             f"results/{s}/{c}/acoustics/sound_power.json"
-            for s in acoustic_studies()
+            for s in PLAN.acoustic_studies()
             for c in CASES[s]
         ],
     output:
@@ -78,8 +79,9 @@ rule summary:
             category="summary",
         ),
     params:
+        code=code("summary"),
         labels=[(s, c) for s, cases in CASES.items() for c in cases],
-        sound_power_labels=[(s, c) for s in acoustic_studies() for c in CASES[s]],
+        sound_power_labels=[(s, c) for s in PLAN.acoustic_studies() for c in CASES[s]],
     container:
         CONTAINERS["core"]
     log:
@@ -97,11 +99,9 @@ rule housing_figures:
     output:
         **figure_outputs("housing"),
     params:
-        cases=lambda w: list(CASES[w.study]),
-        mesh_frequency_hz=lambda w: next(
-            p["gear_sets"][p["gear_set"]]["pinion"]["teeth"] * p["operating"]["speed_rpm"] / 60.0
-            for p in CASES[w.study].values()
-        ),
+        code=code("housing_figures"),
+        cases=study_cases,
+        mesh_frequency_hz=lambda w: PLAN.mesh_frequency_hz(w.study),
     container:
         CONTAINERS["core"]
     log:
@@ -121,10 +121,9 @@ rule mesh_figures:
     output:
         **figure_outputs("mesh"),
     params:
-        cases=mesh_cases,
-        pinion_teeth=lambda w: next(
-            p["gear_sets"][p["gear_set"]]["pinion"]["teeth"] for p in CASES[w.study].values()
-        ),
+        code=code("mesh_figures"),
+        cases=lambda w: PLAN.mesh_cases(w.study),
+        pinion_teeth=lambda w: PLAN.pinion_teeth(w.study),
     container:
         CONTAINERS["core"]
     log:
@@ -141,10 +140,9 @@ rule mesh_cycle_figures:
     output:
         **figure_outputs("mesh_cycle"),
     params:
-        cases=lambda w: list(CASES[w.study]),
-        pinion_teeth=lambda w: next(
-            p["gear_sets"][p["gear_set"]]["pinion"]["teeth"] for p in CASES[w.study].values()
-        ),
+        code=code("mesh_cycle_figures"),
+        cases=study_cases,
+        pinion_teeth=lambda w: PLAN.pinion_teeth(w.study),
     container:
         CONTAINERS["core"]
     log:

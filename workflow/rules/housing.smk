@@ -9,7 +9,8 @@ rule housing_mesh:
         mesh="results/housing/{housing}/mesh.npz",
         summary="results/housing/{housing}/mesh.json",
     params:
-        config=lambda w: HOUSINGS[w.housing],
+        config=housing_stage("housing_mesh"),
+        code=code("housing_mesh"),
     priority: 2
     resources:
         mem_mb=4000,
@@ -33,7 +34,8 @@ rule housing_modes:
         skin_basis="results/housing/{housing}/skin_basis.npz",
         modal_inputs="results/housing/{housing}/modal_inputs.npz",
     params:
-        config=lambda w: HOUSINGS[w.housing],
+        config=housing_stage("housing_modes"),
+        code=code("housing_modes"),
     threads: 2
     priority: 2
     resources:
@@ -54,7 +56,8 @@ rule housing_cb:
     output:
         cb="results/housing/{housing}/cb.npz",
     params:
-        config=lambda w: HOUSINGS[w.housing],
+        config=housing_stage("housing_cb"),
+        code=code("housing_cb"),
     threads: 2
     priority: 2
     resources:
@@ -78,7 +81,8 @@ rule housing_response:
         summary="results/{study}/{case}/housing/response.json",
         vtu="results/{study}/{case}/housing/ods.vtu",
     params:
-        case=sections("acoustics", "dynamics", "operating", "gear_set", "gear_sets"),
+        case=stage("housing_response"),
+        code=code("housing_response"),
     resources:
         mem_mb=2000,
     container:
@@ -97,7 +101,8 @@ rule housing_frf:
     output:
         frf="results/housing/{housing}/nose_frf.npz",
     params:
-        housing=lambda w: HOUSINGS[w.housing]["housing"],
+        config=housing_stage("housing_frf"),
+        code=code("housing_frf"),
     container:
         CONTAINERS["core"]
     log:

@@ -9,8 +9,8 @@ rule nonlinear_bearing_forces:
         npz="results/{study}/{case}/bearings/nonlinear_bearing_forces.npz",
         csv="results/{study}/{case}/bearings/nonlinear_bearing_spectrum.csv",
     params:
-        # spec ch3: bearing-force spectra to 4 kHz
-        f_max_hz=4000.0,
+        case=stage("nonlinear_bearing_forces"),
+        code=code("nonlinear_bearing_forces"),
     container:
         CONTAINERS["core"]
     log:
@@ -28,7 +28,8 @@ rule nonlinear_bearing_figures:
     output:
         **figure_outputs("nonlinear_bearings"),
     params:
-        cases=lambda w: list(CASES[w.study]),
+        code=code("nonlinear_bearing_figures"),
+        cases=study_cases,
     container:
         CONTAINERS["core"]
     log:

@@ -7,7 +7,8 @@ rule shaft_cms:
         campbell="results/{study}/{case}/shafts/campbell.csv",
         summary="results/{study}/{case}/shafts/shaft_summary.json",
     params:
-        shaft=lambda w: case_of(w)["propeller_shaft"],
+        case=stage("shaft_cms"),
+        code=code("shaft_cms"),
     container:
         CONTAINERS["fem"]
     log:

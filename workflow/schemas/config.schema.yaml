@@ -108,6 +108,11 @@ properties:
         items: {type: string, pattern: "^[a-z0-9_]+$"}
         description: studies to expand, each config/studies/<name>.yaml
         unit: "-"
+      study_dir:
+        type: string
+        minLength: 1
+        description: "folder of the study files (relative to the working directory); default the workflow's own config/studies (a project using the workflow as a module keeps its studies here)"
+        unit: "-"
   gear_set: {enum: [A, B], description: gear set of the system (key of gear_sets), unit: "-"}
   gear_sets:
     type: object
@@ -268,10 +273,11 @@ properties:
   dynamics:
     type: object
     additionalProperties: false
-    required: [frequency_max_hz, n_frequencies, gyro_speed, nonlinear]
+    required: [frequency_max_hz, n_frequencies, gyro_speed, spectrum_max_hz, nonlinear]
     description: numerical settings of the dynamics stage
     properties:
       frequency_max_hz: {type: number, exclusiveMinimum: 0, maximum: 20000, description: upper end of the mesh-frequency sweep, unit: Hz}
+      spectrum_max_hz: {type: number, exclusiveMinimum: 0, maximum: 100000, description: "upper end of the spectra of the nonlinear response and its bearing forces (files and figures)", unit: Hz}
       n_frequencies: {type: integer, minimum: 10, maximum: 100000, description: number of frequencies of the sweep, unit: "-"}
       gyro_speed: {enum: [fixed, tracking], description: "gyroscopic matrix at the operating speed (fixed) or at the speed of each mesh frequency (tracking)", unit: "-"}
       nonlinear:
@@ -388,7 +394,7 @@ properties:
       pressure: {type: number, exclusiveMinimum: 0, maximum: 2.0e+5, description: barometric pressure B, unit: Pa}
       temperature_c: {type: number, minimum: -50, maximum: 60, description: air temperature, unit: degC}
       sphere_radius: {type: number, exclusiveMinimum: 0, maximum: 20, description: radius of the ISO 3745 microphone sphere, unit: m}
-      elements_per_wavelength: {type: number, minimum: 3, maximum: 50, description: minimum BEM elements per acoustic wavelength, unit: "-"}
+      elements_per_wavelength: {type: number, minimum: 6, maximum: 50, description: minimum BEM elements per acoustic wavelength, unit: "-"}
       spectrum:
         type: object
         additionalProperties: false

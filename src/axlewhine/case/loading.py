@@ -16,10 +16,9 @@ from pathlib import Path
 import jsonschema
 import yaml
 
+from .figures import FIGURE_FAMILIES
+
 NAME = re.compile(r"^[a-z0-9_]+$")
-#: Figure families a study can ask for; each is one figure rule of the workflow.
-FIGURE_FAMILIES = ("dynamics", "bearings", "contact", "shaft", "housing", "mesh", "nonlinear_bearings",
-                   "mesh_cycle", "acoustics")
 
 
 class ConfigError(ValueError):
@@ -168,10 +167,6 @@ def case_params(config: dict, study: Study, case: str, schema: dict) -> dict:
     where = f"study '{study.name}', case '{case}'"
     params = merge(config, study.cases[case], where)
     validate(params, schema, where)
-    if params["dynamics"]["nonlinear"]["mesh_points"] == "multi" and params["mesh"]["model"] != "ltca":
-        raise ConfigError(f"{where}: dynamics.nonlinear.mesh_points = 'multi' with mesh.model = "
-                          f"{params['mesh']['model']!r}: expected mesh.model 'ltca' (only the "
-                          "loaded TCA condenses per tooth pair)")
     params.pop("run")
     return params
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import replace
 
 import numpy as np
@@ -17,18 +18,11 @@ from ..gears.excitation import MeshExcitation, harmonics_from_entries
 from ..dynamics.lumped import (GEAR_SUPPORT, PINION_SUPPORT, Body, GearedRotor, SupportLink,
                      build_rotor, critical_damping, diagonal_support)
 from ..frames import GEAR_AXES
+from .case import SUBSTRUCTURE_ROLES, needs_roles, substructure_roles
+from .checks import flexible_housing_needs_two_port
 
 #: Mesh harmonics carried from the mesh table into the dynamics.
 N_HARMONICS = 8
-#: Optional inputs of the dynamics stage, by the keyword of :func:`rotor` they feed.
-SUBSTRUCTURES = ("shaft_bearing", "shaft_cb", "housing_cb")
-
-
-def substructure_inputs(inputs) -> dict[str, str]:
-    """The optional substructure files among a job's named inputs."""
-    return {k: inputs[k] for k in SUBSTRUCTURES if k in inputs.keys()}
-
-
 def gear_set(params: dict) -> dict:
     """Blank data of the case's gear set."""
     return params["gear_sets"][params["gear_set"]]
@@ -264,23 +258,21 @@ def with_housing(params: dict, model: GearedRotor, shaft_bearing: dict,
                    G=coupled.G, h=h, support_links=tuple(support_links))
 
 
-def rotor(params: dict, table: MeshTable, shaft_bearing: dict | None = None,
-          shaft_cb: dict | None = None,
-          housing_cb: dict | None = None) -> tuple[GearedRotor, MeshExcitation]:
+def rotor(params: dict, table: MeshTable,
+          substructures: Mapping[str, dict] | None = None) -> tuple[GearedRotor, MeshExcitation]:
     """The geared rotor and its mesh excitation from the case parameters and mesh table.
 
-    ``shaft_bearing`` holds the shaft-bearing stage's arrays (used when
-    ``system.support_model`` is ``shaft_bearing``); ``shaft_cb`` the propeller-shaft stage's
-    (used when ``propeller_shaft.coupled``); ``housing_cb`` the housing's Craig-Bampton model
-    (used when ``system.housing`` is ``flexible``, eq 7.14).
+    ``substructures`` holds, by role, the arrays of the optional inputs the case needs
+    (:func:`~axlewhine.case.case.substructure_roles`, the same function the rules ask):
+    ``shaft_bearing`` the shaft-bearing stage's (``system.support_model: shaft_bearing``),
+    ``shaft_cb`` the propeller-shaft stage's (``propeller_shaft.coupled``), ``housing_cb`` the
+    housing's Craig-Bampton model (``system.housing: flexible``, eq 7.14).
     """
-    flexible = params["system"].get("housing", "rigid") == "flexible"
-    if flexible and params["system"]["support_model"] != "shaft_bearing":
-        raise ValueError(f"system.housing = 'flexible' needs system.support_model = "
-                         f"'shaft_bearing' (the two-port bearing link), got "
-                         f"{params['system']['support_model']!r}")
-    if flexible and housing_cb is None:
-        raise ValueError("system.housing = 'flexible': the housing's Craig-Bampton model is needed")
+    if (reason := flexible_housing_needs_two_port(params)) is not None:
+        raise ValueError(reason)
+    given = needs_roles(substructures, substructure_roles(params), "the geared rotor")
+    shaft_bearing, shaft_cb, housing_cb = (given.get(r) for r in SUBSTRUCTURE_ROLES)
+    flexible = housing_cb is not None
     supports = support_stiffness(params, shaft_bearing)
     teeth = gear_set(params)["pinion"]["teeth"]
     h_p, h_g, excitation = excitation_from_table(table, teeth, N_HARMONICS)
@@ -293,9 +285,7 @@ def rotor(params: dict, table: MeshTable, shaft_bearing: dict | None = None,
                         s["load_inertia"], h_p, h_g, excitation.k_mean, s["mesh_damping_ratio"],
                         s["support_damping_ratio"], spin_speed(params), signed_torque,
                         gyroscopic=s["gyroscopic"], grounded=not flexible)
-    if params["propeller_shaft"]["coupled"]:
-        if shaft_cb is None:
-            raise ValueError("propeller_shaft.coupled is true: the shaft stage's model is needed")
+    if shaft_cb is not None:
         model = with_propeller_shaft(params, model, shaft_cb)
     if flexible:
         model = with_housing(params, model, shaft_bearing, housing_cb)

@@ -48,7 +48,7 @@ def _geometry(p: Mapping) -> tuple[str, ...]:
 
 
 def _tca(p: Mapping, method: str) -> tuple[str, ...]:
-    """Leaves of the unloaded TCA inputs (:func:`axlewhine.case.contact.tca_case`)."""
+    """Leaves of the unloaded TCA inputs (:func:`axlewhine.case.tooth_contact.tca_case`)."""
     tc = "tooth_contact"
     return (*_gear_set(p, ""), "operating.direction", f"{tc}.working_depth_factor",
             f"{tc}.gear_addendum_fraction", f"{tc}.cutter_radius.{method}", f"{tc}.blade_groups",
@@ -57,7 +57,7 @@ def _tca(p: Mapping, method: str) -> tuple[str, ...]:
 
 
 def _ltca(p: Mapping, method: str) -> tuple[str, ...]:
-    """Leaves of the loaded TCA inputs at any torque (:func:`axlewhine.case.contact.ltca_case`)."""
+    """Leaves of the loaded TCA inputs at any torque (:func:`axlewhine.case.loaded_contact.ltca_case`)."""
     lc = "loaded_contact"
     return (*_tca(p, method), f"{lc}.youngs_modulus", f"{lc}.poisson_ratio", f"{lc}.grid",
             f"{lc}.refine", f"{lc}.reach", f"{lc}.fe")

@@ -1,0 +1,177 @@
+"""The plan of a run: its studies and cases, the housings they share and the BEM bands.
+
+:meth:`Plan.load` reads the studies a config lists, merges and validates every case and runs
+every cross-key check, including those between the cases of a study (the cases on one housing
+share its BEM bands, so their spectrum lines must agree), so that any error stops the workflow
+before its first job. The rules ask the plan for everything that depends on more than one key.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from axlewhine.acoustics.meshes import frequency_bands
+
+from .case import Case
+from .checks import check_case
+from .lines import case_lines, mesh_frequency
+from .loading import ConfigError, Study, case_params, load_studies
+
+#: BEM skin vertex count of the default housing at the reference element size, measured
+#: (1305 vertices at 0.04 m); a band's count scales as (reference size / size)^2.
+SKIN_VERTICES_AT_REFERENCE = 1305.0
+REFERENCE_ELEMENT_SIZE = 0.04
+#: Memory of a BEM band job beyond its dense matrices [MB] (Python, bempp-cl, numba).
+BEM_BASE_MEMORY_MB = 1000.0
+#: Dense complex (16-byte) n x n matrices a band job holds at once (the Burton-Miller
+#: operators, their sum and its LU factor).
+BEM_DENSE_MATRICES = 4
+
+
+@dataclass(frozen=True, eq=False)
+class Plan:
+    """The studies and cases of one run.
+
+    Attributes
+    ----------
+    studies : dict
+        Study name -> :class:`~axlewhine.case.loading.Study`.
+    cases : dict
+        Study name -> case name -> :class:`~axlewhine.case.case.Case`.
+    """
+
+    studies: dict[str, Study]
+    cases: dict[str, dict[str, Case]]
+
+    @classmethod
+    def load(cls, config: Mapping, study_dir: str | Path, schema: Mapping) -> Plan:
+        """Every study of ``config['run']['studies']``, merged, validated and checked."""
+        studies = load_studies(config, study_dir)
+        cases = {}
+        for name, study in studies.items():
+            cases[name] = {}
+            for c in study.cases:
+                case = Case(name, c, case_params(config, study, c, schema))
+                parts = set(study.figures) | ({"tca"} if case.needs_tca else set())
+                check_case(case.params, case.where, parts)
+                cases[name][c] = case
+        plan = cls(studies, cases)
+        for study in plan.acoustic_studies():
+            for housing in plan.study_housings(study):
+                plan.acoustic_bands(study, housing)
+        for study in (s for s, st in studies.items() if "mesh" in st.figures):
+            plan.torque_sweep_case(study)
+        return plan
+
+    def case(self, study: str, name: str) -> Case:
+        """One case; an unknown one is an error naming the study's cases."""
+        cases = self.cases[study]
+        if name not in cases:
+            raise ConfigError(f"study '{study}': unknown case '{name}' "
+                              f"(expected one of {sorted(cases)})")
+        return cases[name]
+
+    def first(self, study: str) -> Case:
+        """The study's first case (whose housing the study's housing figures show)."""
+        return next(iter(self.cases[study].values()))
+
+    @functools.cached_property
+    def housings(self) -> dict[str, Case]:
+        """Housing key -> the first case on that housing (its parameters are the housing's)."""
+        out: dict[str, Case] = {}
+        for cases in self.cases.values():
+            for case in cases.values():
+                out.setdefault(case.housing_key, case)
+        return out
+
+    def study_housings(self, study: str) -> list[str]:
+        """Keys of the housings the study's cases run on."""
+        return list(dict.fromkeys(c.housing_key for c in self.cases[study].values()))
+
+    def acoustic_studies(self) -> list[str]:
+        """Studies whose figures include the acoustics family."""
+        return [s for s, study in self.studies.items() if "acoustics" in study.figures]
+
+    def study_acoustics(self, study: str, housing: str) -> Case:
+        """The study's first case on ``housing`` (its acoustics are the band jobs')."""
+        return next(c for c in self.cases[study].values() if c.housing_key == housing)
+
+    def mesh_frequency_hz(self, study: str) -> float:
+        """Mesh frequency of the study's first case [Hz]."""
+        return mesh_frequency(self.first(study).params)
+
+    @functools.cache
+    def acoustic_bands(self, study: str, housing: str) -> tuple[dict, ...]:
+        """BEM bands of a housing in a study: element size, line and map frequencies of each.
+
+        Every case of the study on this housing must have the same spectrum lines, maps and BEM
+        settings (the ATVs are shared); the map frequencies must be lines.
+        """
+        cases = [c for c in self.cases[study].values() if c.housing_key == housing]
+        if not cases:
+            raise ConfigError(f"study '{study}': no case uses housing {housing}")
+        first = cases[0]
+        f = case_lines(first.params).frequency_hz
+        ac = first.params["acoustics"]
+        for c in cases[1:]:
+            other = case_lines(c.params).frequency_hz
+            if other.shape != f.shape or not np.allclose(other, f, rtol=0.0, atol=1e-6):
+                raise ConfigError(
+                    f"study '{study}': cases '{first.name}' and '{c.name}' share housing "
+                    f"{housing} but their acoustics.spectrum lines differ ({f.size} vs "
+                    f"{other.size} lines); the cases of one housing must have the same lines")
+            for key in ("maps", "bem", "sound_speed", "elements_per_wavelength"):
+                if c.params["acoustics"][key] != ac[key]:
+                    raise ConfigError(
+                        f"study '{study}': cases '{first.name}' and '{c.name}' share housing "
+                        f"{housing} but their acoustics.{key} differ; expected the same values")
+        maps = []
+        for fm in ac["maps"]["frequencies_hz"]:
+            hit = np.flatnonzero(np.isclose(f, fm, rtol=0.0, atol=1e-6))
+            if hit.size == 0:
+                raise ConfigError(
+                    f"study '{study}': acoustics.maps.frequencies_hz = {fm}: expected a line of "
+                    f"the spectrum ({f.min():g}-{f.max():g} Hz, {f.size} lines)")
+            maps.append(float(f[hit[0]]))
+        bands = frequency_bands(f, ac["sound_speed"], ac["elements_per_wavelength"],
+                                ac["bem"]["max_element_size"], ac["bem"]["band_ratio"])
+        return tuple(
+            {"element_size": float(size),
+             "frequencies_hz": [float(x) for x in f[index]],
+             "map_frequencies_hz": [m for m in maps
+                                    if np.any(np.isclose(f[index], m, rtol=0.0, atol=1e-6))]}
+            for size, index in bands)
+
+    def band_memory_mb(self, study: str, housing: str, band: int) -> int:
+        """Memory of a BEM band job [MB]: its dense complex matrices of the skin's vertices."""
+        size = self.acoustic_bands(study, housing)[band]["element_size"]
+        n_vertices = SKIN_VERTICES_AT_REFERENCE * (REFERENCE_ELEMENT_SIZE / size) ** 2
+        return int(BEM_BASE_MEMORY_MB + BEM_DENSE_MATRICES * 16 * n_vertices**2 / 1e6)
+
+    def pinion_teeth(self, study: str) -> int:
+        """Pinion teeth of the study's first case."""
+        p = self.first(study).params
+        return p["gear_sets"][p["gear_set"]]["pinion"]["teeth"]
+
+    def clearances_mm(self, study: str) -> list[float]:
+        """Bearing axial clearance of each case [mm] (the ch4 preload figures' abscissa)."""
+        return [c.params["bearings"]["axial_clearance_mm"] for c in self.cases[study].values()]
+
+    def mesh_cases(self, study: str) -> dict[str, dict]:
+        """Mesh model, mesh points and torque [N m] of each case (the ch2 mesh figures)."""
+        return {name: {"model": c.params["mesh"]["model"],
+                       "points": c.params["dynamics"]["nonlinear"]["mesh_points"],
+                       "torque": c.params["operating"]["torque"]}
+                for name, c in self.cases[study].items()}
+
+    def torque_sweep_case(self, study: str) -> Case:
+        """The study's first loaded-TCA case, whose k_m(T) sweep the mesh figures show."""
+        for case in self.cases[study].values():
+            if case.params["mesh"]["model"] == "ltca":
+                return case
+        raise ConfigError(f"study '{study}': the mesh figures need a case with mesh.model 'ltca'")

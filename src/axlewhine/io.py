@@ -1,7 +1,9 @@
 """File formats: every read and write of the pipeline's files lives here.
 
 Writes are atomic (a temporary file in the target folder, then a rename), so a killed job
-never leaves a partial file that a rerun would trust.
+never leaves a partial file that a rerun would trust; the renamed file gets the mode a plain
+``open()`` would give it under the process umask. Reads that fail on a missing, truncated or
+malformed file raise :class:`UnreadableFileError` naming the file.
 """
 
 from __future__ import annotations
@@ -9,6 +11,8 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+import zipfile
+import zlib
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -20,15 +24,64 @@ from .gears.mesh_table import MeshTable
 VECTOR_COLUMNS = {"r_pinion": "Rp", "l_pinion": "Lp", "r_gear": "Rg", "l_gear": "Lg"}
 
 
+class UnreadableFileError(OSError):
+    """A pipeline file that is missing, truncated or malformed.
+
+    Attributes
+    ----------
+    path : str
+        The file, as the reader was given it.
+    reason : str
+        ``<ExceptionType>: <message>`` of the underlying failure.
+    corrupt : bool
+        The file is there but its content is bad (not a missing file, nor a permission or
+        disk error): remaking it is the remedy.
+    """
+
+    def __init__(self, path: str | Path, reason: str, corrupt: bool):
+        super().__init__(f"{path} is unreadable ({reason})")
+        self.path, self.reason, self.corrupt = str(path), reason, corrupt
+
+
+#: What the readers below turn into UnreadableFileError: numpy's, zipfile's, zlib's, json's
+#: and pandas' errors on a missing, truncated or altered file.
+READ_ERRORS = (OSError, EOFError, ValueError, KeyError, zipfile.BadZipFile, zlib.error,
+               pd.errors.ParserError, pd.errors.EmptyDataError)
+
+
+@contextmanager
+def reading(path: str | Path):
+    """Turn any failure while reading ``path`` into an UnreadableFileError naming it."""
+    try:
+        yield
+    except UnreadableFileError:
+        raise
+    except READ_ERRORS as err:
+        raise UnreadableFileError(path, f"{type(err).__name__}: {err}",
+                                  corrupt=not isinstance(err, OSError)) from err
+
+
+def _umask() -> int:
+    """The process umask (reading it means setting it; set straight back)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
 @contextmanager
 def atomic_path(path: str | Path, suffix: str = ""):
-    """Yield a temporary path beside ``path``; rename it onto ``path`` only on success."""
+    """Yield a temporary path beside ``path``; rename it onto ``path`` only on success.
+
+    ``mkstemp`` creates the temporary file with mode 0600; before the rename it gets
+    ``0o666 & ~umask``, what ``open()`` would have given, so the group can read the results.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=suffix or path.suffix)
     os.close(fd)
     try:
         yield Path(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
@@ -50,14 +103,21 @@ def write_json(path: str | Path, data: dict) -> None:
 
 
 def read_json(path: str | Path) -> dict:
-    """Read a JSON document."""
-    return json.loads(Path(path).read_text())
+    """Read a JSON document; an unreadable one raises UnreadableFileError."""
+    with reading(path):
+        return json.loads(Path(path).read_text())
 
 
 def write_csv(path: str | Path, frame: pd.DataFrame) -> None:
     """Write a table as CSV atomically, full float precision."""
     with atomic_path(path) as tmp:
         frame.to_csv(tmp, index=False, float_format="%.10g")
+
+
+def read_csv(path: str | Path) -> pd.DataFrame:
+    """Read a CSV table; an unreadable one raises UnreadableFileError."""
+    with reading(path):
+        return pd.read_csv(path)
 
 
 def write_npz(path: str | Path, **arrays) -> None:
@@ -67,8 +127,9 @@ def write_npz(path: str | Path, **arrays) -> None:
 
 
 def read_npz(path: str | Path) -> dict[str, np.ndarray]:
-    """Read all arrays of an NPZ file."""
-    with np.load(path) as data:
+    """Read all arrays of an NPZ file (each member's CRC checked); an unreadable one raises
+    UnreadableFileError."""
+    with reading(path), np.load(path) as data:
         return {k: data[k] for k in data.files}
 
 
@@ -107,5 +168,6 @@ def write_mesh_table(path: str | Path, table: MeshTable) -> None:
 
 
 def read_mesh_table(path: str | Path) -> MeshTable:
-    """Read the condensed mesh table CSV."""
-    return mesh_table_from_frame(pd.read_csv(path))
+    """Read the condensed mesh table CSV; an unreadable one raises UnreadableFileError."""
+    with reading(path):
+        return mesh_table_from_frame(pd.read_csv(path))

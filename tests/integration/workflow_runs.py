@@ -8,7 +8,7 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def private_copy(dest: Path) -> Path:
     """Copy the workflow sources to ``dest`` so a test can edit its study files; the Snakefile path."""
-    for item in ("Snakefile", "workflow", "config", "scripts"):
+    for item in ("Snakefile", "workflow", "profiles", "config", "scripts"):
         src = ROOT / item
         (shutil.copytree if src.is_dir() else shutil.copy)(src, dest / item)
     return dest / "Snakefile"

@@ -12,15 +12,17 @@ The FE resolves the local (contact-scale) deformation only at the patch scale. T
 therefore C_far = C_FE - B_patch, with B_patch the half-space (Love) compliance of the same
 patches, averaged over the receiving patch like C_FE; the contact solve adds back the exact half-space term of its own, much smaller, contact
 cells (:func:`axlewhine.gears.hertz.halfspace_compliance`), as in combined surface-integral / FE
-contact models (Vijayakar 1991). Results are cached as NPZ files keyed by a hash of every input.
+contact models (Vijayakar 1991). Results are cached as NPZ files keyed by a hash of every input,
+with a manifest of their content and code digests (:mod:`axlewhine.cache`).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import logging
 import os
-import tempfile
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,12 +31,18 @@ import numpy as np
 from scipy.spatial import cKDTree
 from skfem import ElementTetP2, FacetBasis, Functional, LinearForm, asm
 
+from axlewhine import cache
+from axlewhine.fem import elasticity, tet_mesh
 from axlewhine.fem.elasticity import assemble_elasticity, solve_static
 from axlewhine.fem.tet_mesh import tet10_mesh_from_gmsh
+from axlewhine.gears import hertz
 from axlewhine.gears.hertz import halfspace_compliance
 
 LOG = logging.getLogger(__name__)
 CACHE_VERSION = "tooth-compliance-1"
+#: The modules whose source the cached compliance depends on: an edit of one of them makes the
+#: cache entries stale (their code digest changes).
+CODE = (sys.modules[__name__], elasticity, tet_mesh, hertz)
 
 
 @dataclass(frozen=True)
@@ -266,14 +274,30 @@ def tooth_compliance(
             f"radius_range = ({lo}, {hi}) m: expected inside the flank radii "
             f"[{table_radius[0]}, {table_radius[-1]}] m"
         )
-    key = cache_key(section, n_arc, n_face, radius_range, youngs_modulus, poisson_ratio,
-                    mesh_size, flank_mesh_size)
-    path = Path(cache_dir) / f"tooth_{key[:20]}.npz" if cache_dir is not None else None
-    if path is not None and path.exists():
-        with np.load(path) as data:
-            return ToothCompliance(**{k: data[k] for k in data.files if k != "n_dofs"},
-                                   n_dofs=int(data["n_dofs"]))
 
+    def compute() -> dict:
+        return dataclasses.asdict(_fe_compliance(
+            section, table_radius, table_arc, (lo, hi), n_arc, n_face, youngs_modulus,
+            poisson_ratio, mesh_size, flank_mesh_size))
+
+    if cache_dir is None:
+        arrays = compute()
+    else:
+        key = cache_key(section, n_arc, n_face, radius_range, youngs_modulus, poisson_ratio,
+                        mesh_size, flank_mesh_size)
+        arrays = cache.cached(Path(cache_dir) / f"tooth_{key[:20]}.npz", key,
+                              cache.code_digest(*CODE), compute)
+    return ToothCompliance(**{k: arrays[k] for k in ToothCompliance.__dataclass_fields__
+                              if k != "n_dofs"}, n_dofs=int(arrays["n_dofs"]))
+
+
+def _fe_compliance(section: ToothSection, table_radius: np.ndarray, table_arc: np.ndarray,
+                   radius_range: tuple[float, float], n_arc: int, n_face: int,
+                   youngs_modulus: float, poisson_ratio: float, mesh_size: float,
+                   flank_mesh_size: float) -> ToothCompliance:
+    """The FE solve of :func:`tooth_compliance` (its arguments, already checked; the flank
+    radius -> arc length table of the section [m])."""
+    lo, hi = radius_range
     start = time.perf_counter()
     b = section.face_width
     s_lo, s_hi = np.interp([lo, hi], table_radius, table_arc)  # clamps the rounding tolerance
@@ -323,9 +347,4 @@ def tooth_compliance(
     )
     LOG.info("tooth compliance: %d DOFs, %d load cases, %.1f s", model.n_dofs, loads.shape[1],
              time.perf_counter() - start)
-    if path is not None:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile(dir=path.parent, suffix=".npz", delete=False) as tmp:
-            np.savez(tmp, **{k: getattr(result, k) for k in ToothCompliance.__dataclass_fields__})
-        os.replace(tmp.name, path)
     return result

@@ -8,6 +8,7 @@ malformed file raise :class:`UnreadableFileError` naming the file.
 
 from __future__ import annotations
 
+import glob
 import json
 import os
 import tempfile
@@ -74,10 +75,21 @@ def atomic_path(path: str | Path, suffix: str = ""):
 
     ``mkstemp`` creates the temporary file with mode 0600; before the rename it gets
     ``0o666 & ~umask``, what ``open()`` would have given, so the group can read the results.
+    A temporary file of ``path`` left by a killed writer is removed. A folder that cannot be
+    written raises OSError naming it.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=suffix or path.suffix)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        # a writer killed before its rename left its temporary file: one writer per result
+        # file at a time (Snakemake's lock), so any such file is stale
+        for stale in path.parent.glob(f".{glob.escape(path.name)}.*"):
+            stale.unlink(missing_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.",
+                                   suffix=suffix or path.suffix)
+    except OSError as err:
+        raise OSError(err.errno, f"cannot write {path.name} in the folder {path.parent} "
+                                 f"({err.strerror}): check its permissions and free space") from err
     os.close(fd)
     try:
         yield Path(tmp)

@@ -214,5 +214,6 @@ def write_mesh_table(path: str | Path, table: MeshTable) -> None:
 
 
 def read_mesh_table(path: str | Path) -> MeshTable:
-    """Read the condensed mesh table CSV."""
-    return mesh_table_from_frame(io.read_csv(path))
+    """Read the condensed mesh table CSV; an unreadable one raises io.UnreadableFileError."""
+    with io.reading(path):
+        return mesh_table_from_frame(io.read_csv(path))

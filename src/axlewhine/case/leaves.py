@@ -60,37 +60,29 @@ def covers(paths: Iterable[str], leaf: str) -> bool:
     return any(not p or leaf == p or leaf.startswith(p + ".") for p in paths)
 
 
-class RecordingDict(dict):
-    """A dict that records the dotted path of every leaf read through it (tests only).
+class RecordingDict(Mapping):
+    """A read-only mapping that records the dotted path of every leaf read through it (tests).
 
-    Reads through ``[]``, ``get``, ``items`` and ``values`` are recorded; nested mappings are
-    wrapped on the way out, so ``params["system"]["pinion"]["mass"]`` records
-    ``system.pinion.mass``.
+    Every read goes through ``__getitem__`` (also ``get``, ``items``, ``values`` and ``**``
+    unpacking, which a dict subclass would bypass); nested mappings are wrapped on the way out,
+    so ``params["system"]["pinion"]["mass"]`` records ``system.pinion.mass``.
     """
 
     def __init__(self, data: Mapping, record: set | None = None, prefix: str = ""):
-        super().__init__(data)
+        self._data = data
         self.record = set() if record is None else record
         self._prefix = prefix
 
-    def _wrap(self, key, value):
+    def __getitem__(self, key):
+        value = self._data[key]
         path = f"{self._prefix}.{key}" if self._prefix else str(key)
         if isinstance(value, Mapping) and value:
             return RecordingDict(value, self.record, path)
         self.record.add(path)
         return value
 
-    def __getitem__(self, key):
-        return self._wrap(key, super().__getitem__(key))
+    def __iter__(self):
+        return iter(self._data)
 
-    def get(self, key, default=None):
-        return self[key] if key in self else default
-
-    def items(self):
-        return [(k, self[k]) for k in self.keys()]
-
-    def values(self):
-        return [self[k] for k in self.keys()]
-
-    def __deepcopy__(self, memo):
-        return {k: copy.deepcopy(v, memo) for k, v in self.items()}
+    def __len__(self):
+        return len(self._data)

@@ -124,8 +124,8 @@ def body(params: dict, name: str, support: np.ndarray | None = None) -> Body:
         Full lumped support stiffness (K_SB); default the diagonal Table 6.1 values.
     """
     b = params["system"][name]
-    s = b["support"]
     if support is None:
+        s = b["support"]
         support = diagonal_support(s["lateral"], s["axial"], s["bending"])
     return Body(b["mass"], b["polar_inertia"], b["bending_inertia"], support,
                 b["shaft_torsional_stiffness"])

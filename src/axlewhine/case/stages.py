@@ -79,9 +79,9 @@ def _mesh_model(p: Mapping) -> tuple[str, ...]:
                        "pressure_angle_convex_deg", "pinion.hand"),
             "operating.direction", *_BODY_CENTRES]
     if m["excitation"] == "config" and m["model"] != "ltca":
-        out += ["mesh.stiffness", "mesh.stiffness_harmonics"]
-        if m["model"] == "pitch_cone":
-            out.append("mesh.te_harmonics")
+        # the configured excitation (an unloaded TCA keeps its own TE, but the excitation
+        # object is built whole)
+        out += ["mesh.stiffness", "mesh.stiffness_harmonics", "mesh.te_harmonics"]
     return tuple(out)
 
 
@@ -124,7 +124,9 @@ STAGES: dict[str, Callable[[Mapping, str], tuple[str, ...]]] = {
     "mesh_condensation": lambda p, m: _BODY_CENTRES,
     "mesh_model": lambda p, m: _mesh_model(p),
     "shaft_bearing": lambda p, m: _shaft_bearing(p),
-    "bearing_stiffness": lambda p, m: (*_shaft_bearing(p), "bearings.time_variation"),
+    # both bearing models of bearings.time_variation.models, not bearings.model
+    "bearing_stiffness": lambda p, m: (*(k for k in _shaft_bearing(p) if k != "bearings.model"),
+                                       "bearings.time_variation"),
     "dynamics_modes": lambda p, m: (*_rotor(p), "dynamics.frequency_max_hz"),
     "dynamics_lti": lambda p, m: (*_rotor(p), "dynamics.frequency_max_hz",
                                   "dynamics.n_frequencies", "dynamics.gyro_speed"),

@@ -88,3 +88,47 @@ def mesh_vector(r_body: np.ndarray, l_body: np.ndarray) -> np.ndarray:
         h in the body DOF order (x, y, z, th_x, th_y, th_z) [-, -, -, m, m, m].
     """
     return np.concatenate([l_body, np.cross(r_body, l_body)], axis=-1)
+
+
+def rigid_point_map(offset: np.ndarray) -> np.ndarray:
+    """6x6 map from (u, theta) at a reference point to (u, theta) at reference + offset.
+
+    Small rotations: u_p = u + theta x r = u - [r]x theta.
+
+    Parameters
+    ----------
+    offset : ndarray, shape (3,)
+        Vector r from the reference point to the point [m].
+
+    Returns
+    -------
+    ndarray, shape (6, 6)
+        [-] on the translations and rotations, [m] in the rotation-to-translation block.
+    """
+    rx, ry, rz = np.asarray(offset, dtype=float)
+    skew = np.array([[0.0, -rz, ry], [rz, 0.0, -rx], [-ry, rx, 0.0]])
+    out = np.eye(6)
+    out[:3, 3:] = -skew
+    return out
+
+
+def frame_rotation_map(rotation: np.ndarray) -> np.ndarray:
+    """6x6 map of (u, theta) from the fixed frame into a body frame.
+
+    Parameters
+    ----------
+    rotation : ndarray, shape (3, 3)
+        Columns are the body axes expressed in the fixed frame (e.g. the gear frame
+        X_g = -Y_f, Y_g = X_f, Z_g = Z_f, which is ``GEAR_AXES.T``) [-].
+
+    Returns
+    -------
+    ndarray, shape (6, 6)
+        blockdiag(R^T, R^T) [-].
+    """
+    R = np.asarray(rotation, dtype=float)
+    if R.shape != (3, 3) or not np.allclose(R.T @ R, np.eye(3), atol=1e-10):
+        raise ValueError(f"rotation: expected an orthonormal 3x3 matrix, got {R}")
+    out = np.zeros((6, 6))
+    out[:3, :3] = out[3:, 3:] = R.T
+    return out

@@ -7,15 +7,14 @@ from dataclasses import replace
 import numpy as np
 
 from ..fem.craig_bampton import CraigBamptonModel
-from ..housing.coupling import (couple_gear_housing, frame_rotation_map, modal_damping_matrix,
-                                rigid_point_map, two_port_link)
-from ..dynamics.shaft_coupling import couple_propeller_shaft
+from ..dynamics.axle_substructures import (bearing_link, flexible_housing, outer_ring_map,
+                                           propeller_shaft, support_damping)
+from ..dynamics.substructures import attach
 from ..frames import BodyMesh, mesh_vector, to_body_frames
 from ..gears.mesh_table import MeshTable, excitation_from_table, pitch_cone_table
 from ..gears.pitch_cone import PitchConeMesh, pitch_cone_mesh
 from ..gears.excitation import MeshExcitation, harmonics_from_entries
-from ..dynamics.lumped import (GEAR_SUPPORT, PINION_SUPPORT, Body, GearedRotor, SupportLink,
-                     build_rotor, critical_damping, diagonal_support)
+from ..dynamics.lumped import Body, GearedRotor, build_rotor, diagonal_support
 from ..frames import GEAR_AXES
 
 #: Mesh harmonics carried from the mesh table into the dynamics.
@@ -171,32 +170,25 @@ def with_propeller_shaft(params: dict, model: GearedRotor, shaft_cb: dict) -> Ge
     params : dict
         Case parameters (``propeller_shaft``, ``system.gyroscopic``).
     model : GearedRotor
-        The 14-DOF model.
+        The 14-DOF model, the housing attached or not.
     shaft_cb : dict
         Arrays of the shaft stage (``M, K, G, T, boundary_dofs, boundary_labels, n_boundary,
         modal_frequencies_hz``).
     """
     cb = CraigBamptonModel(
-        M=shaft_cb["M"], K=shaft_cb["K"],
-        G=shaft_cb["G"] if params["system"]["gyroscopic"] else np.zeros_like(shaft_cb["G"]),
-        T=shaft_cb["T"], boundary_dofs=shaft_cb["boundary_dofs"],
-        n_boundary=int(shaft_cb["n_boundary"]), modal_frequencies_hz=shaft_cb["modal_frequencies_hz"])
+        M=shaft_cb["M"], K=shaft_cb["K"], G=shaft_cb["G"], T=shaft_cb["T"],
+        boundary_dofs=shaft_cb["boundary_dofs"], n_boundary=int(shaft_cb["n_boundary"]),
+        modal_frequencies_hz=shaft_cb["modal_frequencies_hz"])
     ps = params["propeller_shaft"]
-    coupled = couple_propeller_shaft(
-        model.M, model.K_structure, model.C_structure, model.G, cb, ps["coupling_stiffness"],
-        ps["coupling_lever"], shaft_boundary_labels=[str(s) for s in shaft_cb["boundary_labels"]],
-        shaft_modal_damping_ratio=ps["modal_damping_ratio"])
-    h = np.zeros(coupled.M.shape[0])
-    h[:model.h.size] = model.h
-    return replace(model, M=coupled.M, K_structure=coupled.K, C_structure=coupled.C,
-                   G=coupled.G, h=h)
+    return attach(model, propeller_shaft(
+        cb, ps["coupling_stiffness"], ps["coupling_lever"],
+        modal_damping_ratio=ps["modal_damping_ratio"],
+        boundary_labels=[str(s) for s in shaft_cb["boundary_labels"]],
+        gyroscopic=params["system"]["gyroscopic"]))
 
 
-#: Body frames (columns: body axes in the fixed frame) and the housing bearings of each body.
-BODY_FRAMES = {"pinion": (np.eye(3), PINION_SUPPORT, (0, 1)),
-               "gear": (GEAR_AXES.T, GEAR_SUPPORT, (2, 3))}
-#: Outer-ring DOFs (x, y, z, th_x, th_z) within a 6-DOF (u, theta) vector.
-RING_DOFS = [0, 1, 2, 3, 5]
+#: Body axes (columns, in the fixed frame) and the housing bearings (sleeves) of each body.
+BODY_FRAMES = {"pinion": (np.eye(3), (0, 1)), "gear": (GEAR_AXES.T, (2, 3))}
 
 
 def with_housing(params: dict, model: GearedRotor, shaft_bearing: dict,
@@ -206,20 +198,15 @@ def with_housing(params: dict, model: GearedRotor, shaft_bearing: dict,
     ``model`` must be built without grounded supports. Each body's two-port [body centre; outer
     rings] joins the body to the housing's bearing-sleeve centres, the outer ring of bearing k
     moving rigidly with sleeve centre k (offset from the sleeve centre to the bearing's load
-    centre, rotated into the body frame). Damping: the rigid case's support damping C_SB acts
-    on the body's motion relative to the quasi-static position its outer rings impose,
-    P v = x_c + K_SB^-1 K_co x_o, so a rigid housing gives back exactly the grounded model. The
-    housing carries ``housing.modal_damping_ratio`` in each of its own normal modes (sleeve
-    centres free): its first modes are mostly interface motion, and damping only the
-    fixed-interface modes would leave them nearly undamped (0.00-0.06 % for the 9 modes of the
-    parametric housing below 1 kHz, against 2 %).
+    centre, rotated into the body frame); damping and the housing's modal damping as in
+    :mod:`axlewhine.dynamics.axle_substructures`.
 
     Parameters
     ----------
     params : dict
         Case parameters (``system``, ``housing``).
     model : GearedRotor
-        Model without supports (``build_rotor(..., grounded=False)``), shaft appended or not.
+        Model without supports (``build_rotor(..., grounded=False)``), shaft attached or not.
     shaft_bearing : dict
         Shaft-bearing arrays (``two_port_stiffness_pinion``/``_gear``, ``bearing_centres``).
     housing_cb : dict
@@ -227,41 +214,24 @@ def with_housing(params: dict, model: GearedRotor, shaft_bearing: dict,
         boundary coordinates bearing 1-4 x (u, theta), fixed frame).
     """
     M_h, K_h = np.asarray(housing_cb["M"], float), np.asarray(housing_cb["K"], float)
-    nb, n1 = int(housing_cb["n_boundary"]), model.M.shape[0]
+    nb = int(housing_cb["n_boundary"])
     if nb != 24:
         raise ValueError(f"housing CB n_boundary = {nb}: expected 24 (bearings 1-4 x 6 DOF)")
     missing = {"two_port_stiffness_pinion", "bearing_centres"} - set(shaft_bearing)
     if missing:
         raise ValueError(f"shaft-bearing results lack {sorted(missing)}: rerun the shaft_bearing rule")
-    zeta = params["system"]["support_damping_ratio"]
-    links, support_links = [], []
-    for name, (frame, dofs, bearings) in BODY_FRAMES.items():
+    links = []
+    for name, (axes, bearings) in BODY_FRAMES.items():
         k2 = np.asarray(shaft_bearing[f"two_port_stiffness_{name}"], float)
         b = params["system"][name]
         m_sup = np.diag([b["mass"]] * 3 + [b["bending_inertia"]] * 2)
-        k_cc, k_co = k2[:5, :5], k2[:5, 5:]
-        p = np.hstack([np.eye(5), np.linalg.solve(k_cc, k_co)])     # relative support motion
-        c2 = p.T @ critical_damping(k_cc, m_sup, zeta) @ p
-        body_map = np.zeros((5, n1))
-        body_map[np.arange(5), dofs] = 1.0
-        rings = []
-        for j in bearings:
-            select = np.zeros((6, M_h.shape[0]))
-            select[:, 6 * j:6 * j + 6] = np.eye(6)
-            offset = shaft_bearing["bearing_centres"][j] - housing_cb["sleeve_centres"][j]
-            rings.append((frame_rotation_map(frame) @ rigid_point_map(offset) @ select)[RING_DOFS])
-        ring_map = np.vstack(rings)
-        links.append(two_port_link(k2, body_map, ring_map, c2))
-        ports = np.zeros((k2.shape[0], n1 + M_h.shape[0]))
-        ports[:5, :n1], ports[5:, n1:] = body_map, ring_map
-        support_links.append(SupportLink(name, k2, c2, ports))
-    C_h = modal_damping_matrix(M_h, K_h, params["housing"]["modal_damping_ratio"])
-    coupled = couple_gear_housing(model.M, model.K_structure, links, M_h, K_h,
-                                  C1=model.C_structure, G1=model.G, C_h=C_h)
-    h = np.zeros(coupled.M.shape[0])
-    h[:n1] = model.h
-    return replace(model, M=coupled.M, K_structure=coupled.K, C_structure=coupled.C,
-                   G=coupled.G, h=h, support_links=tuple(support_links))
+        rings = np.vstack([outer_ring_map(M_h.shape[0], j, shaft_bearing["bearing_centres"][j]
+                                          - housing_cb["sleeve_centres"][j], axes)
+                           for j in bearings])
+        c2 = support_damping(k2, m_sup, params["system"]["support_damping_ratio"])
+        links.append(bearing_link(name, k2, rings, c2))
+    return attach(model, flexible_housing(M_h, K_h, params["housing"]["modal_damping_ratio"],
+                                          links))
 
 
 def rotor(params: dict, table: MeshTable, shaft_bearing: dict | None = None,

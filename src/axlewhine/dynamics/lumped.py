@@ -23,6 +23,8 @@ GEAR_SUPPORT = GEAR[SUPPORTED]
 SPIN = 4  # th_y within a body block
 #: Names of the lumped support force components (forces on x, y, z, moments on th_x, th_z).
 SUPPORT_COMPONENTS = ("Fx", "Fy", "Fz", "Mx", "Mz")
+#: The pinion's lateral (x, z) pair: the lumped coordinates orbiting the pinion (spin) axis.
+PINION_WHIRL_PAIR = (LABELS.index("x_p"), LABELS.index("z_p"))
 
 
 @dataclass(frozen=True)
@@ -159,7 +161,8 @@ class GearedRotor:
     """The 14-DOF model without its mesh spring, plus the mean mesh coupling.
 
     Substructures (the propeller shaft, the housing) append coordinates after the 14 lumped
-    ones; every matrix and ``h`` then has that larger size.
+    ones (:func:`axlewhine.dynamics.substructures.attach`); every matrix, ``h`` and ``labels``
+    then has that larger size.
 
     Attributes
     ----------
@@ -182,6 +185,11 @@ class GearedRotor:
     support_links : tuple of SupportLink
         With a flexible housing, the bodies' supports (then absent from the 14-DOF block of
         ``K_structure`` as grounded springs); empty for supports to ground.
+    labels : tuple of str
+        Coordinate names: :data:`LABELS`, then those of the attached substructures.
+    whirl_pairs : tuple of (int, int)
+        Coordinates (x, z) of the points whirling about the pinion axis (the pinion, the
+        propeller shaft's nodes), for the whirl direction of a mode.
     """
 
     M: np.ndarray
@@ -195,6 +203,8 @@ class GearedRotor:
     gear_spin_ratio: float
     driver_torque: float
     support_links: tuple[SupportLink, ...] = ()
+    labels: tuple[str, ...] = LABELS
+    whirl_pairs: tuple[tuple[int, int], ...] = (PINION_WHIRL_PAIR,)
 
     def support_link(self, body: str) -> SupportLink | None:
         """The two-port support of ``body`` ("pinion" or "gear"), None when grounded."""

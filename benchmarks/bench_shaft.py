@@ -13,7 +13,10 @@ import numpy as np
 
 from axlewhine.case.loading import load_yaml
 from axlewhine.case import rotor as system
-from axlewhine.dynamics.shaft_coupling import couple_propeller_shaft, coupled_modes, harmonic_response
+from axlewhine.dynamics.axle_substructures import propeller_shaft
+from axlewhine.dynamics.forced import harmonic_response
+from axlewhine.dynamics.modal import rotor_whirl_modes
+from axlewhine.dynamics.substructures import attach
 from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
 from bench_record import write_result
 
@@ -33,11 +36,10 @@ def stage(params, rotor, freqs):
     cb = reduce_shaft(shaft, ps["cutoff_hz"])
     times["craig_bampton_s"] = time.perf_counter() - t
     t = time.perf_counter()
-    coupled = couple_propeller_shaft(
-        rotor.M, rotor.K, rotor.C, rotor.G, cb, ps["coupling_stiffness"], ps["coupling_lever"],
-        shaft_boundary_labels=[shaft.labels[i] for i in cb.boundary_dofs])
-    force = np.zeros(coupled.M.shape[0], dtype=complex)
-    force[:14] = rotor.k_mesh * rotor.h * 1e-6  # 1 um TE harmonic, mesh spring part
+    coupled = attach(rotor, propeller_shaft(
+        cb, ps["coupling_stiffness"], ps["coupling_lever"],
+        boundary_labels=[shaft.labels[i] for i in cb.boundary_dofs]))
+    force = coupled.k_mesh * coupled.h * 1e-6  # 1 um TE harmonic, mesh spring part
     response = harmonic_response(coupled, rotor.spin_speed, freqs, force)
     times["coupling_and_sweep_s"] = time.perf_counter() - t
     times["total_s"] = sum(times.values())
@@ -53,7 +55,7 @@ def main():
     totals = [r[4]["total_s"] for r in runs]
     best = runs[int(np.argmin(totals))][4]
     t = time.perf_counter()
-    modes = coupled_modes(coupled, rotor.spin_speed)
+    modes = rotor_whirl_modes(coupled)
     modal_s = time.perf_counter() - t
     result = {
         "shaft_fe_cb_coupled_sweep_s": {"best": min(totals), "median": float(np.median(totals)),

@@ -230,7 +230,7 @@ def test_rigid_motion_of_bodies_and_housing_strains_no_bearing(shaft_bearing):
     rotation theta): every two-port is unstrained, which checks the sleeve-to-bearing offsets
     and the fixed-to-body-frame rotations of the outer-ring maps."""
     from axlewhine.frames import GEAR_AXES, gear_origin, pinion_origin
-    from axlewhine.housing.coupling import rigid_point_map
+    from axlewhine.frames import rigid_point_map
     _, rotor = rotors(shaft_bearing, 1.0)
     cb = housing_cb(1.0)
     lay = CONFIG["layout"]

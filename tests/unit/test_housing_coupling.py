@@ -4,17 +4,20 @@ import numpy as np
 import pytest
 import scipy.linalg as sla
 
-from axlewhine.housing.coupling import (
-    BearingLink,
-    couple_gear_housing,
-    frame_rotation_map,
-    grounded_support_stiffness,
-    modal_damping_matrix,
-    rigid_point_map,
-)
+from axlewhine.dynamics.axle_substructures import flexible_housing
+from axlewhine.dynamics.substructures import Link, attach, grounded_stiffness
+from axlewhine.fem.modal_damping import modal_damping_matrix
+from axlewhine.frames import frame_rotation_map, rigid_point_map
+
+from test_substructures import matrices_rotor
 
 GEAR_FRAME = np.array([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # cols X_g, Y_g, Z_g
 FIVE = [0, 1, 2, 3, 5]  # (x, y, z, th_x, th_z): no stiffness about the spin axis
+
+
+def couple_gear_housing(M1, K1, links, M_h, K_h):
+    """The gear model on the undamped housing through ``links``."""
+    return attach(matrices_rotor(M1, K1), flexible_housing(M_h, K_h, 0.0, links))
 
 
 def gear_model():
@@ -43,7 +46,7 @@ def gear_model():
         B = (frame_rotation_map(R) @ H)[FIVE]
         L = rng.standard_normal((5, 5)) * 0.1 + np.eye(5)
         Kb = L @ np.diag([1e9, 3e8, 1e9, 2e6, 2e6]) @ L.T
-        links.append(BearingLink(Kb, A, B))
+        links.append(Link(Kb, A, -B))  # v = A x1 - B q_h
     return M1, K1, links
 
 
@@ -61,7 +64,7 @@ def frequencies(M, K):
 
 def test_infinitely_stiff_housing_recovers_rigid_model():
     M1, K1, links = gear_model()
-    rigid = frequencies(M1, K1 + grounded_support_stiffness(links, 14))
+    rigid = frequencies(M1, K1 + grounded_stiffness(links, 14))
     M_h, K_h = housing(1e6)
     coupled = couple_gear_housing(M1, K1, links, M_h, K_h)
     f = frequencies(coupled.M, coupled.K)[:14]
@@ -72,7 +75,7 @@ def test_infinitely_stiff_housing_recovers_rigid_model():
 def test_flexible_housing_lowers_every_frequency():
     """The rigid model is the coupled one with q_h = 0: by interlacing, f_k(coupled) <= f_k."""
     M1, K1, links = gear_model()
-    rigid = frequencies(M1, K1 + grounded_support_stiffness(links, 14))
+    rigid = frequencies(M1, K1 + grounded_stiffness(links, 14))
     M_h, K_h = housing(0.5)
     f = frequencies(*(lambda c: (c.M, c.K))(couple_gear_housing(M1, K1, links, M_h, K_h)))
     assert np.all(f[1:14] <= rigid[1:] * (1 + 1e-9))  # f[0]: the 0 Hz torsional mode
@@ -100,15 +103,13 @@ def test_modal_damping_matrix_is_diagonal_in_modes():
 
 def test_bad_bearing_stiffness_rejected():
     M1, K1, links = gear_model()
-    bad = BearingLink(-links[0].stiffness, links[0].body_map, links[0].housing_map)
-    M_h, K_h = housing(1.0)
     with pytest.raises(ValueError, match="stiffness"):
-        couple_gear_housing(M1, K1, [bad], M_h, K_h)
+        Link(-links[0].stiffness, links[0].model_map, links[0].sub_map)
 
 
 def test_two_port_link_matches_its_port_energy():
     """A two-port link stores 1/2 v^T K v with v = [A x1; B q_h]."""
-    from axlewhine.housing.coupling import two_port_link
+    from axlewhine.dynamics.substructures import two_port_link
     rng = np.random.default_rng(4)
     L = rng.standard_normal((6, 6))
     K2 = L @ L.T

@@ -6,12 +6,16 @@ import numpy as np
 import pytest
 import yaml
 
+from axlewhine.dynamics.axle_substructures import PINION_LATERAL, propeller_shaft
+from axlewhine.dynamics.forced import harmonic_response
 from axlewhine.dynamics.lumped import LABELS
-from axlewhine.dynamics.shaft_coupling import (PINION_LATERAL, couple_propeller_shaft, coupled_modes,
-                                      harmonic_response)
+from axlewhine.dynamics.modal import rotor_whirl_modes as coupled_modes
+from axlewhine.dynamics.substructures import attach
 from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
 from axlewhine.shafts.ujoint import ujoint_kinematics, ujoint_stiffness
 from axlewhine.shafts.whirl import whirl_modes
+
+from test_substructures import matrices_rotor
 
 CONFIG = Path(__file__).resolve().parents[2] / "config" / "config.yaml"
 SPIN = 3000 * np.pi / 30  # rad/s
@@ -45,6 +49,14 @@ def lumped_test_system(seed=0):
     for tx, tz, ip in ((4, 6, 0.06), (10, 12, 0.8)):  # pinion, gear (ratio folded into ip)
         G[tx, tz], G[tz, tx] = -ip, ip
     return M, K, C, G
+
+
+def couple_propeller_shaft(M1, K1, C1, G1, shaft, k, lever, *, shaft_boundary_labels=None,
+                           shaft_modal_damping_ratio=0.0):
+    """The lumped matrices with the shaft attached (the former coupling function's arguments)."""
+    return attach(matrices_rotor(M1, K1, C1, G1),
+                  propeller_shaft(shaft, k, lever, boundary_labels=shaft_boundary_labels,
+                                  modal_damping_ratio=shaft_modal_damping_ratio))
 
 
 def test_ujoint_kinematics_and_moments():
@@ -126,7 +138,7 @@ def test_coupled_assembly_blocks(shaft_cb):
     nb = shaft_cb.n_boundary
     w = 2 * np.pi * shaft_cb.modal_frequencies_hz
     np.testing.assert_allclose(np.diag(sys_.C[14 + nb:, 14 + nb:]), 0.04 * w, rtol=1e-12)
-    with pytest.raises(ValueError, match="M1"):
+    with pytest.raises(ValueError, match="model"):
         couple_propeller_shaft(M1[:13, :13], K1, C1, G1, shaft_cb, k, L)
 
 

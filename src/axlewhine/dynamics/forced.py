@@ -41,7 +41,7 @@ class ForcedResponse:
 
 
 def dynamic_stiffness(rotor: GearedRotor, omega: np.ndarray, spin: np.ndarray) -> np.ndarray:
-    """K - w^2 M + i w (C + Omega G) per frequency, shape (nf, 14, 14).
+    """K - w^2 M + i w (C + Omega G) per frequency, shape (nf, n, n).
 
     Parameters
     ----------
@@ -83,3 +83,36 @@ def te_response(rotor: GearedRotor, frequency_hz: np.ndarray, te_amplitude: comp
              for b in ("pinion", "gear")}
     return ForcedResponse(f, x, dte, k_dyn * (dte - e), forces["pinion"], forces["gear"],
                           ports["pinion"], ports["gear"])
+
+
+def harmonic_response(rotor: GearedRotor, spin_speed: float, frequencies_hz,
+                      force, *, chunk: int = 500) -> np.ndarray:
+    """Steady-state amplitudes of (K - w^2 M + i w (C + Omega G)) X = F, vectorised over w.
+
+    Parameters
+    ----------
+    rotor : GearedRotor
+        Model, substructures attached or not; K and C with the mean mesh spring and damper.
+    spin_speed : float
+        Pinion (and propeller shaft) speed Omega [rad/s].
+    frequencies_hz : array_like
+        Excitation frequencies [Hz], shape (n_f,).
+    force : array_like
+        Complex force amplitudes [N, N m], shape (n,) for all frequencies or (n_f, n).
+    chunk : int
+        Frequencies per batched solve (bounds memory at chunk n^2 complex numbers).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex displacement amplitudes X, shape (n_f, n) [m, rad]; x(t) = Re(X e^{i w t}).
+    """
+    f_hz = np.atleast_1d(np.asarray(frequencies_hz, dtype=float))
+    n = rotor.M.shape[0]
+    F = np.broadcast_to(np.asarray(force, dtype=complex), (f_hz.size, n))
+    out = np.empty((f_hz.size, n), dtype=complex)
+    for start in range(0, f_hz.size, chunk):
+        omega = 2 * np.pi * f_hz[start:start + chunk]
+        A = dynamic_stiffness(rotor, omega, np.full_like(omega, spin_speed))
+        out[start:start + chunk] = np.linalg.solve(A, F[start:start + chunk, :, None])[..., 0]
+    return out

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import eig, eigh
 
+from ..shafts.whirl import WhirlModes, whirl_modes
 from .lumped import GEAR, GEAR_SUPPORT, PINION, PINION_SUPPORT, SPIN, GearedRotor
 
 #: The seven strain-energy groups of the ch6 study, and the substructures (propeller shaft,
@@ -59,6 +60,19 @@ def gyroscopic_modes(rotor: GearedRotor, speed: float | None = None) -> Modes:
     keep = np.r_[rigid, oscillatory]
     order = keep[np.argsort(np.abs(s.imag[keep]))]
     return Modes(np.abs(s.imag[order]) / (2 * np.pi), v[:n, order])
+
+
+def rotor_whirl_modes(rotor: GearedRotor, spin_speed: float | None = None,
+                      n_modes: int | None = None) -> WhirlModes:
+    """Damped complex modes (C, Omega G) at pinion speed ``spin_speed`` [rad/s] (default the
+    rotor's), with the whirl direction of the rotor's ``whirl_pairs`` (the pinion and the
+    propeller shaft's nodes, all about the pinion axis); see
+    :func:`axlewhine.shafts.whirl.whirl_modes`.
+    """
+    pairs = np.asarray(rotor.whirl_pairs, dtype=int).reshape(-1, 2)
+    omega = rotor.spin_speed if spin_speed is None else spin_speed
+    return whirl_modes(rotor.M, rotor.K, rotor.G, omega, pairs[:, 0], pairs[:, 1], C=rotor.C,
+                       n_modes=n_modes)
 
 
 def strain_energy_split(rotor: GearedRotor, shape: np.ndarray) -> dict[str, float]:

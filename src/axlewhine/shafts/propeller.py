@@ -4,7 +4,7 @@ Node 0 is the universal joint at the pinion flange; the shaft runs along +y from
 transmission output (the far end). Each node carries (x, z, th_x, th_z). The far end sits on a
 second universal joint into the transmission, modelled as a translational spring in x and z
 with free rotations (a U-joint passes no bending moment); the joint end is left free here and is
-tied to the pinion by the coupling of :mod:`axlewhine.dynamics.shaft_coupling`.
+tied to the pinion by :func:`axlewhine.dynamics.axle_substructures.propeller_shaft`.
 """
 
 from __future__ import annotations

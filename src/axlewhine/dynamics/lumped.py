@@ -166,13 +166,14 @@ class GearedRotor:
 
     Attributes
     ----------
-    M : ndarray (14, 14)
+    M : ndarray (n, n)
         Mass matrix [kg, kg m^2].
-    K_structure, C_structure : ndarray (14, 14)
-        Stiffness and viscous damping of supports and torsional shafts.
-    G : ndarray (14, 14)
+    K_structure, C_structure : ndarray (n, n)
+        Stiffness [N/m, N m/rad] and viscous damping [N s/m, N m s/rad] of supports,
+        torsional shafts and substructures.
+    G : ndarray (n, n)
         Gyroscopic matrix per unit pinion speed [kg m^2]; the term is Omega G x'.
-    h : ndarray (14,)
+    h : ndarray (n,)
         Mesh vector {0, h_p, -h_g, 0}: delta = h . x is the DTE (eq 3.6) [-, m].
     k_mesh, c_mesh : float
         Mean mesh stiffness [N/m] and mesh damping (eq 6.20-6.21) [N s/m].

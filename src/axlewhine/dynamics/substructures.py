@@ -72,7 +72,18 @@ class Link:
                              f"eigenvalues {lam}")
 
     def ports(self, n_model: int) -> np.ndarray:
-        """P = [A padded to ``n_model`` columns, B]: ports per unit coordinate of [x; q]."""
+        """Ports per unit coordinate of [x; q], P = [A padded with zeros to n_model columns, B].
+
+        Parameters
+        ----------
+        n_model : int
+            Number of model coordinates x (at least the model map's columns).
+
+        Returns
+        -------
+        ndarray (d, n_model + n_q)
+            [-, m].
+        """
         n_x = self.model_map.shape[1]
         if n_x > n_model:
             raise ValueError(f"link model_map acts on {n_x} coordinates, the model has {n_model}")
@@ -189,8 +200,19 @@ def attach(model: GearedRotor, sub: Substructure) -> GearedRotor:
 
 
 def grounded_stiffness(links: Sequence[Link], n_model: int) -> np.ndarray:
-    """Stiffness the links add to the model with the substructure held fixed (q = 0),
-    sum A^T k A, n_model x n_model [N/m, N, N m/rad]."""
+    """Stiffness the links add to the model with the substructure held fixed (q = 0).
+
+    Parameters
+    ----------
+    links : sequence of Link
+    n_model : int
+        Number of model coordinates.
+
+    Returns
+    -------
+    ndarray (n_model, n_model)
+        sum A^T k A [N/m, N, N m/rad] (a rigid housing's support stiffness).
+    """
     K = np.zeros((n_model, n_model))
     for link in links:
         A = link.ports(n_model)[:, :n_model]

@@ -6,6 +6,8 @@ import copy
 import numpy as np
 import pytest
 
+from axlewhine.case.case import substructure_roles
+
 from axlewhine.case import rotor as system
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.lumped import N_DOF, GearedRotor
@@ -47,10 +49,10 @@ def both_orders(shaft_bearing, shaft_cb):
     """[14 | shaft | housing] as the case layer builds it, and [14 | housing | shaft]."""
     table = system.mesh_table(CONFIG)
     params = coupled_case(True, True)
-    first, _ = system.rotor(params, table, shaft_bearing=shaft_bearing, shaft_cb=shaft_cb,
-                            housing_cb=housing_cb(1.0))
-    on_housing, _ = system.rotor(coupled_case(False, True), table, shaft_bearing=shaft_bearing,
-                                 housing_cb=housing_cb(1.0))
+    first, _ = system.rotor(params, table, {"shaft_bearing": shaft_bearing, "shaft_cb": shaft_cb,
+                                            "housing_cb": housing_cb(1.0)})
+    on_housing, _ = system.rotor(coupled_case(False, True), table,
+                                 {"shaft_bearing": shaft_bearing, "housing_cb": housing_cb(1.0)})
     return first, system.with_propeller_shaft(params, on_housing, shaft_cb)
 
 
@@ -111,9 +113,10 @@ REFERENCE = {
 
 @pytest.mark.parametrize("shaft, housing", list(REFERENCE))
 def test_coupled_rotor_reproduces_the_former_coupling(shaft_bearing, shaft_cb, shaft, housing):
-    model, _ = system.rotor(coupled_case(shaft, housing), system.mesh_table(CONFIG),
-                            shaft_bearing=shaft_bearing, shaft_cb=shaft_cb,
-                            housing_cb=housing_cb(1.0))
+    params = coupled_case(shaft, housing)
+    given = {"shaft_bearing": shaft_bearing, "shaft_cb": shaft_cb, "housing_cb": housing_cb(1.0)}
+    model, _ = system.rotor(params, system.mesh_table(CONFIG),
+                            {r: given[r] for r in substructure_roles(params)})
     freqs, gear_fx, x_p = REFERENCE[shaft, housing]
     np.testing.assert_allclose(undamped_modes(model).frequencies_hz[1:9], freqs, rtol=1e-9)
     lti = te_response(model, np.array([20.0, 1010.0, 2000.0]), 1e-6)

@@ -11,20 +11,22 @@ rule acoustic_transfer:
         skin_basis="results/housing/{housing}/skin_basis.npz",
     output:
         atv="results/housing/{housing}/acoustics/{study}/band{band}.npz",
-    params:
-        config=lambda w: PLAN.study_acoustics(w.study, w.housing).stage("acoustic_transfer"),
-        band=lambda w: PLAN.acoustic_bands(w.study, w.housing)[int(w.band)],
-        code=code("acoustic_transfer"),
-    threads: 2
-    priority: 2
-    resources:
-        mem_mb=lambda w: PLAN.band_memory_mb(w.study, w.housing, int(w.band)),
-    container:
-        CONTAINERS["bem"]
     log:
         "results/housing/{housing}/logs/acoustic_transfer_{study}_band{band}.log",
     benchmark:
         "results/housing/{housing}/benchmarks/acoustic_transfer_{study}_band{band}.tsv"
+    priority: 2
+    container:
+        CONTAINERS["bem"]
+    threads: 2
+    resources:
+        mem_mb=lambda w: PLAN.band_memory_mb(w.study, w.housing, int(w.band)),
+    params:
+        config=lambda w: PLAN.study_acoustics(w.study, w.housing).stage(
+            "acoustic_transfer"
+        ),
+        band=lambda w: PLAN.acoustic_bands(w.study, w.housing)[int(w.band)],
+        code=code("acoustic_transfer"),
     script:
         "../../scripts/acoustic_transfer.py"
 
@@ -40,17 +42,17 @@ rule sound_power:
         maps="results/{study}/{case}/acoustics/maps.npz",
         sphere_vtu="results/{study}/{case}/acoustics/sphere_spl.vtu",
         surface_vtu="results/{study}/{case}/acoustics/surface_pressure.vtu",
-    params:
-        case=stage("sound_power"),
-        code=code("sound_power"),
-    resources:
-        mem_mb=2000,
-    container:
-        CONTAINERS["bem"]
     log:
         "results/{study}/{case}/logs/sound_power.log",
     benchmark:
         "results/{study}/{case}/benchmarks/sound_power.tsv"
+    container:
+        CONTAINERS["bem"]
+    resources:
+        mem_mb=2000,
+    params:
+        case=stage("sound_power"),
+        code=code("sound_power"),
     script:
         "../../scripts/sound_power.py"
 
@@ -61,14 +63,14 @@ rule acoustics_figures:
         maps=case_files("results/{study}/{case}/acoustics/maps.npz"),
     output:
         **figure_outputs("acoustics"),
-    params:
-        cases=study_cases,
-        code=code("acoustics_figures"),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/logs/acoustics_figures.log",
     benchmark:
         "results/{study}/benchmarks/acoustics_figures.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        cases=study_cases,
+        code=code("acoustics_figures"),
     script:
         "../../scripts/acoustics_figures.py"

@@ -1,20 +1,21 @@
 # Tapered roller bearings and the statically indeterminate shaft-bearing systems (ch 4, 5).
 
+
 rule shaft_bearing:
     input:
         mesh_summary=rules.mesh_model.output.summary,
     output:
         npz="results/{study}/{case}/bearings/shaft_bearing.npz",
         summary="results/{study}/{case}/bearings/shaft_bearing.json",
-    params:
-        case=stage("shaft_bearing"),
-        code=code("shaft_bearing"),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/shaft_bearing.log",
     benchmark:
         "results/{study}/{case}/benchmarks/shaft_bearing.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        case=stage("shaft_bearing"),
+        code=code("shaft_bearing"),
     script:
         "../../scripts/shaft_bearing.py"
 
@@ -25,15 +26,15 @@ rule bearing_stiffness:
     output:
         steps="results/{study}/{case}/bearings/stiffness_steps.csv",
         summary="results/{study}/{case}/bearings/stiffness_summary.csv",
-    params:
-        case=stage("bearing_stiffness"),
-        code=code("bearing_stiffness"),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/bearing_stiffness.log",
     benchmark:
         "results/{study}/{case}/benchmarks/bearing_stiffness.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        case=stage("bearing_stiffness"),
+        code=code("bearing_stiffness"),
     script:
         "../../scripts/bearing_stiffness.py"
 
@@ -45,13 +46,13 @@ rule bearing_forces:
     output:
         npz="results/{study}/{case}/bearings/dynamic_bearing_forces.npz",
         csv="results/{study}/{case}/bearings/dynamic_bearing_forces.csv",
-    params:
-        code=code("bearing_forces"),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/bearing_forces.log",
     benchmark:
         "results/{study}/{case}/benchmarks/bearing_forces.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        code=code("bearing_forces"),
     script:
         "../../scripts/bearing_forces.py"

@@ -16,7 +16,9 @@ CONTAINERS = {
 }
 #: The workflow's own folder (a module's, when deployed as a Snakemake module).
 WORKFLOW_DIR = os.path.normpath(os.path.join(workflow.current_basedir, "..", ".."))
-STUDY_DIR = config["run"].get("study_dir") or os.path.join(WORKFLOW_DIR, "config", "studies")
+STUDY_DIR = config["run"].get("study_dir") or os.path.join(
+    WORKFLOW_DIR, "config", "studies"
+)
 
 PLAN = Plan.load(config, STUDY_DIR, SCHEMA)
 CASES = PLAN.cases
@@ -90,7 +92,9 @@ def contact_input(wildcards):
 def torque_sweep_input(wildcards):
     """The k_m(T) sweep of the study's first loaded-TCA case."""
     case = PLAN.torque_sweep_case(wildcards.study)
-    return f"results/{case.study}/{case.name}/contact/{case.method}/ltca_torque_sweep.csv"
+    return (
+        f"results/{case.study}/{case.name}/contact/{case.method}/ltca_torque_sweep.csv"
+    )
 
 
 def study_housing(wildcards):
@@ -119,14 +123,19 @@ def case_files(pattern):
 
 def all_cases(pattern):
     """``pattern`` (with {study} and {case}) for every case of every study."""
-    return [pattern.format(study=s, case=c) for s, cases in CASES.items() for c in cases]
+    return [
+        pattern.format(study=s, case=c) for s, cases in CASES.items() for c in cases
+    ]
 
 
 def band_files(wildcards):
     """The band ATV files of the case's housing in its study."""
     housing = case_of(wildcards).housing_key
     n = len(PLAN.acoustic_bands(wildcards.study, housing))
-    return [f"results/housing/{housing}/acoustics/{wildcards.study}/band{b}.npz" for b in range(n)]
+    return [
+        f"results/housing/{housing}/acoustics/{wildcards.study}/band{b}.npz"
+        for b in range(n)
+    ]
 
 
 #: Report sections: a chapter of the source each, its studies as subcategories; a study whose
@@ -175,7 +184,9 @@ def study_figures(study):
                 for figure in CASE_FIGURES[family]
             ]
         else:
-            paths += [f"results/{study}/figures/{name}.png" for name in STUDY_FIGURES[family]]
+            paths += [
+                f"results/{study}/figures/{name}.png" for name in STUDY_FIGURES[family]
+            ]
     return paths
 
 

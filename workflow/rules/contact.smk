@@ -1,5 +1,6 @@
 # Hypoid tooth surfaces and unloaded tooth contact analysis (ch 2), per cutting method.
 
+
 rule tooth_surfaces:
     output:
         pinion_vtu="results/{study}/{case}/contact/{method}/pinion_flank.vtu",
@@ -12,15 +13,15 @@ rule tooth_surfaces:
             subcategory="{study}",
             labels={"figure": "flanks", "case": "{case}", "method": "{method}"},
         ),
-    params:
-        case=stage("tooth_surfaces"),
-        code=code("tooth_surfaces"),
-    container:
-        CONTAINERS["fem"]
     log:
         "results/{study}/{case}/logs/tooth_surfaces_{method}.log",
     benchmark:
         "results/{study}/{case}/benchmarks/tooth_surfaces_{method}.tsv"
+    container:
+        CONTAINERS["fem"]
+    params:
+        case=stage("tooth_surfaces"),
+        code=code("tooth_surfaces"),
     script:
         "../../scripts/tooth_surfaces.py"
 
@@ -44,15 +45,15 @@ rule unloaded_tca:
             subcategory="{study}",
             labels={"figure": "unloaded te", "case": "{case}", "method": "{method}"},
         ),
-    params:
-        case=stage("unloaded_tca"),
-        code=code("unloaded_tca"),
-    container:
-        CONTAINERS["fem"]
     log:
         "results/{study}/{case}/logs/unloaded_tca_{method}.log",
     benchmark:
         "results/{study}/{case}/benchmarks/unloaded_tca_{method}.tsv"
+    container:
+        CONTAINERS["fem"]
+    params:
+        case=stage("unloaded_tca"),
+        code=code("unloaded_tca"),
     script:
         "../../scripts/unloaded_tca.py"
 
@@ -60,20 +61,20 @@ rule unloaded_tca:
 rule loaded_tca:
     output:
         cells="results/{study}/{case}/contact/{method}/ltca_cells.npz",
+    log:
+        "results/{study}/{case}/logs/loaded_tca_{method}.log",
+    benchmark:
+        "results/{study}/{case}/benchmarks/loaded_tca_{method}.tsv"
+    container:
+        CONTAINERS["fem"]
+    threads: 2
+    resources:
+        mem_mb=4000,
     params:
         case=stage("loaded_tca"),
         code=code("loaded_tca"),
         # influence matrices are cached across cases, keyed by a hash of the tooth geometry
         cache_dir="results/cache/tooth_compliance",
-    threads: 2
-    resources:
-        mem_mb=4000,
-    container:
-        CONTAINERS["fem"]
-    log:
-        "results/{study}/{case}/logs/loaded_tca_{method}.log",
-    benchmark:
-        "results/{study}/{case}/benchmarks/loaded_tca_{method}.tsv"
     script:
         "../../scripts/loaded_tca.py"
 
@@ -84,15 +85,15 @@ rule mesh_condensation:
     output:
         table="results/{study}/{case}/contact/{method}/ltca_mesh_table.csv",
         summary="results/{study}/{case}/contact/{method}/ltca_summary.json",
-    params:
-        case=stage("mesh_condensation"),
-        code=code("mesh_condensation"),
-    container:
-        CONTAINERS["fem"]
     log:
         "results/{study}/{case}/logs/mesh_condensation_{method}.log",
     benchmark:
         "results/{study}/{case}/benchmarks/mesh_condensation_{method}.tsv"
+    container:
+        CONTAINERS["fem"]
+    params:
+        case=stage("mesh_condensation"),
+        code=code("mesh_condensation"),
     script:
         "../../scripts/mesh_condensation.py"
 
@@ -100,18 +101,18 @@ rule mesh_condensation:
 rule ltca_torque_sweep:
     output:
         csv="results/{study}/{case}/contact/{method}/ltca_torque_sweep.csv",
-    params:
-        case=stage("ltca_torque_sweep"),
-        code=code("ltca_torque_sweep"),
-        cache_dir=rules.loaded_tca.params.cache_dir,
-    threads: 2
-    resources:
-        mem_mb=4000,
-    container:
-        CONTAINERS["fem"]
     log:
         "results/{study}/{case}/logs/ltca_torque_sweep_{method}.log",
     benchmark:
         "results/{study}/{case}/benchmarks/ltca_torque_sweep_{method}.tsv"
+    container:
+        CONTAINERS["fem"]
+    threads: 2
+    resources:
+        mem_mb=4000,
+    params:
+        case=stage("ltca_torque_sweep"),
+        code=code("ltca_torque_sweep"),
+        cache_dir=rules.loaded_tca.params.cache_dir,
     script:
         "../../scripts/ltca_torque_sweep.py"

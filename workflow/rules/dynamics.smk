@@ -1,17 +1,18 @@
 # The mesh model and the 14-DOF geared rotor dynamics of every case.
 
+
 rule case_params:
     output:
         "results/{study}/{case}/params.json",
-    params:
-        case=stage("case_params"),
-        code=code("case_params"),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/case_params.log",
     benchmark:
         "results/{study}/{case}/benchmarks/case_params.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        case=stage("case_params"),
+        code=code("case_params"),
     script:
         "../../scripts/case_params.py"
 
@@ -22,15 +23,15 @@ rule mesh_model:
     output:
         table="results/{study}/{case}/mesh/mesh_table.csv",
         summary="results/{study}/{case}/mesh/mesh_summary.json",
-    params:
-        case=stage("mesh_model"),
-        code=code("mesh_model"),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/mesh_model.log",
     benchmark:
         "results/{study}/{case}/benchmarks/mesh_model.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        case=stage("mesh_model"),
+        code=code("mesh_model"),
     script:
         "../../scripts/mesh_model.py"
 
@@ -41,15 +42,15 @@ rule dynamics_modes:
         table=rules.mesh_model.output.table,
     output:
         "results/{study}/{case}/dynamics/modes.csv",
-    params:
-        case=stage("dynamics_modes"),
-        code=code("dynamics_modes"),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/dynamics_modes.log",
     benchmark:
         "results/{study}/{case}/benchmarks/dynamics_modes.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        case=stage("dynamics_modes"),
+        code=code("dynamics_modes"),
     script:
         "../../scripts/dynamics_modes.py"
 
@@ -61,15 +62,15 @@ rule dynamics_lti:
     output:
         npz="results/{study}/{case}/dynamics/lti_response.npz",
         csv="results/{study}/{case}/dynamics/lti_response.csv",
-    params:
-        case=stage("dynamics_lti"),
-        code=code("dynamics_lti"),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/dynamics_lti.log",
     benchmark:
         "results/{study}/{case}/benchmarks/dynamics_lti.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        case=stage("dynamics_lti"),
+        code=code("dynamics_lti"),
     script:
         "../../scripts/dynamics_lti.py"
 
@@ -81,14 +82,14 @@ rule dynamics_nonlinear:
     output:
         npz="results/{study}/{case}/dynamics/nonlinear_response.npz",
         csv="results/{study}/{case}/dynamics/nonlinear_spectrum.csv",
-    params:
-        case=stage("dynamics_nonlinear"),
-        code=code("dynamics_nonlinear"),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/dynamics_nonlinear.log",
     benchmark:
         "results/{study}/{case}/benchmarks/dynamics_nonlinear.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        case=stage("dynamics_nonlinear"),
+        code=code("dynamics_nonlinear"),
     script:
         "../../scripts/dynamics_nonlinear.py"

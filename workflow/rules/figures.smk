@@ -1,5 +1,6 @@
 # Figures of every study, registered for `snakemake --report` with their captions.
 
+
 rule dynamics_figures:
     input:
         modes=case_files("results/{study}/{case}/dynamics/modes.csv"),
@@ -11,15 +12,15 @@ rule dynamics_figures:
         ),
     output:
         **figure_outputs("dynamics"),
-    params:
-        code=code("dynamics_figures"),
-        cases=study_cases,
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/logs/dynamics_figures.log",
     benchmark:
         "results/{study}/benchmarks/dynamics_figures.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        code=code("dynamics_figures"),
+        cases=study_cases,
     script:
         "../../scripts/dynamics_figures.py"
 
@@ -30,16 +31,16 @@ rule bearing_figures:
         summary=case_files("results/{study}/{case}/bearings/stiffness_summary.csv"),
     output:
         **figure_outputs("bearings"),
-    params:
-        code=code("bearing_figures"),
-        cases=study_cases,
-        clearance_mm=lambda w: PLAN.clearances_mm(w.study),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/logs/bearing_figures.log",
     benchmark:
         "results/{study}/benchmarks/bearing_figures.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        code=code("bearing_figures"),
+        cases=study_cases,
+        clearance_mm=lambda w: PLAN.clearances_mm(w.study),
     script:
         "../../scripts/bearing_figures.py"
 
@@ -49,15 +50,15 @@ rule shaft_figures:
         campbell=case_files("results/{study}/{case}/shafts/campbell.csv"),
     output:
         **figure_outputs("shaft"),
-    params:
-        code=code("shaft_figures"),
-        cases=study_cases,
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/logs/shaft_figures.log",
     benchmark:
         "results/{study}/benchmarks/shaft_figures.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        code=code("shaft_figures"),
+        cases=study_cases,
     script:
         "../../scripts/shaft_figures.py"
 
@@ -78,16 +79,16 @@ rule summary:
             caption="../report/summary.rst",
             category="summary",
         ),
-    params:
-        code=code("summary"),
-        labels=[(s, c) for s, cases in CASES.items() for c in cases],
-        sound_power_labels=[(s, c) for s in PLAN.acoustic_studies() for c in CASES[s]],
-    container:
-        CONTAINERS["core"]
     log:
         "results/logs/summary.log",
     benchmark:
         "results/benchmarks/summary.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        code=code("summary"),
+        labels=[(s, c) for s, cases in CASES.items() for c in cases],
+        sound_power_labels=[(s, c) for s in PLAN.acoustic_studies() for c in CASES[s]],
     script:
         "../../scripts/summary.py"
 
@@ -98,16 +99,16 @@ rule housing_figures:
         responses=case_files("results/{study}/{case}/housing/response.npz"),
     output:
         **figure_outputs("housing"),
-    params:
-        code=code("housing_figures"),
-        cases=study_cases,
-        mesh_frequency_hz=lambda w: PLAN.mesh_frequency_hz(w.study),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/logs/housing_figures.log",
     benchmark:
         "results/{study}/benchmarks/housing_figures.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        code=code("housing_figures"),
+        cases=study_cases,
+        mesh_frequency_hz=lambda w: PLAN.mesh_frequency_hz(w.study),
     script:
         "../../scripts/housing_figures.py"
 
@@ -120,16 +121,16 @@ rule mesh_figures:
         sweep=torque_sweep_input,
     output:
         **figure_outputs("mesh"),
-    params:
-        code=code("mesh_figures"),
-        cases=lambda w: PLAN.mesh_cases(w.study),
-        pinion_teeth=lambda w: PLAN.pinion_teeth(w.study),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/logs/mesh_figures.log",
     benchmark:
         "results/{study}/benchmarks/mesh_figures.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        code=code("mesh_figures"),
+        cases=lambda w: PLAN.mesh_cases(w.study),
+        pinion_teeth=lambda w: PLAN.pinion_teeth(w.study),
     script:
         "../../scripts/mesh_figures.py"
 
@@ -139,15 +140,15 @@ rule mesh_cycle_figures:
         tables=case_files("results/{study}/{case}/mesh/mesh_table.csv"),
     output:
         **figure_outputs("mesh_cycle"),
-    params:
-        code=code("mesh_cycle_figures"),
-        cases=study_cases,
-        pinion_teeth=lambda w: PLAN.pinion_teeth(w.study),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/logs/mesh_cycle_figures.log",
     benchmark:
         "results/{study}/benchmarks/mesh_cycle_figures.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        code=code("mesh_cycle_figures"),
+        cases=study_cases,
+        pinion_teeth=lambda w: PLAN.pinion_teeth(w.study),
     script:
         "../../scripts/mesh_cycle_figures.py"

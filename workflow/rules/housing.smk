@@ -8,18 +8,18 @@ rule housing_mesh:
     output:
         mesh="results/housing/{housing}/mesh.npz",
         summary="results/housing/{housing}/mesh.json",
-    params:
-        config=housing_stage("housing_mesh"),
-        code=code("housing_mesh"),
-    priority: 2
-    resources:
-        mem_mb=4000,
-    container:
-        CONTAINERS["fem"]
     log:
         "results/housing/{housing}/logs/housing_mesh.log",
     benchmark:
         "results/housing/{housing}/benchmarks/housing_mesh.tsv"
+    priority: 2
+    container:
+        CONTAINERS["fem"]
+    resources:
+        mem_mb=4000,
+    params:
+        config=housing_stage("housing_mesh"),
+        code=code("housing_mesh"),
     script:
         "../../scripts/housing_mesh.py"
 
@@ -33,19 +33,19 @@ rule housing_modes:
         vtu="results/housing/{housing}/modes.vtu",
         skin_basis="results/housing/{housing}/skin_basis.npz",
         modal_inputs="results/housing/{housing}/modal_inputs.npz",
-    params:
-        config=housing_stage("housing_modes"),
-        code=code("housing_modes"),
-    threads: 2
-    priority: 2
-    resources:
-        mem_mb=8000,
-    container:
-        CONTAINERS["fem"]
     log:
         "results/housing/{housing}/logs/housing_modes.log",
     benchmark:
         "results/housing/{housing}/benchmarks/housing_modes.tsv"
+    priority: 2
+    container:
+        CONTAINERS["fem"]
+    threads: 2
+    resources:
+        mem_mb=8000,
+    params:
+        config=housing_stage("housing_modes"),
+        code=code("housing_modes"),
     script:
         "../../scripts/housing_modes.py"
 
@@ -55,19 +55,19 @@ rule housing_cb:
         mesh=rules.housing_mesh.output.mesh,
     output:
         cb="results/housing/{housing}/cb.npz",
-    params:
-        config=housing_stage("housing_cb"),
-        code=code("housing_cb"),
-    threads: 2
-    priority: 2
-    resources:
-        mem_mb=6000,
-    container:
-        CONTAINERS["fem"]
     log:
         "results/housing/{housing}/logs/housing_cb.log",
     benchmark:
         "results/housing/{housing}/benchmarks/housing_cb.tsv"
+    priority: 2
+    container:
+        CONTAINERS["fem"]
+    threads: 2
+    resources:
+        mem_mb=6000,
+    params:
+        config=housing_stage("housing_cb"),
+        code=code("housing_cb"),
     script:
         "../../scripts/housing_cb.py"
 
@@ -80,17 +80,17 @@ rule housing_response:
         response="results/{study}/{case}/housing/response.npz",
         summary="results/{study}/{case}/housing/response.json",
         vtu="results/{study}/{case}/housing/ods.vtu",
-    params:
-        case=stage("housing_response"),
-        code=code("housing_response"),
-    resources:
-        mem_mb=2000,
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/housing_response.log",
     benchmark:
         "results/{study}/{case}/benchmarks/housing_response.tsv"
+    container:
+        CONTAINERS["core"]
+    resources:
+        mem_mb=2000,
+    params:
+        case=stage("housing_response"),
+        code=code("housing_response"),
     script:
         "../../scripts/housing_response.py"
 
@@ -100,14 +100,14 @@ rule housing_frf:
         modal_inputs=rules.housing_modes.output.modal_inputs,
     output:
         frf="results/housing/{housing}/nose_frf.npz",
-    params:
-        config=housing_stage("housing_frf"),
-        code=code("housing_frf"),
-    container:
-        CONTAINERS["core"]
     log:
         "results/housing/{housing}/logs/housing_frf.log",
     benchmark:
         "results/housing/{housing}/benchmarks/housing_frf.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        config=housing_stage("housing_frf"),
+        code=code("housing_frf"),
     script:
         "../../scripts/housing_frf.py"

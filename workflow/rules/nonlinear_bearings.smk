@@ -8,33 +8,37 @@ rule nonlinear_bearing_forces:
     output:
         npz="results/{study}/{case}/bearings/nonlinear_bearing_forces.npz",
         csv="results/{study}/{case}/bearings/nonlinear_bearing_spectrum.csv",
-    params:
-        case=stage("nonlinear_bearing_forces"),
-        code=code("nonlinear_bearing_forces"),
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/{case}/logs/nonlinear_bearing_forces.log",
     benchmark:
         "results/{study}/{case}/benchmarks/nonlinear_bearing_forces.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        case=stage("nonlinear_bearing_forces"),
+        code=code("nonlinear_bearing_forces"),
     script:
         "../../scripts/nonlinear_bearing_forces.py"
 
 
 rule nonlinear_bearing_figures:
     input:
-        histories=case_files("results/{study}/{case}/bearings/nonlinear_bearing_forces.npz"),
-        spectra=case_files("results/{study}/{case}/bearings/nonlinear_bearing_spectrum.csv"),
+        histories=case_files(
+            "results/{study}/{case}/bearings/nonlinear_bearing_forces.npz"
+        ),
+        spectra=case_files(
+            "results/{study}/{case}/bearings/nonlinear_bearing_spectrum.csv"
+        ),
     output:
         **figure_outputs("nonlinear_bearings"),
-    params:
-        code=code("nonlinear_bearing_figures"),
-        cases=study_cases,
-    container:
-        CONTAINERS["core"]
     log:
         "results/{study}/logs/nonlinear_bearing_figures.log",
     benchmark:
         "results/{study}/benchmarks/nonlinear_bearing_figures.tsv"
+    container:
+        CONTAINERS["core"]
+    params:
+        code=code("nonlinear_bearing_figures"),
+        cases=study_cases,
     script:
         "../../scripts/nonlinear_bearing_figures.py"

@@ -107,7 +107,7 @@ def test_every_family_has_a_definition_and_a_dockerfile():
 def test_common_smk_names_every_family_image():
     text = (ROOT / "workflow/rules/common.smk").read_text()
     for family in FAMILIES:
-        assert f'"{family}": "containers/{family}.sif"' in text
+        assert f'"{family}": os.path.join(WORKFLOW_DIR, "containers", "{family}.sif")' in text
 
 
 @pytest.mark.parametrize("rule, family, script", rules(), ids=lambda v: v if isinstance(v, str) and "/" not in v else "")

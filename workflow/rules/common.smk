@@ -7,15 +7,15 @@ from axlewhine.case.code import code_digest
 from axlewhine.case.figures import CASE_FIGURES, STUDY_FIGURES
 from axlewhine.case.plan import Plan
 
+#: The workflow's own folder (a module's, when deployed as a Snakemake module).
+WORKFLOW_DIR = os.path.normpath(os.path.join(workflow.current_basedir, "..", ".."))
 #: Apptainer images per stage family (build them as containers/README.md says; used with
 #: `--sdm apptainer`, ignored otherwise).
 CONTAINERS = {
-    "core": "containers/core.sif",
-    "fem": "containers/fem.sif",
-    "bem": "containers/bem.sif",
+    "core": os.path.join(WORKFLOW_DIR, "containers", "core.sif"),
+    "fem": os.path.join(WORKFLOW_DIR, "containers", "fem.sif"),
+    "bem": os.path.join(WORKFLOW_DIR, "containers", "bem.sif"),
 }
-#: The workflow's own folder (a module's, when deployed as a Snakemake module).
-WORKFLOW_DIR = os.path.normpath(os.path.join(workflow.current_basedir, "..", ".."))
 STUDY_DIR = config["run"].get("study_dir") or os.path.join(
     WORKFLOW_DIR, "config", "studies"
 )

@@ -116,7 +116,8 @@ def _rotor(p: Mapping) -> tuple[str, ...]:
 
 #: Stage (rule) name -> function (case parameters, cutting method) -> leaf paths it reads.
 STAGES: dict[str, Callable[[Mapping, str], tuple[str, ...]]] = {
-    "case_params": lambda p, m: ("",),
+    # the record of a case: everything it uses, so not the gear sets it does not run on
+    "case_params": lambda p, m: (*(k for k in p if k != "gear_sets"), *_gear_set(p, "")),
     "tooth_surfaces": _tca,
     "unloaded_tca": lambda p, m: (*_tca(p, m), *_BODY_CENTRES),
     "loaded_tca": lambda p, m: (*_ltca(p, m), "operating.torque"),

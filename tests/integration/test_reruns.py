@@ -1,0 +1,111 @@
+"""Exact reruns: an edit reruns exactly the jobs whose stage reads it, in config and in code.
+
+The test configuration runs once in a private copy of the workflow and of the package (the jobs
+import the copy through PYTHONPATH); then each edit is made, the dry run's jobs counted, and the
+edit undone.
+"""
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+from workflow_runs import job_counts, private_copy
+
+ROOT = Path(__file__).resolve().parents[2]
+TEST_CONFIG = ROOT / "config/test/config.yaml"
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    wd = tmp_path_factory.mktemp("reruns")
+    private_copy(wd)
+    shutil.copytree(ROOT / "src", wd / "src", ignore=shutil.ignore_patterns("*.egg-info", "__pycache__"))
+    snakemake(wd, "--cores", "2")
+    return wd
+
+
+def snakemake(wd, *args, configs=()):
+    env = {**os.environ, "PYTHONPATH": str(wd / "src")}
+    files = [str(TEST_CONFIG), *map(str, configs)]
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(wd / "Snakefile"), "-d",
+                           str(wd), "--configfile", *files, *args], capture_output=True,
+                          text=True, cwd=wd, env=env, timeout=900)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return proc.stdout + proc.stderr
+
+
+def dry_run(wd, configs=()):
+    out = snakemake(wd, "-n", configs=configs)
+    return {} if "Nothing to be done" in out else job_counts(out)
+
+
+def edited_module(wd, module):
+    """Append a comment to a package module of the copy; return a function undoing it."""
+    path = wd / "src" / "axlewhine" / module
+    text = path.read_text()
+    path.write_text(text + "\n# an edit\n")
+    return lambda: path.write_text(text)
+
+
+def override(wd, name, data):
+    path = wd / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return [path]
+
+
+def test_the_run_is_complete(workdir):
+    assert dry_run(workdir) == {}
+
+
+def test_editing_the_bearing_model_reruns_the_bearing_jobs_and_their_dependants(workdir):
+    undo = edited_module(workdir, "bearings/tapered_roller.py")
+    try:
+        jobs = dry_run(workdir)
+    finally:
+        undo()
+    # the shaft-bearing models, the bearing forces read from them, the figure and the summary
+    # of those; not the mesh model nor the dynamics (table supports in this study)
+    assert jobs == {"shaft_bearing": 3, "bearing_forces": 3, "dynamics_figures": 1,
+                    "summary": 1, "all": 1, "total": 9}
+    assert dry_run(workdir) == {}
+
+
+def test_editing_a_module_no_stage_of_the_run_imports_reruns_nothing(workdir):
+    undo = edited_module(workdir, "gears/tca.py")
+    try:
+        assert dry_run(workdir) == {}
+    finally:
+        undo()
+
+
+def test_editing_the_rotor_builder_reruns_the_dynamics_not_the_bearings(workdir):
+    undo = edited_module(workdir, "dynamics/nonlinear.py")
+    try:
+        jobs = dry_run(workdir)
+    finally:
+        undo()
+    assert jobs == {"dynamics_nonlinear": 3, "dynamics_figures": 1, "all": 1, "total": 5}
+
+
+def test_editing_gear_set_b_reruns_no_gear_set_a_job(workdir):
+    configs = override(workdir, "set_b", {"gear_sets": {"B": {"offset": 0.01, "pinion": {"teeth": 13}}}})
+    assert dry_run(workdir, configs) == {}
+
+
+def test_editing_the_nonlinear_settings_reruns_only_the_nonlinear_chain(workdir):
+    # and each case's parameter record, which holds every key the case uses
+    configs = override(workdir, "nonlinear", {"dynamics": {"nonlinear": {"mesh_cycles": 14}}})
+    assert dry_run(workdir, configs) == {"case_params": 3, "dynamics_nonlinear": 3,
+                                         "dynamics_figures": 1, "all": 1, "total": 8}
+
+
+def test_editing_the_sweep_reruns_the_linear_chain_not_the_modes(workdir):
+    configs = override(workdir, "sweep", {"dynamics": {"n_frequencies": 250}})
+    assert dry_run(workdir, configs) == {"case_params": 3, "dynamics_lti": 3,
+                                         "bearing_forces": 3, "dynamics_figures": 1,
+                                         "summary": 1, "all": 1, "total": 12}

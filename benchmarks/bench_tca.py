@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from axlewhine.gears.blank import HypoidBlank
+from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.gear_flank import gear_flank_grid
 from axlewhine.gears.pinion_flank import EaseOff, pinion_flank_grid, pinion_side_to_gear
 from axlewhine.gears.tca import unloaded_tca
@@ -31,8 +31,7 @@ def main() -> dict:
     out = {}
     for method in ("face_milled", "face_hobbed"):
         for apexes, side in RUNS:
-            blank = HypoidBlank.from_gear_set(cfg["gear_sets"]["A"], method=method,
-                                              pitch_apexes=apexes)
+            blank = hypoid_blank(cfg["gear_sets"]["A"], method=method, pitch_apexes=apexes)
             t0 = time.perf_counter()
             gear_flank_grid(blank, pinion_side_to_gear(side))
             pinion_flank_grid(blank, side)

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 import yaml
 
+from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.gear_flank import gear_flank_grid, gear_generator
 from axlewhine.gears.pinion_flank import (limit_pressure_angle, meshing_residual, pinion_flank_grid,
@@ -15,7 +16,7 @@ with open("config/config.yaml") as fh:
 
 
 def blank(name="A", method="face_milled", pitch_apexes="beyond"):
-    return HypoidBlank.from_gear_set(GEAR_SETS[name], method=method, pitch_apexes=pitch_apexes)
+    return hypoid_blank(GEAR_SETS[name], method=method, pitch_apexes=pitch_apexes)
 
 
 def fd_normals(grid):

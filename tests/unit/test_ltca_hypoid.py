@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import yaml
 
-from axlewhine.gears.blank import HypoidBlank
+from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.hertz import contact_modulus
 from axlewhine.gears.ltca import hypoid_cells, loaded_tca, torque_sweep
 from axlewhine.gears.pinion_flank import EaseOff
@@ -20,7 +20,7 @@ from axlewhine.gears.tooth_compliance import tooth_compliance
 
 CFG = yaml.safe_load((Path(__file__).resolve().parents[2] / "config/config.yaml").read_text())
 SET = CFG["gear_sets"]["A"]
-BLANK = HypoidBlank.from_gear_set(SET)
+BLANK = hypoid_blank(SET)
 E, NU = 2.06e11, 0.3
 E_STAR = contact_modulus(E, NU, E, NU)
 CYCLE = 2 * np.pi / BLANK.pinion_teeth

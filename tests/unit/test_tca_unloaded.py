@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import yaml
 
-from axlewhine.gears.blank import HypoidBlank
+from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.pinion_flank import EaseOff, Misalignment
 from axlewhine.gears.pitch_cone import pitch_cone_mesh
 from axlewhine.gears.tca import unloaded_tca
@@ -17,7 +17,7 @@ EASE = EaseOff(lengthwise=0.05, profile=0.4)
 
 
 def blank(name="A", method="face_milled"):
-    return HypoidBlank.from_gear_set(CFG["gear_sets"][name], method=method)
+    return hypoid_blank(CFG["gear_sets"][name], method=method)
 
 
 @pytest.fixture(scope="module")
@@ -180,7 +180,7 @@ def test_set_b_edge_contact_is_independent_of_the_cell_grid(set_b):
 @pytest.fixture(scope="module")
 def gleason():
     """Set A on the crossing branch (Gleason layout): the conjugate and eased coast flank."""
-    b = HypoidBlank.from_gear_set(CFG["gear_sets"]["A"], pitch_apexes="crossing")
+    b = hypoid_blank(CFG["gear_sets"]["A"], pitch_apexes="crossing")
     return b, {ease: unloaded_tca(b, "convex", ROLLS, ease, n_l=15, n_h=9)
                for ease in (EaseOff(), EASE, EaseOff(2 * EASE.lengthwise, 2 * EASE.profile))}
 
@@ -250,7 +250,7 @@ def test_gleason_layout_v_and_h_checks_of_the_hypoid():
     """Gleason's V and H checks on the hypoid set A (crossing branch, both flanks): +0.1 mm of
     offset moves the drive pattern toward the toe and the coast pattern toward the heel (2.3 mm
     each); withdrawing the pinion 0.1 mm moves both patterns toward the pinion root (1.0 mm)."""
-    b = HypoidBlank.from_gear_set(CFG["gear_sets"]["A"], pitch_apexes="crossing")
+    b = hypoid_blank(CFG["gear_sets"]["A"], pitch_apexes="crossing")
     out = Misalignment(pinion_axial=-1e-4 * np.sign(b.pitch_plane_normal[1]))
     move = {}
     for side in ("concave", "convex"):

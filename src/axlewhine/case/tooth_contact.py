@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.pinion_flank import EaseOff, Misalignment
 
@@ -56,7 +57,7 @@ def tca_case(params: dict, method: str | None = None) -> TcaCase:
     direction = params["operating"]["direction"]
     if direction not in ("drive", "coast"):
         raise ValueError(f"operating.direction = {direction!r}: expected 'drive' or 'coast'")
-    blank = HypoidBlank.from_gear_set(
+    blank = hypoid_blank(
         gear_set, method=method, cutter_radius=tc["cutter_radius"][method],
         blade_groups=tc["blade_groups"], working_depth_factor=tc["working_depth_factor"],
         gear_addendum_fraction=tc["gear_addendum_fraction"],

@@ -245,42 +245,28 @@ class HypoidBlank:
         return 1.0 / mean_cone_distance if self.method == "face_milled" else 0.0
 
     @classmethod
-    def from_gear_set(cls, gear_set: dict, method: str = "face_milled",
-                      cutter_radius: float | None = None, blade_groups: int = 5,
-                      working_depth_factor: float = 1.7,
-                      gear_addendum_fraction: float = 0.22,
-                      pitch_apexes: str = "beyond") -> "HypoidBlank":
-        """Blank from a ``gear_sets.<name>`` config section (SI units, angles in rad/deg keys).
+    def from_depth_factors(cls, *, method: str = "face_milled", cutter_radius: float | None = None,
+                           working_depth_factor: float = 1.7, gear_addendum_fraction: float = 0.22,
+                           **data) -> "HypoidBlank":
+        """Blank whose tooth depths follow from its mean normal module.
 
         Parameters
         ----------
-        gear_set : dict
-            The config section (offset, pressure_angle_*_deg, pinion, gear).
         method : {"face_milled", "face_hobbed"}
             Gear cutting method.
         cutter_radius : float, optional
             Cutter radius [m]; 0.1143 (face milled) or 0.088 (face hobbed) if None.
-        blade_groups : int
-            Face-hobbing blade groups [-].
         working_depth_factor : float
             Working depth in mean normal modules [-].
         gear_addendum_fraction : float
             Gear addendum as a fraction of the working depth [-].
-        pitch_apexes : {"beyond", "crossing"}
-            Tangency branch of the pitch cones (see ``HypoidBlank``).
+        **data
+            The other fields of ``HypoidBlank`` (SI units, angles in rad) but ``working_depth``
+            and ``gear_addendum``.
         """
-        p, g = gear_set["pinion"], gear_set["gear"]
         if cutter_radius is None:
             cutter_radius = 0.1143 if method == "face_milled" else 0.088
-        blank = cls(
-            pinion_teeth=int(p["teeth"]), gear_teeth=int(g["teeth"]), offset=gear_set["offset"],
-            gear_pitch_radius=g["pitch_radius"], pinion_pitch_angle=p["pitch_angle"],
-            gear_pitch_angle=g["pitch_angle"], gear_spiral_angle=g["spiral_angle"],
-            pinion_face_width=p["face_width"], gear_face_width=g["face_width"],
-            pressure_angle_concave=np.radians(gear_set["pressure_angle_concave_deg"]),
-            pressure_angle_convex=np.radians(gear_set["pressure_angle_convex_deg"]),
-            method=method, cutter_radius=cutter_radius, blade_groups=blade_groups,
-            pitch_apexes=pitch_apexes, pinion_pitch_radius=p["pitch_radius"])
+        blank = cls(method=method, cutter_radius=cutter_radius, **data)
         depth = working_depth_factor * blank.mean_normal_module
         return dataclasses.replace(blank, working_depth=depth,
                                    gear_addendum=gear_addendum_fraction * depth)

@@ -18,7 +18,6 @@ from axlewhine.bearings.axle_layout import (
     PINION_SHAFT,
     body_mesh_loads,
     layout_model,
-    layouts_from_params,
 )
 from axlewhine.bearings.preload_study import preload_study
 from axlewhine.bearings.shaft_bearing import point_load, solve_shaft_bearing
@@ -26,6 +25,7 @@ from axlewhine.bearings.tapered_roller import (
     central_difference_stiffness,
     solve_bearing_equilibrium,
 )
+from axlewhine.case.bearings import shaft_layouts
 from axlewhine.gears.pitch_cone import pitch_cone_mesh
 from bench_record import write_result
 
@@ -71,7 +71,7 @@ def main() -> dict:
     lay, h = params["layout"], params["housing"]
     loads = body_mesh_loads(mesh.point, mesh.line_of_action, TORQUE, lay["pinion_body_centre_y"],
                             lay["gear_body_centre_x"], gs["offset"])
-    pinion, _ = layouts_from_params(params)
+    pinion, _ = shaft_layouts(params)
     results = {"machine": platform.processor() or platform.machine(), "cpus": os.cpu_count()}
     for model in MODELS:
         sb = layout_model(pinion, model, 0.0, h["youngs_modulus"], h["poisson_ratio"],

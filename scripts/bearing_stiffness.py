@@ -11,8 +11,9 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.bearings.axle_layout import body_mesh_loads, layouts_from_params
+from axlewhine.bearings.axle_layout import body_mesh_loads
 from axlewhine.bearings.preload_study import preload_study
+from axlewhine.case.bearings import shaft_layouts
 
 log = logging.getLogger("bearing_stiffness")
 
@@ -20,7 +21,7 @@ log = logging.getLogger("bearing_stiffness")
 def main(params: dict, mesh_summary_path: str, steps_path: str, summary_path: str) -> None:
     """Write the per-step table and the per-bearing summary (CSV) of both bearing models."""
     mesh = io.read_json(mesh_summary_path)
-    pinion, gear = layouts_from_params(params)
+    pinion, gear = shaft_layouts(params)
     loads = body_mesh_loads(np.array(mesh["mesh_point_fixed_m"]),
                             np.array(mesh["line_of_action_fixed"]), params["operating"]["torque"],
                             params["layout"]["pinion_body_centre_y"],

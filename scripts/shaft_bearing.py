@@ -5,9 +5,10 @@ import logging
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.bearings.axle_layout import body_mesh_loads, layout_model, layouts_from_params
+from axlewhine.bearings.axle_layout import body_mesh_loads, layout_model
 from axlewhine.bearings.misalignment import mesh_misalignments
 from axlewhine.bearings.shaft_bearing import point_load, resultant_about_centre, solve_shaft_bearing
+from axlewhine.case.bearings import shaft_layouts
 from axlewhine.frames import GEAR_AXES, gear_origin, pinion_origin
 
 log = logging.getLogger("shaft_bearing")
@@ -34,7 +35,7 @@ def main(params: dict, mesh_summary_path: str, npz_path: str, summary_path: str)
     offset = params["gear_sets"][params["gear_set"]]["offset"]
     frames = {"pinion": (pinion_origin(lay["pinion_body_centre_y"]), np.array([0.0, 1.0, 0.0])),
               "gear": (gear_origin(lay["gear_body_centre_x"], offset), GEAR_AXES[1])}
-    for body, layout, point, force in zip(("pinion", "gear"), layouts_from_params(params),
+    for body, layout, point, force in zip(("pinion", "gear"), shaft_layouts(params),
                                           (loads.pinion_point, loads.gear_point),
                                           (loads.pinion_force, loads.gear_force)):
         model = layout_model(layout, b["model"], 1e-3 * b["axial_clearance_mm"],

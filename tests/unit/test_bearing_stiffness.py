@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 import yaml
 
-from axlewhine.bearings.geometry import bearing_from_mapping
 from axlewhine.bearings.tapered_roller import (
     bearing_response,
     cage_sweep,
@@ -15,6 +14,7 @@ from axlewhine.bearings.tapered_roller import (
     roller_stress,
     solve_bearing_equilibrium,
 )
+from axlewhine.case.bearings import tapered_roller_bearing
 
 CONFIG = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
 BEARINGS = CONFIG["bearings"]
@@ -24,7 +24,7 @@ LOAD = np.array([-5800.0, 6800.0, 11800.0, 40.0, -25.0])
 
 
 def head(model="rigid_ring", clearance=0.0, crown=5e-6, slices=10, name="pinion_head"):
-    b = bearing_from_mapping(BEARINGS[name], 2.08e11, 0.3, crown, slices)
+    b = tapered_roller_bearing(BEARINGS[name], 2.08e11, 0.3, crown, slices)
     return mount_bearing(b, model, 1, clearance, HOUSING_E, HOUSING_NU)
 
 
@@ -113,4 +113,4 @@ def test_bad_input_is_reported():
     with pytest.raises(RuntimeError, match="no convergence"):
         solve_bearing_equilibrium(head(), LOAD, max_iter=1)
     with pytest.raises(ValueError, match="cup_angle_deg"):
-        bearing_from_mapping({"rollers": 16}, 2.08e11, 0.3, 0.0, 4)
+        tapered_roller_bearing({"rollers": 16}, 2.08e11, 0.3, 0.0, 4)

@@ -16,7 +16,6 @@ from axlewhine.bearings.axle_layout import (
     pinion_layout,
 )
 from axlewhine.bearings.bearing_forces import dynamic_bearing_forces, system_bearing_forces
-from axlewhine.bearings.geometry import bearing_from_mapping
 from axlewhine.bearings.misalignment import mesh_misalignments
 from axlewhine.bearings.preload_study import preload_case
 from axlewhine.bearings.shaft_bearing import (
@@ -25,6 +24,7 @@ from axlewhine.bearings.shaft_bearing import (
     resultant_about_centre,
     solve_shaft_bearing,
 )
+from axlewhine.case.bearings import tapered_roller_bearing
 
 CONFIG = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
 LAYOUT = CONFIG["layout"]
@@ -37,7 +37,7 @@ LOADS = body_mesh_loads(R, L, 320.0, LAYOUT["pinion_body_centre_y"],
 
 
 def _bearing(name):
-    return bearing_from_mapping(CONFIG["bearings"][name], 2.08e11, 0.3, 5e-6, 10)
+    return tapered_roller_bearing(CONFIG["bearings"][name], 2.08e11, 0.3, 5e-6, 10)
 
 
 PINION = pinion_layout(_bearing("pinion_head"), _bearing("pinion_tail"),

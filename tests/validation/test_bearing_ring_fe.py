@@ -19,10 +19,10 @@ from skfem import Basis, BilinearForm, ElementTriP1, ElementVector, MeshTri, asm
 from skfem.helpers import ddot, sym_grad, trace
 
 from axlewhine.bearings.flexible_ring import ring_influence_matrix
-from axlewhine.bearings.geometry import bearing_from_mapping
+from axlewhine.case.bearings import tapered_roller_bearing
 
 CONFIG = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
-HEAD = bearing_from_mapping(CONFIG["bearings"]["pinion_head"], 2.08e11, 0.3, 0.0, 1)
+HEAD = tapered_roller_bearing(CONFIG["bearings"]["pinion_head"], 2.08e11, 0.3, 0.0, 1)
 E, NU, EH, NUH = 2.08e11, 0.3, 1.1e11, 0.28
 Z = HEAD.rollers
 PER_PITCH, RING_LAYERS = 32, 8

@@ -20,12 +20,12 @@ the end play of a pair; each bearing gets half of it.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-from axlewhine.bearings.geometry import TaperedRollerBearing, bearing_from_mapping
+from axlewhine.bearings.geometry import TaperedRollerBearing
 from axlewhine.bearings.shaft_bearing import (
     ShaftBearingModel,
     build_shaft_bearing_model,
@@ -224,45 +224,3 @@ def body_mesh_loads(point: np.ndarray, line_of_action: np.ndarray, torque: float
     return BodyMeshLoads(pinion_point=frames.r_pinion, pinion_force=force_p,
                          gear_point=frames.r_gear, gear_force=scale * frames.l_gear)
 
-
-def _get(params: Mapping, path: str):
-    node = params
-    for key in path.split("."):
-        if not isinstance(node, Mapping) or key not in node:
-            raise ValueError(f"config key {path!r} is missing: expected it for the shaft-bearing "
-                             "model")
-        node = node[key]
-    return node
-
-
-def layouts_from_params(params: Mapping) -> tuple[ShaftLayout, ShaftLayout]:
-    """Pinion and gear layouts from the merged case parameters.
-
-    Parameters
-    ----------
-    params : Mapping
-        Case parameters with ``bearings`` (Tables 4.2-4.3 entries, ``youngs_modulus`` [Pa],
-        ``poisson_ratio``, ``crown_drop_mm`` [mm], ``slices``), ``layout`` and
-        ``shaft_bearing`` (``youngs_modulus`` [Pa], ``poisson_ratio``, ``pinion_shaft`` and
-        ``gear_carrier`` as lists of (start, end, outer diameter, bore) [m]).
-
-    Returns
-    -------
-    pinion, gear : ShaftLayout
-    """
-    def bearing(name: str) -> TaperedRollerBearing:
-        return bearing_from_mapping(_get(params, f"bearings.{name}"),
-                                    _get(params, "bearings.youngs_modulus"),
-                                    _get(params, "bearings.poisson_ratio"),
-                                    1e-3 * _get(params, "bearings.crown_drop_mm"),
-                                    _get(params, "bearings.slices"))
-
-    e, nu = _get(params, "shaft_bearing.youngs_modulus"), _get(params, "shaft_bearing.poisson_ratio")
-    pinion = pinion_layout(bearing("pinion_head"), bearing("pinion_tail"),
-                           _get(params, "layout.pinion_body_centre_y"),
-                           _get(params, "layout.pinion_bearing_y"),
-                           _get(params, "shaft_bearing.pinion_shaft"), e, nu)
-    gear = gear_layout(bearing("gear"), _get(params, "layout.gear_body_centre_x"),
-                       _get(params, "layout.gear_bearing_x"),
-                       _get(params, "shaft_bearing.gear_carrier"), e, nu)
-    return pinion, gear

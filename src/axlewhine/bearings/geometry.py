@@ -20,7 +20,6 @@ gamma follows from the large-end diameter. The cone raceway angle is ``alpha - 2
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -152,49 +151,3 @@ class TaperedRollerBearing:
         """Crown drop of each slice, a circular crown reaching ``crown_drop`` at the ends [m]."""
         return self.crown_drop * (2.0 * self.slice_positions() / self.roller_length) ** 2
 
-
-def bearing_from_mapping(data: Mapping[str, float], youngs_modulus: float, poisson_ratio: float,
-                         crown_drop: float, slices: int) -> TaperedRollerBearing:
-    """Build a bearing from a config entry of ``bearings`` (Tables 4.2-4.3 keys, SI units).
-
-    Parameters
-    ----------
-    data : Mapping
-        Keys ``rollers``, ``roller_length`` [m], ``roller_large_diameter`` [m],
-        ``cup_angle_deg`` [deg], ``width`` [m], ``outer_raceway_diameter`` [m],
-        ``inner_raceway_diameter`` [m], ``cup_inner_diameter`` [m],
-        ``thrust_centre_distance`` [m].
-    youngs_modulus : float
-        Bearing steel Young's modulus [Pa].
-    poisson_ratio : float
-        Bearing steel Poisson ratio [-].
-    crown_drop : float
-        Roller crown drop at the roller ends [m].
-    slices : int
-        Slices per roller [-].
-
-    Returns
-    -------
-    TaperedRollerBearing
-    """
-    keys = ("rollers", "roller_length", "roller_large_diameter", "cup_angle_deg", "width",
-            "outer_raceway_diameter", "inner_raceway_diameter", "cup_inner_diameter",
-            "thrust_centre_distance")
-    missing = [k for k in keys if k not in data]
-    if missing:
-        raise ValueError(f"bearing data is missing keys {missing}: expected all of {list(keys)}")
-    return TaperedRollerBearing(
-        rollers=int(data["rollers"]),
-        roller_length=float(data["roller_length"]),
-        roller_large_diameter=float(data["roller_large_diameter"]),
-        cup_angle=float(np.radians(data["cup_angle_deg"])),
-        width=float(data["width"]),
-        outer_raceway_diameter=float(data["outer_raceway_diameter"]),
-        inner_raceway_diameter=float(data["inner_raceway_diameter"]),
-        cup_inner_diameter=float(data["cup_inner_diameter"]),
-        thrust_centre_distance=float(data["thrust_centre_distance"]),
-        youngs_modulus=float(youngs_modulus),
-        poisson_ratio=float(poisson_ratio),
-        crown_drop=float(crown_drop),
-        slices=int(slices),
-    )

@@ -1,0 +1,105 @@
+"""The bearings and shaft layouts of a case from its ``bearings``, ``layout`` and
+``shaft_bearing`` sections (Tables 4.2-4.3 entries; SI units but the ``_deg`` and ``_mm`` keys)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+from axlewhine.bearings.axle_layout import ShaftLayout, gear_layout, pinion_layout
+from axlewhine.bearings.geometry import TaperedRollerBearing
+
+#: Keys of one bearing entry of ``bearings`` (Tables 4.2-4.3).
+BEARING_KEYS = ("rollers", "roller_length", "roller_large_diameter", "cup_angle_deg", "width",
+                "outer_raceway_diameter", "inner_raceway_diameter", "cup_inner_diameter",
+                "thrust_centre_distance")
+
+
+def tapered_roller_bearing(data: Mapping[str, float], youngs_modulus: float,
+                           poisson_ratio: float, crown_drop: float,
+                           slices: int) -> TaperedRollerBearing:
+    """Build a bearing from a config entry of ``bearings`` (Tables 4.2-4.3 keys, SI units).
+
+    Parameters
+    ----------
+    data : Mapping
+        Keys ``rollers``, ``roller_length`` [m], ``roller_large_diameter`` [m],
+        ``cup_angle_deg`` [deg], ``width`` [m], ``outer_raceway_diameter`` [m],
+        ``inner_raceway_diameter`` [m], ``cup_inner_diameter`` [m],
+        ``thrust_centre_distance`` [m].
+    youngs_modulus : float
+        Bearing steel Young's modulus [Pa].
+    poisson_ratio : float
+        Bearing steel Poisson ratio [-].
+    crown_drop : float
+        Roller crown drop at the roller ends [m].
+    slices : int
+        Slices per roller [-].
+
+    Returns
+    -------
+    TaperedRollerBearing
+    """
+    missing = [k for k in BEARING_KEYS if k not in data]
+    if missing:
+        raise ValueError(f"bearing data is missing keys {missing}: expected all of "
+                         f"{list(BEARING_KEYS)}")
+    return TaperedRollerBearing(
+        rollers=int(data["rollers"]),
+        roller_length=float(data["roller_length"]),
+        roller_large_diameter=float(data["roller_large_diameter"]),
+        cup_angle=float(np.radians(data["cup_angle_deg"])),
+        width=float(data["width"]),
+        outer_raceway_diameter=float(data["outer_raceway_diameter"]),
+        inner_raceway_diameter=float(data["inner_raceway_diameter"]),
+        cup_inner_diameter=float(data["cup_inner_diameter"]),
+        thrust_centre_distance=float(data["thrust_centre_distance"]),
+        youngs_modulus=float(youngs_modulus),
+        poisson_ratio=float(poisson_ratio),
+        crown_drop=float(crown_drop),
+        slices=int(slices),
+    )
+
+
+def _get(params: Mapping, path: str):
+    node = params
+    for key in path.split("."):
+        if not isinstance(node, Mapping) or key not in node:
+            raise ValueError(f"config key {path!r} is missing: expected it for the shaft-bearing "
+                             "model")
+        node = node[key]
+    return node
+
+
+def shaft_layouts(params: Mapping) -> tuple[ShaftLayout, ShaftLayout]:
+    """Pinion and gear layouts from the merged case parameters.
+
+    Parameters
+    ----------
+    params : Mapping
+        Case parameters with ``bearings`` (Tables 4.2-4.3 entries, ``youngs_modulus`` [Pa],
+        ``poisson_ratio``, ``crown_drop_mm`` [mm], ``slices``), ``layout`` and
+        ``shaft_bearing`` (``youngs_modulus`` [Pa], ``poisson_ratio``, ``pinion_shaft`` and
+        ``gear_carrier`` as lists of (start, end, outer diameter, bore) [m]).
+
+    Returns
+    -------
+    pinion, gear : ShaftLayout
+    """
+    def bearing(name: str) -> TaperedRollerBearing:
+        return tapered_roller_bearing(_get(params, f"bearings.{name}"),
+                                      _get(params, "bearings.youngs_modulus"),
+                                      _get(params, "bearings.poisson_ratio"),
+                                      1e-3 * _get(params, "bearings.crown_drop_mm"),
+                                      _get(params, "bearings.slices"))
+
+    e, nu = _get(params, "shaft_bearing.youngs_modulus"), _get(params, "shaft_bearing.poisson_ratio")
+    pinion = pinion_layout(bearing("pinion_head"), bearing("pinion_tail"),
+                           _get(params, "layout.pinion_body_centre_y"),
+                           _get(params, "layout.pinion_bearing_y"),
+                           _get(params, "shaft_bearing.pinion_shaft"), e, nu)
+    gear = gear_layout(bearing("gear"), _get(params, "layout.gear_body_centre_x"),
+                       _get(params, "layout.gear_bearing_x"),
+                       _get(params, "shaft_bearing.gear_carrier"), e, nu)
+    return pinion, gear

@@ -13,6 +13,7 @@ import numpy as np
 
 from axlewhine.case.loading import load_yaml
 from axlewhine.case import rotor as system
+from axlewhine.case.propeller_shaft import tube_sections
 from axlewhine.dynamics.shaft_coupling import couple_propeller_shaft, coupled_modes, harmonic_response
 from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
 from bench_record import write_result
@@ -26,7 +27,7 @@ def stage(params, rotor, freqs):
     ps = params["propeller_shaft"]
     times = {}
     t = time.perf_counter()
-    shaft = assemble_shaft(ps["sections"], max_element_length=ELEMENT_LENGTH,
+    shaft = assemble_shaft(tube_sections(ps["sections"]), max_element_length=ELEMENT_LENGTH,
                            far_end_stiffness=ps["coupling_stiffness"])
     times["shaft_fe_s"] = time.perf_counter() - t
     t = time.perf_counter()

@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
+from axlewhine.case.propeller_shaft import tube_sections
 from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
 from axlewhine.shafts.whirl import campbell
 
@@ -37,7 +38,8 @@ def main(shaft: dict, speeds_rpm, npz_path: str, campbell_path: str, summary_pat
     k_joint = float(shaft["coupling_stiffness"])
     k_far = float(shaft["far_end_stiffness"])
     h = float(shaft["element_length"])
-    model = assemble_shaft(shaft["sections"], max_element_length=h, far_end_stiffness=k_far)
+    model = assemble_shaft(tube_sections(shaft["sections"]), max_element_length=h,
+                           far_end_stiffness=k_far)
     cb = reduce_shaft(model, float(shaft["cutoff_hz"]))
     log.info("shaft: %d FE DOF, %d boundary DOF, %d fixed-interface modes to %.0f Hz",
              model.M.shape[0], cb.n_boundary, cb.n_modes, shaft["cutoff_hz"])

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import yaml
 
+from axlewhine.case.propeller_shaft import tube_sections
 from axlewhine.dynamics.lumped import LABELS
 from axlewhine.dynamics.shaft_coupling import (PINION_LATERAL, couple_propeller_shaft, coupled_modes,
                                       harmonic_response)
@@ -24,7 +25,7 @@ def shaft_cfg():
 
 @pytest.fixture(scope="module")
 def shaft(shaft_cfg):
-    return assemble_shaft(shaft_cfg["sections"], max_element_length=0.05,
+    return assemble_shaft(tube_sections(shaft_cfg["sections"]), max_element_length=0.05,
                           far_end_stiffness=shaft_cfg["coupling_stiffness"])
 
 

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 import yaml
 
+from axlewhine.case.propeller_shaft import tube_sections
 from axlewhine.shafts.propeller import assemble_shaft
 from axlewhine.shafts.whirl import whirl_modes
 
@@ -72,7 +73,7 @@ def ross_whirl_hz(rotor, rpm, n_modes):
 def test_first_four_whirl_frequencies_match_ross(rpm):
     cfg = shaft_config()
     k = cfg["coupling_stiffness"]
-    shaft = assemble_shaft(cfg["sections"], max_element_length=ELEMENT_LENGTH,
+    shaft = assemble_shaft(tube_sections(cfg["sections"]), max_element_length=ELEMENT_LENGTH,
                            joint_stiffness=k, far_end_stiffness=k)
     nodes = np.arange(shaft.n_nodes)
     ours = whirl_modes(shaft.M, shaft.K, shaft.G, rpm * np.pi / 30, 4 * nodes, 4 * nodes + 1,

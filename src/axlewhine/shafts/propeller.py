@@ -9,19 +9,43 @@ tied to the pinion by the coupling of :mod:`axlewhine.dynamics.shaft_coupling`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Mapping, Sequence
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
 from axlewhine.fem.craig_bampton import CraigBamptonModel, craig_bampton
 from axlewhine.shafts.timoshenko import NODE_DOFS, timoshenko_element
 
-__all__ = ["ShaftModel", "assemble_shaft", "reduce_shaft", "SECTION_KEYS"]
+__all__ = ["ShaftModel", "TubeSection", "assemble_shaft", "reduce_shaft"]
 
-#: Keys of one section dict (config ``propeller_shaft.sections``), SI units.
-SECTION_KEYS = ("length", "outer_radius", "wall_thickness", "density", "youngs_modulus",
-                "poisson_ratio")
+
+@dataclass(frozen=True)
+class TubeSection:
+    """One hollow-tube section of the shaft.
+
+    Attributes
+    ----------
+    length : float
+        Section length [m].
+    outer_radius : float
+        Tube outer radius [m].
+    wall_thickness : float
+        Tube wall thickness [m].
+    density : float
+        Material density [kg/m^3].
+    youngs_modulus : float
+        Young's modulus [Pa].
+    poisson_ratio : float
+        Poisson ratio [-].
+    """
+
+    length: float
+    outer_radius: float
+    wall_thickness: float
+    density: float
+    youngs_modulus: float
+    poisson_ratio: float
 
 
 @dataclass(frozen=True)
@@ -59,23 +83,14 @@ class ShaftModel:
         return 4 * (node % self.n_nodes) + np.arange(4)
 
 
-def _section_values(section: Mapping[str, float], i: int) -> dict[str, float]:
-    missing = [k for k in SECTION_KEYS if k not in section]
-    if missing:
-        raise ValueError(f"propeller shaft section {i} lacks {missing} (needs {SECTION_KEYS})")
-    return {k: float(section[k]) for k in SECTION_KEYS}
-
-
-def assemble_shaft(sections: Sequence[Mapping[str, float]], *, max_element_length: float = 0.025,
+def assemble_shaft(sections: Sequence[TubeSection], *, max_element_length: float = 0.025,
                    joint_stiffness: float = 0.0, far_end_stiffness: float = 0.0) -> ShaftModel:
     """Assemble the shaft of consecutive tube sections from the joint end.
 
     Parameters
     ----------
-    sections : sequence of mapping
-        Sections in order from the universal joint, each with ``length`` [m], ``outer_radius``
-        [m], ``wall_thickness`` [m], ``density`` [kg/m³], ``youngs_modulus`` [Pa],
-        ``poisson_ratio`` [-].
+    sections : sequence of TubeSection
+        Sections in order from the universal joint.
     max_element_length : float
         Largest element length [m]; each section gets ceil(length / this) equal elements.
         The default 0.025 m puts the Table 6.2 shaft's whirl frequencies below 2 kHz within
@@ -99,14 +114,13 @@ def assemble_shaft(sections: Sequence[Mapping[str, float]], *, max_element_lengt
             raise ValueError(f"{name} must be a finite stiffness >= 0 N/m, got {k}")
     elements, element_lengths = [], []
     for i, section in enumerate(sections):
-        values = _section_values(section, i)
-        n_el = int(np.ceil(values["length"] / max_element_length - 1e-9))
+        n_el = int(np.ceil(section.length / max_element_length - 1e-9))
         if n_el < 1:
             raise ValueError(f"propeller shaft section {i} length must be > 0 m, got "
-                             f"{values['length']}")
-        values["length"] /= n_el
-        elements += [timoshenko_element(**values)] * n_el
-        element_lengths += [values["length"]] * n_el
+                             f"{section.length}")
+        element = replace(section, length=section.length / n_el)
+        elements += [timoshenko_element(**asdict(element))] * n_el
+        element_lengths += [element.length] * n_el
     n_nodes = len(elements) + 1
     n = 4 * n_nodes
     M, K, G = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))

@@ -15,6 +15,7 @@ agree by construction.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,18 +46,25 @@ class SpectrumLines:
     frequency_hz: np.ndarray
 
 
-def spectrum_lines(spectrum: dict, grid_hz: np.ndarray, operating_mesh_hz: float) -> SpectrumLines:
-    """Lines of the spectrum described by the ``acoustics.spectrum`` config section.
+def spectrum_lines(grid_hz: np.ndarray, operating_mesh_hz: float, *, orders: Sequence[int],
+                   band_hz: Sequence[float], step_hz: float,
+                   at_operating_speed: bool) -> SpectrumLines:
+    """Lines of a sound-power spectrum (the ``acoustics.spectrum`` settings).
 
     Parameters
     ----------
-    spectrum : dict
-        ``orders`` (list of int), ``band_hz`` ([low, high] in Hz), ``step_hz`` (Hz, sweep only),
-        ``at_operating_speed`` (bool).
     grid_hz : numpy.ndarray
         LTI mesh-frequency grid in Hz, uniform, shape (n,).
     operating_mesh_hz : float
         Mesh frequency at the operating speed in Hz.
+    orders : sequence of int
+        TE harmonic orders [-].
+    band_hz : sequence of 2 float
+        Band [low, high] [Hz].
+    step_hz : float
+        Step of the band grid [Hz] (sweep only).
+    at_operating_speed : bool
+        The operating point's harmonics (True) or a sweep over the band grid (False).
 
     Returns
     -------
@@ -68,18 +76,18 @@ def spectrum_lines(spectrum: dict, grid_hz: np.ndarray, operating_mesh_hz: float
     ValueError
         If a line's mesh frequency is not on the LTI grid, the band is empty or reversed.
     """
-    low, high = (float(v) for v in spectrum["band_hz"])
+    low, high = (float(v) for v in band_hz)
     if not 0.0 <= low < high:
-        raise ValueError(f"acoustics.spectrum.band_hz: expected 0 <= low < high, got {spectrum['band_hz']}")
+        raise ValueError(f"acoustics.spectrum.band_hz: expected 0 <= low < high, got {band_hz}")
     step = float(grid_hz[1] - grid_hz[0]) if grid_hz.size > 1 else float(grid_hz[0])
     rows = []
-    for order in spectrum["orders"]:
-        if spectrum["at_operating_speed"]:
+    for order in orders:
+        if at_operating_speed:
             freqs = np.array([order * operating_mesh_hz])
             freqs = freqs[(freqs >= low) & (freqs <= high)]
         else:
-            n = int(np.floor((high - low) / spectrum["step_hz"] + 1e-9)) + 1
-            freqs = low + spectrum["step_hz"] * np.arange(n)
+            n = int(np.floor((high - low) / step_hz + 1e-9)) + 1
+            freqs = low + step_hz * np.arange(n)
             freqs = freqs[freqs > 0.0]
         for f in freqs:
             f_mesh = f / order
@@ -92,7 +100,7 @@ def spectrum_lines(spectrum: dict, grid_hz: np.ndarray, operating_mesh_hz: float
                 )
             rows.append((f, order, k))
     if not rows:
-        raise ValueError(f"acoustics.spectrum: no line of orders {spectrum['orders']} falls in band {spectrum['band_hz']} Hz")
+        raise ValueError(f"acoustics.spectrum: no line of orders {orders} falls in band {band_hz} Hz")
     rows.sort()
     freqs, orders, index = (np.array(col) for col in zip(*rows))
     return SpectrumLines(orders=orders.astype(int), mesh_index=index.astype(int), mesh_frequency_hz=grid_hz[index], frequency_hz=freqs.astype(float))

@@ -23,5 +23,8 @@ def mesh_frequency_grid(dynamics: dict) -> np.ndarray:
 
 def case_lines(params: dict) -> SpectrumLines:
     """Spectrum lines of one case from its merged parameters (dynamics grid, operating speed)."""
-    return spectrum_lines(params["acoustics"]["spectrum"], mesh_frequency_grid(params["dynamics"]),
-                          mesh_frequency(params))
+    spectrum = params["acoustics"]["spectrum"]
+    return spectrum_lines(mesh_frequency_grid(params["dynamics"]), mesh_frequency(params),
+                          orders=spectrum["orders"], band_hz=spectrum["band_hz"],
+                          step_hz=spectrum["step_hz"],
+                          at_operating_speed=spectrum["at_operating_speed"])

@@ -46,7 +46,7 @@ def main(basis_path: str) -> dict:
     full = band_transfer(*args)
     t_full = time.perf_counter() - t0
     t0 = time.perf_counter()
-    fast = band_transfer(*args, ac["bem"]["interpolation"])
+    fast = band_transfer(*args, **ac["bem"]["interpolation"])
     t_fast = time.perf_counter() - t0
     a, b = full["microphone_atv"], fast["microphone_atv"]
     error = np.linalg.norm((b - a).reshape(len(a), -1), axis=1) / np.linalg.norm(a.reshape(len(a), -1), axis=1)

@@ -13,8 +13,8 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.acoustics.radiation import case_sound_power
 from axlewhine.acoustics.sound_power import pressure_level_db, total_level_db
+from axlewhine.case.sound_power import sound_power
 from axlewhine.housing.skin import surface_interpolation
 
 log = logging.getLogger("sound_power")
@@ -27,7 +27,7 @@ def sphere_cells(n_polar: int, n_azimuth: int) -> np.ndarray:
     return np.stack([i * n_azimuth + j, i * n_azimuth + jn, (i + 1) * n_azimuth + jn, (i + 1) * n_azimuth + j], axis=-1).reshape(-1, 4)
 
 
-def main(band_paths: list[str], response_path: str, skin_basis_path: str, out: dict, acoustics: dict) -> None:
+def main(band_paths: list[str], response_path: str, skin_basis_path: str, out: dict, params: dict) -> None:
     """Write the sound power CSV/JSON, the map pressures (NPZ) and the sphere and surface VTUs.
 
     Parameters
@@ -41,12 +41,12 @@ def main(band_paths: list[str], response_path: str, skin_basis_path: str, out: d
         frequency (interpolated from each band mesh) in one VTU.
     out : dict
         Paths: ``csv``, ``json``, ``maps`` (NPZ), ``sphere_vtu``, ``surface_vtu``.
-    acoustics : dict
-        Config section ``acoustics`` (sphere_radius [m], pressure [Pa], temperature_c [degC],
+    params : dict
+        Case parameters: ``acoustics`` (sphere_radius [m], pressure [Pa], temperature_c [degC],
         density [kg/m^3], sound_speed [m/s]).
     """
     resp = io.read_npz(response_path)
-    result = case_sound_power([io.read_npz(p) for p in band_paths], resp["frequencies_hz"], resp["coordinates"], acoustics)
+    result = sound_power(params, [io.read_npz(p) for p in band_paths], resp["frequencies_hz"], resp["coordinates"])
     table = pd.DataFrame({"frequency_hz": result["frequency_hz"], "order": resp["orders"], "lw_db": result["lw_db"], "lwa_dba": result["lwa_dba"]})
     for col in ("lw_intensity_db", "lw_far_field_db"):
         table[col] = np.nan
@@ -85,4 +85,4 @@ if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
     out = {k: getattr(sm.output, k) for k in ("csv", "json", "maps", "sphere_vtu", "surface_vtu")}
-    main(list(sm.input.bands), sm.input.response, sm.input.skin_basis, out, sm.params.case["acoustics"])
+    main(list(sm.input.bands), sm.input.response, sm.input.skin_basis, out, sm.params.case)

@@ -62,7 +62,7 @@ def test_case_power_matches_the_sphere_modes(band):
     _, data = band
     f = data["frequencies_hz"]
     coordinates = np.array([[1e-6, 0.0], [2e-7, 3e-7j]])  # m: breathing at 300 Hz, both at 550 Hz
-    result = case_sound_power([data], f, coordinates, AIR)
+    result = case_sound_power([data], f, coordinates, **AIR)
     k = 2.0 * np.pi * f / C
     velocity = 1j * 2.0 * np.pi * f[:, None] * coordinates
     exact = np.array([sphere_mode_power(0, A, velocity[i, 0], k[i], RHO, C) + sphere_mode_power(1, A, velocity[i, 1], k[i], RHO, C) for i in range(2)])
@@ -75,9 +75,9 @@ def test_case_power_matches_the_sphere_modes(band):
     assert m["lw_far_field_db"] == pytest.approx(power_level_db(exact[1]), abs=0.13)
     # the case's lines are checked against the bands'
     with pytest.raises(ValueError, match="frequencies_hz"):
-        case_sound_power([data], f + 20.0, coordinates, AIR)
+        case_sound_power([data], f + 20.0, coordinates, **AIR)
     with pytest.raises(ValueError, match="coordinates"):
-        case_sound_power([data], f, coordinates[:, :1], AIR)
+        case_sound_power([data], f, coordinates[:, :1], **AIR)
 
 
 def test_map_frequencies_must_be_lines(band):
@@ -96,7 +96,7 @@ def test_sound_power_script_writes_table_maps_and_fields(band, tmp_path):
     coordinates = np.array([[1e-6, 0.0], [2e-7, 3e-7j]])
     io.write_npz(tmp_path / "response.npz", frequencies_hz=data["frequencies_hz"], orders=np.array([1, 1]), mesh_frequency_hz=data["frequencies_hz"], coordinates=coordinates)
     out = {k: str(tmp_path / name) for k, name in [("csv", "sp.csv"), ("json", "sp.json"), ("maps", "maps.npz"), ("sphere_vtu", "sphere.vtu"), ("surface_vtu", "surface.vtu")]}
-    script.main([str(tmp_path / "band0.npz")], str(tmp_path / "response.npz"), str(tmp_path / "skin_basis.npz"), out, AIR)
+    script.main([str(tmp_path / "band0.npz")], str(tmp_path / "response.npz"), str(tmp_path / "skin_basis.npz"), out, {"acoustics": AIR})
     table = pd.read_csv(out["csv"])
     assert list(table["frequency_hz"]) == [300.0, 550.0] and np.isnan(table["lw_intensity_db"][0])
     summary = json.loads(open(out["json"]).read())
@@ -133,7 +133,7 @@ def test_band_script_on_the_housing_cad_conserves_energy(tmp_path):
     data = io.read_npz(tmp_path / "band0.npz")
     assert data["microphone_atv"].shape == (2, 20, 3) and data["surface_atv"].shape[1:] == (len(data["vertices"]), 3)
     coordinates = np.array([[0.0, 1e-6, 2e-6], [0.0, 1e-6, 2e-6]])
-    result = case_sound_power([data], data["frequencies_hz"], coordinates, AIR)
+    result = case_sound_power([data], data["frequencies_hz"], coordinates, **AIR)
     for m in result["maps"]:
         kr = 2.0 * np.pi * m["frequency_hz"] / C * 1.0
         near_field_db = 10.0 * np.log10(1.0 + 1.0 / kr**2)  # 1.1 dB at 100 Hz, 0.3 dB at 200 Hz

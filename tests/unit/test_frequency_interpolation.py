@@ -92,7 +92,7 @@ def sphere_band():
     grid = sphere_grid(1.0, 6, 12)
     mics = microphone_positions(1.0) + np.array([0.03, 0.0, 0.0])  # off-centre: the delay matters
     args = (v, t, shapes, f, np.array([800.0]), mics, grid.points, RHO, C)
-    return f, band_transfer(*args), band_transfer(*args, {"node_spacing_hz": 200.0, "tolerance": 0.02})
+    return f, band_transfer(*args), band_transfer(*args, node_spacing_hz=200.0, tolerance=0.02)
 
 
 def test_sphere_atvs_splined_between_bem_nodes_match_every_line_solved(sphere_band):

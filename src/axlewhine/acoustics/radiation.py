@@ -79,7 +79,8 @@ def band_transfer(
     grid_points: np.ndarray,
     density: float,
     sound_speed: float,
-    interpolation: dict | None = None,
+    node_spacing_hz: float = 1.0,
+    tolerance: float = 0.0,
 ) -> dict[str, np.ndarray]:
     """Modal ATVs of one band mesh at its line frequencies (and map data at its map frequencies).
 
@@ -106,9 +107,11 @@ def band_transfer(
         Air density in kg/m^3.
     sound_speed : float
         Speed of sound in m/s.
-    interpolation : dict, optional
-        ``node_spacing_hz`` [Hz] and ``tolerance`` [-] (leave-one-out relative error of the
-        nodes' microphone ATVs; 0 solves every line). Default: every line is solved.
+    node_spacing_hz : float
+        Initial spacing of the BEM nodes [Hz].
+    tolerance : float
+        Leave-one-out relative error of the nodes' microphone ATVs [-]; 0 (the default) solves
+        every line.
 
     Returns
     -------
@@ -141,11 +144,10 @@ def band_transfer(
         LOG.info("BEM at %.0f Hz (frequency %d of %d, solve %d): %d vertices, %d modes, %.1f s%s", unique_f[i], i + 1, unique_f.size, np.count_nonzero(seconds), len(vertices), n_b, seconds[i], " (map)" if unique_map[i] else "")
         return modal.field[0] / delay[i][:, None]
 
-    settings = interpolation or {"node_spacing_hz": 1.0, "tolerance": 0.0}
     slow, solved, loo = interpolate_adaptively(
-        unique_f, solve, required=unique_map, spacing=settings["node_spacing_hz"], tolerance=settings["tolerance"]
+        unique_f, solve, required=unique_map, spacing=node_spacing_hz, tolerance=tolerance
     )
-    LOG.info("BEM solved at %d of %d frequencies; largest leave-one-out error of a node %.2e (tolerance %g)", solved.sum(), unique_f.size, np.nanmax(np.append(loo, 0.0)), settings["tolerance"])
+    LOG.info("BEM solved at %d of %d frequencies; largest leave-one-out error of a node %.2e (tolerance %g)", solved.sum(), unique_f.size, np.nanmax(np.append(loo, 0.0)), tolerance)
     n_g, n_v = len(grid_points), len(vertices)
     on_maps = [maps_data[i] for i in np.flatnonzero(unique_map)]
     line_seconds = np.zeros(frequencies.size)
@@ -163,7 +165,17 @@ def band_transfer(
     }
 
 
-def case_sound_power(bands: list[dict], frequencies_hz: np.ndarray, coordinates: np.ndarray, acoustics: dict) -> dict:
+def case_sound_power(
+    bands: list[dict],
+    frequencies_hz: np.ndarray,
+    coordinates: np.ndarray,
+    *,
+    sphere_radius: float,
+    pressure: float,
+    temperature_c: float,
+    density: float,
+    sound_speed: float,
+) -> dict:
     """Sound power of one case at its lines from the band ATVs and its basis coordinates.
 
     Parameters
@@ -174,9 +186,16 @@ def case_sound_power(bands: list[dict], frequencies_hz: np.ndarray, coordinates:
         The case's line frequencies in Hz, (n_l,); must equal the bands' frequencies.
     coordinates : numpy.ndarray
         Complex basis coordinates (displacement, e^{+i w t}) per line, (n_l, n_b).
-    acoustics : dict
-        ``sphere_radius`` [m], ``pressure`` [Pa], ``temperature_c`` [degC], ``density``
-        [kg/m^3], ``sound_speed`` [m/s].
+    sphere_radius : float
+        Radius of the ISO 3745 measurement sphere [m].
+    pressure : float
+        Barometric pressure [Pa].
+    temperature_c : float
+        Air temperature [degC].
+    density : float
+        Air density [kg/m^3].
+    sound_speed : float
+        Speed of sound [m/s].
 
     Returns
     -------
@@ -206,7 +225,7 @@ def case_sound_power(bands: list[dict], frequencies_hz: np.ndarray, coordinates:
     p_sorted = modal_pressure(atv, qdot[by_f])
     p = np.empty_like(p_sorted)
     p[by_f] = p_sorted
-    args = (acoustics["sphere_radius"], acoustics["pressure"], acoustics["temperature_c"])
+    args = (sphere_radius, pressure, temperature_c)
     lw = iso3745_sound_power_level(f, p, *args, a_weighted=False)
     lwa = iso3745_sound_power_level(f, p, *args, a_weighted=True)
     maps = []
@@ -225,7 +244,7 @@ def case_sound_power(bands: list[dict], frequencies_hz: np.ndarray, coordinates:
                 "grid_shape": b["grid_shape"],
                 "lw_iso_db": float(lw[line]),
                 "lw_intensity_db": float(power_level_db(max(modal_power(b["power_matrix"][m][None], v)[0], 0.0))),
-                "lw_far_field_db": float(power_level_db(far_field_power(grid_p, b["grid_weights"], acoustics["density"], acoustics["sound_speed"]))),
+                "lw_far_field_db": float(power_level_db(far_field_power(grid_p, b["grid_weights"], density, sound_speed))),
             })
     maps.sort(key=lambda x: x["frequency_hz"])
     return {"frequency_hz": f, "lw_db": lw, "lwa_dba": lwa, "microphone_pressure": p, "maps": maps}

@@ -82,15 +82,157 @@ def test_no_cycle_between_units():
         visit(node, [])
 
 
+#: Parameter names of the merged configuration: no function below layer 3 takes one.
+CONFIG_NAMES = ("params", "config", "cfg")
+#: Parameter names a config section goes by (``gear_sets.<name>``, ``acoustics.spectrum``, ...).
+SECTION_NAMES = ("gear_set", "spectrum", "acoustics", "section", "sections", "data", "entries",
+                 "interpolation", "settings", "bearings", "layout", "shaft", "ease_off",
+                 "misalignment")
+#: Readers left below layer 3 (path:function -> why); each must still exist.
+LEFT = {"gears/excitation.py:harmonics_from_entries":
+        "reads mesh.*_harmonics entries; its caller case/rotor.py is being changed elsewhere"}
+
+
+def _is_record(annotation) -> bool:
+    """Whether an annotation is a string-keyed mapping of non-array values (or a sequence or
+    optional of one): what a config section is, unlike a dict of arrays or tables."""
+    if annotation is None:
+        return False
+    if isinstance(annotation, ast.BinOp):
+        return _is_record(annotation.left) or _is_record(annotation.right)
+    base = annotation.value if isinstance(annotation, ast.Subscript) else annotation
+    name = base.attr if isinstance(base, ast.Attribute) else getattr(base, "id", "")
+    if name in ("dict", "Dict", "Mapping", "MutableMapping"):
+        if not isinstance(annotation, ast.Subscript):
+            return True
+        text = ast.unparse(annotation.slice)
+        return not any(t in text for t in ("ndarray", "DataFrame"))
+    if name in ("Sequence", "list", "tuple", "Iterable", "Optional") and isinstance(annotation,
+                                                                                 ast.Subscript):
+        items = annotation.slice.elts if isinstance(annotation.slice, ast.Tuple) else [
+            annotation.slice]
+        return any(_is_record(a) for a in items)
+    return False
+
+
+def _aliases(fn, name: str) -> set[str]:
+    """``name`` and the names bound to it: ``x = name``, ``x = name or ...``, ``for x in name``,
+    ``for i, x in enumerate(name)``."""
+    out = {name}
+    for _ in range(3):
+        for node in ast.walk(fn):
+            value, target = None, None
+            if isinstance(node, ast.Assign) and len(node.targets) == 1:
+                value, target = node.value, node.targets[0]
+                if isinstance(value, ast.BoolOp):
+                    value = next((v for v in value.values
+                                  if isinstance(v, ast.Name) and v.id in out), None)
+            elif isinstance(node, (ast.For, ast.comprehension)):
+                value, target = node.iter, node.target
+                if (isinstance(value, ast.Call) and getattr(value.func, "id", "") == "enumerate"
+                        and isinstance(target, ast.Tuple)):
+                    value, target = value.args[0], target.elts[-1]
+            if isinstance(value, ast.Name) and value.id in out and isinstance(target, ast.Name):
+                out.add(target.id)
+    return out
+
+
+def _reads_by_key(fn, names: set[str]) -> bool:
+    """Whether ``fn`` reads one of ``names`` by key: ``x["k"]``, ``x[k]`` (a name ``k``, not an
+    index or a slice), ``x.get``/``items``/``keys``/``values``, ``k in x``, ``**x``."""
+    for node in ast.walk(fn):
+        if (isinstance(node, ast.Subscript) and isinstance(node.value, ast.Name)
+                and node.value.id in names and (isinstance(node.slice, ast.Name) or (
+                    isinstance(node.slice, ast.Constant) and isinstance(node.slice.value, str)))):
+            return True
+        if (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name)
+                and node.value.id in names and node.attr in ("get", "items", "keys", "values")):
+            return True
+        if isinstance(node, ast.Compare) and any(
+                isinstance(op, (ast.In, ast.NotIn)) and isinstance(c, ast.Name) and c.id in names
+                for op, c in zip(node.ops, node.comparators)):
+            return True
+        if isinstance(node, ast.keyword) and node.arg is None and isinstance(
+                node.value, ast.Name) and node.value.id in names:
+            return True
+    return False
+
+
+def config_readers(tree: ast.AST) -> list[tuple[int, str, str]]:
+    """(line, function, parameter) of every function in ``tree`` that reads a config dict."""
+    out = []
+    for fn in ast.walk(tree):
+        if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            continue
+        for arg in fn.args.posonlyargs + fn.args.args + fn.args.kwonlyargs:
+            record, unannotated = _is_record(arg.annotation), arg.annotation is None
+            reads = _reads_by_key(fn, _aliases(fn, arg.arg))
+            if ((arg.arg in CONFIG_NAMES and (record or (unannotated and reads)))
+                    or (arg.arg in SECTION_NAMES and record and reads)):
+                out.append((fn.lineno, fn.name, arg.arg))
+    return out
+
+
+#: Each config reader this rule moved out of layers 0-2, as it was.
+OLD_READERS = {
+    "from_gear_set": "def f(cls, gear_set: dict, method: str):\n    p = gear_set['pinion']",
+    "bearing_from_mapping": "def f(data: Mapping[str, float], e: float):\n"
+                            "    return int(data['rollers'])",
+    "layouts_from_params": "def f(params: Mapping):\n    return _get(params, 'layout.x')",
+    "_get": "def f(params: Mapping, path: str):\n    node = params\n"
+            "    for key in path.split('.'):\n        node = node[key]",
+    "_section_values": "def f(section: Mapping[str, float], i: int):\n"
+                       "    return {k: float(section[k]) for k in KEYS}",
+    "spectrum_lines": "def f(spectrum: dict, grid_hz: np.ndarray):\n"
+                      "    return spectrum['band_hz']",
+    "case_sound_power": "def f(bands: list[dict], acoustics: dict):\n"
+                        "    return acoustics['sphere_radius']",
+    "band_transfer": "def f(density: float, interpolation: dict | None = None):\n"
+                     "    settings = interpolation or {'tolerance': 0.0}\n"
+                     "    return settings['tolerance']",
+}
+
+
+@pytest.mark.parametrize("name", OLD_READERS)
+def test_the_rule_catches_each_old_config_reader(name):
+    assert config_readers(ast.parse(OLD_READERS[name]))
+
+
+def test_the_rule_passes_dicts_of_data():
+    """NPZ contents, tables and JSON summaries are data, not config sections."""
+    code = ("def f(data: dict[str, np.ndarray], bands: list[dict], summary: dict):\n"
+            "    return data['points'], bands[0]['grid'], summary['n_dofs']")
+    assert not config_readers(ast.parse(code))
+
+
 def test_config_dicts_are_read_in_the_case_layer_only():
-    """Below layer 3 nothing takes the merged config: no ``params["..."]``/``config["..."]``."""
-    offenders = []
+    """Below layer 3 no function reads the merged config or one of its sections.
+
+    Flagged: (1) any subscript ``params["..."]``/``config["..."]``, and a parameter named
+    ``params``, ``config`` or ``cfg`` annotated as a mapping (the merged config, however it is
+    read), or unannotated and read by key (an array of surface parameters is not); (2) a parameter
+    named as a section goes (:data:`SECTION_NAMES`), annotated as a string-keyed mapping of
+    non-array values (``dict``, ``Mapping[str, float]``, a sequence or optional of one; a
+    ``dict[str, np.ndarray]`` of NPZ arrays is data), that the function reads by key
+    (``x["k"]``, ``x[k]`` with a name ``k``, ``.get``/``.items``, ``k in x``, ``**x``), itself
+    or through a name bound to it (``s = x or {...}``, ``for s in x``). Components take typed SI arguments; the
+    case layer unpacks the config. :data:`OLD_READERS` holds each reader this rule moved out.
+    """
+    offenders, left = [], set()
     for path in MODULES:
         if LAYERS[unit(path)] >= 3:
             continue
-        for node in ast.walk(ast.parse(path.read_text())):
+        rel = path.relative_to(PACKAGE)
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
             if (isinstance(node, ast.Subscript) and isinstance(node.value, ast.Name)
                     and node.value.id in ("params", "config")
                     and isinstance(node.slice, ast.Constant) and isinstance(node.slice.value, str)):
-                offenders.append(f"{path.relative_to(PACKAGE)}:{node.lineno}")
+                offenders.append(f"{rel}:{node.lineno}")
+        for line, fn, arg in config_readers(tree):
+            if f"{rel}:{fn}" in LEFT:
+                left.add(f"{rel}:{fn}")
+            else:
+                offenders.append(f"{rel}:{line} {fn}({arg})")
     assert not offenders, offenders
+    assert left == set(LEFT), f"no longer config readers, take them off LEFT: {set(LEFT) - left}"

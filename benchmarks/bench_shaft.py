@@ -13,6 +13,7 @@ import numpy as np
 
 from axlewhine.case.loading import load_yaml
 from axlewhine.case import rotor as system
+from axlewhine.case.propeller_shaft import tube_sections
 from axlewhine.dynamics.axle_substructures import propeller_shaft
 from axlewhine.dynamics.forced import harmonic_response
 from axlewhine.dynamics.modal import rotor_whirl_modes
@@ -29,7 +30,7 @@ def stage(params, rotor, freqs):
     ps = params["propeller_shaft"]
     times = {}
     t = time.perf_counter()
-    shaft = assemble_shaft(ps["sections"], max_element_length=ELEMENT_LENGTH,
+    shaft = assemble_shaft(tube_sections(ps["sections"]), max_element_length=ELEMENT_LENGTH,
                            far_end_stiffness=ps["coupling_stiffness"])
     times["shaft_fe_s"] = time.perf_counter() - t
     t = time.perf_counter()

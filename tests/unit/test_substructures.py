@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from axlewhine.case.case import substructure_roles
+from axlewhine.case.propeller_shaft import tube_sections
 
 from axlewhine.case import rotor as system
 from axlewhine.dynamics.forced import te_response
@@ -31,7 +32,7 @@ def matrices_rotor(M, K, C=None, G=None) -> GearedRotor:
 def shaft_cb():
     """The shaft stage's arrays for the config shaft (0.05 m elements, modes to 2 kHz)."""
     ps = CONFIG["propeller_shaft"]
-    model = assemble_shaft(ps["sections"], max_element_length=0.05,
+    model = assemble_shaft(tube_sections(ps["sections"]), max_element_length=0.05,
                            far_end_stiffness=ps["coupling_stiffness"])
     cb = reduce_shaft(model, 2000.0)
     return dict(M=cb.M, K=cb.K, G=cb.G, T=cb.T, boundary_dofs=cb.boundary_dofs,

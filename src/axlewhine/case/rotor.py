@@ -14,7 +14,7 @@ from ..dynamics.substructures import attach
 from ..frames import BodyMesh, mesh_vector, to_body_frames
 from ..gears.mesh_table import MeshTable, excitation_from_table, pitch_cone_table
 from ..gears.pitch_cone import PitchConeMesh, pitch_cone_mesh
-from ..gears.excitation import MeshExcitation, harmonics_from_entries
+from ..gears.excitation import MeshExcitation
 from ..dynamics.lumped import Body, GearedRotor, build_rotor, diagonal_support
 from ..frames import GEAR_AXES
 from .case import SUBSTRUCTURE_ROLES, needs_roles, substructure_roles
@@ -44,6 +44,26 @@ def pitch_cone(params: dict) -> tuple[PitchConeMesh, BodyMesh]:
     body = to_body_frames(mesh.point, mesh.line_of_action, lay["pinion_body_centre_y"],
                           lay["gear_body_centre_x"], gs["offset"])
     return mesh, body
+
+
+def harmonics_from_entries(entries: list[dict], n_orders: int | None = None) -> np.ndarray:
+    """Complex coefficients from config entries ``{order, amplitude, phase}``.
+
+    Parameters
+    ----------
+    entries : list of dict
+        Harmonic order (>= 1), peak amplitude [m or -], phase [rad].
+    n_orders : int, optional
+        Length of the result (default the highest order).
+    """
+    top = max((int(e["order"]) for e in entries), default=0)
+    out = np.zeros(max(top, n_orders or 0), complex)
+    for e in entries:
+        order = int(e["order"])
+        if order < 1:
+            raise ValueError(f"harmonic order = {order}: expected >= 1")
+        out[order - 1] += e["amplitude"] * np.exp(1j * e["phase"])
+    return out
 
 
 def configured_excitation(params: dict) -> MeshExcitation:

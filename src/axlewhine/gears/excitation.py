@@ -67,26 +67,6 @@ class MeshExcitation:
         return self._series(self.te_harmonics, theta, derivative=True)
 
 
-def harmonics_from_entries(entries: list[dict], n_orders: int | None = None) -> np.ndarray:
-    """Complex coefficients from config entries ``{order, amplitude, phase}``.
-
-    Parameters
-    ----------
-    entries : list of dict
-        Harmonic order (>= 1), peak amplitude [m or -], phase [rad].
-    n_orders : int, optional
-        Length of the result (default the highest order).
-    """
-    top = max((int(e["order"]) for e in entries), default=0)
-    out = np.zeros(max(top, n_orders or 0), complex)
-    for e in entries:
-        order = int(e["order"])
-        if order < 1:
-            raise ValueError(f"harmonic order = {order}: expected >= 1")
-        out[order - 1] += e["amplitude"] * np.exp(1j * e["phase"])
-    return out
-
-
 def harmonics_from_samples(values: np.ndarray, n_orders: int) -> tuple[float, np.ndarray]:
     """Mean and complex harmonics 1..n_orders of samples equally spaced over one period.
 

@@ -63,7 +63,7 @@ def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):
     dry = subprocess.run([*base, "-n"], capture_output=True, text=True, cwd=tmp_path, timeout=600)
     assert dry.returncode == 0, dry.stderr[-2000:]
     jobs = job_counts(dry.stdout + dry.stderr)
-    assert not {"acoustic_transfer", "housing_mesh", "housing_modes", "housing_frf", "shaft_cms"} & set(jobs), jobs
+    assert not {"acoustic_transfer", "housing_mesh", "housing_modes", "housing_frf", "shaft_cb"} & set(jobs), jobs
     for rule in ("dynamics_modes", "dynamics_lti", "bearing_forces", "housing_response", "sound_power"):
         assert jobs.get(rule) == 1, jobs
     outputs = [line for line in (dry.stdout + dry.stderr).splitlines() if line.strip().startswith("output:")]

@@ -85,10 +85,10 @@ def test_lumped_chain_reads_exactly_its_declared_leaves(plan, tmp_path, study, n
     if "shaft_bearing" in case.substructures:
         subs["shaft_bearing"] = p("sb.npz")
     if "shaft_cb" in case.substructures:
-        read = recorded(case, "shaft_cms", lambda q: script("shaft_cms")(
+        read = recorded(case, "shaft_cb", lambda q: script("shaft_cb")(
             q["propeller_shaft"], q["propeller_shaft"]["campbell_speeds_rpm"], p("cb.npz"),
             p("campbell.csv"), p("shaft.json")))
-        assert_exact(case, "shaft_cms", read)
+        assert_exact(case, "shaft_cb", read)
         subs["shaft_cb"] = p("cb.npz")
     for stage, outputs in (("dynamics_modes", ("modes.csv",)),
                            ("dynamics_lti", ("lti.npz", "lti.csv")),

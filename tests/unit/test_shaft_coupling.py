@@ -164,8 +164,8 @@ def test_harmonic_response_reciprocity_and_direct_solve(shaft_cb):
     assert np.abs(X_i[:, j] - X_j_same[:, i]).max() > 1e-6 * np.abs(X_i[:, j]).max()
 
 
-def test_shaft_cms_script_outputs(tmp_path, shaft_cfg):
-    """scripts/shaft_cms.py writes a CB model that rebuilds and a consistent Campbell table."""
+def test_shaft_cb_script_outputs(tmp_path, shaft_cfg):
+    """scripts/shaft_cb.py writes a CB model that rebuilds and a consistent Campbell table."""
     import importlib.util
 
     import pandas as pd
@@ -173,8 +173,8 @@ def test_shaft_cms_script_outputs(tmp_path, shaft_cfg):
     from axlewhine import io
     from axlewhine.fem.craig_bampton import CraigBamptonModel
 
-    path = Path(__file__).resolve().parents[2] / "scripts" / "shaft_cms.py"
-    spec = importlib.util.spec_from_file_location("shaft_cms", path)
+    path = Path(__file__).resolve().parents[2] / "scripts" / "shaft_cb.py"
+    spec = importlib.util.spec_from_file_location("shaft_cb", path)
     script = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(script)
     out = {k: str(tmp_path / f"{k}.{ext}") for k, ext in

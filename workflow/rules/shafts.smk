@@ -1,19 +1,19 @@
 # Propeller shaft: rotating Timoshenko FE, Craig-Bampton reduction, Campbell diagram (ch 6).
 
 
-rule shaft_cms:
+rule shaft_cb:
     output:
         npz="results/{study}/{case}/shafts/shaft_cb.npz",
         campbell="results/{study}/{case}/shafts/campbell.csv",
         summary="results/{study}/{case}/shafts/shaft_summary.json",
     log:
-        "results/{study}/{case}/logs/shaft_cms.log",
+        "results/{study}/{case}/logs/shaft_cb.log",
     benchmark:
-        "results/{study}/{case}/benchmarks/shaft_cms.tsv"
+        "results/{study}/{case}/benchmarks/shaft_cb.tsv"
     container:
         CONTAINERS["fem"]
     params:
-        case=stage("shaft_cms"),
-        code=code("shaft_cms"),
+        case=stage("shaft_cb"),
+        code=code("shaft_cb"),
     script:
-        "../../scripts/shaft_cms.py"
+        "../../scripts/shaft_cb.py"

@@ -134,7 +134,7 @@ STAGES: dict[str, Callable[[Mapping, str], tuple[str, ...]]] = {
     "dynamics_nonlinear": lambda p, m: (*_rotor(p), "dynamics.nonlinear",
                                         *_gear_set(p, "backlash_mm")),
     "nonlinear_bearing_forces": lambda p, m: ("dynamics.spectrum_max_hz",),
-    "shaft_cms": lambda p, m: tuple(f"propeller_shaft.{k}" for k in (
+    "shaft_cb": lambda p, m: tuple(f"propeller_shaft.{k}" for k in (
         "sections", "coupling_stiffness", "cutoff_hz", "far_end_stiffness", "element_length",
         "campbell_speeds_rpm")),
     "housing_mesh": lambda p, m: (*_geometry(p), "housing.mesh_size"),

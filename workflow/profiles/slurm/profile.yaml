@@ -29,6 +29,6 @@ set-resources:
   bearing_stiffness:
     mem_mb: 2000
     runtime: 20
-  shaft_cms:
+  shaft_cb:
     mem_mb: 2000
     runtime: 10

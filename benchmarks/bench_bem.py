@@ -20,7 +20,7 @@ import numpy as np
 import scipy.linalg
 
 from axlewhine.acoustics.assembly import helmholtz_matrices
-from axlewhine.acoustics.atv import modal_transfer
+from axlewhine.acoustics.atv import acoustic_transfer
 from axlewhine.acoustics.bem import assemble_exterior_problem, solve_radiation
 from axlewhine.acoustics.iso3745 import microphone_positions
 from axlewhine.acoustics.meshes import sphere_mesh
@@ -57,7 +57,7 @@ def per_frequency(element_size: float) -> dict:
     problem = assemble_exterior_problem(vertices, triangles, FREQUENCY, RHO, C)
     t2 = time.perf_counter()
     shapes = np.random.default_rng(0).normal(size=(len(vertices), N_MODES))
-    modal_transfer(problem, shapes, [mics])
+    acoustic_transfer(problem, shapes, [mics])
     t3 = time.perf_counter()
     solution = solve_radiation(problem, np.ones(len(vertices), dtype=complex), mics)
     exact = sphere_mode_pressure(0, RADIUS, 1.0, k, RHO, C, mics)

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from axlewhine.case.loading import load_yaml
-from axlewhine.case import rotor as system
+from axlewhine.case import rotor as case_rotor
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
 from bench_record import write_result
@@ -29,7 +29,7 @@ def best_of(fn, repeat):
 
 def main():
     params = load_yaml(ROOT / "config/config.yaml")
-    rotor, excitation = system.rotor(params, system.mesh_table(params))
+    rotor, excitation = case_rotor.rotor(params, case_rotor.case_mesh_table(params))
     freqs = np.linspace(0.5, 4000.0, 4000)
     sweep_best, sweep_median = best_of(lambda: te_response(rotor, freqs, 1e-6), 5)
     nl = params["dynamics"]["nonlinear"]

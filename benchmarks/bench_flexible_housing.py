@@ -14,7 +14,7 @@ import numpy as np
 
 from axlewhine import io
 from axlewhine.case.loading import case_params, load_studies, load_yaml
-from axlewhine.case import rotor as system
+from axlewhine.case import rotor as case_rotor
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.modal import gyroscopic_modes, undamped_modes
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
@@ -46,7 +46,7 @@ def main(housing_cb: str):
         sub = {"shaft_bearing": io.read_npz(stem / "bearings/shaft_bearing.npz")}
         if params["system"]["housing"] == "flexible":
             sub["housing_cb"] = io.read_npz(housing_cb)
-        (rotor, exc), build, _ = best_of(lambda: system.rotor(params, table, sub), 5)
+        (rotor, exc), build, _ = best_of(lambda: case_rotor.rotor(params, table, sub), 5)
         _, modes, _ = best_of(lambda: (undamped_modes(rotor), gyroscopic_modes(rotor)), 3)
         freqs = np.linspace(0.5, 4000.0, 4000)
         _, sweep, sweep_med = best_of(lambda: te_response(rotor, freqs, 1e-6), 3)

@@ -12,13 +12,13 @@ from pathlib import Path
 import numpy as np
 
 from axlewhine.case.loading import load_yaml
-from axlewhine.case import rotor as system
+from axlewhine.case import rotor as case_rotor
 from axlewhine.case.propeller_shaft import tube_sections
 from axlewhine.dynamics.axle_substructures import propeller_shaft
 from axlewhine.dynamics.forced import harmonic_response
 from axlewhine.dynamics.modal import rotor_whirl_modes
 from axlewhine.dynamics.substructures import attach
-from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
+from axlewhine.shafts.propeller import assemble_propeller_shaft, reduce_shaft
 from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -30,7 +30,7 @@ def stage(params, rotor, freqs):
     ps = params["propeller_shaft"]
     times = {}
     t = time.perf_counter()
-    shaft = assemble_shaft(tube_sections(ps["sections"]), max_element_length=ELEMENT_LENGTH,
+    shaft = assemble_propeller_shaft(tube_sections(ps["sections"]), max_element_length=ELEMENT_LENGTH,
                            far_end_stiffness=ps["coupling_stiffness"])
     times["shaft_fe_s"] = time.perf_counter() - t
     t = time.perf_counter()
@@ -49,7 +49,7 @@ def stage(params, rotor, freqs):
 
 def main():
     params = load_yaml(ROOT / "config/config.yaml")
-    rotor, _ = system.rotor(params, system.mesh_table(params))
+    rotor, _ = case_rotor.rotor(params, case_rotor.case_mesh_table(params))
     freqs = np.linspace(1.0, 2000.0, 2000)
     runs = [stage(params, rotor, freqs) for _ in range(5)]
     shaft, cb, coupled, response, _ = runs[0]

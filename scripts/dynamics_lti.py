@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.case import lines, rotor as system
+from axlewhine.case import lines, rotor as case_rotor
 from axlewhine.case.case import substructure_files
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
 from axlewhine.dynamics.forced import te_response
@@ -26,7 +26,7 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
     and moments the body puts on its support [N, N m]) and, on a flexible housing,
     ``pinion_ports`` / ``gear_ports`` (15 two-port coordinates [m, rad]).
     """
-    rotor, excitation = system.rotor(params, read_mesh_table(table_path),
+    rotor, excitation = case_rotor.rotor(params, read_mesh_table(table_path),
                                      io.read_npz_inputs(substructures or {}))
     dyn = params["dynamics"]
     teeth = excitation.pinion_teeth

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.case import rotor as system
+from axlewhine.case import rotor as case_rotor
 from axlewhine.case.case import substructure_files
 from axlewhine.dynamics.lumped import LABELS
 from axlewhine.dynamics.modal import gyroscopic_modes, strain_energy_split, undamped_modes
@@ -18,7 +18,7 @@ log = logging.getLogger("dynamics_modes")
 def main(params: dict, table_path: str, output: str,
          substructures: dict[str, str] | None = None) -> None:
     """Write one row per mode: frequencies, the shape (max |.| = 1) and the energy fractions."""
-    rotor, _ = system.rotor(params, read_mesh_table(table_path),
+    rotor, _ = case_rotor.rotor(params, read_mesh_table(table_path),
                            io.read_npz_inputs(substructures or {}))
     modes = undamped_modes(rotor)
     gyro = gyroscopic_modes(rotor)

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.case import lines, rotor as system
+from axlewhine.case import lines, rotor as case_rotor
 from axlewhine.case.case import substructure_files
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
@@ -20,12 +20,12 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
          substructures: dict[str, str] | None = None) -> None:
     """Integrate to a steady state; keep the cycles after the transient and their spectra."""
     table = read_mesh_table(table_path)
-    rotor, excitation = system.rotor(params, table, io.read_npz_inputs(substructures or {}))
+    rotor, excitation = case_rotor.rotor(params, table, io.read_npz_inputs(substructures or {}))
     nl = params["dynamics"]["nonlinear"]
     # single: one spring at the mean mesh point; multi: one spring per tooth pair (eq 5.1-5.5)
     mesh = (excitation if nl["mesh_points"] == "single"
             else multi_point_mesh(table, excitation.pinion_teeth))
-    backlash = 0.5 * system.gear_set(params)["backlash_mm"] * 1e-3   # b_c is half the backlash
+    backlash = 0.5 * case_rotor.gear_set(params)["backlash_mm"] * 1e-3   # b_c is half the backlash
     resp = integrate(rotor, mesh, MeshLaw(backlash=backlash), nl["mesh_cycles"],
                      nl["steps_per_cycle"])
     log.info("integrated %d mesh cycles in %.2f s (%d Newton iterations)", nl["mesh_cycles"],

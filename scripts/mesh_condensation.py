@@ -11,7 +11,7 @@ import numpy as np
 
 from axlewhine import io, runlog
 from axlewhine.gears.excitation import harmonics_from_samples
-from axlewhine.gears.condensation import condense, mesh_table
+from axlewhine.gears.condensation import condense, condensed_mesh_table
 from axlewhine.gears.mesh_table import write_mesh_table
 
 log = logging.getLogger("mesh_condensation")
@@ -30,7 +30,7 @@ def main(params: dict, cells_path: str, table_path: str, summary_path: str) -> N
                                d["separation"][m], d["arm"][m], label[m], d["rotation"][i],
                                float(d["unloaded_te"][i])))
     layout = params["layout"]
-    table = mesh_table(d["roll_angle"], states, layout["pinion_body_centre_y"],
+    table = condensed_mesh_table(d["roll_angle"], states, layout["pinion_body_centre_y"],
                        layout["gear_body_centre_x"], float(d["offset"]))
     single = [s for s, _ in states]
     k = np.array([s.k_m for s in single])

@@ -5,7 +5,7 @@ import logging
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.case import lines, rotor as system
+from axlewhine.case import lines, rotor as case_rotor
 from axlewhine.frames import mesh_vector
 from axlewhine.gears.mesh_table import read_mesh_table, write_mesh_table
 
@@ -20,8 +20,8 @@ def main(params: dict, table_path: str, summary_path: str, contact_path: str | N
     ``ltca_path`` the loaded-TCA table for ``mesh.excitation: ltca``. The summary always
     reports the pitch-cone mean point beside it for comparison.
     """
-    mesh, body = system.pitch_cone(params)
-    table = system.mesh_table(params, *(read_mesh_table(p) if p else None
+    mesh, body = case_rotor.pitch_cone(params)
+    table = case_rotor.case_mesh_table(params, *(read_mesh_table(p) if p else None
                                         for p in (contact_path, ltca_path)))
     h_p, h_g = mesh_vector(body.r_pinion, body.l_pinion), mesh_vector(body.r_gear, body.l_gear)
     summary = {

@@ -12,7 +12,7 @@ import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.case.propeller_shaft import tube_sections
-from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
+from axlewhine.shafts.propeller import assemble_propeller_shaft, reduce_shaft
 from axlewhine.shafts.whirl import campbell
 
 log = logging.getLogger("shaft_cms")
@@ -38,7 +38,7 @@ def main(shaft: dict, speeds_rpm, npz_path: str, campbell_path: str, summary_pat
     k_joint = float(shaft["coupling_stiffness"])
     k_far = float(shaft["far_end_stiffness"])
     h = float(shaft["element_length"])
-    model = assemble_shaft(tube_sections(shaft["sections"]), max_element_length=h,
+    model = assemble_propeller_shaft(tube_sections(shaft["sections"]), max_element_length=h,
                            far_end_stiffness=k_far)
     cb = reduce_shaft(model, float(shaft["cutoff_hz"]))
     log.info("shaft: %d FE DOF, %d boundary DOF, %d fixed-interface modes to %.0f Hz",

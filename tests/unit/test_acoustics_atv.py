@@ -37,7 +37,7 @@ def test_reciprocal_atv_equals_direct_solve(problem):
 def test_modal_atvs_equal_direct_solves_of_each_case(problem):
     mics = microphone_positions(1.0)
     shapes = np.real(random_complex((problem.n_vertices, 4), seed=3))
-    modal = atv.modal_transfer(problem, shapes, [mics, mics[:3]])
+    modal = atv.acoustic_transfer(problem, shapes, [mics, mics[:3]])
     # reciprocity (adjoint) and modal (direct) forms agree
     np.testing.assert_allclose(modal.field[0], atv.transfer_matrix(problem, mics) @ shapes, rtol=1e-8, atol=1e-10 * np.abs(modal.field[0]).max())
     qdot = random_complex((2, 1, 4), seed=5)  # two cases, one frequency
@@ -55,6 +55,6 @@ def test_shapes_are_checked(problem):
     with pytest.raises(ValueError, match="normal_velocity"):
         solve_radiation(problem, np.ones(problem.n_vertices + 1), microphone_positions())
     with pytest.raises(ValueError, match="shapes"):
-        atv.modal_transfer(problem, np.ones((problem.n_vertices + 1, 2)), [microphone_positions()])
+        atv.acoustic_transfer(problem, np.ones((problem.n_vertices + 1, 2)), [microphone_positions()])
     with pytest.raises(ValueError, match="modal_velocity"):
         atv.modal_pressure(np.zeros((1, 20, 3), complex), np.ones((2, 3)))

@@ -5,7 +5,7 @@ import pytest
 
 from axlewhine.fem.beam3d import (
     ShaftSegment,
-    assemble_shaft,
+    assemble_beam,
     beam_element_stiffness,
     circular_section,
 )
@@ -27,7 +27,7 @@ def test_cantilever_tip_deflection_and_slope(bore):
     length, d, p = 0.3, 0.045, 1.0e4
     sec = circular_section(d, bore, NU)
     nodes = np.linspace(0.0, length, 4)
-    k = assemble_shaft(nodes, [ShaftSegment(0.0, length, d, bore)], E, NU)
+    k = assemble_beam(nodes, [ShaftSegment(0.0, length, d, bore)], E, NU)
     w_exact = p * length**3 / (3 * E * sec.second_moment) + p * length / (
         sec.shear_coefficient * G * sec.area)
     slope = p * length**2 / (2 * E * sec.second_moment)
@@ -45,7 +45,7 @@ def test_simply_supported_midspan_deflection():
     length, d, p = 0.22, 0.06, 2.0e4
     sec = circular_section(d, 0.0, NU)
     nodes = np.linspace(0.0, length, 5)
-    k = assemble_shaft(nodes, [ShaftSegment(0.0, length, d, 0.0)], E, NU)
+    k = assemble_beam(nodes, [ShaftSegment(0.0, length, d, 0.0)], E, NU)
     last = 6 * (nodes.size - 1)
     fixed = [0, 1, 2, 4, last + 0, last + 2]      # pins, axial and torsion at one end
     f = np.zeros(k.shape[0])
@@ -63,7 +63,7 @@ def test_stepped_cantilever_axial_and_torsion():
     """Series bars: u = P sum L_i/(E A_i), twist = T sum L_i/(G J_i)."""
     segs = [ShaftSegment(0.0, 0.1, 0.05, 0.0), ShaftSegment(0.1, 0.25, 0.04, 0.02)]
     nodes = np.array([0.0, 0.05, 0.1, 0.2, 0.25])
-    k = assemble_shaft(nodes, segs, E, NU)
+    k = assemble_beam(nodes, segs, E, NU)
     s1, s2 = circular_section(0.05, 0.0, NU), circular_section(0.04, 0.02, NU)
     f = np.zeros(k.shape[0])
     tip = 6 * 4
@@ -97,5 +97,5 @@ def test_bad_input_names_the_parameter():
     with pytest.raises(ValueError, match="inner_diameter"):
         circular_section(0.04, 0.05, NU)
     with pytest.raises(ValueError, match="not a node"):
-        assemble_shaft(np.array([0.0, 0.2]), [ShaftSegment(0.0, 0.1, 0.04, 0.0),
+        assemble_beam(np.array([0.0, 0.2]), [ShaftSegment(0.0, 0.1, 0.04, 0.0),
                                               ShaftSegment(0.1, 0.2, 0.03, 0.0)], E, NU)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from axlewhine.gears.condensation import condense, mesh_state, mesh_table, resultant
+from axlewhine.gears.condensation import condense, mesh_state, condensed_mesh_table, resultant
 from axlewhine.gears.mesh_table import mesh_table_frame
 
 COLUMNS = [
@@ -102,7 +102,7 @@ def test_table_frames_put_pitch_point_on_both_pitch_radii():
     """Gear set A pitch-cone point: 0.048 m from the pinion axis, 0.168 m from the gear axis."""
     point = np.array([0.04837, 0.16433, -0.00313])
     st = mesh_state(point[None], [[0.0, 0.0, -1.0]], [100.0], [0.0], [0.05], 1e-4)
-    table = mesh_table_frame(mesh_table([0.0], [(st, {0: st})], 0.175, 0.03, 0.0318))
+    table = mesh_table_frame(condensed_mesh_table([0.0], [(st, {0: st})], 0.175, 0.03, 0.0318))
     assert list(table.columns) == COLUMNS
     assert table["pair"].tolist() == [-1, 0]
     row = table.iloc[0]

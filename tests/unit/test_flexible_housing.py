@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from axlewhine import io
-from axlewhine.case import rotor as system
+from axlewhine.case import rotor as case_rotor
 from axlewhine.dynamics.forced import dynamic_stiffness, te_response
 from axlewhine.dynamics.modal import ENERGY_GROUPS, strain_energy_split, undamped_modes
 
@@ -37,7 +37,7 @@ def case(housing: str) -> dict:
 def shaft_bearing(tmp_path_factory):
     """The shaft-bearing stage of the baseline on its pitch-cone mesh point."""
     tmp = tmp_path_factory.mktemp("sb")
-    mesh, _ = system.pitch_cone(CONFIG)
+    mesh, _ = case_rotor.pitch_cone(CONFIG)
     io.write_json(tmp / "mesh.json", {"mesh_point_fixed_m": mesh.point,
                                       "line_of_action_fixed": mesh.line_of_action})
     load_script("shaft_bearing").main(case("rigid"), str(tmp / "mesh.json"), str(tmp / "sb.npz"),
@@ -70,9 +70,9 @@ def housing_cb(scale: float, sleeve_shift: float = 0.004) -> dict:
 
 
 def rotors(shaft_bearing, scale, **kw):
-    table = system.mesh_table(CONFIG)
-    rigid, _ = system.rotor(case("rigid"), table, {"shaft_bearing": shaft_bearing})
-    flexible, _ = system.rotor(case("flexible"), table, {"shaft_bearing": shaft_bearing,
+    table = case_rotor.case_mesh_table(CONFIG)
+    rigid, _ = case_rotor.rotor(case("rigid"), table, {"shaft_bearing": shaft_bearing})
+    flexible, _ = case_rotor.rotor(case("flexible"), table, {"shaft_bearing": shaft_bearing,
                                                          "housing_cb": housing_cb(scale, **kw)})
     return rigid, flexible
 
@@ -153,9 +153,9 @@ def test_flexible_housing_needs_the_shaft_bearing_supports(shaft_bearing):
     params = case("flexible")
     params["system"]["support_model"] = "table"
     with pytest.raises(ValueError, match="support_model"):
-        system.rotor(params, system.mesh_table(CONFIG), {"housing_cb": housing_cb(1.0)})
+        case_rotor.rotor(params, case_rotor.case_mesh_table(CONFIG), {"housing_cb": housing_cb(1.0)})
     with pytest.raises(ValueError, match="housing_cb"):
-        system.rotor(case("flexible"), system.mesh_table(CONFIG), {"shaft_bearing": shaft_bearing})
+        case_rotor.rotor(case("flexible"), case_rotor.case_mesh_table(CONFIG), {"shaft_bearing": shaft_bearing})
 
 
 def lti_arrays(rotor, freqs):

@@ -8,7 +8,7 @@ import pytest
 from axlewhine.gears.excitation import MultiPointMesh, SinglePointMesh
 from axlewhine.dynamics.lumped import GEAR, PINION
 from axlewhine.dynamics.nonlinear import MeshLaw, _mesh_matrix, integrate
-from axlewhine.gears.condensation import condense, mesh_table
+from axlewhine.gears.condensation import condense, condensed_mesh_table
 from axlewhine.gears.contact_solver import solve_contact
 from axlewhine.frames import to_body_frames
 from axlewhine.gears.mesh_table import MeshTable, multi_point_mesh
@@ -165,7 +165,7 @@ def test_pair_springs_give_back_the_ltca_pair_forces_and_single_resultant():
     the single-point resultant and balances the torque."""
     torque = 300.0
     states, rotations = _ltca_states(torque)
-    table = mesh_table(ROLL, states, PINION_Y, GEAR_X, OFFSET)
+    table = condensed_mesh_table(ROLL, states, PINION_Y, GEAR_X, OFFSET)
     multi = multi_point_mesh(table, N_P)
     r = table_6_1_rotor()
     for i in (0, 4, 9):
@@ -186,7 +186,7 @@ def test_pair_springs_give_back_the_ltca_pair_forces_and_single_resultant():
 def test_rigid_drivetrain_rotation_deflects_no_pair_spring():
     """The pairs' condensed arms are only nearly conjugate; the springs see relative rotation."""
     states, _ = _ltca_states(300.0)
-    multi = multi_point_mesh(mesh_table(ROLL, states, PINION_Y, GEAR_X, OFFSET), N_P)
+    multi = multi_point_mesh(condensed_mesh_table(ROLL, states, PINION_Y, GEAR_X, OFFSET), N_P)
     r = table_6_1_rotor()
     x = np.zeros(r.M.shape[0])
     x[[0, PINION[4]]] = 0.05                       # a static wind-up sized rigid rotation

@@ -12,7 +12,7 @@ from axlewhine.dynamics.forced import harmonic_response
 from axlewhine.dynamics.lumped import LABELS
 from axlewhine.dynamics.modal import rotor_whirl_modes as coupled_modes
 from axlewhine.dynamics.substructures import attach
-from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
+from axlewhine.shafts.propeller import assemble_propeller_shaft, reduce_shaft
 from axlewhine.shafts.ujoint import ujoint_kinematics, ujoint_stiffness
 from axlewhine.shafts.whirl import whirl_modes
 
@@ -29,7 +29,7 @@ def shaft_cfg():
 
 @pytest.fixture(scope="module")
 def shaft(shaft_cfg):
-    return assemble_shaft(tube_sections(shaft_cfg["sections"]), max_element_length=0.05,
+    return assemble_propeller_shaft(tube_sections(shaft_cfg["sections"]), max_element_length=0.05,
                           far_end_stiffness=shaft_cfg["coupling_stiffness"])
 
 

@@ -9,12 +9,12 @@ import pytest
 from axlewhine.case.case import substructure_roles
 from axlewhine.case.propeller_shaft import tube_sections
 
-from axlewhine.case import rotor as system
+from axlewhine.case import rotor as case_rotor
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.lumped import N_DOF, GearedRotor
 from axlewhine.dynamics.modal import rotor_whirl_modes, undamped_modes
 from axlewhine.dynamics.substructures import Link, Substructure, attach
-from axlewhine.shafts.propeller import assemble_shaft, reduce_shaft
+from axlewhine.shafts.propeller import assemble_propeller_shaft, reduce_shaft
 
 from test_flexible_housing import CONFIG, case, housing_cb, shaft_bearing  # noqa: F401 (fixture)
 
@@ -32,7 +32,7 @@ def matrices_rotor(M, K, C=None, G=None) -> GearedRotor:
 def shaft_cb():
     """The shaft stage's arrays for the config shaft (0.05 m elements, modes to 2 kHz)."""
     ps = CONFIG["propeller_shaft"]
-    model = assemble_shaft(tube_sections(ps["sections"]), max_element_length=0.05,
+    model = assemble_propeller_shaft(tube_sections(ps["sections"]), max_element_length=0.05,
                            far_end_stiffness=ps["coupling_stiffness"])
     cb = reduce_shaft(model, 2000.0)
     return dict(M=cb.M, K=cb.K, G=cb.G, T=cb.T, boundary_dofs=cb.boundary_dofs,
@@ -48,13 +48,13 @@ def coupled_case(shaft: bool, housing: bool) -> dict:
 
 def both_orders(shaft_bearing, shaft_cb):
     """[14 | shaft | housing] as the case layer builds it, and [14 | housing | shaft]."""
-    table = system.mesh_table(CONFIG)
+    table = case_rotor.case_mesh_table(CONFIG)
     params = coupled_case(True, True)
-    first, _ = system.rotor(params, table, {"shaft_bearing": shaft_bearing, "shaft_cb": shaft_cb,
+    first, _ = case_rotor.rotor(params, table, {"shaft_bearing": shaft_bearing, "shaft_cb": shaft_cb,
                                             "housing_cb": housing_cb(1.0)})
-    on_housing, _ = system.rotor(coupled_case(False, True), table,
+    on_housing, _ = case_rotor.rotor(coupled_case(False, True), table,
                                  {"shaft_bearing": shaft_bearing, "housing_cb": housing_cb(1.0)})
-    return first, system.with_propeller_shaft(params, on_housing, shaft_cb)
+    return first, case_rotor.with_propeller_shaft(params, on_housing, shaft_cb)
 
 
 def test_shaft_and_housing_attach_in_either_order(shaft_bearing, shaft_cb):
@@ -116,7 +116,7 @@ REFERENCE = {
 def test_coupled_rotor_reproduces_the_former_coupling(shaft_bearing, shaft_cb, shaft, housing):
     params = coupled_case(shaft, housing)
     given = {"shaft_bearing": shaft_bearing, "shaft_cb": shaft_cb, "housing_cb": housing_cb(1.0)}
-    model, _ = system.rotor(params, system.mesh_table(CONFIG),
+    model, _ = case_rotor.rotor(params, case_rotor.case_mesh_table(CONFIG),
                             {r: given[r] for r in substructure_roles(params)})
     freqs, gear_fx, x_p = REFERENCE[shaft, housing]
     np.testing.assert_allclose(undamped_modes(model).frequencies_hz[1:9], freqs, rtol=1e-9)

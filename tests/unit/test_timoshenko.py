@@ -14,7 +14,7 @@ import scipy.linalg as sla
 from scipy.optimize import brentq
 
 from axlewhine.case.propeller_shaft import tube_sections
-from axlewhine.shafts.propeller import TubeSection, assemble_shaft
+from axlewhine.shafts.propeller import TubeSection, assemble_propeller_shaft
 from axlewhine.fem.beam3d import circular_section
 from axlewhine.shafts.timoshenko import timoshenko_element
 from axlewhine.shafts.whirl import campbell, whirl_modes
@@ -79,7 +79,7 @@ LENGTH = 0.4
 
 def plane_matrices(n_el):
     """One bending plane (z, th_x) of the free uniform beam: the planes decouple at rest."""
-    sh = assemble_shaft([TubeSection(length=LENGTH, **TUBE)], max_element_length=LENGTH / n_el)
+    sh = assemble_propeller_shaft([TubeSection(length=LENGTH, **TUBE)], max_element_length=LENGTH / n_el)
     idx = np.r_[np.arange(sh.n_nodes) * 4 + 1, np.arange(sh.n_nodes) * 4 + 2]
     return sh.M[np.ix_(idx, idx)], sh.K[np.ix_(idx, idx)], sh.n_nodes
 
@@ -172,7 +172,7 @@ def test_whirl_split_matches_spinning_pinned_pinned_closed_form():
     """Forward and backward whirl of a spinning pinned-pinned tube vs the exact quartic."""
     c = beam_constants(**TUBE)
     n_el = 20
-    sh = assemble_shaft([TubeSection(length=LENGTH, **TUBE)], max_element_length=LENGTH / n_el)
+    sh = assemble_propeller_shaft([TubeSection(length=LENGTH, **TUBE)], max_element_length=LENGTH / n_el)
     ends = np.r_[sh.node_dofs(0)[:2], sh.node_dofs(-1)[:2]]  # x = z = 0 at both ends
     keep = np.setdiff1d(np.arange(sh.M.shape[0]), ends)
     sub = [A[np.ix_(keep, keep)] for A in (sh.M, sh.K, sh.G)]
@@ -203,7 +203,7 @@ def test_propeller_shaft_mesh_convergence_at_default_element_length():
 
     def below_2khz(element_length=None):
         kwargs = {} if element_length is None else {"max_element_length": element_length}
-        sh = assemble_shaft(tube_sections(cfg["sections"]), joint_stiffness=k,
+        sh = assemble_propeller_shaft(tube_sections(cfg["sections"]), joint_stiffness=k,
                             far_end_stiffness=k, **kwargs)
         n = np.arange(sh.n_nodes)
         f = whirl_modes(sh.M, sh.K, sh.G, 100 * np.pi, 4 * n, 4 * n + 1).frequencies_hz

@@ -17,7 +17,7 @@ import pytest
 import yaml
 
 from axlewhine.case.propeller_shaft import tube_sections
-from axlewhine.shafts.propeller import assemble_shaft
+from axlewhine.shafts.propeller import assemble_propeller_shaft
 from axlewhine.shafts.whirl import whirl_modes
 
 try:  # test-only dependency: import errors of any kind (plotly 7 breaks ross 2.3) mean skip
@@ -73,7 +73,7 @@ def ross_whirl_hz(rotor, rpm, n_modes):
 def test_first_four_whirl_frequencies_match_ross(rpm):
     cfg = shaft_config()
     k = cfg["coupling_stiffness"]
-    shaft = assemble_shaft(tube_sections(cfg["sections"]), max_element_length=ELEMENT_LENGTH,
+    shaft = assemble_propeller_shaft(tube_sections(cfg["sections"]), max_element_length=ELEMENT_LENGTH,
                            joint_stiffness=k, far_end_stiffness=k)
     nodes = np.arange(shaft.n_nodes)
     ours = whirl_modes(shaft.M, shaft.K, shaft.G, rpm * np.pi / 30, 4 * nodes, 4 * nodes + 1,

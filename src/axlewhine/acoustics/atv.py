@@ -8,7 +8,7 @@ Burton-Miller matrix A (see `bem`, A p_s = B g, p(x_j) = d_j . p_s - s_j . g):
   any velocity on the skin (`transfer_matrix`);
 - modal: on a basis of n_b skin shapes N (normal displacement per unit modal coordinate, equal to
   the normal velocity per unit modal velocity), X = A^{-1} B N and F = D X - S N, one
-  back-substitution per mode, however many field points (`modal_transfer`). The velocity of a
+  back-substitution per mode, however many field points (`acoustic_transfer`). The velocity of a
   case is v_n = N (i w q), so p = H_modal (i w q) costs dot products per case.
 
 In the project's e^{+i w t} convention, H = -i w rho conj(T) (the data are conjugated on the way
@@ -26,7 +26,7 @@ from axlewhine.acoustics.bem import ExteriorProblem, check_field_points, potenti
 
 
 @dataclass(frozen=True)
-class ModalTransfer:
+class AcousticTransfer:
     """Modal ATVs of one skin at one frequency (e^{+i w t} amplitudes per unit modal velocity).
 
     Attributes
@@ -70,7 +70,7 @@ def transfer_matrix(problem: ExteriorProblem, points: np.ndarray) -> np.ndarray:
     return -1j * omega * problem.density * np.conj(bempp_transfer)
 
 
-def modal_transfer(problem: ExteriorProblem, shapes: np.ndarray, point_sets: list[np.ndarray]) -> ModalTransfer:
+def acoustic_transfer(problem: ExteriorProblem, shapes: np.ndarray, point_sets: list[np.ndarray]) -> AcousticTransfer:
     """Modal ATVs, surface pressure and intensity-power matrix on a basis of skin shapes.
 
     Parameters
@@ -85,7 +85,7 @@ def modal_transfer(problem: ExteriorProblem, shapes: np.ndarray, point_sets: lis
 
     Returns
     -------
-    ModalTransfer
+    AcousticTransfer
         Field ATVs per point set, surface pressure and power matrix per unit modal velocity.
     """
     n = np.asarray(shapes, dtype=float)
@@ -98,7 +98,7 @@ def modal_transfer(problem: ExteriorProblem, shapes: np.ndarray, point_sets: lis
         double, single = potential_matrices(problem, check_field_points(points))
         fields.append(factor * np.conj(double @ x - single @ n))
     surface = factor * np.conj(x)
-    return ModalTransfer(problem.frequency, fields, surface, n.T @ (problem.mass @ surface))
+    return AcousticTransfer(problem.frequency, fields, surface, n.T @ (problem.mass @ surface))
 
 
 def modal_pressure(transfer: np.ndarray, modal_velocity: np.ndarray) -> np.ndarray:
@@ -129,7 +129,7 @@ def modal_power(power: np.ndarray, modal_velocity: np.ndarray) -> np.ndarray:
     Parameters
     ----------
     power : numpy.ndarray
-        Power matrices, complex (n_f, n_b, n_b) in W s^2, from `ModalTransfer.power`.
+        Power matrices, complex (n_f, n_b, n_b) in W s^2, from `AcousticTransfer.power`.
     modal_velocity : numpy.ndarray
         Complex modal velocities in 1/s, shape (..., n_f, n_b).
 

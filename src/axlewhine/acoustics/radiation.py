@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from axlewhine.acoustics.atv import modal_transfer
+from axlewhine.acoustics.atv import acoustic_transfer
 from axlewhine.acoustics.bem import assemble_exterior_problem
 from axlewhine.acoustics.frequency_interpolation import interpolate_adaptively, propagation_delay
 
@@ -137,7 +137,7 @@ def band_transfer(
     def solve(i: int) -> np.ndarray:
         t0 = time.perf_counter()
         problem = assemble_exterior_problem(vertices, triangles, unique_f[i], density, sound_speed)
-        modal = modal_transfer(problem, shapes, [microphones, grid_points] if unique_map[i] else [microphones])
+        modal = acoustic_transfer(problem, shapes, [microphones, grid_points] if unique_map[i] else [microphones])
         if unique_map[i]:
             maps_data[i] = (modal.field[1], modal.surface, modal.power)
         seconds[i] = time.perf_counter() - t0

@@ -22,7 +22,7 @@ from axlewhine.frames import GEAR_AXES
 
 
 @dataclass(frozen=True)
-class Misalignment:
+class MeshMisalignment:
     """Mesh misalignments.
 
     Attributes
@@ -43,7 +43,7 @@ class Misalignment:
     delta_sigma: float
 
 
-def mesh_misalignments(pinion_axis_motion: np.ndarray, gear_axis_motion: np.ndarray) -> Misalignment:
+def mesh_misalignments(pinion_axis_motion: np.ndarray, gear_axis_motion: np.ndarray) -> MeshMisalignment:
     """Misalignments from the axis motion of both bodies at their mesh-point nodes.
 
     Parameters
@@ -56,12 +56,12 @@ def mesh_misalignments(pinion_axis_motion: np.ndarray, gear_axis_motion: np.ndar
 
     Returns
     -------
-    Misalignment
+    MeshMisalignment
     """
     p = np.asarray(pinion_axis_motion, dtype=float)
     g = np.asarray(gear_axis_motion, dtype=float)
     if p.shape != (6,) or g.shape != (6,):
         raise ValueError(f"axis motions of shapes {p.shape}, {g.shape}: expected (6,) each")
     t_g, th_g = GEAR_AXES.T @ g[:3], GEAR_AXES.T @ g[3:]
-    return Misalignment(delta_e=float(t_g[2] - p[2]), delta_h=float(p[1] - t_g[1]),
+    return MeshMisalignment(delta_e=float(t_g[2] - p[2]), delta_h=float(p[1] - t_g[1]),
                         delta_q=float(t_g[0] - p[0]), delta_sigma=float(p[5] - th_g[2]))

@@ -30,7 +30,7 @@ import numpy as np
 
 from axlewhine.bearings.energy_newton import minimise_energy
 from axlewhine.bearings.tapered_roller import MountedBearing, bearing_response
-from axlewhine.fem.beam3d import NODE_DOFS, ShaftSegment, assemble_shaft
+from axlewhine.fem.beam3d import NODE_DOFS, ShaftSegment, assemble_beam
 
 #: Node DOFs of a bearing / the lumped support: (u_x, u_y, u_z, th_x, th_z), no spin.
 SUPPORT_DOFS = np.array([0, 1, 2, 3, 5])
@@ -119,7 +119,7 @@ def build_shaft_bearing_model(segments: Sequence[ShaftSegment], youngs_modulus: 
             raise ValueError(f"{name} at y = {y} m: expected on the shaft [{start}, {end}] m")
     cuts = [start] + [s.end for s in segments] + points
     nodes = np.unique(np.round(np.asarray(cuts, dtype=float), 12))
-    k = assemble_shaft(nodes, list(segments), youngs_modulus, poisson_ratio)
+    k = assemble_beam(nodes, list(segments), youngs_modulus, poisson_ratio)
     return ShaftBearingModel(
         nodes=nodes, shaft_stiffness=k, bearings=tuple(bearings),
         bearing_nodes=tuple(_node(nodes, y) for y in bearing_positions),

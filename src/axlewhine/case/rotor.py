@@ -81,7 +81,7 @@ def ltca_excitation(table: MeshTable | None, params: dict) -> MeshExcitation:
     return excitation_from_table(table, gear_set(params)["pinion"]["teeth"], N_HARMONICS)[2]
 
 
-def mesh_table(params: dict, contact: MeshTable | None = None,
+def case_mesh_table(params: dict, contact: MeshTable | None = None,
                ltca: MeshTable | None = None) -> MeshTable:
     """The condensed mesh table of the case's mesh model.
 

@@ -17,7 +17,7 @@ ENERGY_GROUPS = ("pinion_translational", "gear_translational", "pinion_torsional
 
 
 @dataclass(frozen=True)
-class Modes:
+class RotorModes:
     """Natural frequencies and mode shapes.
 
     Attributes
@@ -32,13 +32,13 @@ class Modes:
     shapes: np.ndarray
 
 
-def undamped_modes(rotor: GearedRotor) -> Modes:
+def undamped_modes(rotor: GearedRotor) -> RotorModes:
     """Real modes of K phi = w^2 M phi (no damping, no gyroscopics), mass-normalised."""
     w2, phi = eigh(rotor.K, rotor.M)
-    return Modes(np.sqrt(np.clip(w2, 0.0, None)) / (2 * np.pi), phi)
+    return RotorModes(np.sqrt(np.clip(w2, 0.0, None)) / (2 * np.pi), phi)
 
 
-def gyroscopic_modes(rotor: GearedRotor, speed: float | None = None) -> Modes:
+def gyroscopic_modes(rotor: GearedRotor, speed: float | None = None) -> RotorModes:
     """Undamped gyroscopic modes at pinion speed ``speed`` [rad/s] (default the rotor's).
 
     State-space eigenproblem of M x'' + Omega G x' + K x = 0; returns one eigenvalue per mode
@@ -59,7 +59,7 @@ def gyroscopic_modes(rotor: GearedRotor, speed: float | None = None) -> Modes:
     rigid = others[np.argsort(np.abs(s[others]))][: max(n - oscillatory.size, 0)]
     keep = np.r_[rigid, oscillatory]
     order = keep[np.argsort(np.abs(s.imag[keep]))]
-    return Modes(np.abs(s.imag[order]) / (2 * np.pi), v[:n, order])
+    return RotorModes(np.abs(s.imag[order]) / (2 * np.pi), v[:n, order])
 
 
 def rotor_whirl_modes(rotor: GearedRotor, spin_speed: float | None = None,

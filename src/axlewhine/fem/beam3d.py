@@ -143,7 +143,7 @@ class ShaftSegment:
     inner_diameter: float
 
 
-def assemble_shaft(nodes: np.ndarray, segments: list[ShaftSegment], youngs_modulus: float,
+def assemble_beam(nodes: np.ndarray, segments: list[ShaftSegment], youngs_modulus: float,
                    poisson_ratio: float) -> np.ndarray:
     """Global stiffness of a stepped shaft meshed by the given nodes.
 

@@ -219,7 +219,7 @@ def condense(
     return single, pairs
 
 
-def mesh_table(
+def condensed_mesh_table(
     roll_angles: np.ndarray,
     states: list[tuple[MeshState, dict[int, MeshState]]],
     pinion_centre_y: float,

@@ -17,7 +17,7 @@ import numpy as np
 from axlewhine.fem.craig_bampton import CraigBamptonModel, craig_bampton
 from axlewhine.shafts.timoshenko import NODE_DOFS, timoshenko_element
 
-__all__ = ["ShaftModel", "TubeSection", "assemble_shaft", "reduce_shaft"]
+__all__ = ["ShaftModel", "TubeSection", "assemble_propeller_shaft", "reduce_shaft"]
 
 
 @dataclass(frozen=True)
@@ -83,7 +83,7 @@ class ShaftModel:
         return 4 * (node % self.n_nodes) + np.arange(4)
 
 
-def assemble_shaft(sections: Sequence[TubeSection], *, max_element_length: float = 0.025,
+def assemble_propeller_shaft(sections: Sequence[TubeSection], *, max_element_length: float = 0.025,
                    joint_stiffness: float = 0.0, far_end_stiffness: float = 0.0) -> ShaftModel:
     """Assemble the shaft of consecutive tube sections from the joint end.
 

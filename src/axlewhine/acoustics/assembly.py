@@ -1,7 +1,7 @@
 """Dense Galerkin matrices of the Helmholtz boundary operators on P1, in one fused, cached pass.
 
 Why: bempp-cl's numba assembler evaluates the single-layer (V), double-layer (K), adjoint
-double-layer (K') and hypersingular (W) operators in four separate passes over all element
+double-layer (K') and hypersingular [W] operators in four separate passes over all element
 pairs, and its kernels take bempp's jitclass grid data, which numba cannot cache on disk, so
 every process pays ~80-120 s of JIT compilation. This module computes the *regular* part (pairs
 of elements sharing no vertex) of V, K and W in one pass, sharing r and e^{ikr} between them:
@@ -74,8 +74,8 @@ def p1_geometry(vertices: np.ndarray, triangles: np.ndarray) -> dict:
     Returns
     -------
     dict
-        ``corners`` (m, 3, 3) in m, ``normals`` (m, 3), ``areas`` (m,) in m^2, ``curls`` (m, 3, 3)
-        (curl of local basis a at row a) in 1/m, ``elements`` (m, 3), ``diameters`` (m,) in m.
+        ``corners`` (m, 3, 3) [m], ``normals`` (m, 3), ``areas`` (m,) [m^2], ``curls`` (m, 3, 3)
+        (curl of local basis a at row a) [1/m], ``elements`` (m, 3), ``diameters`` (m,) [m].
     """
     elements = np.ascontiguousarray(triangles, dtype=np.int64)
     corners = np.ascontiguousarray(np.asarray(vertices, dtype=float)[elements])
@@ -173,7 +173,7 @@ def p1_mass(geometry: dict, n_dofs: int) -> scipy.sparse.csr_matrix:
     Returns
     -------
     scipy.sparse.csr_matrix
-        M in m^2, shape (n_dofs, n_dofs).
+        M [m^2], shape (n_dofs, n_dofs).
     """
     local = (np.ones((3, 3)) + np.eye(3)) / 12.0
     tri = geometry["elements"]

@@ -32,13 +32,13 @@ class AcousticTransfer:
     Attributes
     ----------
     frequency : float
-        Frequency in Hz.
+        Frequency [Hz].
     field : list of numpy.ndarray
         Per point set, complex (n_p, n_b) in Pa s: p = field @ (i w q), q the modal coordinates.
     surface : numpy.ndarray
         Complex (n_vertices, n_b) in Pa s: surface pressure per unit modal velocity.
     power : numpy.ndarray
-        Complex (n_b, n_b) in W s^2, N^T M surface: the intensity power of a case is
+        Complex (n_b, n_b) [W s^2], N^T M surface: the intensity power of a case is
         1/2 Re(qdot^H power qdot) with qdot = i w q in 1/s.
     """
 
@@ -61,7 +61,7 @@ def transfer_matrix(problem: ExteriorProblem, points: np.ndarray) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        Complex H, shape (n_p, n_vertices), in Pa/(m/s), such that p = H @ v_n (e^{+i w t}).
+        Complex H, shape (n_p, n_vertices), [Pa/(m/s)], such that p = H @ v_n (e^{+i w t}).
     """
     double, single = potential_matrices(problem, check_field_points(points))
     adjoint = scipy.linalg.lu_solve(problem.lu, double.T, trans=1, check_finite=False)
@@ -81,7 +81,7 @@ def acoustic_transfer(problem: ExteriorProblem, shapes: np.ndarray, point_sets: 
         Real outward normal displacement of each basis shape at the vertices per unit modal
         coordinate, shape (n_vertices, n_b), in m.
     point_sets : list of numpy.ndarray
-        Exterior point sets, each (n_p, 3) in m.
+        Exterior point sets, each (n_p, 3) [m].
 
     Returns
     -------
@@ -114,7 +114,7 @@ def modal_pressure(transfer: np.ndarray, modal_velocity: np.ndarray) -> np.ndarr
     Returns
     -------
     numpy.ndarray
-        Complex pressure amplitudes in Pa, shape (..., n_f, n_p).
+        Complex pressure amplitudes [Pa], shape (..., n_f, n_p).
     """
     q = np.asarray(modal_velocity)
     n_f, _, n_b = transfer.shape
@@ -129,14 +129,14 @@ def modal_power(power: np.ndarray, modal_velocity: np.ndarray) -> np.ndarray:
     Parameters
     ----------
     power : numpy.ndarray
-        Power matrices, complex (n_f, n_b, n_b) in W s^2, from `AcousticTransfer.power`.
+        Power matrices, complex (n_f, n_b, n_b) [W s^2], from `AcousticTransfer.power`.
     modal_velocity : numpy.ndarray
         Complex modal velocities in 1/s, shape (..., n_f, n_b).
 
     Returns
     -------
     numpy.ndarray
-        Power in W, shape (..., n_f).
+        Power [W], shape (..., n_f).
     """
     q = np.asarray(modal_velocity)
     return 0.5 * np.real(np.einsum("...fa,fab,...fb->...f", np.conj(q), power, q))

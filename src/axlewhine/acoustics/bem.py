@@ -42,13 +42,13 @@ class ExteriorProblem:
     Attributes
     ----------
     frequency : float
-        Frequency in Hz.
+        Frequency [Hz].
     wavenumber : float
         k = 2 pi f / c in rad/m.
     density : float
-        Air density in kg/m^3.
+        Air density [kg/m^3].
     sound_speed : float
-        Speed of sound in m/s.
+        Speed of sound [m/s].
     vertices, triangles : numpy.ndarray
         The skin mesh, (n, 3) in m and (m, 3).
     lu : tuple
@@ -56,7 +56,7 @@ class ExteriorProblem:
     rhs : numpy.ndarray
         B, shape (n, n): A p = B g (bempp-cl convention, g = dp/dn at the vertices).
     mass : scipy.sparse.csr_matrix
-        P1 mass matrix in m^2.
+        P1 mass matrix [m^2].
     """
 
     frequency: float
@@ -82,11 +82,11 @@ class RadiationSolution:
     Attributes
     ----------
     frequency : float
-        Frequency in Hz.
+        Frequency [Hz].
     surface_pressure : numpy.ndarray
-        Complex pressure amplitude at the skin vertices in Pa, shape (n_vertices,).
+        Complex pressure amplitude at the skin vertices [Pa], shape (n_vertices,).
     field_pressure : numpy.ndarray
-        Complex pressure amplitude at the field points in Pa, shape (n_points,).
+        Complex pressure amplitude at the field points [Pa], shape (n_points,).
     power : float
         Radiated sound power by the surface intensity, 1/2 Re int p v_n^* dS, in W.
     """
@@ -177,7 +177,7 @@ def surface_pressure_bempp(problem: ExteriorProblem, g: np.ndarray) -> np.ndarra
     Returns
     -------
     numpy.ndarray
-        P1 surface pressure coefficients in Pa, same shape.
+        P1 surface pressure coefficients [Pa], same shape.
     """
     return scipy.linalg.lu_solve(problem.lu, problem.rhs @ g, check_finite=False)
 
@@ -222,14 +222,14 @@ def intensity_power(problem: ExteriorProblem, surface_pressure: np.ndarray, norm
     problem : ExteriorProblem
         The problem giving the mesh (mass matrix).
     surface_pressure : numpy.ndarray
-        Complex P1 pressure amplitude at the vertices in Pa.
+        Complex P1 pressure amplitude at the vertices [Pa].
     normal_velocity : numpy.ndarray
-        Complex outward normal velocity amplitude at the vertices in m/s.
+        Complex outward normal velocity amplitude at the vertices [m/s].
 
     Returns
     -------
     float
-        Power in W.
+        Power [W].
     """
     return 0.5 * float(np.real(np.conj(np.asarray(normal_velocity)) @ (problem.mass @ np.asarray(surface_pressure))))
 
@@ -288,7 +288,7 @@ def check_field_points(points: np.ndarray) -> np.ndarray:
     Parameters
     ----------
     points : numpy.ndarray
-        Points in m.
+        Points [m].
 
     Returns
     -------

@@ -70,7 +70,7 @@ def interpolate_adaptively(
     Parameters
     ----------
     x : numpy.ndarray
-        Strictly increasing abscissae (n,), e.g. frequencies in Hz.
+        Strictly increasing abscissae (n,), e.g. frequencies [Hz].
     evaluate : callable
         ``evaluate(i)`` returns the (complex) array at ``x[i]``; called once per node.
     required : numpy.ndarray

@@ -36,12 +36,12 @@ def microphone_positions(radius: float = 1.0, centre: tuple[float, float, float]
     radius : float
         Radius r of the measurement sphere in m (> 0; 1 m in the source).
     centre : tuple of float
-        Centre of the sphere (the acoustic centre of the source) in m.
+        Centre of the sphere (the acoustic centre of the source) [m].
 
     Returns
     -------
     numpy.ndarray
-        Positions in m, shape (20, 3).
+        Positions [m], shape (20, 3).
     """
     if not radius > 0.0:
         raise ValueError(f"radius: expected > 0 m, got {radius}")

@@ -35,9 +35,9 @@ class SpectrumLines:
     mesh_index : numpy.ndarray
         Index of the line's mesh frequency in the LTI grid, shape (n_lines,).
     mesh_frequency_hz : numpy.ndarray
-        Mesh frequency of each line in Hz, shape (n_lines,).
+        Mesh frequency of each line [Hz], shape (n_lines,).
     frequency_hz : numpy.ndarray
-        Physical frequency n f_m of each line in Hz, shape (n_lines,).
+        Physical frequency n f_m of each line [Hz], shape (n_lines,).
     """
 
     orders: np.ndarray
@@ -54,9 +54,9 @@ def spectrum_lines(grid_hz: np.ndarray, operating_mesh_hz: float, *, orders: Seq
     Parameters
     ----------
     grid_hz : numpy.ndarray
-        LTI mesh-frequency grid in Hz, uniform, shape (n,).
+        LTI mesh-frequency grid [Hz], uniform, shape (n,).
     operating_mesh_hz : float
-        Mesh frequency at the operating speed in Hz.
+        Mesh frequency at the operating speed [Hz].
     orders : sequence of int
         TE harmonic orders [-].
     band_hz : sequence of 2 float

@@ -66,7 +66,7 @@ def element_size_for_frequency(
     frequency : float
         Frequency in Hz (> 0).
     sound_speed : float
-        Speed of sound in m/s.
+        Speed of sound [m/s].
     elements_per_wavelength : float
         Minimum number of elements per wavelength (>= 6 in this project).
     max_size : float
@@ -75,7 +75,7 @@ def element_size_for_frequency(
     Returns
     -------
     float
-        Element size in m, min(c / (f n), max_size).
+        Element size [m], min(c / (f n), max_size).
     """
     for name, value in (("frequency", frequency), ("sound_speed", sound_speed), ("max_size", max_size)):
         if not value > 0.0:
@@ -101,7 +101,7 @@ def frequency_bands(
     frequencies : numpy.ndarray
         Analysis frequencies in Hz (> 0).
     sound_speed : float
-        Speed of sound in m/s.
+        Speed of sound [m/s].
     elements_per_wavelength : float
         Minimum number of elements per wavelength (>= 6).
     max_size : float
@@ -112,7 +112,7 @@ def frequency_bands(
     Returns
     -------
     list of (float, numpy.ndarray)
-        (element size in m, indices into `frequencies`), coarsest first; only non-empty bands.
+        (element size [m], indices into `frequencies`), coarsest first; only non-empty bands.
     """
     frequencies = np.asarray(frequencies, dtype=float)
     if not ratio > 1.0:
@@ -133,11 +133,11 @@ def sphere_mesh(radius: float, element_size: float, centre: tuple[float, float, 
     Parameters
     ----------
     radius : float
-        Sphere radius in m.
+        Sphere radius [m].
     element_size : float
-        Target element edge length in m.
+        Target element edge length [m].
     centre : tuple of float
-        Centre in m.
+        Centre [m].
 
     Returns
     -------
@@ -179,7 +179,7 @@ def remesh_surface(vertices: np.ndarray, triangles: np.ndarray, element_size: fl
     triangles : numpy.ndarray
         Shape (m, 3), closed, outward oriented.
     element_size : float
-        Target element size in m.
+        Target element size [m].
     feature_angle_deg : float
         Edges sharper than this angle in degrees are kept as patch boundaries.
 

@@ -96,7 +96,7 @@ def band_transfer(
     shapes : numpy.ndarray
         Normal displacement per unit basis coordinate at the vertices, (n_v, n_b), in m.
     frequencies : numpy.ndarray
-        Line frequencies of the band in Hz, (n_f,).
+        Line frequencies of the band [Hz], (n_f,).
     map_frequencies : numpy.ndarray
         Map frequencies of the band in Hz (a subset of `frequencies`), (n_m,).
     microphones : numpy.ndarray
@@ -104,9 +104,9 @@ def band_transfer(
     grid_points : numpy.ndarray
         Far-field sphere grid, (n_g, 3), in m.
     density : float
-        Air density in kg/m^3.
+        Air density [kg/m^3].
     sound_speed : float
-        Speed of sound in m/s.
+        Speed of sound [m/s].
     node_spacing_hz : float
         Initial spacing of the BEM nodes [Hz].
     tolerance : float
@@ -118,7 +118,7 @@ def band_transfer(
     dict of numpy.ndarray
         ``frequencies_hz`` (n_f,), ``microphone_atv`` (n_f, 20, n_b) in Pa s, ``map_frequencies_hz``
         (n_m,), ``grid_atv`` (n_m, n_g, n_b) in Pa s, ``surface_atv`` (n_m, n_v, n_b) in Pa s,
-        ``power_matrix`` (n_m, n_b, n_b) in W s^2, ``seconds`` (n_f,) wall time per line
+        ``power_matrix`` (n_m, n_b, n_b) [W s^2], ``seconds`` (n_f,) wall time per line
         (0 at interpolated and repeated lines), ``solved`` (n_f,) True where the BEM was solved,
         ``leave_one_out_error`` (n_f,) the nodes' leave-one-out relative error (NaN elsewhere).
     """
@@ -183,7 +183,7 @@ def case_sound_power(
     bands : list of dict
         Band NPZ contents (`band_transfer` output plus mesh and grid arrays).
     frequencies_hz : numpy.ndarray
-        The case's line frequencies in Hz, (n_l,); must equal the bands' frequencies.
+        The case's line frequencies [Hz], (n_l,); must equal the bands' frequencies.
     coordinates : numpy.ndarray
         Complex basis coordinates (displacement, e^{+i w t}) per line, (n_l, n_b).
     sphere_radius : float
@@ -200,7 +200,7 @@ def case_sound_power(
     Returns
     -------
     dict
-        ``frequency_hz``, ``lw_db``, ``lwa_dba`` (n_l,); ``microphone_pressure`` (n_l, 20) in Pa;
+        ``frequency_hz``, ``lw_db``, ``lwa_dba`` (n_l,); ``microphone_pressure`` (n_l, 20) [Pa];
         and per map frequency (list, ascending) ``maps``: dicts with ``frequency_hz``,
         ``grid_pressure`` (n_g,), ``surface_pressure`` (n_v,), ``vertices``, ``triangles``,
         ``lw_intensity_db``, ``lw_far_field_db``, ``lw_iso_db``.

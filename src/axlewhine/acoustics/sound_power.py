@@ -44,14 +44,14 @@ def _air_correction(pressure: float, temperature_c: float, weight: float, theta_
 
 
 def c1_correction(pressure: float, temperature_c: float) -> float:
-    """Reference-quantity correction C1 of ISO 3745:2012 in dB.
+    """Reference-quantity correction C1 of ISO 3745:2012 [dB].
 
     Parameters
     ----------
     pressure : float
-        Barometric pressure B in Pa.
+        Barometric pressure B [Pa].
     temperature_c : float
-        Air temperature in degC.
+        Air temperature [degC].
 
     Returns
     -------
@@ -62,14 +62,14 @@ def c1_correction(pressure: float, temperature_c: float) -> float:
 
 
 def c2_correction(pressure: float, temperature_c: float) -> float:
-    """Radiation-impedance correction C2 of ISO 3745:2012 in dB.
+    """Radiation-impedance correction C2 of ISO 3745:2012 [dB].
 
     Parameters
     ----------
     pressure : float
-        Barometric pressure B in Pa.
+        Barometric pressure B [Pa].
     temperature_c : float
-        Air temperature in degC.
+        Air temperature [degC].
 
     Returns
     -------
@@ -85,7 +85,7 @@ def pressure_level_db(pressure_amplitude: np.ndarray) -> np.ndarray:
     Parameters
     ----------
     pressure_amplitude : numpy.ndarray
-        Complex (or real peak) pressure amplitudes in Pa.
+        Complex (or real peak) pressure amplitudes [Pa].
 
     Returns
     -------
@@ -109,17 +109,17 @@ def iso3745_sound_power_level(
     Parameters
     ----------
     frequencies : numpy.ndarray
-        Analysis frequencies in Hz, shape (n_f,).
+        Analysis frequencies [Hz], shape (n_f,).
     microphone_pressure : numpy.ndarray
-        Complex pressure amplitudes in Pa, shape (..., n_f, n_mic) (leading axes are cases).
+        Complex pressure amplitudes [Pa], shape (..., n_f, n_mic) (leading axes are cases).
     radius : float
-        Radius of the measurement sphere in m.
+        Radius of the measurement sphere [m].
     pressure : float
-        Barometric pressure in Pa.
+        Barometric pressure [Pa].
     temperature_c : float
-        Air temperature in degC.
+        Air temperature [degC].
     a_weighted : bool
-        Add the A-weighting W(f) of IEC 61672 (dB(A)); otherwise unweighted dB.
+        Add the A-weighting W(f) of IEC 61672 [dB(A)]; otherwise unweighted dB.
 
     Returns
     -------
@@ -140,7 +140,7 @@ def iso3745_sound_power_level(
 
 
 def power_level_db(power: np.ndarray) -> np.ndarray:
-    """Sound power level of a power in W, 10 lg(W / 1 pW).
+    """Sound power level of a power [W], 10 lg(W / 1 pW).
 
     Parameters
     ----------
@@ -164,13 +164,13 @@ def total_level_db(levels: np.ndarray, axis: int = -1) -> np.ndarray:
     Parameters
     ----------
     levels : numpy.ndarray
-        Levels in dB.
+        Levels [dB].
     axis : int
         Axis to sum over.
 
     Returns
     -------
     numpy.ndarray
-        Total level in dB.
+        Total level [dB].
     """
     return 10.0 * np.log10(np.sum(10.0 ** (0.1 * np.asarray(levels, dtype=float)), axis=axis))

@@ -19,13 +19,13 @@ class SphereGrid:
     Attributes
     ----------
     points : numpy.ndarray
-        Positions in m, shape (n_polar * n_azimuth, 3), polar index slowest.
+        Positions [m], shape (n_polar * n_azimuth, 3), polar index slowest.
     polar : numpy.ndarray
         Polar angles in rad from +z, shape (n_polar,).
     azimuth : numpy.ndarray
         Azimuth angles in rad from +x, shape (n_azimuth,).
     weights : numpy.ndarray
-        Area weights in m^2, shape (n_polar * n_azimuth,), summing to 4 pi r^2.
+        Area weights [m^2], shape (n_polar * n_azimuth,), summing to 4 pi r^2.
     """
 
     points: np.ndarray
@@ -40,13 +40,13 @@ def sphere_grid(radius: float, n_polar: int, n_azimuth: int, centre: tuple[float
     Parameters
     ----------
     radius : float
-        Sphere radius in m.
+        Sphere radius [m].
     n_polar : int
         Number of polar angles (>= 2).
     n_azimuth : int
         Number of azimuths (>= 3).
     centre : tuple of float
-        Centre in m.
+        Centre [m].
 
     Returns
     -------
@@ -73,17 +73,17 @@ def far_field_power(pressure: np.ndarray, weights: np.ndarray, density: float, s
     Parameters
     ----------
     pressure : numpy.ndarray
-        Complex pressure amplitudes in Pa, shape (..., n_points).
+        Complex pressure amplitudes [Pa], shape (..., n_points).
     weights : numpy.ndarray
-        Area weights in m^2, shape (n_points,).
+        Area weights [m^2], shape (n_points,).
     density : float
-        Air density in kg/m^3.
+        Air density [kg/m^3].
     sound_speed : float
-        Speed of sound in m/s.
+        Speed of sound [m/s].
 
     Returns
     -------
     numpy.ndarray
-        Power in W, shape (...).
+        Power [W], shape (...).
     """
     return np.sum(np.abs(np.asarray(pressure)) ** 2 * weights, axis=-1) / (2.0 * density * sound_speed)

@@ -27,22 +27,22 @@ def sphere_mode_pressure(
     order : int
         Legendre order n (0 pulsating, 1 oscillating rigid sphere moving along +z).
     radius : float
-        Sphere radius a in m.
+        Sphere radius a [m].
     velocity : complex
         Velocity amplitude U in m/s (e^{+i w t}).
     wavenumber : float
         k in rad/m.
     density : float
-        Air density in kg/m^3.
+        Air density [kg/m^3].
     sound_speed : float
-        Speed of sound in m/s.
+        Speed of sound [m/s].
     points : numpy.ndarray
         Points with |x| >= a, shape (n, 3), in m.
 
     Returns
     -------
     numpy.ndarray
-        Complex pressure amplitude in Pa, shape (n,).
+        Complex pressure amplitude [Pa], shape (n,).
     """
     pts = np.asarray(points, dtype=float)
     r = np.linalg.norm(pts, axis=1)
@@ -59,20 +59,20 @@ def sphere_mode_power(order: int, radius: float, velocity: complex, wavenumber: 
     order : int
         Legendre order n.
     radius : float
-        Sphere radius in m.
+        Sphere radius [m].
     velocity : complex
-        Velocity amplitude U in m/s.
+        Velocity amplitude U [m/s].
     wavenumber : float
         k in rad/m.
     density : float
-        Air density in kg/m^3.
+        Air density [kg/m^3].
     sound_speed : float
-        Speed of sound in m/s.
+        Speed of sound [m/s].
 
     Returns
     -------
     float
-        Power in W, 1/2 |U|^2 rho c Re(-i h_n(ka)/h_n'(ka)) 4 pi a^2 / (2n + 1).
+        Power [W], 1/2 |U|^2 rho c Re(-i h_n(ka)/h_n'(ka)) 4 pi a^2 / (2n + 1).
     """
     x = wavenumber * radius
     impedance = -1j * _hankel2(order, x) / _hankel2(order, x, derivative=True)

@@ -22,7 +22,7 @@ def a_weighting_db(frequency: np.ndarray | float) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        Weighting in dB, same shape as `frequency`.
+        Weighting [dB], same shape as `frequency`.
     """
     f = np.asarray(frequency, dtype=float)
     if np.any(f <= 0.0):

@@ -31,7 +31,7 @@ class Modes:
     Attributes
     ----------
     frequencies_hz : ndarray, shape (k,)
-        Natural frequencies (Hz), ascending; rigid-body modes give ~0.
+        Natural frequencies [Hz], ascending; rigid-body modes give ~0.
     shapes : ndarray, shape (n_dofs, k)
         Mode shapes, mass-normalized (shapes.T M shapes = I).
     """
@@ -63,9 +63,9 @@ def count_modes_below(K: sp.spmatrix, M: sp.spmatrix, cutoff_hz: float) -> int |
     Parameters
     ----------
     K, M : sparse matrices, (n, n)
-        Stiffness (N/m) and mass (kg).
+        Stiffness [N/m] and mass [kg].
     cutoff_hz : float
-        Cut-off frequency (Hz).
+        Cut-off frequency [Hz].
 
     Returns
     -------
@@ -100,7 +100,7 @@ def spd_solver(A: sp.spmatrix):
     Parameters
     ----------
     A : sparse matrix, (n, n)
-        Symmetric positive definite, e.g. K - sigma M with sigma < 0 (N/m).
+        Symmetric positive definite, e.g. K - sigma M with sigma < 0 [N/m].
 
     Returns
     -------
@@ -153,9 +153,9 @@ def block_lanczos(solve, M: sp.spmatrix, sigma: float, n_wanted: int, *, block_s
     Parameters
     ----------
     solve : callable
-        ``solve(B)`` = (K - sigma M)^-1 B for B of shape (n, b) (N/m)^-1.
+        ``solve(B)`` = (K - sigma M)^-1 B for B of shape (n, b) [N/m]^-1.
     M : sparse matrix, (n, n)
-        Mass (kg), symmetric positive definite.
+        Mass [kg], symmetric positive definite.
     sigma : float
         Spectral shift (rad^2/s^2), below the wanted eigenvalues.
     n_wanted : int
@@ -232,13 +232,13 @@ def modes_to_cutoff(
     Parameters
     ----------
     K, M : sparse matrices, (n, n)
-        Symmetric stiffness (N/m) and positive definite mass (kg), constraints already applied.
+        Symmetric stiffness [N/m] and positive definite mass [kg], constraints already applied.
     cutoff_hz : float, optional
-        Return every mode with frequency <= cutoff_hz (Hz), > 0.
+        Return every mode with frequency <= cutoff_hz [Hz], > 0.
     n_modes : int, optional
         Return exactly this many lowest modes (with ``cutoff_hz``: at most this many).
     shift_hz : float, optional
-        Magnitude of the negative spectral shift sigma = -(2 pi shift_hz)^2 (Hz); default a tenth
+        Magnitude of the negative spectral shift sigma = -(2 pi shift_hz)^2 [Hz]; default a tenth
         of the cut-off, or 1 Hz with ``n_modes`` only.
     initial_modes : int, optional
         First number of modes requested when searching a cut-off without an inertia count
@@ -294,7 +294,7 @@ def modes_to_cutoff(
 
 
 def _mass_normalized(freqs: np.ndarray, phi: np.ndarray, M: sp.spmatrix) -> Modes:
-    """Modes with shapes scaled to unit modal mass (kg)."""
+    """Modes with shapes scaled to unit modal mass [kg]."""
     modal_mass = np.einsum("ik,ik->k", phi, M @ phi)
     if np.any(modal_mass <= 0):
         raise RuntimeError("modes_to_cutoff: non-positive modal mass; M must be positive definite")

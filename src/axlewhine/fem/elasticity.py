@@ -35,9 +35,9 @@ class ElasticModel:
     Attributes
     ----------
     K : scipy.sparse.csr_matrix, shape (n_dofs, n_dofs)
-        Stiffness matrix (N/m).
+        Stiffness matrix [N/m].
     M : scipy.sparse.csr_matrix, shape (n_dofs, n_dofs)
-        Consistent mass matrix (kg).
+        Consistent mass matrix [kg].
     point_dofs : ndarray of int, shape (n_points, 3)
         Global DOF indices of the (x, y, z) displacement of each input mesh point; -1 for points
         that belong to no tetrahedron.
@@ -67,7 +67,7 @@ def skfem_mesh(points: np.ndarray, tetra10: np.ndarray) -> MeshTet1 | MeshTet2:
     Parameters
     ----------
     points : ndarray, shape (n_points, 3)
-        Node coordinates (m).
+        Node coordinates [m].
     tetra10 : ndarray, shape (n_elements, 10)
         10-node tetrahedra in meshio/VTK order.
 
@@ -136,15 +136,15 @@ def assemble_elasticity(
     Parameters
     ----------
     points : ndarray, shape (n_points, 3)
-        Node coordinates (m).
+        Node coordinates [m].
     tetra10 : ndarray, shape (n_elements, 10)
         10-node tetrahedra in meshio/VTK order.
     youngs_modulus : float
-        Young's modulus E (Pa), > 0.
+        Young's modulus E [Pa], > 0.
     poisson_ratio : float
         Poisson ratio nu (-), in (-1, 0.5).
     density : float
-        Mass density rho (kg/m^3), > 0.
+        Mass density rho [kg/m^3], > 0.
     chunk_elements : int, optional
         Elements assembled at once; bounds peak memory on large meshes.
 
@@ -264,19 +264,19 @@ def solve_static(
     Parameters
     ----------
     K : sparse matrix, (n_dofs, n_dofs)
-        Stiffness (N/m).
+        Stiffness [N/m].
     f : ndarray, shape (n_dofs,) or (n_dofs, k)
-        Nodal forces (N); several load cases as columns.
+        Nodal forces [N]; several load cases as columns.
     fixed_dofs : array_like of int
         Constrained DOFs; must remove all rigid-body motions.
     fixed_values : ndarray, optional
-        Prescribed displacements (m) of the fixed DOFs, shape (len(fixed_dofs),) or
+        Prescribed displacements [m] of the fixed DOFs, shape (len(fixed_dofs),) or
         (len(fixed_dofs), k).
 
     Returns
     -------
     ndarray
-        Displacements (m) of all DOFs, same shape as ``f``.
+        Displacements [m] of all DOFs, same shape as ``f``.
     """
     K = sp.csr_matrix(K)
     f = np.asarray(f, dtype=float)

@@ -23,7 +23,7 @@ class TetMesh:
     Attributes
     ----------
     points : ndarray, shape (n_points, 3)
-        Node coordinates (m).
+        Node coordinates [m].
     tetra10 : ndarray, shape (n_elements, 10)
         10-node tetrahedra in meshio/VTK node order (4 vertices, then edges 01, 12, 02, 03, 13, 23).
     groups : dict of str to ndarray

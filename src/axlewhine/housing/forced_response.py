@@ -38,7 +38,7 @@ class ModalTransfer:
     Attributes
     ----------
     frequencies_hz : ndarray, shape (n_modes,)
-        Natural frequencies (Hz).
+        Natural frequencies [Hz].
     damping_ratio : ndarray, shape (n_modes,)
         Modal damping ratios (-).
     input_shapes : ndarray, shape (n_inputs, n_modes)
@@ -72,7 +72,7 @@ def modal_transfer(
     damping_ratio : float or ndarray, shape (n_modes,)
         Modal damping ratio(s) (-), >= 0.
     K : sparse matrix, optional
-        Stiffness (N/m); given, the residual flexibility of the omitted modes is included.
+        Stiffness [N/m]; given, the residual flexibility of the omitted modes is included.
     solve : callable, optional
         ``solve(b)`` applying K^-1, e.g. :func:`axlewhine.fem.eigen.spd_solver` (PARDISO) for
         large models; a SuperLU factorization of K when omitted. (This module imports no FE
@@ -112,7 +112,7 @@ def modal_coordinates(transfer: ModalTransfer, frequencies_hz: np.ndarray,
     ----------
     transfer : ModalTransfer
     frequencies_hz : ndarray, shape (n_freq,)
-        Excitation frequencies (Hz).
+        Excitation frequencies [Hz].
     forces : ndarray, shape (n_freq, n_inputs)
         Complex load amplitudes at the input DOFs (N, or N m for moments).
 
@@ -143,9 +143,9 @@ def modal_response(
     ----------
     transfer : ModalTransfer
     frequencies_hz : ndarray, shape (n_freq,)
-        Excitation frequencies (Hz).
+        Excitation frequencies [Hz].
     forces : ndarray, shape (n_freq, n_inputs)
-        Complex load amplitudes (N).
+        Complex load amplitudes [N].
     output_shapes : ndarray, shape (n_out, n_modes)
         Any linear output of the mode shapes, e.g. ``shapes[dofs]`` or an interpolation to the
         BEM skin dotted with its normals.
@@ -155,7 +155,7 @@ def modal_response(
     Returns
     -------
     ndarray, shape (n_freq, n_out)
-        Complex displacement amplitudes (m).
+        Complex displacement amplitudes [m].
     """
     eta = modal_coordinates(transfer, frequencies_hz, forces)
     u = eta @ np.asarray(output_shapes).T
@@ -183,20 +183,20 @@ def direct_response(
     Parameters
     ----------
     K, M : sparse matrices, (n, n)
-        Stiffness (N/m) and mass (kg), constraints applied.
+        Stiffness [N/m] and mass [kg], constraints applied.
     frequencies_hz : ndarray, shape (n_freq,)
-        Frequencies (Hz), away from undamped resonances.
+        Frequencies [Hz], away from undamped resonances.
     forces : ndarray, shape (n_freq, n)
-        Complex nodal loads (N).
+        Complex nodal loads [N].
     C : sparse matrix, optional
-        Viscous damping (N s/m).
+        Viscous damping [N s/m].
     rtol : float, optional
         Relative residual tolerance of GMRES.
 
     Returns
     -------
     ndarray, shape (n_freq, n)
-        Complex displacements (m).
+        Complex displacements [m].
     """
     K, M = sp.csr_matrix(K), sp.csr_matrix(M)
     C = None if C is None else sp.csr_matrix(C)
@@ -232,11 +232,11 @@ def rayleigh_damping_ratios(frequencies_hz: np.ndarray, alpha: float, beta: floa
     Parameters
     ----------
     frequencies_hz : ndarray
-        Natural frequencies (Hz).
+        Natural frequencies [Hz].
     alpha : float
         Mass-proportional coefficient (1/s).
     beta : float
-        Stiffness-proportional coefficient (s).
+        Stiffness-proportional coefficient [s].
 
     Returns
     -------
@@ -285,7 +285,7 @@ def basis_transfer(master_shapes: np.ndarray, mode_frequencies_hz: np.ndarray,
     master_shapes : ndarray, shape (n_modes, n_inputs)
         Mass-normalized modes at the loaded DOFs (kg^-1/2).
     mode_frequencies_hz : ndarray, shape (n_modes,)
-        Natural frequencies (Hz).
+        Natural frequencies [Hz].
     damping_ratio : float or ndarray, shape (n_modes,)
         Modal damping ratio(s) (-), >= 0.
     """
@@ -313,7 +313,7 @@ def basis_coordinates(transfer: ModalTransfer, frequencies_hz: np.ndarray,
     transfer : ModalTransfer
         Modes at the loaded DOFs (e.g. :func:`basis_transfer`).
     frequencies_hz : ndarray, shape (n_f,)
-        Excitation frequencies (Hz).
+        Excitation frequencies [Hz].
     loads : ndarray, shape (n_f, n_inputs)
         Complex loads (N, N m).
 
@@ -336,12 +336,12 @@ def basis_output(coordinates: np.ndarray, mode_outputs: np.ndarray,
     mode_outputs : ndarray, shape (n_modes, n_out)
         The outputs of each mode (e.g. the nose displacement per modal coordinate).
     residual_outputs : ndarray, shape (n_out, n_inputs)
-        The outputs of the residual flexibility (m/N, m/(N m)).
+        The outputs of the residual flexibility (m/N, m/[N m]).
 
     Returns
     -------
     ndarray, shape (n_f, n_out)
-        Complex displacements (m).
+        Complex displacements [m].
     """
     n_modes = np.shape(mode_outputs)[0]
     return (coordinates[:, :n_modes] @ np.asarray(mode_outputs)
@@ -358,7 +358,7 @@ def accelerance(transfer: ModalTransfer, frequencies_hz: np.ndarray, mode_output
     transfer : ModalTransfer
         Modes at the loaded DOFs.
     frequencies_hz : ndarray, shape (n_f,)
-        Frequencies (Hz).
+        Frequencies [Hz].
     mode_outputs : ndarray, shape (n_modes, n_out)
         Output displacement of each mode.
     residual_outputs : ndarray, shape (n_out, n_inputs)

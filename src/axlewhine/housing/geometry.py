@@ -32,41 +32,41 @@ SEAT_NAMES = ("seat_1", "seat_2", "seat_3", "seat_4")
 
 @dataclass(frozen=True)
 class HousingGeometry:
-    """Dimensions of the parametric housing (all in m).
+    """Dimensions of the parametric housing (all [m]).
 
     Attributes
     ----------
     offset : float
-        Hypoid offset E: height of the gear axis above the pinion axis (m).
+        Hypoid offset E: height of the gear axis above the pinion axis [m].
     bowl_inner_radius, bowl_length, bowl_centre_x : float
-        Bowl inner radius, inner axial length between the end walls, and the x of its centre (m).
+        Bowl inner radius, inner axial length between the end walls, and the x of its centre [m].
     wall_thickness : float
-        Wall thickness of bowl, nose, tubes and caps (m).
+        Wall thickness of bowl, nose, tubes and caps [m].
     nose_outer_radius, nose_length : float
-        Pinion nose outer radius and its length beyond the bowl's outer surface (m).
+        Pinion nose outer radius and its length beyond the bowl's outer surface [m].
     tube_outer_radius, tube_length : float
-        Axle-tube stub outer radius and length beyond the bearing boss (m).
+        Axle-tube stub outer radius and length beyond the bearing boss [m].
     pinion_bearing_y : tuple of 2 float
-        y of the pinion head (1) and tail (2) bearing centres (m).
+        y of the pinion head (1) and tail (2) bearing centres [m].
     pinion_seat_radius, pinion_seat_width : tuple of 2 float
-        Seat bore radius (bearing outer-raceway radius) and seat width (bearing width) (m).
+        Seat bore radius (bearing outer-raceway radius) and seat width (bearing width) [m].
     gear_bearing_x : tuple of 2 float
-        x of the gear bearing centres 3 and 4 on the gear axis (m).
+        x of the gear bearing centres 3 and 4 on the gear axis [m].
     gear_seat_radius, gear_seat_width : float
-        Gear bearing seat bore radius and width (m).
+        Gear bearing seat bore radius and width [m].
     end_wall_thickness : float
-        Thickness of the flat bowl end walls that carry the gear bearing bosses (m); thicker than
+        Thickness of the flat bowl end walls that carry the gear bearing bosses [m]; thicker than
         the shell as the ribbed end walls of real carriers are.
     fillet_radius : float
-        Fillet of the outer nose-to-bowl junction (m); 0 for a sharp edge.
+        Fillet of the outer nose-to-bowl junction [m]; 0 for a sharp edge.
     seat_relief : float
-        Radial relief of the bore beyond a seat on its open side, so each seat is its own face (m).
+        Radial relief of the bore beyond a seat on its open side, so each seat is its own face [m].
     shoulder_depth : float
-        Radial depth of the cup-backing shoulder between the two pinion seats (m).
+        Radial depth of the cup-backing shoulder between the two pinion seats [m].
     boss_thickness : float
-        Radial thickness of the gear bearing bosses (m).
+        Radial thickness of the gear bearing bosses [m].
     flange_radius, flange_thickness : float
-        Radius and thickness of the closed flange at the end of the nose (m).
+        Radius and thickness of the closed flange at the end of the nose [m].
     """
 
     offset: float
@@ -94,25 +94,25 @@ class HousingGeometry:
 
     @property
     def bowl_outer_y(self) -> float:
-        """y where the pinion axis leaves the bowl's outer cylinder (m)."""
+        """y where the pinion axis leaves the bowl's outer cylinder [m]."""
         r_out = self.bowl_inner_radius + self.wall_thickness
         return float(np.sqrt(r_out**2 - self.offset**2))
 
     @property
     def nose_end_y(self) -> float:
-        """y of the outer face of the nose flange (m)."""
+        """y of the outer face of the nose flange [m]."""
         return self.bowl_outer_y + self.nose_length
 
     @property
     def tube_end_x(self) -> tuple[float, float]:
-        """x of the two fixed tube end faces (m)."""
+        """x of the two fixed tube end faces [m]."""
         lo, hi = sorted(self.gear_bearing_x)
         half = 0.5 * self.gear_seat_width + self.wall_thickness
         return (lo - half - self.tube_length, hi + half + self.tube_length)
 
     @property
     def sleeve_centres(self) -> np.ndarray:
-        """Bearing-sleeve centre points of bearings 1-4 (m), shape (4, 3)."""
+        """Bearing-sleeve centre points of bearings 1-4 [m], shape (4, 3)."""
         y1, y2 = self.pinion_bearing_y
         x3, x4 = self.gear_bearing_x
         return np.array([[0.0, y1, 0.0], [0.0, y2, 0.0],
@@ -120,7 +120,7 @@ class HousingGeometry:
 
     @property
     def nose_point(self) -> np.ndarray:
-        """Pinion-nose response point: top of the nose above the head bearing (m)."""
+        """Pinion-nose response point: top of the nose above the head bearing [m]."""
         return np.array([0.0, self.pinion_bearing_y[0], self.nose_outer_radius])
 
     def validate(self) -> None:
@@ -190,7 +190,7 @@ def build_housing_cad(g: HousingGeometry) -> dict[str, list[int]]:
     Parameters
     ----------
     g : HousingGeometry
-        Dimensions (m).
+        Dimensions [m].
 
     Returns
     -------
@@ -321,9 +321,9 @@ def mesh_housing(g: HousingGeometry, mesh_size: float, *, order: int = 2,
     Parameters
     ----------
     g : HousingGeometry
-        Dimensions (m).
+        Dimensions [m].
     mesh_size : float
-        Target element size (m), > 0.
+        Target element size [m], > 0.
     order : int, optional
         Element order; 2 (10-node tetrahedra) is what the FE solver takes.
     elements_per_circle : int, optional
@@ -333,7 +333,7 @@ def mesh_housing(g: HousingGeometry, mesh_size: float, *, order: int = 2,
     Returns
     -------
     TetMesh
-        Points (m), tetrahedra (VTK order) and point sets of the physical groups plus
+        Points [m], tetrahedra (VTK order) and point sets of the physical groups plus
         ``pinion_nose`` (one skin node).
     """
     if not mesh_size > 0:

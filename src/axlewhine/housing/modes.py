@@ -38,7 +38,7 @@ class HousingModel:
     Attributes
     ----------
     mesh : TetMesh
-        The quadratic tetrahedral mesh with its groups (m).
+        The quadratic tetrahedral mesh with its groups [m].
     point_dofs : ndarray of int, shape (n_points, 3)
         Full FE DOFs of each mesh point.
     couplings : RigidCouplings
@@ -64,7 +64,7 @@ class HousingModel:
         return self.couplings.T[self.point_dofs[np.asarray(points)].ravel()]
 
     def point_displacements(self, q: np.ndarray) -> np.ndarray:
-        """Displacements (m) of all mesh points for reduced coordinates q, shape (n_points, 3)
+        """Displacements [m] of all mesh points for reduced coordinates q, shape (n_points, 3)
         (or (n_points, 3, k) for q of shape (n_q, k))."""
         u = self.couplings.T @ q
         return u[self.point_dofs]
@@ -84,13 +84,13 @@ def housing_model(
     mesh : TetMesh
         Housing mesh with groups ``fixed`` and ``seat_1`` ... ``seat_4``.
     youngs_modulus : float
-        Young's modulus (Pa).
+        Young's modulus [Pa].
     poisson_ratio : float
         Poisson ratio (-).
     density : float
-        Density (kg/m^3).
+        Density [kg/m^3].
     sleeve_centres : ndarray, shape (4, 3)
-        Bearing-sleeve centres of bearings 1-4 (m).
+        Bearing-sleeve centres of bearings 1-4 [m].
 
     Returns
     -------
@@ -108,13 +108,13 @@ def housing_model(
 
 
 def housing_modes(model: HousingModel, cutoff_hz: float) -> Modes:
-    """Normal modes of the coupled housing (sleeve centres free) up to ``cutoff_hz`` (Hz)."""
+    """Normal modes of the coupled housing (sleeve centres free) up to ``cutoff_hz`` [Hz]."""
     return modes_to_cutoff(model.K, model.M, cutoff_hz=cutoff_hz)
 
 
 def housing_craig_bampton(model: HousingModel, cutoff_hz: float) -> CraigBamptonModel:
     """Craig-Bampton model with the 4 x 6 sleeve-centre DOFs as boundary, fixed-interface modes
-    to ``cutoff_hz`` (Hz); reduced coordinates [bearing 1 (6), ..., bearing 4 (6), modes]."""
+    to ``cutoff_hz`` [Hz]; reduced coordinates [bearing 1 (6), ..., bearing 4 (6), modes]."""
     return craig_bampton(model.M, model.K, model.master_dofs.ravel(), cutoff_hz=cutoff_hz)
 
 
@@ -132,7 +132,7 @@ class ResponseBasis:
         Mass-normalized modes to the response cut-off (shapes in the reduced coordinates).
     transfer : ModalTransfer
         The modes at the sleeve DOFs, the damping ratios and ``residual`` R, (n_q, 24)
-        (m/N, rad/N; m/(N m), rad/(N m)).
+        (m/N, rad/N; m/[N m], rad/[N m]).
     """
 
     modes: Modes
@@ -144,7 +144,7 @@ class ResponseBasis:
         return int(self.modes.frequencies_hz.size)
 
     def scalars(self) -> dict[str, np.ndarray]:
-        """``n_modes``, ``mode_frequencies_hz`` (Hz) and ``damping_ratio`` (-) as NPZ arrays."""
+        """``n_modes``, ``mode_frequencies_hz`` [Hz] and ``damping_ratio`` (-) as NPZ arrays."""
         return {"n_modes": np.array(self.n_modes),
                 "mode_frequencies_hz": self.modes.frequencies_hz,
                 "damping_ratio": np.array(float(self.transfer.damping_ratio[0]))}
@@ -162,7 +162,7 @@ def response_basis(model: HousingModel, cutoff_hz: float, damping_ratio: float) 
     ----------
     model : HousingModel
     cutoff_hz : float
-        Highest mode kept (Hz); above the highest excitation frequency with margin, the residual
+        Highest mode kept [Hz]; above the highest excitation frequency with margin, the residual
         flexibility corrects the omitted modes' quasi-static share.
     damping_ratio : float
         Modal damping ratio of every mode (-), >= 0.
@@ -181,7 +181,7 @@ def skin_basis_arrays(model: HousingModel, basis: ResponseBasis) -> dict[str, np
     """The response basis of ``model`` on its FE outer skin (the BEM's input), as NPZ arrays:
     ``points`` (n_s, 3) [m] skin corner nodes; ``triangles`` (n_t, 3) closed, outward;
     ``shapes`` (n_b, n_s, 3) displacement per unit basis coordinate [m per modal coordinate
-    (kg^-1/2), m/N or m/(N m) for the residual shapes]; and :meth:`ResponseBasis.scalars`.
+    (kg^-1/2), m/N or m/[N m] for the residual shapes]; and :meth:`ResponseBasis.scalars`.
     """
     nodes, skin = fe_skin(model.mesh.points, model.mesh.tetra10, model.mesh.groups["skin"])
     shapes = basis.at(model.point_operator(nodes))             # (3 n_s, n_b), point by point
@@ -194,7 +194,7 @@ def modal_input_arrays(model: HousingModel, basis: ResponseBasis) -> dict[str, n
     ``master_shapes`` (n_modes, 24) modes at the sleeve DOFs [kg^-1/2, rad kg^-1/2];
     ``master_residual`` (24, 24) residual flexibility there; ``nose_shapes`` (n_modes, 3) modes
     at the pinion nose [kg^-1/2]; ``nose_residual`` (3, 24) residual flexibility at the nose
-    [m/N, m/(N m)]; ``nose_point`` (3,) [m]; ``master_labels`` (24,); and
+    [m/N, m/[N m]]; ``nose_point`` (3,) [m]; ``master_labels`` (24,); and
     :meth:`ResponseBasis.scalars`.
     """
     nose = model.point_operator(model.mesh.groups["pinion_nose"][:1])
@@ -219,14 +219,14 @@ def skin_normal_operator(model: HousingModel, target_points: np.ndarray,
     ----------
     model : HousingModel
     target_points : ndarray, shape (n, 3)
-        Points on the skin (m).
+        Points on the skin [m].
     target_normals : ndarray, shape (n, 3)
         Unit outward normals there.
 
     Returns
     -------
     scipy.sparse.csr_matrix, shape (n, n_q)
-        Normal displacement (m) per unit q.
+        Normal displacement [m] per unit q.
     """
     skin = model.mesh.groups["skin"]
     tris = boundary_triangles(model.mesh.tetra10, skin)
@@ -245,7 +245,7 @@ def write_vtu(path: str | Path, mesh: TetMesh, point_fields: dict[str, np.ndarra
     path : str or Path
         Output ``.vtu`` file.
     mesh : TetMesh
-        Mesh (m).
+        Mesh [m].
     point_fields : dict of str to ndarray, each (n_points,) or (n_points, 3)
         Real fields at the mesh points.
     """

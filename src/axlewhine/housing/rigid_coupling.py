@@ -30,7 +30,7 @@ class RigidCouplings:
     master_dofs : ndarray of int, shape (n_couplings, 6)
         Reduced-coordinate index of (u_x, u_y, u_z, theta_x, theta_y, theta_z) of each master.
     centres : ndarray, shape (n_couplings, 3)
-        Master node positions (m).
+        Master node positions [m].
     """
 
     T: sp.csr_matrix
@@ -44,7 +44,7 @@ class RigidCouplings:
         return self.T.shape[1]
 
     def reduce(self, A: sp.spmatrix) -> sp.csr_matrix:
-        """Project a full symmetric matrix (K in N/m, M in kg): T^T A T."""
+        """Project a full symmetric matrix (K [N/m], M [kg]): T^T A T."""
         return (self.T.T @ A @ self.T).tocsr()
 
 
@@ -60,13 +60,13 @@ def rigid_couplings(
     Parameters
     ----------
     points : ndarray, shape (n_points, 3)
-        Mesh point coordinates (m).
+        Mesh point coordinates [m].
     point_dofs : ndarray of int, shape (n_points, 3)
         Full-model DOFs of the (x, y, z) displacement of each point.
     slave_points : list of ndarray of int
         Point indices tied to each master (e.g. the nodes of a bearing seat); disjoint.
     centres : ndarray, shape (n_couplings, 3)
-        Master node positions (m), e.g. bearing-sleeve centres.
+        Master node positions [m], e.g. bearing-sleeve centres.
     fixed_dofs : ndarray of int, optional
         Full-model DOFs held at zero (e.g. the fixed interface); must not hold slave DOFs.
 

@@ -25,7 +25,7 @@ class SkinMesh:
     Attributes
     ----------
     points : ndarray, shape (n_points, 3)
-        Vertex coordinates (m).
+        Vertex coordinates [m].
     triangles : ndarray of int, shape (n_triangles, 3)
         Vertex indices, counter-clockwise seen from outside (normals point outward).
     """
@@ -41,7 +41,7 @@ class SkinMesh:
 
     @property
     def areas(self) -> np.ndarray:
-        """Triangle areas (m^2)."""
+        """Triangle areas [m^2]."""
         return 0.5 * np.linalg.norm(self._cross(), axis=1)
 
     @property
@@ -55,7 +55,7 @@ class SkinMesh:
 
     @property
     def enclosed_volume(self) -> float:
-        """Volume enclosed by the surface (m^3), positive for outward orientation."""
+        """Volume enclosed by the surface [m^3], positive for outward orientation."""
         p = self.points[self.triangles]
         return float(np.einsum("ij,ij->i", p[:, 0], np.cross(p[:, 1], p[:, 2])).sum() / 6.0)
 
@@ -80,7 +80,7 @@ def orient_outward(points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     Parameters
     ----------
     points : ndarray, shape (n_points, 3)
-        Vertex coordinates (m).
+        Vertex coordinates [m].
     triangles : ndarray of int, shape (n_triangles, 3)
         Triangles of one closed, connected, manifold surface.
 
@@ -129,9 +129,9 @@ def mesh_skin(g: HousingGeometry, element_size: float) -> SkinMesh:
     Parameters
     ----------
     g : HousingGeometry
-        Dimensions (m).
+        Dimensions [m].
     element_size : float
-        Target triangle size (m), > 0; see :func:`axlewhine.acoustics.meshes.element_size_for_frequency`.
+        Target triangle size [m], > 0; see :func:`axlewhine.acoustics.meshes.element_size_for_frequency`.
 
     Returns
     -------
@@ -195,11 +195,11 @@ def surface_interpolation(
     Parameters
     ----------
     source_points : ndarray, shape (n_source, 3)
-        Vertices carrying the field (m), e.g. FE skin nodes.
+        Vertices carrying the field [m], e.g. FE skin nodes.
     source_triangles : ndarray of int, shape (n_tri, 3)
         Triangles over ``source_points``.
     target_points : ndarray, shape (n_target, 3)
-        Points to interpolate to (m), on or near the surface.
+        Points to interpolate to [m], on or near the surface.
     candidates : int, optional
         Nearest source triangles (by centroid) examined per target point.
 
@@ -249,7 +249,7 @@ def fe_skin(points: np.ndarray, tetra10: np.ndarray, on_surface: np.ndarray
     Parameters
     ----------
     points : ndarray, shape (n_points, 3)
-        FE mesh node coordinates (m).
+        FE mesh node coordinates [m].
     tetra10 : ndarray of int, shape (n_elements, 10)
         Quadratic tetrahedra (VTK order).
     on_surface : ndarray of int

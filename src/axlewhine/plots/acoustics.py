@@ -45,7 +45,7 @@ def spl_maps(maps: dict[str, dict], path: str) -> None:
     ----------
     maps : dict of str to dict
         Case name -> maps.npz content (frequencies_hz (n_m,), grid_points, grid_shape
-        (n_polar, n_azimuth), grid_pressure (n_m, n_g) complex in Pa).
+        (n_polar, n_azimuth), grid_pressure (n_m, n_g) complex [Pa]).
     path : str
         PNG path.
     """

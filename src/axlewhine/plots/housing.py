@@ -37,15 +37,15 @@ def nose_frf(frequencies_hz: np.ndarray, accelerance: np.ndarray, input_labels: 
     Parameters
     ----------
     frequencies_hz : ndarray, shape (n_f,)
-        Frequencies (Hz).
+        Frequencies [Hz].
     accelerance : ndarray, shape (n_f, 3, 12)
         Nose acceleration (x, y, z) per unit force, inputs bearing 1-4 x (x, y, z) (m/s^2/N).
     input_labels : list of str
         The 12 input names (``bearing_<k>_u<d>``).
     mode_frequencies_hz : ndarray
-        Housing natural frequencies (Hz).
+        Housing natural frequencies [Hz].
     mesh_frequency_hz : float
-        Mesh frequency at the operating speed (Hz).
+        Mesh frequency at the operating speed [Hz].
     path : str
         PNG path.
     """
@@ -79,9 +79,9 @@ def nose_acceleration(responses: dict[str, dict[str, np.ndarray]],
     ----------
     responses : dict of str to dict
         Per case: ``frequencies_hz``, ``orders``, ``mesh_frequency_hz`` (n_l,) and
-        ``nose_acceleration`` (n_l, 3) complex (m/s^2), as in ``response.npz``.
+        ``nose_acceleration`` (n_l, 3) complex [m/s^2], as in ``response.npz``.
     mode_frequencies_hz : ndarray
-        Housing natural frequencies (Hz).
+        Housing natural frequencies [Hz].
     path : str
         PNG path.
     """

@@ -44,7 +44,11 @@ def force_levels(study: str, case: str, frequencies: np.ndarray) -> dict:
     b = dbf.loc[frequencies]
     lateral = np.sqrt(sum(b[f"bearing{k}_{d}_N"] ** 2 for k in range(1, 5) for d in ("horizontal", "vertical")))
     axial = np.sqrt(sum(b[f"bearing{k}_axial_N"] ** 2 for k in range(1, 5)))
-    return {"lateral": 20 * np.log10(lateral.to_numpy()), "axial": 20 * np.log10(axial.to_numpy()), "mesh": 20 * np.log10(lti.loc[frequencies, "dmf_order1_N"].to_numpy())}
+    return {
+        "lateral": 20 * np.log10(lateral.to_numpy()),
+        "axial": 20 * np.log10(axial.to_numpy()),
+        "mesh": 20 * np.log10(lti.loc[frequencies, "dmf_order1_N"].to_numpy()),
+    }
 
 
 def ch6() -> dict:
@@ -80,7 +84,12 @@ def ch7() -> dict:
     diff = (flexible["lwa_dba"] - rigid["lwa_dba"]).abs()
     return {
         **{f"{k}_change_db": band_level(flexible, *v) - band_level(rigid, *v) for k, v in bands.items()},
-        **{f"{k}_mean_abs_line_change_db": float(diff[(rigid["frequency_hz"] >= v[0]) & (rigid["frequency_hz"] <= v[1])].mean()) for k, v in bands.items()},
+        **{
+            f"{k}_mean_abs_line_change_db": float(
+                diff[(rigid["frequency_hz"] >= v[0]) & (rigid["frequency_hz"] <= v[1])].mean()
+            )
+            for k, v in bands.items()
+        },
     }
 
 
@@ -97,9 +106,19 @@ def ch3() -> dict:
     lines = []
     for r in t.itertuples():
         order = int(r.order)
-        f_db = float(20 * np.log10(np.linalg.norm(forces["bearing_forces"][list(forces["orders"]).index(order), i, :, :3])))
-        lines.append({"order": order, "frequency_hz": float(r.frequency_hz), "lwa_dba": float(r.lwa_dba), "bearing_force_db_re_1N": f_db,
-                      "lw_per_unit_force_db": float(r.lw_db) - f_db, "housing_modes_within_250_hz": int(np.sum(np.abs(modes - r.frequency_hz) <= 250.0))})
+        f_db = float(
+            20 * np.log10(np.linalg.norm(forces["bearing_forces"][list(forces["orders"]).index(order), i, :, :3]))
+        )
+        lines.append(
+            {
+                "order": order,
+                "frequency_hz": float(r.frequency_hz),
+                "lwa_dba": float(r.lwa_dba),
+                "bearing_force_db_re_1N": f_db,
+                "lw_per_unit_force_db": float(r.lw_db) - f_db,
+                "housing_modes_within_250_hz": int(np.sum(np.abs(modes - r.frequency_hz) <= 250.0)),
+            }
+        )
     return {"mesh_frequency_hz": f_mesh, "lines": lines}
 
 

@@ -31,13 +31,21 @@ RHO, C, RADIUS = 1.21, 343.0, 0.2
 FREQUENCY = 1000.0  # Hz, ka = 3.7
 ELEMENT_SIZES = [0.2 / 5.5, 0.2 / 8.5, 0.2 / 13.5]  # about 500, 1200, 3000 vertices
 N_MODES = 40  # skin shapes of a modal ATV job (the housing has 24-60 modes)
-WARMUP = "from axlewhine.acoustics.bem import assemble_exterior_problem as a; from axlewhine.acoustics.meshes import sphere_mesh as s; a(*s(0.1, 0.05), 500.0, 1.21, 343.0)"
+WARMUP = (
+    "from axlewhine.acoustics.bem import assemble_exterior_problem as a; "
+    "from axlewhine.acoustics.meshes import sphere_mesh as s; a(*s(0.1, 0.05), 500.0, 1.21, 343.0)"
+)
 
 
 def warmup(cache_dir: str) -> float:
     """Wall time of a fresh process that assembles a tiny problem with the given numba cache."""
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-c", WARMUP], check=True, env={**os.environ, "NUMBA_CACHE_DIR": cache_dir}, capture_output=True)
+    subprocess.run(
+        [sys.executable, "-c", WARMUP],
+        check=True,
+        env={**os.environ, "NUMBA_CACHE_DIR": cache_dir},
+        capture_output=True,
+    )
     return time.perf_counter() - t0
 
 
@@ -88,7 +96,12 @@ def main() -> dict:
         print(json.dumps(sizes[-1]), flush=True)
     dofs = np.array([s["dofs"] for s in sizes], dtype=float)
     result = {
-        "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "load_average_before": load_before, "load_average_after": os.getloadavg()},
+        "machine": {
+            "cpus": os.cpu_count(),
+            "platform": platform.platform(),
+            "load_average_before": load_before,
+            "load_average_after": os.getloadavg(),
+        },
         "numba_threads": int(os.environ.get("NUMBA_NUM_THREADS", os.cpu_count())),
         "jit_warmup_process_cold_cache_s": cold,
         "jit_warmup_process_cached_s": warm,

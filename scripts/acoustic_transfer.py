@@ -53,16 +53,45 @@ def main(config: dict, skin_basis_path: str, out_path: str, band: dict, threads:
     mics = microphone_positions(ac["sphere_radius"])
     grid = sphere_grid(ac["sphere_radius"], ac["maps"]["n_polar"], ac["maps"]["n_azimuth"])
     interpolation = ac["bem"]["interpolation"]
-    log.info("band %.0f-%.0f Hz: skin %d vertices at %.4f m, %d basis shapes", min(band["frequencies_hz"]), max(band["frequencies_hz"]), len(skin.points), band["element_size"], shapes.shape[1])
+    log.info(
+        "band %.0f-%.0f Hz: skin %d vertices at %.4f m, %d basis shapes",
+        min(band["frequencies_hz"]),
+        max(band["frequencies_hz"]),
+        len(skin.points),
+        band["element_size"],
+        shapes.shape[1],
+    )
     data = band_transfer(
-        skin.points, skin.triangles, shapes, np.array(band["frequencies_hz"]), np.array(band["map_frequencies_hz"]),
-        mics, grid.points, ac["density"], ac["sound_speed"], node_spacing_hz=interpolation["node_spacing_hz"], tolerance=interpolation["tolerance"],
+        skin.points,
+        skin.triangles,
+        shapes,
+        np.array(band["frequencies_hz"]),
+        np.array(band["map_frequencies_hz"]),
+        mics,
+        grid.points,
+        ac["density"],
+        ac["sound_speed"],
+        node_spacing_hz=interpolation["node_spacing_hz"],
+        tolerance=interpolation["tolerance"],
     )
     io.write_npz(
-        out_path, vertices=skin.points, triangles=skin.triangles, normal_shapes=shapes, element_size=np.array(band["element_size"]),
-        microphones=mics, grid_points=grid.points, grid_weights=grid.weights, grid_shape=np.array([ac["maps"]["n_polar"], ac["maps"]["n_azimuth"]]), **data,
+        out_path,
+        vertices=skin.points,
+        triangles=skin.triangles,
+        normal_shapes=shapes,
+        element_size=np.array(band["element_size"]),
+        microphones=mics,
+        grid_points=grid.points,
+        grid_weights=grid.weights,
+        grid_shape=np.array([ac["maps"]["n_polar"], ac["maps"]["n_azimuth"]]),
+        **data,
     )
-    log.info("BEM band total %.1f s: solved at %d of %d lines", data["seconds"].sum(), data["solved"].sum(), data["seconds"].size)
+    log.info(
+        "BEM band total %.1f s: solved at %d of %d lines",
+        data["seconds"].sum(),
+        data["solved"].sum(),
+        data["seconds"].size,
+    )
 
 
 if __name__ == "__main__":

@@ -31,4 +31,6 @@ def main(spectra: dict[str, str], maps: dict[str, str], out: dict[str, str]) -> 
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
-    main(dict(zip(sm.params.cases, sm.input.spectra)), dict(zip(sm.params.cases, sm.input.maps)), figure_paths(sm.output))
+    main(
+        dict(zip(sm.params.cases, sm.input.spectra)), dict(zip(sm.params.cases, sm.input.maps)), figure_paths(sm.output)
+    )

@@ -24,7 +24,9 @@ def sphere_cells(n_polar: int, n_azimuth: int) -> np.ndarray:
     """Quadrilaterals joining the tensor-grid points of `sphere_grid` (azimuth wraps around)."""
     i, j = np.meshgrid(np.arange(n_polar - 1), np.arange(n_azimuth), indexing="ij")
     jn = (j + 1) % n_azimuth
-    return np.stack([i * n_azimuth + j, i * n_azimuth + jn, (i + 1) * n_azimuth + jn, (i + 1) * n_azimuth + j], axis=-1).reshape(-1, 4)
+    return np.stack(
+        [i * n_azimuth + j, i * n_azimuth + jn, (i + 1) * n_azimuth + jn, (i + 1) * n_azimuth + j], axis=-1
+    ).reshape(-1, 4)
 
 
 def main(band_paths: list[str], response_path: str, skin_basis_path: str, out: dict, params: dict) -> None:
@@ -47,7 +49,14 @@ def main(band_paths: list[str], response_path: str, skin_basis_path: str, out: d
     """
     resp = io.read_npz(response_path)
     result = sound_power(params, [io.read_npz(p) for p in band_paths], resp["frequencies_hz"], resp["coordinates"])
-    table = pd.DataFrame({"frequency_hz": result["frequency_hz"], "order": resp["orders"], "lw_db": result["lw_db"], "lwa_dba": result["lwa_dba"]})
+    table = pd.DataFrame(
+        {
+            "frequency_hz": result["frequency_hz"],
+            "order": resp["orders"],
+            "lw_db": result["lw_db"],
+            "lwa_dba": result["lwa_dba"],
+        }
+    )
     for col in ("lw_intensity_db", "lw_far_field_db"):
         table[col] = np.nan
         for m in result["maps"]:
@@ -58,18 +67,26 @@ def main(band_paths: list[str], response_path: str, skin_basis_path: str, out: d
         "overall_lw_db": float(total_level_db(result["lw_db"])),
         "peak_lwa_dba": float(np.max(result["lwa_dba"])),
         "peak_at_hz": float(result["frequency_hz"][np.argmax(result["lwa_dba"])]),
-        "maps": [{k: m[k] for k in ("frequency_hz", "lw_iso_db", "lw_intensity_db", "lw_far_field_db")} for m in result["maps"]],
+        "maps": [
+            {k: m[k] for k in ("frequency_hz", "lw_iso_db", "lw_intensity_db", "lw_far_field_db")}
+            for m in result["maps"]
+        ],
     }
     io.write_json(out["json"], summary)
     maps = result["maps"]
     first = maps[0]
     io.write_npz(
-        out["maps"], frequencies_hz=np.array([m["frequency_hz"] for m in maps]), grid_points=first["grid_points"],
-        grid_shape=first["grid_shape"], grid_pressure=np.array([m["grid_pressure"] for m in maps]),
+        out["maps"],
+        frequencies_hz=np.array([m["frequency_hz"] for m in maps]),
+        grid_points=first["grid_points"],
+        grid_shape=first["grid_shape"],
+        grid_pressure=np.array([m["grid_pressure"] for m in maps]),
     )
     fields = {f"spl_{m['frequency_hz']:.0f}Hz": pressure_level_db(m["grid_pressure"]) for m in maps}
     with io.atomic_path(out["sphere_vtu"], suffix=".vtu") as tmp:
-        meshio.write(tmp, meshio.Mesh(first["grid_points"], [("quad", sphere_cells(*first["grid_shape"]))], point_data=fields))
+        meshio.write(
+            tmp, meshio.Mesh(first["grid_points"], [("quad", sphere_cells(*first["grid_shape"]))], point_data=fields)
+        )
     skin = io.read_npz(skin_basis_path)
     surface = {}
     for m in maps:
@@ -78,7 +95,9 @@ def main(band_paths: list[str], response_path: str, skin_basis_path: str, out: d
         surface.update({f"p_real_{tag}": p.real, f"p_imag_{tag}": p.imag, f"spl_{tag}": pressure_level_db(p)})
     with io.atomic_path(out["surface_vtu"], suffix=".vtu") as tmp:
         meshio.write(tmp, meshio.Mesh(skin["points"], [("triangle", skin["triangles"])], point_data=surface))
-    log.info("overall L_WA %.1f dB(A) over %d lines; map checks %s", summary["overall_lwa_dba"], len(table), summary["maps"])
+    log.info(
+        "overall L_WA %.1f dB(A) over %d lines; map checks %s", summary["overall_lwa_dba"], len(table), summary["maps"]
+    )
 
 
 if __name__ == "__main__":

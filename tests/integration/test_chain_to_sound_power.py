@@ -19,7 +19,8 @@ STUDY = "ch6_design"
 TINY = {
     "run": {"studies": [STUDY]},
     "dynamics": {"n_frequencies": 200, "nonlinear": {"mesh_cycles": 12, "settle_cycles": 8, "steps_per_cycle": 64}},
-    "housing": {"mesh_size": 0.03, "cutoff_hz": 1000.0, "response_cutoff_hz": 1500.0, "frf_max_hz": 1000.0, "frf_step_hz": 10.0},
+    "housing": {"mesh_size": 0.03, "cutoff_hz": 1000.0, "response_cutoff_hz": 1500.0, "frf_max_hz": 1000.0,
+                "frf_step_hz": 10.0},
     "propeller_shaft": {"cutoff_hz": 2000.0},
 }
 STUDY_ACOUSTICS = (

@@ -110,7 +110,8 @@ def test_common_smk_names_every_family_image():
         assert f'"{family}": os.path.join(WORKFLOW_DIR, "containers", "{family}.sif")' in text
 
 
-@pytest.mark.parametrize("rule, family, script", rules(), ids=lambda v: v if isinstance(v, str) and "/" not in v else "")
+@pytest.mark.parametrize("rule, family, script", rules(),
+                         ids=lambda v: v if isinstance(v, str) and "/" not in v else "")
 def test_rule_script_imports_only_its_family(rule, family, script):
     foreign = third_party_modules() - import_names(FAMILIES[family])
     used = reached_imports(Path(script)) & foreign

@@ -124,7 +124,8 @@ def test_a_killed_job_leaves_nothing_a_rerun_trusts(tmp_path):
     run(["--unlock", "--configfile", cfg], wd)
     # the rerun may be short: what matters is that the killed job is redone, not its length
     short = config_file(tmp_path, {"run": {"studies": ["ch6_pinion_inertia"]}, "dynamics": {"n_frequencies": 50}})
-    rerun = run([target, "--cores", "2", "--rerun-incomplete", "--configfile", str(ROOT / "config/test/config.yaml"), short], wd)
+    rerun = run([target, "--cores", "2", "--rerun-incomplete", "--configfile",
+                 str(ROOT / "config/test/config.yaml"), short], wd)
     assert "dynamics_nonlinear" in rerun.stdout + rerun.stderr
     data = np.load(wd / target)
     assert all(np.isfinite(data[k]).all() for k in data.files if np.issubdtype(data[k].dtype, np.number))

@@ -51,7 +51,9 @@ def test_mass_matrix_integrates_linear_functions_exactly(ref):
     ones = np.ones(len(v))
     assert ones @ mass @ ones == pytest.approx(geo["areas"].sum(), rel=1e-12)
     # int x dS over the faceted sphere = sum of area * centroid x
-    assert ones @ mass @ v[:, 0] == pytest.approx(np.sum(geo["areas"] * geo["corners"][:, :, 0].mean(axis=1)), rel=1e-12)
+    assert ones @ mass @ v[:, 0] == pytest.approx(
+        np.sum(geo["areas"] * geo["corners"][:, :, 0].mean(axis=1)), rel=1e-12
+    )
 
 
 def test_colours_share_no_vertex(ref):

@@ -39,7 +39,12 @@ def test_modal_atvs_equal_direct_solves_of_each_case(problem):
     shapes = np.real(random_complex((problem.n_vertices, 4), seed=3))
     modal = atv.acoustic_transfer(problem, shapes, [mics, mics[:3]])
     # reciprocity (adjoint) and modal (direct) forms agree
-    np.testing.assert_allclose(modal.field[0], atv.transfer_matrix(problem, mics) @ shapes, rtol=1e-8, atol=1e-10 * np.abs(modal.field[0]).max())
+    np.testing.assert_allclose(
+        modal.field[0],
+        atv.transfer_matrix(problem, mics) @ shapes,
+        rtol=1e-8,
+        atol=1e-10 * np.abs(modal.field[0]).max(),
+    )
     qdot = random_complex((2, 1, 4), seed=5)  # two cases, one frequency
     p = atv.modal_pressure(modal.field[0][None], qdot)
     w = atv.modal_power(modal.power[None], qdot)

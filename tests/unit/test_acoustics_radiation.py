@@ -38,24 +38,34 @@ def band():
     """Band ATVs of the sphere at two lines (one a map frequency), on its own (finer) BEM mesh."""
     basis = sphere_basis(0.015)  # fine "FE skin": the interpolation sag is 0.4 %
     v, t = sphere_mesh(A, 0.025)  # another mesh: the shapes are interpolated, as for the housing
-    shapes = normal_shapes(surface_interpolation(basis["points"], basis["triangles"], v), basis["shapes"], vertex_normals(v, t))
+    shapes = normal_shapes(
+        surface_interpolation(basis["points"], basis["triangles"], v), basis["shapes"], vertex_normals(v, t)
+    )
     grid = sphere_grid(1.0, 8, 16)
-    data = band_transfer(v, t, shapes, np.array([300.0, 550.0]), np.array([550.0]), microphone_positions(1.0), grid.points, RHO, C)
-    data.update(vertices=v, triangles=t, grid_points=grid.points, grid_weights=grid.weights, grid_shape=np.array([8, 16]))
+    data = band_transfer(
+        v, t, shapes, np.array([300.0, 550.0]), np.array([550.0]), microphone_positions(1.0), grid.points, RHO, C
+    )
+    data.update(
+        vertices=v, triangles=t, grid_points=grid.points, grid_weights=grid.weights, grid_shape=np.array([8, 16])
+    )
     return basis, data
 
 
 def test_normal_shapes_of_breathing_and_translation(band):
     basis, _ = band
     v, t = sphere_mesh(A, 0.025)
-    shapes = normal_shapes(surface_interpolation(basis["points"], basis["triangles"], v), basis["shapes"], vertex_normals(v, t))
+    shapes = normal_shapes(
+        surface_interpolation(basis["points"], basis["triangles"], v), basis["shapes"], vertex_normals(v, t)
+    )
     # breathing v_n = 1, up to the linear interpolation's chord sag inside the sphere, about
     # h^2 / (6 a^2) = 0.4 % at h = 0.015 m (1 % at the largest facets); translation v_n = z / a,
     # up to the area-weighted vertex normals of the 0.025 m BEM mesh (a few degrees)
     np.testing.assert_allclose(shapes[:, 0], 1.0, atol=0.012)
     np.testing.assert_allclose(shapes[:, 1], v[:, 2] / A, atol=0.04)
     with pytest.raises(ValueError, match="shapes"):
-        normal_shapes(surface_interpolation(basis["points"], basis["triangles"], v), basis["shapes"][:, :-1], vertex_normals(v, t))
+        normal_shapes(
+            surface_interpolation(basis["points"], basis["triangles"], v), basis["shapes"][:, :-1], vertex_normals(v, t)
+        )
 
 
 def test_case_power_matches_the_sphere_modes(band):
@@ -65,7 +75,13 @@ def test_case_power_matches_the_sphere_modes(band):
     result = case_sound_power([data], f, coordinates, **AIR)
     k = 2.0 * np.pi * f / C
     velocity = 1j * 2.0 * np.pi * f[:, None] * coordinates
-    exact = np.array([sphere_mode_power(0, A, velocity[i, 0], k[i], RHO, C) + sphere_mode_power(1, A, velocity[i, 1], k[i], RHO, C) for i in range(2)])
+    exact = np.array(
+        [
+            sphere_mode_power(0, A, velocity[i, 0], k[i], RHO, C)
+            + sphere_mode_power(1, A, velocity[i, 1], k[i], RHO, C)
+            for i in range(2)
+        ]
+    )
     # ISO 3745 on 20 microphones within 1 dB of the exact power (compact source, ka < 1)
     np.testing.assert_allclose(result["lw_db"], power_level_db(exact), atol=1.0)
     m = result["maps"][0]
@@ -83,7 +99,17 @@ def test_case_power_matches_the_sphere_modes(band):
 def test_map_frequencies_must_be_lines(band):
     _, data = band
     with pytest.raises(ValueError, match="map_frequencies"):
-        band_transfer(data["vertices"], data["triangles"], np.ones((len(data["vertices"]), 1)), np.array([300.0]), np.array([310.0]), microphone_positions(), data["grid_points"], RHO, C)
+        band_transfer(
+            data["vertices"],
+            data["triangles"],
+            np.ones((len(data["vertices"]), 1)),
+            np.array([300.0]),
+            np.array([310.0]),
+            microphone_positions(),
+            data["grid_points"],
+            RHO,
+            C,
+        )
 
 
 def test_sound_power_script_writes_table_maps_and_fields(band, tmp_path):
@@ -94,9 +120,30 @@ def test_sound_power_script_writes_table_maps_and_fields(band, tmp_path):
     io.write_npz(tmp_path / "band0.npz", **data)
     io.write_npz(tmp_path / "skin_basis.npz", **basis)
     coordinates = np.array([[1e-6, 0.0], [2e-7, 3e-7j]])
-    io.write_npz(tmp_path / "response.npz", frequencies_hz=data["frequencies_hz"], orders=np.array([1, 1]), mesh_frequency_hz=data["frequencies_hz"], coordinates=coordinates)
-    out = {k: str(tmp_path / name) for k, name in [("csv", "sp.csv"), ("json", "sp.json"), ("maps", "maps.npz"), ("sphere_vtu", "sphere.vtu"), ("surface_vtu", "surface.vtu")]}
-    script.main([str(tmp_path / "band0.npz")], str(tmp_path / "response.npz"), str(tmp_path / "skin_basis.npz"), out, {"acoustics": AIR})
+    io.write_npz(
+        tmp_path / "response.npz",
+        frequencies_hz=data["frequencies_hz"],
+        orders=np.array([1, 1]),
+        mesh_frequency_hz=data["frequencies_hz"],
+        coordinates=coordinates,
+    )
+    out = {
+        k: str(tmp_path / name)
+        for k, name in [
+            ("csv", "sp.csv"),
+            ("json", "sp.json"),
+            ("maps", "maps.npz"),
+            ("sphere_vtu", "sphere.vtu"),
+            ("surface_vtu", "surface.vtu"),
+        ]
+    }
+    script.main(
+        [str(tmp_path / "band0.npz")],
+        str(tmp_path / "response.npz"),
+        str(tmp_path / "skin_basis.npz"),
+        out,
+        {"acoustics": AIR},
+    )
     table = pd.read_csv(out["csv"])
     assert list(table["frequency_hz"]) == [300.0, 550.0] and np.isnan(table["lw_intensity_db"][0])
     summary = json.loads(open(out["json"]).read())

@@ -25,7 +25,9 @@ def test_far_field_power_of_sphere_modes(order):
     g = sphere_grid(1.0, 12, 24)
     p = sphere_mode_pressure(order, a, 0.1, k, rho, c, g.points)
     # kr = 18: the 1/(kr)^2 near-field part of a dipole's |p|^2 is 0.3 %
-    assert far_field_power(p, g.weights, rho, c) == pytest.approx(sphere_mode_power(order, a, 0.1, k, rho, c), rel=0.005)
+    assert far_field_power(p, g.weights, rho, c) == pytest.approx(
+        sphere_mode_power(order, a, 0.1, k, rho, c), rel=0.005
+    )
 
 
 def test_grid_rejects_bad_sizes():

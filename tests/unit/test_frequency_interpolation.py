@@ -20,6 +20,7 @@ def counted(fun, x):
     def evaluate(i):
         calls[i] = calls.get(i, 0) + 1
         return fun(x[i])
+
     return evaluate, calls
 
 
@@ -65,7 +66,9 @@ def test_required_points_are_nodes_and_zero_tolerance_evaluates_all():
 def test_bad_input_is_named():
     ok = np.zeros(5, bool)
     with pytest.raises(ValueError, match="x: expected strictly increasing"):
-        interpolate_adaptively(np.array([1.0, 1.0, 2.0, 3.0, 4.0]), lambda i: np.ones(1), required=ok, spacing=1.0, tolerance=0.1)
+        interpolate_adaptively(
+            np.array([1.0, 1.0, 2.0, 3.0, 4.0]), lambda i: np.ones(1), required=ok, spacing=1.0, tolerance=0.1
+        )
     with pytest.raises(ValueError, match="spacing"):
         interpolate_adaptively(np.arange(5.0), lambda i: np.ones(1), required=ok, spacing=0.0, tolerance=0.1)
     with pytest.raises(ValueError, match="tolerance"):

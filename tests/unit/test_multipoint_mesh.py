@@ -5,7 +5,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from axlewhine.gears.excitation import MultiPointMesh, SinglePointMesh
+from axlewhine.gears.excitation import SinglePointMesh
 from axlewhine.dynamics.lumped import GEAR, PINION
 from axlewhine.dynamics.nonlinear import MeshLaw, _mesh_matrix, integrate
 from axlewhine.gears.condensation import condense, condensed_mesh_table

@@ -5,7 +5,7 @@ import pytest
 
 from axlewhine.acoustics.lines import spectrum_lines
 
-GRID = np.linspace(0.0, 2000.0, 2001)[1:]        # 1 Hz LTI grid, as the baseline config
+GRID = np.linspace(0.0, 2000.0, 2001)[1:]  # 1 Hz LTI grid, as the baseline config
 
 
 def test_sweep_of_the_first_order_is_the_band_grid():
@@ -23,7 +23,9 @@ def test_second_order_sweep_reads_half_the_mesh_frequency():
 
 def test_operating_point_keeps_the_harmonics_in_the_band():
     """3000 rpm and 10 pinion teeth: 500 Hz mesh; orders 2-8 in 1-4 kHz give 1000, ..., 4000 Hz."""
-    lines = spectrum_lines(GRID, 500.0, orders=list(range(1, 9)), band_hz=[1000.0, 4000.0], step_hz=20.0, at_operating_speed=True)
+    lines = spectrum_lines(
+        GRID, 500.0, orders=list(range(1, 9)), band_hz=[1000.0, 4000.0], step_hz=20.0, at_operating_speed=True
+    )
     np.testing.assert_array_equal(lines.orders, np.arange(2, 9))
     np.testing.assert_allclose(lines.frequency_hz, 500.0 * np.arange(2, 9))
     assert np.all(lines.mesh_index == 499)

@@ -41,7 +41,12 @@ def pulsating(ka: float, element_size: float):
     problem = assemble_exterior_problem(vertices, triangles, f, RHO, C)
     solution = solve_radiation(problem, np.ones(len(vertices), dtype=complex), POINTS)
     k = 2.0 * np.pi * f / C
-    return problem, solution, sphere_mode_pressure(0, A, 1.0, k, RHO, C, POINTS), sphere_mode_power(0, A, 1.0, k, RHO, C)
+    return (
+        problem,
+        solution,
+        sphere_mode_pressure(0, A, 1.0, k, RHO, C, POINTS),
+        sphere_mode_power(0, A, 1.0, k, RHO, C),
+    )
 
 
 def test_pulsating_sphere_at_six_elements_per_wavelength():

@@ -138,7 +138,9 @@ def assemble_exterior_problem(
     rhs *= -1.0
     rhs -= eta * (half_mass + ops.double.T)
     lu = scipy.linalg.lu_factor(lhs, overwrite_a=True, check_finite=False)
-    return ExteriorProblem(float(frequency), float(k), float(density), float(sound_speed), vertices, triangles, lu, rhs, ops.mass)
+    return ExteriorProblem(
+        float(frequency), float(k), float(density), float(sound_speed), vertices, triangles, lu, rhs, ops.mass
+    )
 
 
 def neumann_data(problem: ExteriorProblem, normal_velocity: np.ndarray) -> np.ndarray:
@@ -159,7 +161,10 @@ def neumann_data(problem: ExteriorProblem, normal_velocity: np.ndarray) -> np.nd
     """
     v = np.asarray(normal_velocity)
     if v.shape[0] != problem.n_vertices or v.ndim > 2:
-        raise ValueError(f"normal_velocity: expected shape ({problem.n_vertices},) or ({problem.n_vertices}, n) at the vertices, got {v.shape}")
+        raise ValueError(
+            f"normal_velocity: expected shape ({problem.n_vertices},) or ({problem.n_vertices}, n) at the "
+            f"vertices, got {v.shape}"
+        )
     omega = 2.0 * np.pi * problem.frequency
     return 1j * omega * problem.density * np.conj(v)
 
@@ -267,7 +272,9 @@ def potential_matrices(problem: ExteriorProblem, points: np.ndarray, chunk: int 
     n_q, n_v = len(weights), problem.n_vertices
     rows = np.repeat(np.arange(len(y)), 3)
     cols = np.repeat(geo["elements"], n_q, axis=0).ravel()
-    to_dofs = scipy.sparse.csr_matrix((np.tile(basis, (len(geo["elements"]), 1)).ravel(), (rows, cols)), shape=(len(y), n_v))
+    to_dofs = scipy.sparse.csr_matrix(
+        (np.tile(basis, (len(geo["elements"]), 1)).ravel(), (rows, cols)), shape=(len(y), n_v)
+    )
     k = problem.wavenumber
     double = np.empty((len(pts), n_v), dtype=complex)
     single = np.empty((len(pts), n_v), dtype=complex)

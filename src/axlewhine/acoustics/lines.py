@@ -46,9 +46,15 @@ class SpectrumLines:
     frequency_hz: np.ndarray
 
 
-def spectrum_lines(grid_hz: np.ndarray, operating_mesh_hz: float, *, orders: Sequence[int],
-                   band_hz: Sequence[float], step_hz: float,
-                   at_operating_speed: bool) -> SpectrumLines:
+def spectrum_lines(
+    grid_hz: np.ndarray,
+    operating_mesh_hz: float,
+    *,
+    orders: Sequence[int],
+    band_hz: Sequence[float],
+    step_hz: float,
+    at_operating_speed: bool,
+) -> SpectrumLines:
     """Lines of a sound-power spectrum (the ``acoustics.spectrum`` settings).
 
     Parameters
@@ -103,4 +109,9 @@ def spectrum_lines(grid_hz: np.ndarray, operating_mesh_hz: float, *, orders: Seq
         raise ValueError(f"acoustics.spectrum: no line of orders {orders} falls in band {band_hz} Hz")
     rows.sort()
     freqs, orders, index = (np.array(col) for col in zip(*rows))
-    return SpectrumLines(orders=orders.astype(int), mesh_index=index.astype(int), mesh_frequency_hz=grid_hz[index], frequency_hz=freqs.astype(float))
+    return SpectrumLines(
+        orders=orders.astype(int),
+        mesh_index=index.astype(int),
+        mesh_frequency_hz=grid_hz[index],
+        frequency_hz=freqs.astype(float),
+    )

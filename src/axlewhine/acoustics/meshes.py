@@ -52,7 +52,9 @@ def check_closed_surface(vertices: np.ndarray, triangles: np.ndarray) -> float:
     a, b, c = (vertices[triangles[:, i]] for i in range(3))
     volume = float(np.einsum("ij,ij->", a, np.cross(b, c)) / 6.0)
     if volume <= 0.0:
-        raise ValueError(f"triangles: normals point inward (enclosed volume {volume:.3e} m^3 <= 0); reverse the triangles")
+        raise ValueError(
+            f"triangles: normals point inward (enclosed volume {volume:.3e} m^3 <= 0); reverse the triangles"
+        )
     return volume
 
 
@@ -117,9 +119,13 @@ def frequency_bands(
     frequencies = np.asarray(frequencies, dtype=float)
     if not ratio > 1.0:
         raise ValueError(f"ratio: expected > 1, got {ratio}")
-    needed = np.array([element_size_for_frequency(f, sound_speed, elements_per_wavelength, max_size) for f in frequencies])
+    needed = np.array(
+        [element_size_for_frequency(f, sound_speed, elements_per_wavelength, max_size) for f in frequencies]
+    )
     f_cap = sound_speed / (elements_per_wavelength * max_size)
-    level = np.where(needed >= max_size, 0, 1 + np.floor(np.log(np.maximum(frequencies, f_cap) / f_cap) / np.log(ratio) - 1e-12)).astype(int)
+    level = np.where(
+        needed >= max_size, 0, 1 + np.floor(np.log(np.maximum(frequencies, f_cap) / f_cap) / np.log(ratio) - 1e-12)
+    ).astype(int)
     bands = []
     for lev in np.unique(level):
         index = np.flatnonzero(level == lev)
@@ -127,7 +133,9 @@ def frequency_bands(
     return bands
 
 
-def sphere_mesh(radius: float, element_size: float, centre: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
+def sphere_mesh(
+    radius: float, element_size: float, centre: tuple[float, float, float] = (0.0, 0.0, 0.0)
+) -> tuple[np.ndarray, np.ndarray]:
     """Triangle mesh of a sphere surface with outward normals, made by gmsh.
 
     Parameters
@@ -165,7 +173,9 @@ def sphere_mesh(radius: float, element_size: float, centre: tuple[float, float, 
         gmsh.finalize()
 
 
-def remesh_surface(vertices: np.ndarray, triangles: np.ndarray, element_size: float, feature_angle_deg: float = 40.0) -> tuple[np.ndarray, np.ndarray]:
+def remesh_surface(
+    vertices: np.ndarray, triangles: np.ndarray, element_size: float, feature_angle_deg: float = 40.0
+) -> tuple[np.ndarray, np.ndarray]:
     """Remesh a closed triangle surface at a new element size with gmsh.
 
     The input (e.g. the fine housing skin of the FE stage) is split into patches at sharp edges

@@ -141,13 +141,29 @@ def band_transfer(
         if unique_map[i]:
             maps_data[i] = (modal.field[1], modal.surface, modal.power)
         seconds[i] = time.perf_counter() - t0
-        LOG.info("BEM at %.0f Hz (frequency %d of %d, solve %d): %d vertices, %d modes, %.1f s%s", unique_f[i], i + 1, unique_f.size, np.count_nonzero(seconds), len(vertices), n_b, seconds[i], " (map)" if unique_map[i] else "")
+        LOG.info(
+            "BEM at %.0f Hz (frequency %d of %d, solve %d): %d vertices, %d modes, %.1f s%s",
+            unique_f[i],
+            i + 1,
+            unique_f.size,
+            np.count_nonzero(seconds),
+            len(vertices),
+            n_b,
+            seconds[i],
+            " (map)" if unique_map[i] else "",
+        )
         return modal.field[0] / delay[i][:, None]
 
     slow, solved, loo = interpolate_adaptively(
         unique_f, solve, required=unique_map, spacing=node_spacing_hz, tolerance=tolerance
     )
-    LOG.info("BEM solved at %d of %d frequencies; largest leave-one-out error of a node %.2e (tolerance %g)", solved.sum(), unique_f.size, np.nanmax(np.append(loo, 0.0)), tolerance)
+    LOG.info(
+        "BEM solved at %d of %d frequencies; largest leave-one-out error of a node %.2e (tolerance %g)",
+        solved.sum(),
+        unique_f.size,
+        np.nanmax(np.append(loo, 0.0)),
+        tolerance,
+    )
     n_g, n_v = len(grid_points), len(vertices)
     on_maps = [maps_data[i] for i in np.flatnonzero(unique_map)]
     line_seconds = np.zeros(frequencies.size)
@@ -213,7 +229,10 @@ def case_sound_power(
     order = np.argsort(f_bands)
     f = np.asarray(frequencies_hz, dtype=float)
     if f.shape != f_bands.shape or not np.allclose(np.sort(f_bands), np.sort(f), rtol=0.0, atol=1e-6):
-        raise ValueError(f"frequencies_hz: the case's {f.size} lines ({f.min():g}-{f.max():g} Hz) differ from the {f_bands.size} BEM lines ({f_bands.min():g}-{f_bands.max():g} Hz); rerun the acoustic_transfer jobs")
+        raise ValueError(
+            f"frequencies_hz: the case's {f.size} lines ({f.min():g}-{f.max():g} Hz) differ from the "
+            f"{f_bands.size} BEM lines ({f_bands.min():g}-{f_bands.max():g} Hz); rerun the acoustic_transfer jobs"
+        )
     q = np.asarray(coordinates)
     n_b = bands[0]["microphone_atv"].shape[2]
     if q.shape != (f.size, n_b):
@@ -234,17 +253,21 @@ def case_sound_power(
             line = int(np.argmin(np.abs(f - fm)))
             v = qdot[line][None, :]
             grid_p = modal_pressure(b["grid_atv"][m][None], v)[0]
-            maps.append({
-                "frequency_hz": float(fm),
-                "grid_pressure": grid_p,
-                "surface_pressure": b["surface_atv"][m] @ qdot[line],
-                "vertices": b["vertices"],
-                "triangles": b["triangles"],
-                "grid_points": b["grid_points"],
-                "grid_shape": b["grid_shape"],
-                "lw_iso_db": float(lw[line]),
-                "lw_intensity_db": float(power_level_db(max(modal_power(b["power_matrix"][m][None], v)[0], 0.0))),
-                "lw_far_field_db": float(power_level_db(far_field_power(grid_p, b["grid_weights"], density, sound_speed))),
-            })
+            maps.append(
+                {
+                    "frequency_hz": float(fm),
+                    "grid_pressure": grid_p,
+                    "surface_pressure": b["surface_atv"][m] @ qdot[line],
+                    "vertices": b["vertices"],
+                    "triangles": b["triangles"],
+                    "grid_points": b["grid_points"],
+                    "grid_shape": b["grid_shape"],
+                    "lw_iso_db": float(lw[line]),
+                    "lw_intensity_db": float(power_level_db(max(modal_power(b["power_matrix"][m][None], v)[0], 0.0))),
+                    "lw_far_field_db": float(
+                        power_level_db(far_field_power(grid_p, b["grid_weights"], density, sound_speed))
+                    ),
+                }
+            )
     maps.sort(key=lambda x: x["frequency_hz"])
     return {"frequency_hz": f, "lw_db": lw, "lwa_dba": lwa, "microphone_pressure": p, "maps": maps}

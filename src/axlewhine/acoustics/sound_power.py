@@ -40,7 +40,9 @@ def _pressure_ratio(pressure: float) -> float:
 
 def _air_correction(pressure: float, temperature_c: float, weight: float, theta_ref: float) -> float:
     """-10 lg(B/B0) + weight lg[(273.15 + theta)/theta_ref] in dB, the form of C1 and C2."""
-    return -10.0 * np.log10(_pressure_ratio(pressure)) + weight * np.log10(_absolute_temperature(temperature_c) / theta_ref)
+    return -10.0 * np.log10(_pressure_ratio(pressure)) + weight * np.log10(
+        _absolute_temperature(temperature_c) / theta_ref
+    )
 
 
 def c1_correction(pressure: float, temperature_c: float) -> float:

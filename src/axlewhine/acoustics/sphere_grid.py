@@ -34,7 +34,9 @@ class SphereGrid:
     weights: np.ndarray
 
 
-def sphere_grid(radius: float, n_polar: int, n_azimuth: int, centre: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> SphereGrid:
+def sphere_grid(
+    radius: float, n_polar: int, n_azimuth: int, centre: tuple[float, float, float] = (0.0, 0.0, 0.0)
+) -> SphereGrid:
     """Gauss-Legendre x uniform grid on a sphere.
 
     Parameters

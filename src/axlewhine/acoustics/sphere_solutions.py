@@ -18,7 +18,13 @@ def _hankel2(n: int, x: np.ndarray, derivative: bool = False) -> np.ndarray:
 
 
 def sphere_mode_pressure(
-    order: int, radius: float, velocity: complex, wavenumber: float, density: float, sound_speed: float, points: np.ndarray
+    order: int,
+    radius: float,
+    velocity: complex,
+    wavenumber: float,
+    density: float,
+    sound_speed: float,
+    points: np.ndarray,
 ) -> np.ndarray:
     """Pressure of a sphere centred at the origin with normal velocity U P_n(cos theta).
 
@@ -51,7 +57,9 @@ def sphere_mode_pressure(
     return -1j * density * sound_speed * velocity * ratio * eval_legendre(order, cos_t)
 
 
-def sphere_mode_power(order: int, radius: float, velocity: complex, wavenumber: float, density: float, sound_speed: float) -> float:
+def sphere_mode_power(
+    order: int, radius: float, velocity: complex, wavenumber: float, density: float, sound_speed: float
+) -> float:
     """Radiated power of the sphere mode n, 1/2 Re int p v^* dS, in W.
 
     Parameters

@@ -77,7 +77,8 @@ def blank_targets(cone: Cone, face_width: float, low: float, high: float,
 
 def solve_blank_points(surface: Callable[[np.ndarray], np.ndarray], cone: Cone,
                        cone_distance: np.ndarray, height: np.ndarray,
-                       z_range: tuple[float, float], theta_span: float, tol: float = 1e-13, max_iter: int = 30) -> np.ndarray:
+                       z_range: tuple[float, float], theta_span: float, tol: float = 1e-13,
+                       max_iter: int = 30) -> np.ndarray:
     """Surface parameters of the points at given blank coordinates (vectorized Newton).
 
     Parameters

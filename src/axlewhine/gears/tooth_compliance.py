@@ -10,8 +10,9 @@ tooth) of patch k per newton on patch j, symmetric and positive definite by cons
 
 The FE resolves the local (contact-scale) deformation only at the patch scale. The far field is
 therefore C_far = C_FE - B_patch, with B_patch the half-space (Love) compliance of the same
-patches, averaged over the receiving patch like C_FE; the contact solve adds back the exact half-space term of its own, much smaller, contact
-cells (:func:`axlewhine.gears.hertz.halfspace_compliance`), as in combined surface-integral / FE
+patches, averaged over the receiving patch like C_FE; the contact solve adds back the exact
+half-space term of its own, much smaller, contact cells
+(:func:`axlewhine.gears.hertz.halfspace_compliance`), as in combined surface-integral / FE
 contact models (Vijayakar 1991). Results are cached as NPZ files keyed by a hash of every input,
 with a manifest of their content and code digests (:mod:`axlewhine.cache`).
 """

@@ -30,8 +30,14 @@ def sound_power_spectra(spectra: dict[str, pd.DataFrame], path: str) -> None:
         t = table.sort_values("frequency_hz")
         overall = float(total_level_db(t["lwa_dba"].to_numpy()))
         marker = "o-" if len(t) < 12 else "-"
-        ax.plot(t["frequency_hz"], t["lwa_dba"], marker, color=f"C{i}", ms=3, label=f"{case} ({overall:.1f} dB(A) overall)")
-        rows.append(pd.DataFrame({"case": case, "frequency_hz": t["frequency_hz"], "order": t["order"], "lwa_dba": t["lwa_dba"]}))
+        ax.plot(
+            t["frequency_hz"], t["lwa_dba"], marker, color=f"C{i}", ms=3, label=f"{case} ({overall:.1f} dB(A) overall)"
+        )
+        rows.append(
+            pd.DataFrame(
+                {"case": case, "frequency_hz": t["frequency_hz"], "order": t["order"], "lwa_dba": t["lwa_dba"]}
+            )
+        )
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("sound power level $L_{WA}$ (dB(A) re 1 pW)")
     ax.legend(fontsize=7)
@@ -71,6 +77,16 @@ def spl_maps(maps: dict[str, dict], path: str) -> None:
                 ax.set_xlabel("azimuth (deg)")
             if c == 0:
                 ax.set_ylabel("polar angle (deg)")
-            rows.append(pd.DataFrame({"case": case, "frequency_hz": f, "polar_deg": polar.ravel(), "azimuth_deg": azimuth.ravel(), "spl_db": spl.ravel()}))
+            rows.append(
+                pd.DataFrame(
+                    {
+                        "case": case,
+                        "frequency_hz": f,
+                        "polar_deg": polar.ravel(),
+                        "azimuth_deg": azimuth.ravel(),
+                        "spl_db": spl.ravel(),
+                    }
+                )
+            )
     axes[0, 0].invert_yaxis()
     save(fig, path, pd.concat(rows, ignore_index=True))

@@ -45,7 +45,7 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
     for j, comp in enumerate(SUPPORT_COMPONENTS):
         cols[f"pinion_{comp}"], cols[f"gear_{comp}"] = sp[:, j], sg[:, j]
     frame = pd.DataFrame(cols)
-    io.write_csv(csv_path, frame[frame.frequency_hz <= 4.0 * 1e3 + 1e-9])
+    io.write_csv(csv_path, frame[frame.frequency_hz <= params["dynamics"]["spectrum_max_hz"] + 1e-9])
     contact_loss = float(np.mean(np.abs(resp.dte[keep] - excitation.te(
         excitation.pinion_teeth * rotor.spin_speed * t)) < backlash))
     log.info("mean DMF %.1f N, fraction of time out of contact %.4f", resp.dmf[keep].mean(), contact_loss)

@@ -132,7 +132,7 @@ STAGES: dict[str, Callable[[Mapping, str], tuple[str, ...]]] = {
     "dynamics_lti": lambda p, m: (*_rotor(p), "dynamics.frequency_max_hz",
                                   "dynamics.n_frequencies", "dynamics.gyro_speed"),
     "dynamics_nonlinear": lambda p, m: (*_rotor(p), "dynamics.nonlinear",
-                                        *_gear_set(p, "backlash_mm")),
+                                        "dynamics.spectrum_max_hz", *_gear_set(p, "backlash_mm")),
     "nonlinear_bearing_forces": lambda p, m: ("dynamics.spectrum_max_hz",),
     "shaft_cb": lambda p, m: tuple(f"propeller_shaft.{k}" for k in (
         "sections", "coupling_stiffness", "cutoff_hz", "far_end_stiffness", "element_length",

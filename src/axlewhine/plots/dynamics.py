@@ -113,8 +113,9 @@ def support_forces(lti: dict[str, pd.DataFrame], path: str) -> None:
 
 
 def nonlinear_response(histories: dict[str, dict], spectra: dict[str, pd.DataFrame],
-                       path: str, f_max: float = 4000.0, window: float = 8e-3) -> None:
-    """Nonlinear DMF: the last ``window`` seconds of its history and its spectrum, every case."""
+                       path: str, window: float = 8e-3) -> None:
+    """Nonlinear DMF: the last ``window`` seconds [s] of its history and its spectrum (as far as
+    the spectrum file goes, ``dynamics.spectrum_max_hz``), every case."""
     fig, axes = figure(2, 1, width=6.5, height=4.5)
     rows = []
     for case, h in histories.items():
@@ -122,7 +123,6 @@ def nonlinear_response(histories: dict[str, dict], spectra: dict[str, pd.DataFra
         t = h["time"][last] - h["time"][last][0]
         axes[0, 0].plot(t * 1e3, h["dmf"][last], label=case)
         s = spectra[case]
-        s = s[s["frequency_hz"] <= f_max]
         axes[1, 0].semilogy(s["frequency_hz"], s["dmf_N"], label=case)
         rows.append(s.assign(case=case)[["case", "frequency_hz", "dmf_N", "dte_m"]])
     axes[0, 0].set_xlabel("time [ms]")

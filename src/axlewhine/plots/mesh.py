@@ -14,8 +14,7 @@ from .style import figure, save
 LOADS = ("light", "heavy")
 
 
-def dmf_mesh_models(lti: dict[str, pd.DataFrame], cases: dict[str, tuple[str, str]], path: str,
-                    f_max: float = 4000.0) -> None:
+def dmf_mesh_models(lti: dict[str, pd.DataFrame], cases: dict[str, tuple[str, str]], path: str) -> None:
     """First-harmonic DMF spectra of every mesh model, light load on top, heavy below.
 
     Parameters
@@ -26,14 +25,12 @@ def dmf_mesh_models(lti: dict[str, pd.DataFrame], cases: dict[str, tuple[str, st
         Case -> (mesh model label, load level in :data:`LOADS`).
     path : str
         PNG path.
-    f_max : float
-        Upper end of the mesh-frequency axis [Hz].
     """
     fig, axes = figure(2, 1, width=6.5, height=4.8, sharex=True)
     rows = []
     for ax, load in zip(axes[:, 0], LOADS):
         for i, (case, (model, level)) in enumerate(c for c in cases.items() if c[1][1] == load):
-            d = lti[case][lti[case]["mesh_frequency_hz"] <= f_max]
+            d = lti[case]
             ax.semilogy(d["mesh_frequency_hz"], d["dmf_order1_N"], color=f"C{i}", label=model)
             rows.append(pd.DataFrame({"case": case, "model": model, "load": level,
                                       "mesh_frequency_hz": d["mesh_frequency_hz"],

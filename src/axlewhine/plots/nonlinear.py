@@ -10,11 +10,11 @@ DIRECTIONS = ("horizontal", "axial", "vertical")
 
 
 def nonlinear_bearing_forces(histories: dict[str, dict], spectra: dict[str, pd.DataFrame],
-                             path: str, window: float = 8e-3, f_max: float = 4000.0,
-                             harmonics: int = 8) -> None:
+                             path: str, window: float = 8e-3, harmonics: int = 8) -> None:
     """Dynamic force at bearings 1-4: the last ``window`` of its history (mean removed, top)
     and its amplitude spectrum with the mesh harmonics marked (bottom), first case of the study
-    in full, the others' spectra dashed.
+    in full, the others' spectra dashed; the spectra as far as their files go
+    (``dynamics.spectrum_max_hz``).
 
     Parameters
     ----------
@@ -27,8 +27,6 @@ def nonlinear_bearing_forces(histories: dict[str, dict], spectra: dict[str, pd.D
         PNG path.
     window : float
         History shown [s].
-    f_max : float
-        Upper end of the spectrum axis [Hz].
     harmonics : int
         Mesh harmonics marked.
     """
@@ -38,6 +36,7 @@ def nonlinear_bearing_forces(histories: dict[str, dict], spectra: dict[str, pd.D
     last = h["time"] >= h["time"][-1] - window
     t = (h["time"][last] - h["time"][last][0]) * 1e3
     f_mesh = float(h["mesh_frequency_hz"])
+    f_top = float(spectra[first]["frequency_hz"].max())
     rows = []
     for k in range(4):
         ax = axes[0, k]
@@ -50,10 +49,9 @@ def nonlinear_bearing_forces(histories: dict[str, dict], spectra: dict[str, pd.D
         ax.set_xlabel("time [ms]")
         ax = axes[1, k]
         for n in range(1, harmonics + 1):
-            if n * f_mesh <= f_max:
+            if n * f_mesh <= f_top:
                 ax.axvline(n * f_mesh, color="0.8", lw=0.6, zorder=0)
         for i, (case, s) in enumerate(spectra.items()):
-            s = s[s["frequency_hz"] <= f_max]
             for j, name in enumerate(DIRECTIONS):
                 col = f"bearing{k + 1}_{name}_N"
                 ax.semilogy(s["frequency_hz"], s[col], color=f"C{j}", lw=0.9,

@@ -23,7 +23,7 @@ CACHE = ROOT / "results/cache/tooth_compliance"
 def main():
     params = load_yaml(ROOT / "config/config.yaml")
     start = time.perf_counter()
-    case = ltca_case(params, str(CACHE))
+    case = ltca_case(params, params["tooth_contact"]["method"], str(CACHE))
     t_setup = time.perf_counter() - start
     per_torque = {}
     for torque in params["loaded_contact"]["sweep_torques"]:

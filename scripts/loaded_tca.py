@@ -14,9 +14,10 @@ from axlewhine.case.loaded_contact import ltca_case
 log = logging.getLogger("loaded_tca")
 
 
-def main(params: dict, cells_path: str, cache_dir: str, torque: float | None = None) -> None:
-    """Run the loaded TCA of the case and write every roll angle's cells, forces and TE."""
-    case = ltca_case(params, cache_dir)
+def main(params: dict, method: str, cells_path: str, cache_dir: str, torque: float | None = None) -> None:
+    """Run the loaded TCA of the case (gear cutting ``method``) and write every roll angle's cells,
+    forces and TE."""
+    case = ltca_case(params, method, cache_dir)
     tca, rolls, blank = case.tca, case.roll_angles, case.blank
     torque = float(params["operating"]["torque"] if torque is None else torque)
     res = case.solve(torque)
@@ -45,4 +46,5 @@ def main(params: dict, cells_path: str, cache_dir: str, torque: float | None = N
 
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
-    main(snakemake.params.case, snakemake.output.cells, snakemake.params.cache_dir)  # noqa: F821
+    main(snakemake.params.case, snakemake.wildcards.method, snakemake.output.cells,  # noqa: F821
+         snakemake.params.cache_dir)  # noqa: F821

@@ -18,9 +18,10 @@ from axlewhine.case.loaded_contact import ltca_case
 log = logging.getLogger("ltca_torque_sweep")
 
 
-def main(params: dict, csv_path: str, cache_dir: str) -> None:
-    """Solve the loaded TCA at every sweep torque and write the per-torque summary."""
-    case = ltca_case(params, cache_dir)
+def main(params: dict, method: str, csv_path: str, cache_dir: str) -> None:
+    """Solve the loaded TCA (gear cutting ``method``) at every sweep torque and write the
+    per-torque summary."""
+    case = ltca_case(params, method, cache_dir)
     rows = []
     for torque in params["loaded_contact"]["sweep_torques"]:
         start = time.perf_counter()
@@ -45,4 +46,5 @@ def main(params: dict, csv_path: str, cache_dir: str) -> None:
 
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
-    main(snakemake.params.case, snakemake.output.csv, snakemake.params.cache_dir)  # noqa: F821
+    main(snakemake.params.case, snakemake.wildcards.method, snakemake.output.csv,  # noqa: F821
+         snakemake.params.cache_dir)  # noqa: F821

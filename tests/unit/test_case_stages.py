@@ -96,3 +96,33 @@ def test_lumped_chain_reads_exactly_its_declared_leaves(plan, tmp_path, study, n
         read = recorded(case, stage, lambda q: script(stage)(
             q, p("mesh.csv"), *map(p, outputs), copy.copy(subs)))
         assert_exact(case, stage, read)
+
+
+def test_loaded_contact_inputs_read_exactly_their_declared_leaves(plan, monkeypatch):
+    """The loaded TCA's inputs (its tooth-compliance FE stubbed: only what is read counts, and
+    the unloaded TCA run once for both stages); the scripts add the torque (``loaded_tca``) or the sweep's torques (``ltca_torque_sweep``)."""
+    import axlewhine.case.loaded_contact as loaded_contact
+
+    monkeypatch.setattr(loaded_contact, "tooth_compliance", lambda *args, **kwargs: None)
+    case = plan.case("ch2_tooth_contact", "a_face_milled")
+    params = RecordingDict(case.stage("loaded_tca"))
+    inputs = loaded_contact.ltca_case(params, case.method, "unused")
+    inputs.cells_at(inputs.roll_angles[0])   # the cells read their settings when solved
+    assert_exact(case, "loaded_tca", params.record | {"operating.torque"})
+    assert_exact(case, "ltca_torque_sweep", params.record | {"loaded_contact.sweep_torques"})
+
+
+def test_housing_builders_read_exactly_the_housing_leaves(plan, monkeypatch):
+    """The housing CAD and FE model (its assembly stubbed) read the geometry and material
+    leaves the per-housing stages declare, and nothing else."""
+    import axlewhine.case.housing as housing
+
+    monkeypatch.setattr(housing, "housing_model", lambda *args, **kwargs: None)
+    case = plan.case("ch5_supports", "rigid_supports")
+    params = RecordingDict(case.stage("housing_mesh"))
+    housing.housing_geometry(params)
+    assert_exact(case, "housing_mesh", params.record | {"housing.mesh_size"})
+    params = RecordingDict(case.stage("housing_cb"))
+    housing.housing_fe_model(None, params)
+    assert_exact(case, "housing_cb", params.record | {"housing.cutoff_hz",
+                                                      "housing.modal_damping_ratio"})

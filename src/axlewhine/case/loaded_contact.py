@@ -53,11 +53,12 @@ class LtcaCase:
                           float(torque), progress)
 
 
-def ltca_case(params: dict, cache_dir: str) -> LtcaCase:
-    """Unloaded TCA, tooth compliance (from or into ``cache_dir``) and contact cells of a case."""
+def ltca_case(params: dict, method: str, cache_dir: str) -> LtcaCase:
+    """Unloaded TCA, tooth compliance (from or into ``cache_dir``) and contact cells of a case,
+    for the gear cutting ``method`` (``face_milled`` or ``face_hobbed``)."""
     lc = params["loaded_contact"]
     fe = lc["fe"]
-    case = tca_case(params)
+    case = tca_case(params, method)
     case = replace(case, n_l=lc["grid"]["lengthwise"], n_h=lc["grid"]["profile"])
     blank = case.blank
     gear_set = params["gear_sets"][params["gear_set"]]

@@ -18,6 +18,10 @@ SCHEMA = load_yaml(
     os.path.join(workflow.current_basedir, "workflow", "schemas", "config.schema.yaml")
 )
 validate(config, SCHEMA, "config")
+# Snakemake reads the config files with plain YAML, which keeps the last of a repeated key:
+# read them again to refuse one, naming the file, the key and its line.
+for path in workflow.configfiles:
+    load_yaml(path)
 
 
 include: "workflow/rules/common.smk"

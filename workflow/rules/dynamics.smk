@@ -13,6 +13,7 @@ rule case_params:
     params:
         case=stage("case_params"),
         code=code("case_params"),
+        warnings=lambda w: list(case_of(w).warnings),
     script:
         "../../scripts/case_params.py"
 

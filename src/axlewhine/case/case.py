@@ -77,11 +77,15 @@ class Case:
     params : dict
         Merged parameters (baseline, the study's ``common``, the case's overrides); read-only
         by convention: stages receive copies of the parts they read.
+    warnings : tuple of str
+        Legal inputs of the case outside a model's validity
+        (:func:`axlewhine.case.checks.case_warnings`); its parameter record keeps them.
     """
 
     study: str
     name: str
     params: dict
+    warnings: tuple[str, ...] = ()
 
     @property
     def where(self) -> str:

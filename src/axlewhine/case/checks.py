@@ -3,10 +3,15 @@
 They run when the workflow's DAG is built, on every merged case, so an impossible combination
 stops before any job (not after an 80 s, 4.5 GB housing job) with the keys named, the values
 and what is expected. The schema checks each key on its own; these check keys together.
+
+Beside the errors, :data:`WARNINGS` flag inputs that are legal but outside a model's validity
+(a housing mesh too coarse for its wall, a torque beyond the teeth's capacity): the plan logs
+them once and each case's parameter record keeps its own.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Collection, Mapping
 
 from .lines import case_lines
@@ -72,6 +77,44 @@ def _left_hand_pinion(p: Mapping) -> str | None:
     return None
 
 
+#: Largest relative difference of the members' normal base pitch r cos(beta) / N accepted
+#: [-]. Published sets: A 2.7 % (10x43, Tables 3.1/4.1), B 0.0007 % (14x45, Table 7.1); one
+#: pinion tooth more or fewer is 6.6-12 % (A) and 6.7-7.1 % (B), doubling it ~49 %.
+PITCH_TOLERANCE = 0.05
+
+
+def _teeth_fit_pitch(p: Mapping) -> str | None:
+    gs = p["gear_set"]
+    members = {m: p["gear_sets"][gs][m] for m in ("pinion", "gear")}
+    pitch = {m: d["pitch_radius"] * math.cos(d["spiral_angle"]) / d["teeth"]
+             for m, d in members.items()}
+    diff = abs(pitch["pinion"] - pitch["gear"]) / max(pitch.values())
+    if diff > PITCH_TOLERANCE:
+        values = ", ".join(f"gear_sets.{gs}.{m}.{k} = {members[m][k]:g}"
+                           for m in members for k in ("teeth", "pitch_radius", "spiral_angle"))
+        return (f"{values}: the normal pitches r cos(beta) / N of pinion and gear differ by "
+                f"{100 * diff:.1f} % ({1e3 * pitch['pinion']:.4f} vs {1e3 * pitch['gear']:.4f} "
+                f"mm): expected at most {100 * PITCH_TOLERANCE:g} % (the teeth of a pair share "
+                "one pitch; check the tooth counts)")
+    return None
+
+
+def _bearings_in_order(p: Mapping) -> str | None:
+    lay = p["layout"]
+    (y1, y2), (x3, x4) = lay["pinion_bearing_y"], lay["gear_bearing_x"]
+    yc, xc = lay["pinion_body_centre_y"], lay["gear_body_centre_x"]
+    out = []
+    if not yc < y1 < y2:
+        out.append(f"layout.pinion_bearing_y = {[y1, y2]} with layout.pinion_body_centre_y = "
+                   f"{yc:g} m: expected body centre < bearing 1 (head) < bearing 2 (tail) "
+                   "along Y_f (the overhung pinion)")
+    if not x3 < xc < x4:
+        out.append(f"layout.gear_bearing_x = {[x3, x4]} with layout.gear_body_centre_x = "
+                   f"{xc:g} m: expected bearing 3 < body centre < bearing 4 along X_f (the "
+                   "straddled gear)")
+    return "; ".join(out) or None
+
+
 #: Check -> the workflow parts it concerns (``always``, or a figure family the study draws:
 #: a check of the housing response applies only where a housing response is computed).
 CHECKS: tuple[tuple[Callable[[Mapping], str | None], frozenset[str]], ...] = (
@@ -81,7 +124,89 @@ CHECKS: tuple[tuple[Callable[[Mapping], str | None], frozenset[str]], ...] = (
     (_frf_within_basis, frozenset({"housing"})),
     (_lines_within_basis, frozenset({"housing", "acoustics"})),
     (_left_hand_pinion, frozenset({"contact", "tca"})),
+    (_teeth_fit_pitch, frozenset({"always"})),
+    (_bearings_in_order, frozenset({"always"})),
 )
+
+#: Coarsest housing element size per wall thickness [-]. The FE needs at least one
+#: well-shaped quadratic tet through the wall, whose quadratic displacement then carries the
+#: wall's bending: up to twice the wall's thickness the elements in the wall keep an aspect
+#: ratio of about 2 or less; coarser, they are flattened and stiffen the wall (at 11x the
+#: housing modes were 9-28 % off). The baseline is 1.33 (12 mm on a 9 mm wall).
+MESH_PER_WALL = 2.0
+#: Allowable tooth-root bending stress of the torque bound [Pa]: chosen, a short-life level
+#: of carburized gear steel; with BENDING_FACTOR an order of magnitude, not a rating.
+ALLOWABLE_BENDING_STRESS = 5.0e8
+#: Bending geometry factor J of the bound (Lewis-type, bevel-gear order) [-]: chosen.
+BENDING_FACTOR = 0.25
+
+
+def pinion_torque_bound(gear_set: Mapping) -> float:
+    """Pinion torque at which the mean tooth-root bending stress reaches its allowable [N m].
+
+    ``T = sigma_allow J b m_n r_p``: tangential force ``T / r_p`` on the narrower face ``b``,
+    normal module ``m_n = 2 r_p cos(beta_p) / N_p``, one tooth carrying it. It is a bound of
+    the bending capacity for a warning (about 1900 N m for set A, 1400 N m for set B), not a
+    gear rating: load sharing, dynamic and life factors are left out.
+
+    Parameters
+    ----------
+    gear_set : Mapping
+        One entry of ``gear_sets`` (pinion and gear ``pitch_radius`` [m], ``face_width``
+        [m], pinion ``spiral_angle`` [rad] and ``teeth``).
+    """
+    pinion, gear = gear_set["pinion"], gear_set["gear"]
+    r = pinion["pitch_radius"]
+    module = 2.0 * r * math.cos(pinion["spiral_angle"]) / pinion["teeth"]
+    width = min(pinion["face_width"], gear["face_width"])
+    return ALLOWABLE_BENDING_STRESS * BENDING_FACTOR * width * module * r
+
+
+def _mesh_resolves_wall(p: Mapping) -> str | None:
+    h = p["housing"]
+    if h["mesh_size"] > MESH_PER_WALL * h["wall_thickness"]:
+        return (f"housing.mesh_size = {h['mesh_size']:g} m with housing.wall_thickness = "
+                f"{h['wall_thickness']:g} m: coarser than {MESH_PER_WALL:g} x the wall, the "
+                "quadratic tets cannot resolve its bending; the housing modes may be 10-30 % "
+                f"off (expected mesh_size <= {MESH_PER_WALL * h['wall_thickness']:g} m)")
+    return None
+
+
+def _torque_within_teeth(p: Mapping) -> str | None:
+    gs = p["gear_set"]
+    bound = pinion_torque_bound(p["gear_sets"][gs])
+    torque = p["operating"]["torque"]
+    if torque > bound:
+        return (f"operating.torque = {torque:g} N m on gear_sets.{gs}: beyond the tooth bending "
+                f"bound {bound:.0f} N m (checks.pinion_torque_bound): the linear contact and "
+                "material models are outside their validity")
+    return None
+
+
+#: Warning -> the workflow parts it concerns (as CHECKS; ``housing_fe`` when the case runs the
+#: housing FE for its dynamics).
+WARNINGS: tuple[tuple[Callable[[Mapping], str | None], frozenset[str]], ...] = (
+    (_mesh_resolves_wall, frozenset({"housing", "acoustics", "housing_fe"})),
+    (_torque_within_teeth, frozenset({"always"})),
+)
+
+
+def _broken(rules, params: Mapping, parts: Collection[str]) -> list[str]:
+    active = {"always", *parts}
+    return [msg for rule, scope in rules if scope & active and (msg := rule(params))]
+
+
+def case_warnings(params: Mapping, parts: Collection[str]) -> tuple[str, ...]:
+    """The :data:`WARNINGS` a case raises: legal inputs outside a model's validity.
+
+    Parameters
+    ----------
+    params : Mapping
+        Merged, schema-valid case parameters.
+    parts : collection of str
+        The parts of the workflow the case runs (as :func:`check_case`).
+    """
+    return tuple(_broken(WARNINGS, params, parts))
 
 
 def check_case(params: Mapping, where: str, parts: Collection[str]) -> None:
@@ -97,8 +222,7 @@ def check_case(params: Mapping, where: str, parts: Collection[str]) -> None:
         The parts of the workflow the case runs: its study's figure families, and ``tca`` when
         its mesh model needs the tooth contact.
     """
-    active = {"always", *parts}
-    errors = [msg for check, scope in CHECKS if scope & active and (msg := check(params))]
+    errors = _broken(CHECKS, params, parts)
     if errors:
         raise ConfigError(f"{where}: inconsistent configuration\n" +
                           "\n".join(f"  {e}" for e in errors))

@@ -3,12 +3,15 @@
 A study file ``config/studies/<study>.yaml`` holds a description, optional ``common`` overrides
 applied to every case, and named ``cases``, each a dictionary of overrides of the baseline.
 Every override key must exist in the baseline, and every merged case must satisfy the schema,
-so a misspelt key or a negative mass stops the workflow before any job starts.
+so a misspelt key or a negative mass stops the workflow before any job starts. Every number
+must be finite (the schema's bounds let NaN through), a YAML mapping may not repeat a key (YAML
+would keep the last one silently), and a case may override only the gear set it runs on.
 """
 
 from __future__ import annotations
 
 import copy
+import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,6 +20,7 @@ import jsonschema
 import yaml
 
 from .figures import FIGURE_FAMILIES
+from .leaves import leaf_paths
 
 NAME = re.compile(r"^[a-z0-9_]+$")
 
@@ -47,13 +51,29 @@ class Study:
     figures: tuple = ("dynamics",)
 
 
+class UniqueKeyLoader(yaml.SafeLoader):
+    """A safe YAML loader that refuses a mapping repeating a key (plain YAML keeps the last)."""
+
+    def construct_mapping(self, node, deep=False):
+        """The mapping of ``node``; a repeated key raises :class:`ConfigError` naming it."""
+        seen = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            if key in seen:
+                raise ConfigError(f"{self.name}: duplicate key '{key}' at line {line} (first at "
+                                  f"line {seen[key]}): expected each key once in a mapping")
+            seen[key] = line
+        return super().construct_mapping(node, deep)
+
+
 def load_yaml(path: str | Path) -> dict:
-    """Read a YAML mapping, naming the file in any error."""
+    """Read a YAML mapping, naming the file in any error (a repeated key is one)."""
     path = Path(path)
     if not path.is_file():
         raise ConfigError(f"configuration file {path} does not exist")
     with open(path) as fh:
-        data = yaml.safe_load(fh)
+        data = yaml.load(fh, Loader=UniqueKeyLoader)
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: expected a mapping at the top level, got {type(data).__name__}")
     return data
@@ -86,15 +106,37 @@ def merge(base: dict, overrides: dict, where: str = "", _path: str = "") -> dict
     return out
 
 
+def non_finite(tree, path: str = "") -> list[tuple[str, float]]:
+    """Every NaN or infinite number of a nested mapping/list, as (dotted key, value).
+
+    List items are named by their index, as in the schema's messages
+    (``mesh.te_harmonics.1.amplitude``).
+    """
+    if isinstance(tree, dict):
+        items = tree.items()
+    elif isinstance(tree, list):
+        items = enumerate(tree)
+    else:
+        return [(path, tree)] if isinstance(tree, float) and not math.isfinite(tree) else []
+    return [bad for key, value in items
+            for bad in non_finite(value, f"{path}.{key}" if path else str(key))]
+
+
 def validate(params: dict, schema: dict, where: str = "config") -> None:
-    """Validate against the JSON schema; raise ConfigError naming the key path of every error."""
+    """Validate against the JSON schema and require every number finite; raise ConfigError
+    naming the key path of every error.
+
+    JSON Schema cannot state finiteness: a NaN compares false with every bound, so it passes
+    ``minimum`` and ``maximum`` alike; the leaves are walked here instead.
+    """
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(params), key=lambda e: list(e.absolute_path))
-    if errors:
-        lines = []
-        for e in errors:
-            key = ".".join(str(p) for p in e.absolute_path) or "<top level>"
-            lines.append(f"  key '{key}': {e.message}")
+    lines = [f"  key '{key}' = {value}: expected a finite number"
+             for key, value in non_finite(params)]
+    for e in errors:
+        key = ".".join(str(p) for p in e.absolute_path) or "<top level>"
+        lines.append(f"  key '{key}': {e.message}")
+    if lines:
         raise ConfigError(f"{where}: invalid configuration\n" + "\n".join(lines))
 
 
@@ -167,6 +209,13 @@ def case_params(config: dict, study: Study, case: str, schema: dict) -> dict:
     where = f"study '{study.name}', case '{case}'"
     params = merge(config, study.cases[case], where)
     validate(params, schema, where)
+    unused = {k: v for k, v in study.cases[case].get("gear_sets", {}).items()
+              if k != params["gear_set"]}
+    if unused:
+        keys = leaf_paths({"gear_sets": unused})
+        raise ConfigError(f"{where}: overrides {keys} of a gear set the case does not run on "
+                          f"(gear_set = {params['gear_set']!r}): expected overrides of "
+                          f"gear_sets.{params['gear_set']} only (set gear_set to use another)")
     params.pop("run")
     return params
 

@@ -4,13 +4,16 @@
 every cross-key check, including those between the cases of a study (the cases on one housing
 share its BEM bands, so their spectrum lines must agree), so that any error stops the workflow
 before its first job. The rules ask the plan for everything that depends on more than one key.
+Inputs that are legal but outside a model's validity are warnings: logged once when the plan is
+built, and kept by each case (:attr:`Case.warnings`) for its parameter record.
 """
 
 from __future__ import annotations
 
 import functools
+import logging
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -18,7 +21,7 @@ import numpy as np
 from axlewhine.acoustics.meshes import frequency_bands
 
 from .case import Case
-from .checks import check_case
+from .checks import case_warnings, check_case
 from .lines import case_lines, mesh_frequency
 from .loading import ConfigError, Study, case_params, load_studies
 
@@ -31,6 +34,8 @@ BEM_BASE_MEMORY_MB = 1000.0
 #: Dense complex (16-byte) n x n matrices a band job holds at once (the Burton-Miller
 #: operators, their sum and its LU factor).
 BEM_DENSE_MATRICES = 4
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True, eq=False)
@@ -58,15 +63,25 @@ class Plan:
             for c in study.cases:
                 case = Case(name, c, case_params(config, study, c, schema))
                 parts = set(study.figures) | ({"tca"} if case.needs_tca else set())
+                parts |= {"housing_fe"} if "housing_cb" in case.substructures else set()
                 check_case(case.params, case.where, parts)
-                cases[name][c] = case
+                cases[name][c] = replace(
+                    case, warnings=case_warnings(case.params, parts))
         plan = cls(studies, cases)
+        for where, message in plan.warnings:
+            log.warning("%s: %s", where, message)
         for study in plan.acoustic_studies():
             for housing in plan.study_housings(study):
                 plan.acoustic_bands(study, housing)
         for study in (s for s, st in studies.items() if "mesh" in st.figures):
             plan.torque_sweep_case(study)
         return plan
+
+    @property
+    def warnings(self) -> list[tuple[str, str]]:
+        """Every case's warnings as (case in messages, warning), in study and case order."""
+        return [(case.where, w) for cases in self.cases.values() for case in cases.values()
+                for w in case.warnings]
 
     def case(self, study: str, name: str) -> Case:
         """One case; an unknown one is an error naming the study's cases."""

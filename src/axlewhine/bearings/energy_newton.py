@@ -16,6 +16,15 @@ import numpy as np
 import scipy.linalg as la
 
 
+class NotConverged(RuntimeError):
+    """The iteration of :func:`minimise_energy` did not converge; ``x`` is its last iterate
+    [m, rad], for a caller to tell the physical state that kept it from converging."""
+
+    def __init__(self, message: str, x: np.ndarray):
+        super().__init__(message)
+        self.x = x
+
+
 @dataclass(frozen=True)
 class NewtonResult:
     """Converged state of :func:`minimise_energy`.
@@ -80,8 +89,8 @@ def minimise_energy(evaluate: Callable[[np.ndarray], tuple[float, np.ndarray, np
 
     Raises
     ------
-    RuntimeError
-        If the iteration does not converge.
+    NotConverged
+        If the iteration does not converge (a RuntimeError holding the last iterate).
     """
     x = np.array(x0, dtype=float)
     energy, grad, hess = evaluate(x)
@@ -104,5 +113,5 @@ def minimise_energy(evaluate: Callable[[np.ndarray], tuple[float, np.ndarray, np
         else:
             raise RuntimeError(f"{name}: line search failed at iteration {it}, residual {res:.3e}")
         x, energy, grad, hess = trial, e_new, g_new, h_new
-    raise RuntimeError(f"{name}: no convergence in max_iter = {max_iter} iterations, "
-                       f"scaled residual {res:.3e} > tol = {tol:.1e}")
+    raise NotConverged(f"{name}: no convergence in max_iter = {max_iter} iterations, "
+                       f"scaled residual {res:.3e} > tol = {tol:.1e}", x)

@@ -28,10 +28,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from axlewhine.bearings.energy_newton import minimise_energy
-from axlewhine.bearings.tapered_roller import MountedBearing, bearing_response
+from axlewhine.bearings.energy_newton import NotConverged, minimise_energy
+from axlewhine.bearings.tapered_roller import MountedBearing, bearing_response, roller_stress
 from axlewhine.fem.beam3d import NODE_DOFS, ShaftSegment, assemble_shaft
 
+#: Fraction of its rollers in contact above which a bearing is seated [-]: chosen; every
+#: converged state of the axle layout had one bearing per shaft at 26 of 28 rollers or more,
+#: the stalled light-load ones at most 19 of 28 (0.01-1 N m with 0.1 mm end play).
+SEATED_FRACTION = 0.75
 #: Node DOFs of a bearing / the lumped support: (u_x, u_y, u_z, th_x, th_z), no spin.
 SUPPORT_DOFS = np.array([0, 1, 2, 3, 5])
 #: Length that makes a moment residual comparable to a force residual [m].
@@ -259,7 +263,8 @@ def solve_shaft_bearing(model: ShaftBearingModel, load: np.ndarray,
     Raises
     ------
     RuntimeError
-        If the iteration does not converge.
+        If the iteration does not converge; for a load too light to seat a bearing, the
+        message says so and names the keys to look at.
     """
     load = np.asarray(load, dtype=float)
     ndof = model.shaft_stiffness.shape[0]
@@ -295,7 +300,11 @@ def solve_shaft_bearing(model: ShaftBearingModel, load: np.ndarray,
     scale = np.linalg.norm(load.reshape(-1, 6)[:, :3].sum(axis=0)) + 1.0
     residual_scale = np.tile([scale, scale, scale, scale * MOMENT_ARM, scale * MOMENT_ARM,
                               scale * MOMENT_ARM], ndof // NODE_DOFS)[free]
-    res = minimise_energy(evaluate, u0, residual_scale, tol, max_iter, "shaft-bearing equilibrium")
+    try:
+        res = minimise_energy(evaluate, u0, residual_scale, tol, max_iter,
+                              "shaft-bearing equilibrium")
+    except NotConverged as err:
+        raise _unseated(model, err, bdofs, cages, scale - 1.0) from err
 
     u = np.zeros(ndof)
     u[free] = res.x
@@ -324,6 +333,29 @@ def solve_shaft_bearing(model: ShaftBearingModel, load: np.ndarray,
         two_port_force_maps=_pad_moment(maps_2p),
         iterations=res.iterations,
     )
+
+
+def _unseated(model: ShaftBearingModel, err: NotConverged, bdofs: list[np.ndarray],
+              cages: np.ndarray, load: float) -> RuntimeError:
+    """The error of an equilibrium that did not converge, naming the physical state.
+
+    A light load leaves the shaft on a few rollers at the verge of contact across the end play
+    (no bearing seated), where the roller law's tangent vanishes: the message says so, with the
+    rollers in contact per bearing, and names the keys to look at. Else ``err`` as it is.
+    """
+    counts = [roller_stress(mb, err.x[idx], cage).loaded_rollers
+              for mb, idx, cage in zip(model.bearings, bdofs, cages)]
+    totals = [mb.bearing.rollers for mb in model.bearings]
+    if max(c / z for c, z in zip(counts, totals)) >= SEATED_FRACTION:
+        return err
+    state = ("no roller of any bearing is in contact" if not any(counts) else
+             f"no bearing is seated: {counts} of {totals} rollers in contact per bearing "
+             "(head or 3 first)")
+    return RuntimeError(
+        f"shaft-bearing equilibrium: under a resultant load of {load:.3g} N {state}, so the "
+        "shaft rests at the verge of contact across the bearings' end play and the Newton "
+        f"iteration stalls ({err}). Expected a larger pinion torque (operating.torque) or a "
+        "smaller axial clearance (bearings.axial_clearance_mm; 0 or negative for preload)")
 
 
 def _two_port(hessian: np.ndarray, kb: np.ndarray, bdofs: list[np.ndarray], centre: np.ndarray,

@@ -167,6 +167,17 @@ class HypoidBlank:
         """Mean normal module of the gear, 2 R_G cos(beta_G) / N2 [m]."""
         return 2.0 * self.gear_pitch_radius * np.cos(self.gear_spiral_angle) / self.gear_teeth
 
+    @property
+    def pinion_spiral_cosine(self) -> float:
+        """cos(beta_P) the tooth numbers need at the mean point [-].
+
+        The pair's normal modules are equal, ``N1 m_n = 2 r_P cos(beta_P)`` with r_P the mean
+        point's distance from the pinion axis (Y_f); above 1, the tooth numbers do not fit the
+        pitch geometry (set A: 0.67, B: 0.89).
+        """
+        r = self.mean_point
+        return self.pinion_teeth * self.mean_normal_module / (2.0 * float(np.hypot(r[0], r[2])))
+
     @functools.cached_property
     def mean_point(self) -> np.ndarray:
         """Mean point R of the pitch cones in the fixed frame [m] (eq 2.2, or the crossing-point

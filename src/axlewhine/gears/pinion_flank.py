@@ -209,7 +209,15 @@ def pinion_flank_grid(blank: HypoidBlank, side: str, n_l: int = 21, n_h: int = 1
 
 
 def _uncovered(blank: HypoidBlank, side: str, hand: float, why: str) -> ValueError:
-    """The error of a pinion flank the conjugate envelope cannot give, naming the remedy."""
+    """The error of a pinion flank the conjugate envelope cannot give, naming the remedy: the
+    tooth numbers when they do not fit the pitch geometry, else the pressure angle."""
+    if blank.pinion_spiral_cosine > 1.0:
+        return ValueError(
+            f"tooth numbers {blank.pinion_teeth} x {blank.gear_teeth} do not fit the pitch "
+            f"geometry: equal normal modules need cos(pinion spiral angle) = "
+            f"{blank.pinion_spiral_cosine:.3f} > 1 at the mean point ({why}). Expected the "
+            "tooth numbers of the pair (gear_sets.<set>.pinion.teeth, gear.teeth) with its "
+            "pitch radii and spiral angles")
     alpha = blank.pressure_angle_concave if side == "concave" else blank.pressure_angle_convex
     return ValueError(
         f"pressure angle of the pinion {side} flank = {np.degrees(alpha):.2f} deg, limit normal at "

@@ -1,47 +1,46 @@
-"""Headline numbers of every case in one table: modes, peak DMF and DTE, peak bearing forces."""
+"""The whole summary: the per-study summaries of this run and of the other studies already in
+the results folder, one table sorted by study.
+
+A run of some studies rewrites only their summaries; the rows of the others come from their
+own ``<results>/<study>/summary.csv``, written by an earlier run (atomically, so never partial),
+and are kept as they are. The studies are sorted by name and each keeps its cases' order, so the
+table depends only on the summaries present, not on the order of ``run.studies``.
+"""
 
 import logging
+from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
 
 log = logging.getLogger("summary")
-N_MODES = 6
 
 
-def case_row(study: str, case: str, modes: str, lti: str, dbf: str) -> dict:
-    """One row of headline numbers for a case."""
-    m = pd.read_csv(modes)
-    d = pd.read_csv(lti)
-    b = pd.read_csv(dbf)
-    flexible = m[m["frequency_hz"] > 1e-3]["frequency_hz"].to_numpy()[:N_MODES]
-    row = {"study": study, "case": case}
-    row.update({f"mode{i + 1}_hz": f for i, f in enumerate(flexible)})
-    i = int(np.argmax(d["dmf_order1_N"]))
-    row.update(peak_dmf_N=d["dmf_order1_N"].iloc[i], peak_dmf_at_hz=d["mesh_frequency_hz"].iloc[i],
-               peak_dte_m=d["dte_order1_m"].max())
-    for col in b.columns.drop("mesh_frequency_hz"):
-        row[f"peak_{col}"] = b[col].max()
-    return row
+def main(studies: list[str], summaries: list[str], output: str) -> None:
+    """Write ``<results>/summary.csv`` from the study summaries.
 
-
-def main(labels: list[tuple[str, str]], modes: list[str], lti: list[str], dbf: list[str],
-         output: str, sound_power: dict | None = None) -> None:
-    """Write ``results/summary.csv`` with one row per (study, case); ``sound_power`` maps
-    (study, case) to its ``acoustics/sound_power.json`` (overall L_WA in dB(A)) where it has one."""
-    rows = [case_row(s, c, m, d, b) for (s, c), m, d, b in zip(labels, modes, lti, dbf)]
-    for row in rows:
-        path = (sound_power or {}).get((row["study"], row["case"]))
-        if path:
-            row["overall_lwa_dba"] = io.read_json(path)["overall_lwa_dba"]
-    io.write_csv(output, pd.DataFrame(rows))
-    log.info("summary of %d cases", len(rows))
+    Parameters
+    ----------
+    studies : list of str
+        This run's studies, one per path of ``summaries``.
+    summaries : list of str
+        Their summary files (``<results>/<study>/summary.csv``).
+    output : str
+        Path of the whole table, ``<results>/summary.csv``: the other ``*/summary.csv`` of its
+        folder are the other studies' (kept).
+    """
+    files = dict(zip(studies, summaries))
+    others = {p.parent.name: str(p) for p in Path(output).parent.glob("*/summary.csv")
+              if p.parent.name not in files}
+    files.update(others)
+    table = pd.concat([io.read_csv(files[s]) for s in sorted(files)], ignore_index=True)
+    io.write_csv(output, table)
+    log.info("summary of %d cases in %d studies (%d of this run; kept %s)", len(table),
+             len(files), len(studies), sorted(others))
 
 
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
-    main(sm.params.labels, sm.input.modes, sm.input.lti, sm.input.dbf, sm.output[0],
-         {tuple(k): v for k, v in zip(sm.params.sound_power_labels, sm.input.sound_power)})
+    main(sm.params.studies, list(sm.input), sm.output[0])

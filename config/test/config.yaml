@@ -2,6 +2,8 @@
 # It overrides the baseline config/config.yaml: `snakemake --configfile config/test/config.yaml`.
 run:
   studies: [ch6_pinion_inertia]
+  # its own results folder, so a tiny run never overwrites a full reproduction's results
+  results: results_test
 dynamics:
   n_frequencies: 200
   nonlinear:

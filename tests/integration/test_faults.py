@@ -17,9 +17,9 @@ import pytest
 from workflow_runs import ROOT, private_copy
 
 CONFIG = ["--configfile", str(ROOT / "config/test/config.yaml")]
-CASE = Path("results/ch6_pinion_inertia/inertia_0p5")
+CASE = Path("results_test/ch6_pinion_inertia/inertia_0p5")
 LTI = CASE / "dynamics/lti_response.npz"
-FIGURES = Path("results/ch6_pinion_inertia/figures")
+FIGURES = Path("results_test/ch6_pinion_inertia/figures")
 
 
 def snakemake(wd: Path, *args: str) -> list[str]:
@@ -40,7 +40,7 @@ def resume(wd: Path, config: list[str]) -> subprocess.CompletedProcess:
 
 def results(wd: Path) -> dict[Path, int]:
     """Result file -> mtime [ns]; logs, benchmark records and temporary files left out."""
-    return {p.relative_to(wd): p.stat().st_mtime_ns for p in (wd / "results").rglob("*")
+    return {p.relative_to(wd): p.stat().st_mtime_ns for p in (wd / "results_test").rglob("*")
             if p.is_file() and not p.name.startswith(".")
             and not {"logs", "benchmarks"} & set(p.relative_to(wd).parts)}
 
@@ -121,7 +121,7 @@ def test_killed_twice_then_resumed_redoes_no_finished_job(tmp_path):
     now = results(wd)
     assert {p: now.get(p) for p in finished} == finished
     assert len(list((wd / FIGURES).glob("*.png"))) == 7
-    assert not list((wd / "results").rglob(".*")), "a temporary file was left"
+    assert not list((wd / "results_test").rglob(".*")), "a temporary file was left"
     assert "Nothing to be done" in run(wd, "-n", *config).stdout
 
 
@@ -143,7 +143,7 @@ def test_corrupt_intermediate_is_named_and_rebuilt(done, keep_mtime):
     assert f"FAILED: UnreadableFileError: {LTI} is unreadable (BadZipFile" in last
     assert "it is made by rule dynamics_lti" in last
     assert f"{LTI} is unreadable" in failed.stdout + failed.stderr  # show-failed-logs
-    assert not (done / "results/summary.csv").exists()  # nothing claims the removed results
+    assert not (done / "results_test/summary.csv").exists()  # nothing claims the removed results
 
     again = run(done, "--cores", "2", *CONFIG)
     assert again.returncode == 0, again.stderr[-3000:]
@@ -151,8 +151,8 @@ def test_corrupt_intermediate_is_named_and_rebuilt(done, keep_mtime):
         assert np.isfinite(data["dmf"]).all()
     now = results(done)
     assert set(now) == set(before)
-    assert now[Path("results/summary.csv")] > now[LTI]
-    other = Path("results/ch6_pinion_inertia/inertia_1p0/dynamics/lti_response.npz")
+    assert now[Path("results_test/summary.csv")] > now[LTI]
+    other = Path("results_test/ch6_pinion_inertia/inertia_1p0/dynamics/lti_response.npz")
     assert now[other] == before[other]
     assert "Nothing to be done" in run(done, "-n", *CONFIG).stdout
 
@@ -183,7 +183,7 @@ def test_unwritable_results_folder_is_named(done):
     assert f"cannot write lti_response.npz in the folder {LTI.parent}" in last
     assert last.startswith("FAILED: ") or " FAILED: " in last
     assert run(done, "--cores", "2", *CONFIG).returncode == 0
-    assert (done / LTI).exists() and (done / "results/summary.csv").exists()
+    assert (done / LTI).exists() and (done / "results_test/summary.csv").exists()
 
 
 @pytest.mark.slow
@@ -203,6 +203,6 @@ def test_second_instance_refuses_and_the_first_finishes(tmp_path):
     assert "Directory cannot be locked" in second.stdout + second.stderr
     assert first.returncode == 0, out[-3000:]
     assert "Nothing to be done" in run(wd, "-n", *CONFIG).stdout
-    for npz in (wd / "results").rglob("*.npz"):
+    for npz in (wd / "results_test").rglob("*.npz"):
         with np.load(npz) as data:
             assert all(data[k].size >= 0 for k in data.files)

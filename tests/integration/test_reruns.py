@@ -69,9 +69,10 @@ def test_editing_the_bearing_model_reruns_the_bearing_jobs_and_their_dependants(
     finally:
         undo()
     # the shaft-bearing models, the bearing forces read from them, the figure and the summary
-    # of those; not the mesh model nor the dynamics (table supports in this study)
+    # of those (the study's and the whole); not the mesh model nor the dynamics (table supports
+    # in this study)
     assert jobs == {"shaft_bearing": 3, "bearing_forces": 3, "dynamics_figures": 1,
-                    "summary": 1, "all": 1, "total": 9}
+                    "study_summary": 1, "summary": 1, "all": 1, "total": 10}
     assert dry_run(workdir) == {}
 
 
@@ -108,4 +109,5 @@ def test_editing_the_sweep_reruns_the_linear_chain_not_the_modes(workdir):
     configs = override(workdir, "sweep", {"dynamics": {"n_frequencies": 250}})
     assert dry_run(workdir, configs) == {"case_params": 3, "dynamics_lti": 3,
                                          "bearing_forces": 3, "dynamics_figures": 1,
-                                         "summary": 1, "all": 1, "total": 12}
+                                         "study_summary": 1, "summary": 1, "all": 1,
+                                         "total": 13}

@@ -52,7 +52,7 @@ def test_test_config_runs_through_the_slurm_profile(cluster, tmp_path):
         cluster.log("slurmctld").read_text()[-2000:]
     print(f"workflow through SLURM: {time.monotonic() - start:.0f} s")
 
-    results = wd / "results" / "ch6_pinion_inertia"
+    results = wd / "results_test" / "ch6_pinion_inertia"
     for name in FIGURES:
         for ext in ("png", "pdf", "csv"):
             assert (results / "figures" / f"{name}.{ext}").stat().st_size > 0

@@ -59,7 +59,7 @@ def test_bad_config_stops_before_any_job_naming_the_key(tmp_path, overrides, mes
 def test_test_config_runs_end_to_end(tmp_path):
     wd = tmp_path / "wd"
     run(["--cores", "2", "--configfile", str(ROOT / "config/test/config.yaml")], wd)
-    results = wd / "results" / "ch6_pinion_inertia"
+    results = wd / "results_test" / "ch6_pinion_inertia"
     for name in ("modal_frequencies", "mode_shapes", "strain_energy", "dte_dmf",
                  "support_forces", "nonlinear_dmf"):
         for ext in ("png", "pdf", "csv"):
@@ -85,11 +85,11 @@ def test_editing_one_case_reruns_only_that_case(tmp_path):
     dry = subprocess.run([*base, "-n"], check=True, capture_output=True, text=True, cwd=tmp_path)
     out = dry.stdout + dry.stderr
     jobs = job_counts(out)
-    # the edited case's record, dynamics and bearing forces, the study's figures and the summary;
+    # the edited case's record, dynamics and bearing forces, the study's figures and summaries;
     # not its mesh model, shaft-bearing model or any other case
     assert jobs == {"all": 1, "case_params": 1, "dynamics_modes": 1, "dynamics_lti": 1,
                     "dynamics_nonlinear": 1, "bearing_forces": 1, "dynamics_figures": 1,
-                    "summary": 1, "total": 8}, out[-2000:]
+                    "study_summary": 1, "summary": 1, "total": 9}, out[-2000:]
     outputs = [line for line in out.splitlines() if line.strip().startswith("output:")]
     assert outputs and all("inertia_1p0" in line or "/figures/" in line or "summary.csv" in line
                            for line in outputs)
@@ -123,7 +123,8 @@ def test_a_killed_job_leaves_nothing_a_rerun_trusts(tmp_path):
     assert locked.returncode != 0 and "--unlock" in locked.stdout + locked.stderr
     run(["--unlock", "--configfile", cfg], wd)
     # the rerun may be short: what matters is that the killed job is redone, not its length
-    short = config_file(tmp_path, {"run": {"studies": ["ch6_pinion_inertia"]}, "dynamics": {"n_frequencies": 50}})
+    short = config_file(tmp_path, {"run": {"studies": ["ch6_pinion_inertia"], "results": "results"},
+                                   "dynamics": {"n_frequencies": 50}})
     rerun = run([target, "--cores", "2", "--rerun-incomplete", "--configfile", str(ROOT / "config/test/config.yaml"), short], wd)
     assert "dynamics_nonlinear" in rerun.stdout + rerun.stderr
     data = np.load(wd / target)

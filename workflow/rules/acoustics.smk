@@ -8,13 +8,13 @@
 
 rule acoustic_transfer:
     input:
-        skin_basis="results/housing/{housing}/skin_basis.npz",
+        skin_basis=res("housing/{housing}/skin_basis.npz"),
     output:
-        atv="results/housing/{housing}/acoustics/{study}/band{band}.npz",
+        atv=res("housing/{housing}/acoustics/{study}/band{band}.npz"),
     log:
-        "results/housing/{housing}/logs/acoustic_transfer_{study}_band{band}.log",
+        res("housing/{housing}/logs/acoustic_transfer_{study}_band{band}.log"),
     benchmark:
-        "results/housing/{housing}/benchmarks/acoustic_transfer_{study}_band{band}.tsv"
+        res("housing/{housing}/benchmarks/acoustic_transfer_{study}_band{band}.tsv")
     priority: 2
     container:
         CONTAINERS["bem"]
@@ -34,18 +34,18 @@ rule acoustic_transfer:
 rule sound_power:
     input:
         bands=band_files,
-        response="results/{study}/{case}/housing/response.npz",
+        response=res("{study}/{case}/housing/response.npz"),
         skin_basis=lambda w: case_housing(w)["skin_basis"],
     output:
-        csv="results/{study}/{case}/acoustics/sound_power.csv",
-        json="results/{study}/{case}/acoustics/sound_power.json",
-        maps="results/{study}/{case}/acoustics/maps.npz",
-        sphere_vtu="results/{study}/{case}/acoustics/sphere_spl.vtu",
-        surface_vtu="results/{study}/{case}/acoustics/surface_pressure.vtu",
+        csv=res("{study}/{case}/acoustics/sound_power.csv"),
+        json=res("{study}/{case}/acoustics/sound_power.json"),
+        maps=res("{study}/{case}/acoustics/maps.npz"),
+        sphere_vtu=res("{study}/{case}/acoustics/sphere_spl.vtu"),
+        surface_vtu=res("{study}/{case}/acoustics/surface_pressure.vtu"),
     log:
-        "results/{study}/{case}/logs/sound_power.log",
+        res("{study}/{case}/logs/sound_power.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/sound_power.tsv"
+        res("{study}/{case}/benchmarks/sound_power.tsv")
     container:
         CONTAINERS["bem"]
     resources:
@@ -59,14 +59,14 @@ rule sound_power:
 
 rule acoustics_figures:
     input:
-        spectra=case_files("results/{study}/{case}/acoustics/sound_power.csv"),
-        maps=case_files("results/{study}/{case}/acoustics/maps.npz"),
+        spectra=case_files(res("{study}/{case}/acoustics/sound_power.csv")),
+        maps=case_files(res("{study}/{case}/acoustics/maps.npz")),
     output:
         **figure_outputs("acoustics"),
     log:
-        "results/{study}/logs/acoustics_figures.log",
+        res("{study}/logs/acoustics_figures.log"),
     benchmark:
-        "results/{study}/benchmarks/acoustics_figures.tsv"
+        res("{study}/benchmarks/acoustics_figures.tsv")
     container:
         CONTAINERS["core"]
     params:

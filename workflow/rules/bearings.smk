@@ -5,12 +5,12 @@ rule shaft_bearing:
     input:
         mesh_summary=rules.mesh_model.output.summary,
     output:
-        npz="results/{study}/{case}/bearings/shaft_bearing.npz",
-        summary="results/{study}/{case}/bearings/shaft_bearing.json",
+        npz=res("{study}/{case}/bearings/shaft_bearing.npz"),
+        summary=res("{study}/{case}/bearings/shaft_bearing.json"),
     log:
-        "results/{study}/{case}/logs/shaft_bearing.log",
+        res("{study}/{case}/logs/shaft_bearing.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/shaft_bearing.tsv"
+        res("{study}/{case}/benchmarks/shaft_bearing.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -24,12 +24,12 @@ rule bearing_stiffness:
     input:
         mesh_summary=rules.mesh_model.output.summary,
     output:
-        steps="results/{study}/{case}/bearings/stiffness_steps.csv",
-        summary="results/{study}/{case}/bearings/stiffness_summary.csv",
+        steps=res("{study}/{case}/bearings/stiffness_steps.csv"),
+        summary=res("{study}/{case}/bearings/stiffness_summary.csv"),
     log:
-        "results/{study}/{case}/logs/bearing_stiffness.log",
+        res("{study}/{case}/logs/bearing_stiffness.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/bearing_stiffness.tsv"
+        res("{study}/{case}/benchmarks/bearing_stiffness.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -41,15 +41,15 @@ rule bearing_stiffness:
 
 rule bearing_forces:
     input:
-        lti="results/{study}/{case}/dynamics/lti_response.npz",
+        lti=res("{study}/{case}/dynamics/lti_response.npz"),
         shaft_bearing=rules.shaft_bearing.output.npz,
     output:
-        npz="results/{study}/{case}/bearings/dynamic_bearing_forces.npz",
-        csv="results/{study}/{case}/bearings/dynamic_bearing_forces.csv",
+        npz=res("{study}/{case}/bearings/dynamic_bearing_forces.npz"),
+        csv=res("{study}/{case}/bearings/dynamic_bearing_forces.csv"),
     log:
-        "results/{study}/{case}/logs/bearing_forces.log",
+        res("{study}/{case}/logs/bearing_forces.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/bearing_forces.tsv"
+        res("{study}/{case}/benchmarks/bearing_forces.tsv")
     container:
         CONTAINERS["core"]
     params:

@@ -22,6 +22,14 @@ STUDY_DIR = config["run"].get("study_dir") or os.path.join(
 
 PLAN = Plan.load(config, STUDY_DIR, SCHEMA)
 CASES = PLAN.cases
+#: Folder of every output, log and benchmark (key run.results, relative to the working
+#: directory); the tooth-compliance cache stays in results/cache, shared by every folder.
+RESULTS = config["run"].get("results", "results")
+
+
+def res(path):
+    """``path`` under the results folder (``run.results``)."""
+    return f"{RESULTS}/{path}"
 
 
 wildcard_constraints:
@@ -59,14 +67,14 @@ def study_cases(wildcards):
 
 #: Files of the dynamics' optional inputs, by role (axlewhine.case.case.SUBSTRUCTURE_ROLES).
 SUBSTRUCTURE_FILES = {
-    "shaft_bearing": "results/{study}/{case}/bearings/shaft_bearing.npz",
-    "shaft_cb": "results/{study}/{case}/shafts/shaft_cb.npz",
-    "housing_cb": "results/housing/{housing}/cb.npz",
+    "shaft_bearing": res("{study}/{case}/bearings/shaft_bearing.npz"),
+    "shaft_cb": res("{study}/{case}/shafts/shaft_cb.npz"),
+    "housing_cb": res("housing/{housing}/cb.npz"),
 }
 #: Files of the mesh model's contact inputs, by role (axlewhine.case.case.contact_roles).
 CONTACT_FILES = {
-    "contact": "results/{study}/{case}/contact/{method}/{table}_mesh_table.csv",
-    "ltca": "results/{study}/{case}/contact/{method}/ltca_mesh_table.csv",
+    "contact": res("{study}/{case}/contact/{method}/{table}_mesh_table.csv"),
+    "ltca": res("{study}/{case}/contact/{method}/ltca_mesh_table.csv"),
 }
 
 
@@ -92,14 +100,12 @@ def contact_input(wildcards):
 def torque_sweep_input(wildcards):
     """The k_m(T) sweep of the study's first loaded-TCA case."""
     case = PLAN.torque_sweep_case(wildcards.study)
-    return (
-        f"results/{case.study}/{case.name}/contact/{case.method}/ltca_torque_sweep.csv"
-    )
+    return f"{RESULTS}/{case.study}/{case.name}/contact/{case.method}/ltca_torque_sweep.csv"
 
 
 def study_housing(wildcards):
     """Housing results of the study's first case (the housing figures show that housing)."""
-    stem = f"results/housing/{PLAN.first(wildcards.study).housing_key}"
+    stem = f"{RESULTS}/housing/{PLAN.first(wildcards.study).housing_key}"
     return {
         "modes": f"{stem}/modes.csv",
         "summary": f"{stem}/modes.json",
@@ -109,7 +115,7 @@ def study_housing(wildcards):
 
 def case_housing(wildcards):
     """The response basis of the case's housing."""
-    stem = f"results/housing/{case_of(wildcards).housing_key}"
+    stem = f"{RESULTS}/housing/{case_of(wildcards).housing_key}"
     return {
         "skin_basis": f"{stem}/skin_basis.npz",
         "modal_inputs": f"{stem}/modal_inputs.npz",
@@ -133,7 +139,7 @@ def band_files(wildcards):
     housing = case_of(wildcards).housing_key
     n = len(PLAN.acoustic_bands(wildcards.study, housing))
     return [
-        f"results/housing/{housing}/acoustics/{wildcards.study}/band{b}.npz"
+        f"{RESULTS}/housing/{housing}/acoustics/{wildcards.study}/band{b}.npz"
         for b in range(n)
     ]
 
@@ -160,7 +166,7 @@ def figure_outputs(family):
     names = STUDY_FIGURES[family]
     out = {
         name: report(
-            f"results/{{study}}/figures/{name}.png",
+            f"{RESULTS}/{{study}}/figures/{name}.png",
             caption=f"../report/{name}.rst",
             category=report_chapter,
             subcategory="{study}",
@@ -168,8 +174,8 @@ def figure_outputs(family):
         )
         for name in names
     }
-    out["pdf"] = [f"results/{{study}}/figures/{name}.pdf" for name in names]
-    out["csv"] = [f"results/{{study}}/figures/{name}.csv" for name in names]
+    out["pdf"] = [f"{RESULTS}/{{study}}/figures/{name}.pdf" for name in names]
+    out["csv"] = [f"{RESULTS}/{{study}}/figures/{name}.csv" for name in names]
     return out
 
 
@@ -179,23 +185,24 @@ def study_figures(study):
     for family in PLAN.studies[study].figures:
         if family in CASE_FIGURES:
             paths += [
-                f"results/{study}/{name}/contact/{case.method}/{figure}.png"
+                f"{RESULTS}/{study}/{name}/contact/{case.method}/{figure}.png"
                 for name, case in CASES[study].items()
                 for figure in CASE_FIGURES[family]
             ]
         else:
             paths += [
-                f"results/{study}/figures/{name}.png" for name in STUDY_FIGURES[family]
+                f"{RESULTS}/{study}/figures/{name}.png"
+                for name in STUDY_FIGURES[family]
             ]
     return paths
 
 
 def all_targets():
     """Every study's figures, every case's parameter record, and the summary table."""
-    targets = ["results/summary.csv"]
+    targets = [res("summary.csv")]
     for study, cases in CASES.items():
-        targets += [f"results/{study}/{c}/params.json" for c in cases]
+        targets += [f"{RESULTS}/{study}/{c}/params.json" for c in cases]
         targets += study_figures(study)
         if "housing" in PLAN.studies[study].figures:
-            targets += [f"results/{study}/{c}/housing/response.npz" for c in cases]
+            targets += [f"{RESULTS}/{study}/{c}/housing/response.npz" for c in cases]
     return targets

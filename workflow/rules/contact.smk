@@ -3,20 +3,20 @@
 
 rule tooth_surfaces:
     output:
-        pinion_vtu="results/{study}/{case}/contact/{method}/pinion_flank.vtu",
-        gear_vtu="results/{study}/{case}/contact/{method}/gear_flank.vtu",
-        grid="results/{study}/{case}/contact/{method}/flank_grid.csv",
+        pinion_vtu=res("{study}/{case}/contact/{method}/pinion_flank.vtu"),
+        gear_vtu=res("{study}/{case}/contact/{method}/gear_flank.vtu"),
+        grid=res("{study}/{case}/contact/{method}/flank_grid.csv"),
         figure=report(
-            "results/{study}/{case}/contact/{method}/flanks.png",
+            res("{study}/{case}/contact/{method}/flanks.png"),
             caption="../report/flanks.rst",
             category=report_chapter,
             subcategory="{study}",
             labels={"figure": "flanks", "case": "{case}", "method": "{method}"},
         ),
     log:
-        "results/{study}/{case}/logs/tooth_surfaces_{method}.log",
+        res("{study}/{case}/logs/tooth_surfaces_{method}.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/tooth_surfaces_{method}.tsv"
+        res("{study}/{case}/benchmarks/tooth_surfaces_{method}.tsv")
     container:
         CONTAINERS["fem"]
     params:
@@ -28,27 +28,27 @@ rule tooth_surfaces:
 
 rule unloaded_tca:
     output:
-        table="results/{study}/{case}/contact/{method}/unloaded_mesh_table.csv",
-        path="results/{study}/{case}/contact/{method}/contact_path.csv",
-        pattern_vtu="results/{study}/{case}/contact/{method}/pattern.vtu",
+        table=res("{study}/{case}/contact/{method}/unloaded_mesh_table.csv"),
+        path=res("{study}/{case}/contact/{method}/contact_path.csv"),
+        pattern_vtu=res("{study}/{case}/contact/{method}/pattern.vtu"),
         pattern=report(
-            "results/{study}/{case}/contact/{method}/pattern.png",
+            res("{study}/{case}/contact/{method}/pattern.png"),
             caption="../report/pattern.rst",
             category=report_chapter,
             subcategory="{study}",
             labels={"figure": "pattern", "case": "{case}", "method": "{method}"},
         ),
         te=report(
-            "results/{study}/{case}/contact/{method}/unloaded_te.png",
+            res("{study}/{case}/contact/{method}/unloaded_te.png"),
             caption="../report/unloaded_te.rst",
             category=report_chapter,
             subcategory="{study}",
             labels={"figure": "unloaded te", "case": "{case}", "method": "{method}"},
         ),
     log:
-        "results/{study}/{case}/logs/unloaded_tca_{method}.log",
+        res("{study}/{case}/logs/unloaded_tca_{method}.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/unloaded_tca_{method}.tsv"
+        res("{study}/{case}/benchmarks/unloaded_tca_{method}.tsv")
     container:
         CONTAINERS["fem"]
     params:
@@ -60,11 +60,11 @@ rule unloaded_tca:
 
 rule loaded_tca:
     output:
-        cells="results/{study}/{case}/contact/{method}/ltca_cells.npz",
+        cells=res("{study}/{case}/contact/{method}/ltca_cells.npz"),
     log:
-        "results/{study}/{case}/logs/loaded_tca_{method}.log",
+        res("{study}/{case}/logs/loaded_tca_{method}.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/loaded_tca_{method}.tsv"
+        res("{study}/{case}/benchmarks/loaded_tca_{method}.tsv")
     container:
         CONTAINERS["fem"]
     threads: 2
@@ -83,12 +83,12 @@ rule mesh_condensation:
     input:
         cells=rules.loaded_tca.output.cells,
     output:
-        table="results/{study}/{case}/contact/{method}/ltca_mesh_table.csv",
-        summary="results/{study}/{case}/contact/{method}/ltca_summary.json",
+        table=res("{study}/{case}/contact/{method}/ltca_mesh_table.csv"),
+        summary=res("{study}/{case}/contact/{method}/ltca_summary.json"),
     log:
-        "results/{study}/{case}/logs/mesh_condensation_{method}.log",
+        res("{study}/{case}/logs/mesh_condensation_{method}.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/mesh_condensation_{method}.tsv"
+        res("{study}/{case}/benchmarks/mesh_condensation_{method}.tsv")
     container:
         CONTAINERS["fem"]
     params:
@@ -100,11 +100,11 @@ rule mesh_condensation:
 
 rule ltca_torque_sweep:
     output:
-        csv="results/{study}/{case}/contact/{method}/ltca_torque_sweep.csv",
+        csv=res("{study}/{case}/contact/{method}/ltca_torque_sweep.csv"),
     log:
-        "results/{study}/{case}/logs/ltca_torque_sweep_{method}.log",
+        res("{study}/{case}/logs/ltca_torque_sweep_{method}.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/ltca_torque_sweep_{method}.tsv"
+        res("{study}/{case}/benchmarks/ltca_torque_sweep_{method}.tsv")
     container:
         CONTAINERS["fem"]
     threads: 2

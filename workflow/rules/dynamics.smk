@@ -3,11 +3,11 @@
 
 rule case_params:
     output:
-        "results/{study}/{case}/params.json",
+        res("{study}/{case}/params.json"),
     log:
-        "results/{study}/{case}/logs/case_params.log",
+        res("{study}/{case}/logs/case_params.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/case_params.tsv"
+        res("{study}/{case}/benchmarks/case_params.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -22,12 +22,12 @@ rule mesh_model:
     input:
         unpack(contact_input),
     output:
-        table="results/{study}/{case}/mesh/mesh_table.csv",
-        summary="results/{study}/{case}/mesh/mesh_summary.json",
+        table=res("{study}/{case}/mesh/mesh_table.csv"),
+        summary=res("{study}/{case}/mesh/mesh_summary.json"),
     log:
-        "results/{study}/{case}/logs/mesh_model.log",
+        res("{study}/{case}/logs/mesh_model.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/mesh_model.tsv"
+        res("{study}/{case}/benchmarks/mesh_model.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -42,11 +42,11 @@ rule dynamics_modes:
         unpack(substructure_input),
         table=rules.mesh_model.output.table,
     output:
-        "results/{study}/{case}/dynamics/modes.csv",
+        res("{study}/{case}/dynamics/modes.csv"),
     log:
-        "results/{study}/{case}/logs/dynamics_modes.log",
+        res("{study}/{case}/logs/dynamics_modes.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/dynamics_modes.tsv"
+        res("{study}/{case}/benchmarks/dynamics_modes.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -61,12 +61,12 @@ rule dynamics_lti:
         unpack(substructure_input),
         table=rules.mesh_model.output.table,
     output:
-        npz="results/{study}/{case}/dynamics/lti_response.npz",
-        csv="results/{study}/{case}/dynamics/lti_response.csv",
+        npz=res("{study}/{case}/dynamics/lti_response.npz"),
+        csv=res("{study}/{case}/dynamics/lti_response.csv"),
     log:
-        "results/{study}/{case}/logs/dynamics_lti.log",
+        res("{study}/{case}/logs/dynamics_lti.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/dynamics_lti.tsv"
+        res("{study}/{case}/benchmarks/dynamics_lti.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -81,12 +81,12 @@ rule dynamics_nonlinear:
         unpack(substructure_input),
         table=rules.mesh_model.output.table,
     output:
-        npz="results/{study}/{case}/dynamics/nonlinear_response.npz",
-        csv="results/{study}/{case}/dynamics/nonlinear_spectrum.csv",
+        npz=res("{study}/{case}/dynamics/nonlinear_response.npz"),
+        csv=res("{study}/{case}/dynamics/nonlinear_spectrum.csv"),
     log:
-        "results/{study}/{case}/logs/dynamics_nonlinear.log",
+        res("{study}/{case}/logs/dynamics_nonlinear.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/dynamics_nonlinear.tsv"
+        res("{study}/{case}/benchmarks/dynamics_nonlinear.tsv")
     container:
         CONTAINERS["core"]
     params:

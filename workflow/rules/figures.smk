@@ -3,19 +3,19 @@
 
 rule dynamics_figures:
     input:
-        modes=case_files("results/{study}/{case}/dynamics/modes.csv"),
-        lti=case_files("results/{study}/{case}/dynamics/lti_response.csv"),
-        nonlinear=case_files("results/{study}/{case}/dynamics/nonlinear_response.npz"),
-        spectra=case_files("results/{study}/{case}/dynamics/nonlinear_spectrum.csv"),
+        modes=case_files(res("{study}/{case}/dynamics/modes.csv")),
+        lti=case_files(res("{study}/{case}/dynamics/lti_response.csv")),
+        nonlinear=case_files(res("{study}/{case}/dynamics/nonlinear_response.npz")),
+        spectra=case_files(res("{study}/{case}/dynamics/nonlinear_spectrum.csv")),
         bearing_forces=case_files(
-            "results/{study}/{case}/bearings/dynamic_bearing_forces.csv"
+            res("{study}/{case}/bearings/dynamic_bearing_forces.csv")
         ),
     output:
         **figure_outputs("dynamics"),
     log:
-        "results/{study}/logs/dynamics_figures.log",
+        res("{study}/logs/dynamics_figures.log"),
     benchmark:
-        "results/{study}/benchmarks/dynamics_figures.tsv"
+        res("{study}/benchmarks/dynamics_figures.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -27,14 +27,14 @@ rule dynamics_figures:
 
 rule bearing_figures:
     input:
-        steps=case_files("results/{study}/{case}/bearings/stiffness_steps.csv"),
-        summary=case_files("results/{study}/{case}/bearings/stiffness_summary.csv"),
+        steps=case_files(res("{study}/{case}/bearings/stiffness_steps.csv")),
+        summary=case_files(res("{study}/{case}/bearings/stiffness_summary.csv")),
     output:
         **figure_outputs("bearings"),
     log:
-        "results/{study}/logs/bearing_figures.log",
+        res("{study}/logs/bearing_figures.log"),
     benchmark:
-        "results/{study}/benchmarks/bearing_figures.tsv"
+        res("{study}/benchmarks/bearing_figures.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -47,13 +47,13 @@ rule bearing_figures:
 
 rule shaft_figures:
     input:
-        campbell=case_files("results/{study}/{case}/shafts/campbell.csv"),
+        campbell=case_files(res("{study}/{case}/shafts/campbell.csv")),
     output:
         **figure_outputs("shaft"),
     log:
-        "results/{study}/logs/shaft_figures.log",
+        res("{study}/logs/shaft_figures.log"),
     benchmark:
-        "results/{study}/benchmarks/shaft_figures.tsv"
+        res("{study}/benchmarks/shaft_figures.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -63,32 +63,51 @@ rule shaft_figures:
         "../../scripts/shaft_figures.py"
 
 
+rule study_summary:
+    input:
+        modes=case_files(res("{study}/{case}/dynamics/modes.csv")),
+        lti=case_files(res("{study}/{case}/dynamics/lti_response.csv")),
+        dbf=case_files(res("{study}/{case}/bearings/dynamic_bearing_forces.csv")),
+        sound_power=lambda w: (
+            case_files(res("{study}/{case}/acoustics/sound_power.json"))(w)
+            if w.study in PLAN.acoustic_studies()
+            else []
+        ),
+    output:
+        res("{study}/summary.csv"),
+    log:
+        res("{study}/logs/summary.log"),
+    benchmark:
+        res("{study}/benchmarks/summary.tsv")
+    container:
+        CONTAINERS["core"]
+    params:
+        code=code("study_summary"),
+        cases=study_cases,
+    script:
+        "../../scripts/study_summary.py"
+
+
+# The whole table: this run's study summaries, and those of other studies already in the
+# results folder (an earlier run's), so that a run of some studies keeps the others' rows.
 rule summary:
     input:
-        modes=all_cases("results/{study}/{case}/dynamics/modes.csv"),
-        lti=all_cases("results/{study}/{case}/dynamics/lti_response.csv"),
-        dbf=all_cases("results/{study}/{case}/bearings/dynamic_bearing_forces.csv"),
-        sound_power=[
-            f"results/{s}/{c}/acoustics/sound_power.json"
-            for s in PLAN.acoustic_studies()
-            for c in CASES[s]
-        ],
+        [res(f"{s}/summary.csv") for s in PLAN.studies],
     output:
         report(
-            "results/summary.csv",
+            res("summary.csv"),
             caption="../report/summary.rst",
             category="summary",
         ),
     log:
-        "results/logs/summary.log",
+        res("logs/summary.log"),
     benchmark:
-        "results/benchmarks/summary.tsv"
+        res("benchmarks/summary.tsv")
     container:
         CONTAINERS["core"]
     params:
         code=code("summary"),
-        labels=[(s, c) for s, cases in CASES.items() for c in cases],
-        sound_power_labels=[(s, c) for s in PLAN.acoustic_studies() for c in CASES[s]],
+        studies=list(PLAN.studies),
     script:
         "../../scripts/summary.py"
 
@@ -96,13 +115,13 @@ rule summary:
 rule housing_figures:
     input:
         unpack(study_housing),
-        responses=case_files("results/{study}/{case}/housing/response.npz"),
+        responses=case_files(res("{study}/{case}/housing/response.npz")),
     output:
         **figure_outputs("housing"),
     log:
-        "results/{study}/logs/housing_figures.log",
+        res("{study}/logs/housing_figures.log"),
     benchmark:
-        "results/{study}/benchmarks/housing_figures.tsv"
+        res("{study}/benchmarks/housing_figures.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -115,16 +134,16 @@ rule housing_figures:
 
 rule mesh_figures:
     input:
-        lti=case_files("results/{study}/{case}/dynamics/lti_response.csv"),
-        tables=case_files("results/{study}/{case}/mesh/mesh_table.csv"),
-        nonlinear=case_files("results/{study}/{case}/dynamics/nonlinear_response.npz"),
+        lti=case_files(res("{study}/{case}/dynamics/lti_response.csv")),
+        tables=case_files(res("{study}/{case}/mesh/mesh_table.csv")),
+        nonlinear=case_files(res("{study}/{case}/dynamics/nonlinear_response.npz")),
         sweep=torque_sweep_input,
     output:
         **figure_outputs("mesh"),
     log:
-        "results/{study}/logs/mesh_figures.log",
+        res("{study}/logs/mesh_figures.log"),
     benchmark:
-        "results/{study}/benchmarks/mesh_figures.tsv"
+        res("{study}/benchmarks/mesh_figures.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -137,13 +156,13 @@ rule mesh_figures:
 
 rule mesh_cycle_figures:
     input:
-        tables=case_files("results/{study}/{case}/mesh/mesh_table.csv"),
+        tables=case_files(res("{study}/{case}/mesh/mesh_table.csv")),
     output:
         **figure_outputs("mesh_cycle"),
     log:
-        "results/{study}/logs/mesh_cycle_figures.log",
+        res("{study}/logs/mesh_cycle_figures.log"),
     benchmark:
-        "results/{study}/benchmarks/mesh_cycle_figures.tsv"
+        res("{study}/benchmarks/mesh_cycle_figures.tsv")
     container:
         CONTAINERS["core"]
     params:

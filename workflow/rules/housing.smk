@@ -6,12 +6,12 @@
 
 rule housing_mesh:
     output:
-        mesh="results/housing/{housing}/mesh.npz",
-        summary="results/housing/{housing}/mesh.json",
+        mesh=res("housing/{housing}/mesh.npz"),
+        summary=res("housing/{housing}/mesh.json"),
     log:
-        "results/housing/{housing}/logs/housing_mesh.log",
+        res("housing/{housing}/logs/housing_mesh.log"),
     benchmark:
-        "results/housing/{housing}/benchmarks/housing_mesh.tsv"
+        res("housing/{housing}/benchmarks/housing_mesh.tsv")
     priority: 2
     container:
         CONTAINERS["fem"]
@@ -28,15 +28,15 @@ rule housing_modes:
     input:
         mesh=rules.housing_mesh.output.mesh,
     output:
-        modes="results/housing/{housing}/modes.csv",
-        summary="results/housing/{housing}/modes.json",
-        vtu="results/housing/{housing}/modes.vtu",
-        skin_basis="results/housing/{housing}/skin_basis.npz",
-        modal_inputs="results/housing/{housing}/modal_inputs.npz",
+        modes=res("housing/{housing}/modes.csv"),
+        summary=res("housing/{housing}/modes.json"),
+        vtu=res("housing/{housing}/modes.vtu"),
+        skin_basis=res("housing/{housing}/skin_basis.npz"),
+        modal_inputs=res("housing/{housing}/modal_inputs.npz"),
     log:
-        "results/housing/{housing}/logs/housing_modes.log",
+        res("housing/{housing}/logs/housing_modes.log"),
     benchmark:
-        "results/housing/{housing}/benchmarks/housing_modes.tsv"
+        res("housing/{housing}/benchmarks/housing_modes.tsv")
     priority: 2
     container:
         CONTAINERS["fem"]
@@ -54,11 +54,11 @@ rule housing_cb:
     input:
         mesh=rules.housing_mesh.output.mesh,
     output:
-        cb="results/housing/{housing}/cb.npz",
+        cb=res("housing/{housing}/cb.npz"),
     log:
-        "results/housing/{housing}/logs/housing_cb.log",
+        res("housing/{housing}/logs/housing_cb.log"),
     benchmark:
-        "results/housing/{housing}/benchmarks/housing_cb.tsv"
+        res("housing/{housing}/benchmarks/housing_cb.tsv")
     priority: 2
     container:
         CONTAINERS["fem"]
@@ -75,15 +75,15 @@ rule housing_cb:
 rule housing_response:
     input:
         unpack(case_housing),
-        forces="results/{study}/{case}/bearings/dynamic_bearing_forces.npz",
+        forces=res("{study}/{case}/bearings/dynamic_bearing_forces.npz"),
     output:
-        response="results/{study}/{case}/housing/response.npz",
-        summary="results/{study}/{case}/housing/response.json",
-        vtu="results/{study}/{case}/housing/ods.vtu",
+        response=res("{study}/{case}/housing/response.npz"),
+        summary=res("{study}/{case}/housing/response.json"),
+        vtu=res("{study}/{case}/housing/ods.vtu"),
     log:
-        "results/{study}/{case}/logs/housing_response.log",
+        res("{study}/{case}/logs/housing_response.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/housing_response.tsv"
+        res("{study}/{case}/benchmarks/housing_response.tsv")
     container:
         CONTAINERS["core"]
     resources:
@@ -99,11 +99,11 @@ rule housing_frf:
     input:
         modal_inputs=rules.housing_modes.output.modal_inputs,
     output:
-        frf="results/housing/{housing}/nose_frf.npz",
+        frf=res("housing/{housing}/nose_frf.npz"),
     log:
-        "results/housing/{housing}/logs/housing_frf.log",
+        res("housing/{housing}/logs/housing_frf.log"),
     benchmark:
-        "results/housing/{housing}/benchmarks/housing_frf.tsv"
+        res("housing/{housing}/benchmarks/housing_frf.tsv")
     container:
         CONTAINERS["core"]
     params:

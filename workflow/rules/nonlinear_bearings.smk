@@ -3,15 +3,15 @@
 
 rule nonlinear_bearing_forces:
     input:
-        nonlinear="results/{study}/{case}/dynamics/nonlinear_response.npz",
-        shaft_bearing="results/{study}/{case}/bearings/shaft_bearing.npz",
+        nonlinear=res("{study}/{case}/dynamics/nonlinear_response.npz"),
+        shaft_bearing=res("{study}/{case}/bearings/shaft_bearing.npz"),
     output:
-        npz="results/{study}/{case}/bearings/nonlinear_bearing_forces.npz",
-        csv="results/{study}/{case}/bearings/nonlinear_bearing_spectrum.csv",
+        npz=res("{study}/{case}/bearings/nonlinear_bearing_forces.npz"),
+        csv=res("{study}/{case}/bearings/nonlinear_bearing_spectrum.csv"),
     log:
-        "results/{study}/{case}/logs/nonlinear_bearing_forces.log",
+        res("{study}/{case}/logs/nonlinear_bearing_forces.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/nonlinear_bearing_forces.tsv"
+        res("{study}/{case}/benchmarks/nonlinear_bearing_forces.tsv")
     container:
         CONTAINERS["core"]
     params:
@@ -24,17 +24,17 @@ rule nonlinear_bearing_forces:
 rule nonlinear_bearing_figures:
     input:
         histories=case_files(
-            "results/{study}/{case}/bearings/nonlinear_bearing_forces.npz"
+            res("{study}/{case}/bearings/nonlinear_bearing_forces.npz")
         ),
         spectra=case_files(
-            "results/{study}/{case}/bearings/nonlinear_bearing_spectrum.csv"
+            res("{study}/{case}/bearings/nonlinear_bearing_spectrum.csv")
         ),
     output:
         **figure_outputs("nonlinear_bearings"),
     log:
-        "results/{study}/logs/nonlinear_bearing_figures.log",
+        res("{study}/logs/nonlinear_bearing_figures.log"),
     benchmark:
-        "results/{study}/benchmarks/nonlinear_bearing_figures.tsv"
+        res("{study}/benchmarks/nonlinear_bearing_figures.tsv")
     container:
         CONTAINERS["core"]
     params:

@@ -3,13 +3,13 @@
 
 rule shaft_cb:
     output:
-        npz="results/{study}/{case}/shafts/shaft_cb.npz",
-        campbell="results/{study}/{case}/shafts/campbell.csv",
-        summary="results/{study}/{case}/shafts/shaft_summary.json",
+        npz=res("{study}/{case}/shafts/shaft_cb.npz"),
+        campbell=res("{study}/{case}/shafts/campbell.csv"),
+        summary=res("{study}/{case}/shafts/shaft_summary.json"),
     log:
-        "results/{study}/{case}/logs/shaft_cb.log",
+        res("{study}/{case}/logs/shaft_cb.log"),
     benchmark:
-        "results/{study}/{case}/benchmarks/shaft_cb.tsv"
+        res("{study}/{case}/benchmarks/shaft_cb.tsv")
     container:
         CONTAINERS["fem"]
     params:

@@ -108,6 +108,13 @@ properties:
         items: {type: string, pattern: "^[a-z0-9_]+$"}
         description: studies to expand, each config/studies/<name>.yaml
         unit: "-"
+      results:
+        type: string
+        pattern: "^[A-Za-z0-9_.-]+(/[A-Za-z0-9_.-]+)*$"
+        not: {enum: [".", ".."]}
+        default: results
+        description: "folder of every output, log and benchmark, relative to the working directory (default results); the test configuration writes to its own. The tooth-compliance cache stays in results/cache, shared by every folder"
+        unit: "-"
       study_dir:
         type: string
         minLength: 1

@@ -110,9 +110,7 @@ properties:
         unit: "-"
       results:
         type: string
-        pattern: "^[A-Za-z0-9_.-]+(/[A-Za-z0-9_.-]+)*$"
-        not: {enum: [".", ".."]}
-        default: results
+        pattern: "^[A-Za-z0-9_][A-Za-z0-9_.-]*(/[A-Za-z0-9_][A-Za-z0-9_.-]*)*$"
         description: "folder of every output, log and benchmark, relative to the working directory (default results); the test configuration writes to its own. The tooth-compliance cache stays in results/cache, shared by every folder"
         unit: "-"
       study_dir:

@@ -59,6 +59,8 @@ def test_bad_config_stops_before_any_job_naming_the_key(tmp_path, overrides, mes
 def test_test_config_runs_end_to_end(tmp_path):
     wd = tmp_path / "wd"
     run(["--cores", "2", "--configfile", str(ROOT / "config/test/config.yaml")], wd)
+    # only under its own folder (run.results), never over a full reproduction's results/
+    assert sorted(p.name for p in wd.iterdir() if p.name != ".snakemake") == ["results_test"]
     results = wd / "results_test" / "ch6_pinion_inertia"
     for name in ("modal_frequencies", "mode_shapes", "strain_energy", "dte_dmf",
                  "support_forces", "nonlinear_dmf"):

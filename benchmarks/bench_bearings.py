@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from bench_record import write_result
 
 from axlewhine.bearings.axle_layout import (
     GEAR_CARRIER,
@@ -27,7 +28,6 @@ from axlewhine.bearings.tapered_roller import (
 )
 from axlewhine.case.bearings import shaft_layouts
 from axlewhine.gears.pitch_cone import pitch_cone_mesh
-from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 #: Keys proposed for config/config.yaml (issue 3 report), used until the lead adds them.

@@ -18,6 +18,7 @@ import time
 
 import numpy as np
 import scipy.linalg
+from bench_record import write_result
 
 from axlewhine.acoustics.assembly import helmholtz_matrices
 from axlewhine.acoustics.atv import acoustic_transfer
@@ -25,7 +26,6 @@ from axlewhine.acoustics.bem import assemble_exterior_problem, solve_radiation
 from axlewhine.acoustics.iso3745 import microphone_positions
 from axlewhine.acoustics.meshes import sphere_mesh
 from axlewhine.acoustics.sphere_solutions import sphere_mode_pressure
-from bench_record import write_result
 
 RHO, C, RADIUS = 1.21, 343.0, 0.2
 FREQUENCY = 1000.0  # Hz, ka = 3.7

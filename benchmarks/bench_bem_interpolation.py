@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from bench_record import write_result
 
 from axlewhine import io
 from axlewhine.acoustics.iso3745 import microphone_positions
@@ -24,7 +25,6 @@ from axlewhine.acoustics.radiation import band_transfer, normal_shapes, vertex_n
 from axlewhine.acoustics.sphere_grid import sphere_grid
 from axlewhine.case.housing import housing_geometry
 from axlewhine.housing.skin import mesh_skin, surface_interpolation
-from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 LINES = np.arange(600.0, 1200.1, 20.0)

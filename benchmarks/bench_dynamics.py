@@ -8,12 +8,12 @@ import time
 from pathlib import Path
 
 import numpy as np
+from bench_record import write_result
 
-from axlewhine.case.loading import load_yaml
 from axlewhine.case import rotor as case_rotor
+from axlewhine.case.loading import load_yaml
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
-from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -16,12 +16,11 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 import yaml
-
-from axlewhine.fem.eigen import block_lanczos, count_modes_below, spd_solver
-from axlewhine.case.housing import housing_geometry
-from axlewhine.housing.geometry import mesh_housing
-from axlewhine.case.housing import housing_fe_model
 from bench_record import write_result
+
+from axlewhine.case.housing import housing_fe_model, housing_geometry
+from axlewhine.fem.eigen import block_lanczos, count_modes_below, spd_solver
+from axlewhine.housing.geometry import mesh_housing
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -11,15 +11,15 @@ import time
 from pathlib import Path
 
 import numpy as np
+from bench_record import write_result
 
 from axlewhine import io
-from axlewhine.case.loading import case_params, load_studies, load_yaml
 from axlewhine.case import rotor as case_rotor
+from axlewhine.case.loading import case_params, load_studies, load_yaml
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.modal import gyroscopic_modes, undamped_modes
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
 from axlewhine.gears.mesh_table import read_mesh_table
-from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 STUDY = "ch7_housing"

@@ -29,6 +29,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
+from bench_record import write_result  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
 from axlewhine import io  # noqa: E402
@@ -43,7 +44,6 @@ from axlewhine.housing.modes import (  # noqa: E402
     write_vtu,
 )
 from axlewhine.housing.skin import SkinMesh, boundary_triangles, orient_outward  # noqa: E402
-from bench_record import write_result  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "results"

@@ -12,16 +12,16 @@ import time
 from pathlib import Path
 
 import numpy as np
+from bench_record import write_result
 
 from axlewhine.case.loading import load_yaml
+from axlewhine.case.tooth_contact import tca_case
 from axlewhine.gears.hertz import contact_modulus
 from axlewhine.gears.ltca import hypoid_cells, loaded_tca
 from axlewhine.gears.spur_limit import SpurGear, SpurPair, virtual_pair
 from axlewhine.gears.tca import unloaded_tca
-from axlewhine.case.tooth_contact import tca_case
 from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles
 from axlewhine.gears.tooth_compliance import tooth_compliance
-from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 E, NU = 2.06e11, 0.3

@@ -11,10 +11,10 @@ import time
 from pathlib import Path
 
 import numpy as np
-
-from axlewhine.case.loading import load_yaml
-from axlewhine.case.loaded_contact import ltca_case
 from bench_record import write_result
+
+from axlewhine.case.loaded_contact import ltca_case
+from axlewhine.case.loading import load_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 CACHE = ROOT / "results/cache/tooth_compliance"

@@ -10,16 +10,16 @@ import time
 from pathlib import Path
 
 import numpy as np
+from bench_record import write_result
 
-from axlewhine.case.loading import load_yaml
 from axlewhine.case import rotor as case_rotor
+from axlewhine.case.loading import load_yaml
 from axlewhine.case.propeller_shaft import tube_sections
 from axlewhine.dynamics.axle_substructures import propeller_shaft
 from axlewhine.dynamics.forced import harmonic_response
 from axlewhine.dynamics.modal import rotor_whirl_modes
 from axlewhine.dynamics.substructures import attach
 from axlewhine.shafts.propeller import assemble_propeller_shaft, reduce_shaft
-from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 ELEMENT_LENGTH = 0.025  # m, the stage default (mesh-converged to < 0.5 % below 2 kHz)

@@ -11,12 +11,12 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from bench_record import write_result
 
 from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.gear_flank import gear_flank_grid
 from axlewhine.gears.pinion_flank import EaseOff, pinion_flank_grid, pinion_side_to_gear
 from axlewhine.gears.tca import unloaded_tca
-from bench_record import write_result
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -6,7 +6,8 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.case import lines, rotor as case_rotor
+from axlewhine.case import lines
+from axlewhine.case import rotor as case_rotor
 from axlewhine.case.case import substructure_files
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate

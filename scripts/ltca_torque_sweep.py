@@ -12,8 +12,8 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.gears.excitation import harmonics_from_samples
 from axlewhine.case.loaded_contact import ltca_case
+from axlewhine.gears.excitation import harmonics_from_samples
 
 log = logging.getLogger("ltca_torque_sweep")
 

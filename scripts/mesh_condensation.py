@@ -10,8 +10,8 @@ import logging
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.gears.excitation import harmonics_from_samples
 from axlewhine.gears.condensation import condense, condensed_mesh_table
+from axlewhine.gears.excitation import harmonics_from_samples
 from axlewhine.gears.mesh_table import write_mesh_table
 
 log = logging.getLogger("mesh_condensation")

@@ -3,9 +3,9 @@
 import logging
 
 from axlewhine import runlog
+from axlewhine.gears.mesh_table import read_mesh_table
 from axlewhine.plots.mesh_cycle import mesh_cycle
 from axlewhine.plots.style import figure_paths
-from axlewhine.gears.mesh_table import read_mesh_table
 
 log = logging.getLogger("mesh_cycle_figures")
 

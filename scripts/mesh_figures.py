@@ -6,9 +6,9 @@ import logging
 import pandas as pd
 
 from axlewhine import io, runlog
+from axlewhine.gears.mesh_table import read_mesh_table
 from axlewhine.plots import mesh as plots
 from axlewhine.plots.style import figure_paths
-from axlewhine.gears.mesh_table import read_mesh_table
 
 log = logging.getLogger("mesh_figures")
 #: Rated pinion torque of gear set A [N m]: cases below it are "light", above "heavy".

@@ -5,7 +5,8 @@ import logging
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.case import lines, rotor as case_rotor
+from axlewhine.case import lines
+from axlewhine.case import rotor as case_rotor
 from axlewhine.frames import mesh_vector
 from axlewhine.gears.mesh_table import read_mesh_table, write_mesh_table
 

@@ -6,11 +6,10 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
+from axlewhine.case.tooth_contact import tca_case
 from axlewhine.gears.flank_vtu import write_flank_vtu
 from axlewhine.gears.gear_flank import gear_flank_grid
-from axlewhine.gears.pinion_flank import (limit_pressure_angle, pinion_flank_grid,
-                                          pinion_side_to_gear)
-from axlewhine.case.tooth_contact import tca_case
+from axlewhine.gears.pinion_flank import limit_pressure_angle, pinion_flank_grid, pinion_side_to_gear
 from axlewhine.plots.tca import flank_grids
 
 log = logging.getLogger("tooth_surfaces")

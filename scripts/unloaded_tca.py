@@ -6,12 +6,12 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.gears.flank_vtu import write_flank_vtu
-from axlewhine.gears.tca import unloaded_tca
 from axlewhine.case.tooth_contact import tca_case
+from axlewhine.gears.flank_vtu import write_flank_vtu
+from axlewhine.gears.mesh_table import write_mesh_table
+from axlewhine.gears.tca import unloaded_tca
 from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles, tca_mesh_table
 from axlewhine.plots.tca import contact_pattern, unloaded_te
-from axlewhine.gears.mesh_table import write_mesh_table
 
 log = logging.getLogger("unloaded_tca")
 

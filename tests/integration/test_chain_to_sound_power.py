@@ -72,8 +72,8 @@ def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):
     assert per_case and all("/case1/" in line for line in per_case)
 
     # a flexible housing in one case asks for the Craig-Bampton model, once, and no other housing FE
-    study.write_text(study.read_text().replace("system: {pinion: {bending_inertia: 1.1",
-                                               "system: {housing: flexible, support_model: shaft_bearing, pinion: {bending_inertia: 1.1"))
+    flexible = "system: {housing: flexible, support_model: shaft_bearing, pinion: {bending_inertia: 1.1"
+    study.write_text(study.read_text().replace("system: {pinion: {bending_inertia: 1.1", flexible))
     dry = subprocess.run([*base, "-n"], capture_output=True, text=True, cwd=tmp_path, timeout=600)
     assert dry.returncode == 0, dry.stderr[-2000:]
     jobs = job_counts(dry.stdout + dry.stderr)

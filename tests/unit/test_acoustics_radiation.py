@@ -163,8 +163,8 @@ def test_band_script_on_the_housing_cad_conserves_energy(tmp_path):
     1 + 1/(kr)^2 at r = 1 m (energy conservation), the ISO level of the compact source is within
     1 dB of the grid's, and a translation radiates as a compact dipole: efficiency ~ (ka)^4, so
     at fixed displacement W ~ U^2 k^4 ~ f^6."""
-    from axlewhine.case.loading import load_yaml
     from axlewhine.case.housing import housing_geometry
+    from axlewhine.case.loading import load_yaml
     from axlewhine.housing.skin import mesh_skin
 
     spec = importlib.util.spec_from_file_location("acoustic_transfer", ROOT / "scripts" / "acoustic_transfer.py")

@@ -2,8 +2,13 @@
 
 import pytest
 
-from axlewhine.gears.beam_stiffness import (ToothBeam, beam_factor, mesh_stiffness,
-                                            scaled_mesh_stiffness, tooth_stiffness)
+from axlewhine.gears.beam_stiffness import (
+    ToothBeam,
+    beam_factor,
+    mesh_stiffness,
+    scaled_mesh_stiffness,
+    tooth_stiffness,
+)
 
 E = 2.07e11
 

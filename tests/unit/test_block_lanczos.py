@@ -2,9 +2,9 @@
 reproducibility."""
 
 import numpy as np
+import pytest
 import scipy.linalg as sla
 import scipy.sparse as sp
-import pytest
 
 from axlewhine.fem.eigen import block_lanczos, spd_solver
 

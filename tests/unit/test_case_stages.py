@@ -100,7 +100,8 @@ def test_lumped_chain_reads_exactly_its_declared_leaves(plan, tmp_path, study, n
 
 def test_loaded_contact_inputs_read_exactly_their_declared_leaves(plan, monkeypatch):
     """The loaded TCA's inputs (its tooth-compliance FE stubbed: only what is read counts, and
-    the unloaded TCA run once for both stages); the scripts add the torque (``loaded_tca``) or the sweep's torques (``ltca_torque_sweep``)."""
+    the unloaded TCA run once for both stages); the scripts add the torque (``loaded_tca``) or
+    the sweep's torques (``ltca_torque_sweep``)."""
     import axlewhine.case.loaded_contact as loaded_contact
 
     monkeypatch.setattr(loaded_contact, "tooth_compliance", lambda *args, **kwargs: None)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from axlewhine.gears.condensation import condense, mesh_state, condensed_mesh_table, resultant
+from axlewhine.gears.condensation import condense, condensed_mesh_table, mesh_state, resultant
 from axlewhine.gears.mesh_table import mesh_table_frame
 
 COLUMNS = [

@@ -5,8 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from axlewhine.case.loading import (ConfigError, Study, case_params, load_studies, load_study,
-                              load_yaml, merge, validate)
+from axlewhine.case.loading import ConfigError, Study, case_params, load_studies, load_study, load_yaml, merge, validate
 
 ROOT = Path(__file__).resolve().parents[2]
 BASE = load_yaml(ROOT / "config/config.yaml")

@@ -67,8 +67,9 @@ def test_stiffness_equals_vector_element_form(box):
 def test_curved_cylinder_mass_isoparametric():
     """Curved 10-node tets (gmsh default) use the isoparametric map: the volume of a cylinder
     converges far faster than with straight-sided tets."""
-    from axlewhine.fem.elasticity import skfem_mesh
     from skfem import MeshTet2
+
+    from axlewhine.fem.elasticity import skfem_mesh
 
     radius, length = 0.05, 0.1
     for linear in (0, 1):

@@ -7,8 +7,7 @@ import yaml
 from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.gear_flank import gear_flank_grid, gear_generator
-from axlewhine.gears.pinion_flank import (limit_pressure_angle, meshing_residual, pinion_flank_grid,
-                                          pinion_generator)
+from axlewhine.gears.pinion_flank import limit_pressure_angle, meshing_residual, pinion_flank_grid, pinion_generator
 from axlewhine.gears.pitch_cone import pitch_cone_mesh
 
 with open("config/config.yaml") as fh:

@@ -202,8 +202,8 @@ def test_gyroscopic_modes_one_per_coordinate(shaft_bearing, scale):
 def test_time_integration_on_the_flexible_housing_matches_lti(shaft_bearing):
     """Linear mesh, no backlash: started on the LTI orbit, the time response of the coupled
     model keeps its DMF and two-port support forces (first harmonic, 1 %)."""
-    from axlewhine.gears.excitation import MeshExcitation
     from axlewhine.dynamics.nonlinear import MeshLaw, integrate, static_equilibrium
+    from axlewhine.gears.excitation import MeshExcitation
     _, rotor = rotors(shaft_bearing, 1.0)
     teeth = CONFIG["gear_sets"]["A"]["pinion"]["teeth"]
     f_mesh, amp = teeth * rotor.spin_speed / (2 * np.pi), 1e-6
@@ -229,8 +229,7 @@ def test_rigid_motion_of_bodies_and_housing_strains_no_bearing(shaft_bearing):
     """Bodies and bearing-sleeve centres moving as one rigid body (fixed-frame translation t,
     rotation theta): every two-port is unstrained, which checks the sleeve-to-bearing offsets
     and the fixed-to-body-frame rotations of the outer-ring maps."""
-    from axlewhine.frames import GEAR_AXES, gear_origin, pinion_origin
-    from axlewhine.frames import rigid_point_map
+    from axlewhine.frames import GEAR_AXES, gear_origin, pinion_origin, rigid_point_map
     _, rotor = rotors(shaft_bearing, 1.0)
     cb = housing_cb(1.0)
     lay = CONFIG["layout"]

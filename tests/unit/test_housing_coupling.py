@@ -3,13 +3,12 @@
 import numpy as np
 import pytest
 import scipy.linalg as sla
+from test_substructures import matrices_rotor
 
 from axlewhine.dynamics.axle_substructures import flexible_housing
 from axlewhine.dynamics.substructures import Link, attach, grounded_stiffness
 from axlewhine.fem.modal_damping import modal_damping_matrix
 from axlewhine.frames import frame_rotation_map, rigid_point_map
-
-from test_substructures import matrices_rotor
 
 GEAR_FRAME = np.array([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # cols X_g, Y_g, Z_g
 FIVE = [0, 1, 2, 3, 5]  # (x, y, z, th_x, th_z): no stiffness about the spin axis

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 import scipy.linalg
+from test_housing_geometry import GEOMETRY
 
 from axlewhine.fem.eigen import spd_solver
 from axlewhine.fem.elasticity import assemble_elasticity
@@ -15,8 +16,6 @@ from axlewhine.housing.forced_response import (
 from axlewhine.housing.geometry import SEAT_NAMES, mesh_housing
 from axlewhine.housing.modes import housing_craig_bampton, housing_model, housing_modes
 from axlewhine.housing.rigid_coupling import rigid_couplings
-
-from test_housing_geometry import GEOMETRY
 
 E, NU, RHO = 1.1e11, 0.28, 7200.0
 

@@ -4,14 +4,12 @@ import numpy as np
 import pytest
 from scipy.linalg import eig
 
-from axlewhine.gears.excitation import MeshExcitation
 from axlewhine.dynamics.forced import te_response
-from axlewhine.dynamics.lumped import (Body, PINION, build_rotor, critical_damping,
-                                       diagonal_support)
-from axlewhine.dynamics.modal import (ENERGY_GROUPS, gyroscopic_modes, strain_energy_split,
-                                      undamped_modes)
+from axlewhine.dynamics.lumped import PINION, Body, build_rotor, critical_damping, diagonal_support
+from axlewhine.dynamics.modal import ENERGY_GROUPS, gyroscopic_modes, strain_energy_split, undamped_modes
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate, static_equilibrium
 from axlewhine.frames import mesh_vector, to_body_frames
+from axlewhine.gears.excitation import MeshExcitation
 from axlewhine.gears.pitch_cone import pitch_cone_mesh
 
 N_P = 10

@@ -5,10 +5,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from axlewhine.case.loading import load_yaml, merge
 from axlewhine.case import rotor as case_rotor
-from axlewhine.gears.excitation import MeshExcitation
+from axlewhine.case.loading import load_yaml, merge
 from axlewhine.frames import mesh_vector
+from axlewhine.gears.excitation import MeshExcitation
 from axlewhine.gears.mesh_table import excitation_from_table, pitch_cone_table, read_mesh_table, write_mesh_table
 
 ROOT = Path(__file__).resolve().parents[2]

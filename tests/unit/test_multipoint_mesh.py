@@ -4,16 +4,16 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from test_lumped_dynamics import N_P, table_6_1_rotor
 
-from axlewhine.gears.excitation import SinglePointMesh
 from axlewhine.dynamics.lumped import GEAR, PINION
 from axlewhine.dynamics.nonlinear import MeshLaw, _mesh_matrix, integrate
+from axlewhine.frames import to_body_frames
 from axlewhine.gears.condensation import condense, condensed_mesh_table
 from axlewhine.gears.contact_solver import solve_contact
-from axlewhine.frames import to_body_frames
+from axlewhine.gears.excitation import SinglePointMesh
 from axlewhine.gears.mesh_table import MeshTable, multi_point_mesh
 from axlewhine.gears.pitch_cone import pitch_cone_mesh
-from test_lumped_dynamics import N_P, table_6_1_rotor
 
 N_ROLL = 12
 PAIRS = np.arange(4)

@@ -5,6 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from test_substructures import matrices_rotor
 
 from axlewhine.case.propeller_shaft import tube_sections
 from axlewhine.dynamics.axle_substructures import PINION_LATERAL, propeller_shaft
@@ -15,8 +16,6 @@ from axlewhine.dynamics.substructures import attach
 from axlewhine.shafts.propeller import assemble_propeller_shaft, reduce_shaft
 from axlewhine.shafts.ujoint import ujoint_kinematics, ujoint_stiffness
 from axlewhine.shafts.whirl import whirl_modes
-
-from test_substructures import matrices_rotor
 
 CONFIG = Path(__file__).resolve().parents[2] / "config" / "config.yaml"
 SPIN = 3000 * np.pi / 30  # rad/s

@@ -5,18 +5,16 @@ import copy
 
 import numpy as np
 import pytest
-
-from axlewhine.case.case import substructure_roles
-from axlewhine.case.propeller_shaft import tube_sections
+from test_flexible_housing import CONFIG, case, housing_cb, shaft_bearing  # noqa: F401 (fixture)
 
 from axlewhine.case import rotor as case_rotor
+from axlewhine.case.case import substructure_roles
+from axlewhine.case.propeller_shaft import tube_sections
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.lumped import N_DOF, GearedRotor
 from axlewhine.dynamics.modal import rotor_whirl_modes, undamped_modes
 from axlewhine.dynamics.substructures import Link, Substructure, attach
 from axlewhine.shafts.propeller import assemble_propeller_shaft, reduce_shaft
-
-from test_flexible_housing import CONFIG, case, housing_cb, shaft_bearing  # noqa: F401 (fixture)
 
 
 def matrices_rotor(M, K, C=None, G=None) -> GearedRotor:

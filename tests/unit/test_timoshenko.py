@@ -9,13 +9,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 import scipy.linalg as sla
+import yaml
 from scipy.optimize import brentq
 
 from axlewhine.case.propeller_shaft import tube_sections
-from axlewhine.shafts.propeller import TubeSection, assemble_propeller_shaft
 from axlewhine.fem.beam3d import circular_section
+from axlewhine.shafts.propeller import TubeSection, assemble_propeller_shaft
 from axlewhine.shafts.timoshenko import timoshenko_element
 from axlewhine.shafts.whirl import campbell, whirl_modes
 

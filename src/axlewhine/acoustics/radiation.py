@@ -221,9 +221,9 @@ def case_sound_power(
         ``grid_pressure`` (n_g,), ``surface_pressure`` (n_v,), ``vertices``, ``triangles``,
         ``lw_intensity_db``, ``lw_far_field_db``, ``lw_iso_db``.
     """
+    from axlewhine.acoustics.atv import modal_power, modal_pressure
     from axlewhine.acoustics.sound_power import iso3745_sound_power_level, power_level_db
     from axlewhine.acoustics.sphere_grid import far_field_power
-    from axlewhine.acoustics.atv import modal_power, modal_pressure
 
     f_bands = np.concatenate([b["frequencies_hz"] for b in bands])
     order = np.argsort(f_bands)

@@ -7,16 +7,20 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..fem.craig_bampton import CraigBamptonModel
-from ..dynamics.axle_substructures import (bearing_link, flexible_housing, outer_ring_map,
-                                           propeller_shaft, support_damping)
+from ..dynamics.axle_substructures import (
+    bearing_link,
+    flexible_housing,
+    outer_ring_map,
+    propeller_shaft,
+    support_damping,
+)
+from ..dynamics.lumped import Body, GearedRotor, build_rotor, diagonal_support
 from ..dynamics.substructures import attach
-from ..frames import BodyMesh, mesh_vector, to_body_frames
+from ..fem.craig_bampton import CraigBamptonModel
+from ..frames import GEAR_AXES, BodyMesh, mesh_vector, to_body_frames
+from ..gears.excitation import MeshExcitation
 from ..gears.mesh_table import MeshTable, excitation_from_table, pitch_cone_table
 from ..gears.pitch_cone import PitchConeMesh, pitch_cone_mesh
-from ..gears.excitation import MeshExcitation
-from ..dynamics.lumped import Body, GearedRotor, build_rotor, diagonal_support
-from ..frames import GEAR_AXES
 from .case import SUBSTRUCTURE_ROLES, needs_roles, substructure_roles
 from .checks import flexible_housing_needs_two_port
 

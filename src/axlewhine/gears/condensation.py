@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from axlewhine.frames import to_body_frames
-from axlewhine.gears.mesh_table import MeshTable, SINGLE_POINT
+from axlewhine.gears.mesh_table import SINGLE_POINT, MeshTable
 
 SPIN_AXIS = np.array([0.0, 1.0, 0.0])  # y is the spin axis of every body frame
 

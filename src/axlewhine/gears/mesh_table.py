@@ -15,8 +15,8 @@ import numpy as np
 import pandas as pd
 
 from .. import io
-from .excitation import MeshExcitation, MultiPointMesh, harmonics_from_samples
 from ..frames import BodyMesh, mesh_vector
+from .excitation import MeshExcitation, MultiPointMesh, harmonics_from_samples
 
 #: Pair index of single-point rows.
 SINGLE_POINT = -1

@@ -19,9 +19,16 @@ import numpy as np
 
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid, blank_targets, solve_blank_points
-from axlewhine.gears.gear_flank import (RIGHT_HAND, GearGenerator, _nearest_root, gear_generator,
-                                        gear_side_sign, mean_normal_basis, parameter_spans,
-                                        rotate)
+from axlewhine.gears.gear_flank import (
+    RIGHT_HAND,
+    GearGenerator,
+    _nearest_root,
+    gear_generator,
+    gear_side_sign,
+    mean_normal_basis,
+    parameter_spans,
+    rotate,
+)
 
 E_Y = np.array([0.0, 1.0, 0.0])
 #: Fraction of the gear addendum that reaches the pinion flank (chosen: the last 15 % of the gear

@@ -27,9 +27,16 @@ from scipy.spatial import cKDTree
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid, newton_blank_points
 from axlewhine.gears.gear_flank import RIGHT_HAND, gear_flank_grid, rotate
-from axlewhine.gears.pinion_flank import (E_Y, GEAR_TIP_REACH, EaseOff, Misalignment,
-                                          PinionGenerator,
-                                          pinion_flank_grid, pinion_generator, pinion_side_to_gear)
+from axlewhine.gears.pinion_flank import (
+    E_Y,
+    GEAR_TIP_REACH,
+    EaseOff,
+    Misalignment,
+    PinionGenerator,
+    pinion_flank_grid,
+    pinion_generator,
+    pinion_side_to_gear,
+)
 
 LOG = logging.getLogger(__name__)
 E_Z = np.array([0.0, 0.0, 1.0])

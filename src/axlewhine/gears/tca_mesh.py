@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 from axlewhine.frames import to_body_frames
-from axlewhine.gears.mesh_table import MeshTable, SINGLE_POINT, mesh_table_frame
+from axlewhine.gears.mesh_table import SINGLE_POINT, MeshTable, mesh_table_frame
 from axlewhine.gears.tca import TcaResult
 
 

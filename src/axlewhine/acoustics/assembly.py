@@ -195,22 +195,8 @@ def _rule(order: int) -> tuple[np.ndarray, np.ndarray]:
 
 @numba.njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
 def _regular_kernel(
-    test_elements,
-    near_x,
-    near_jw,
-    far_x,
-    far_jw,
-    near_phi,
-    far_phi,
-    normals,
-    curls,
-    centroids,
-    near_dist2,
-    elements,
-    k,
-    single,
-    double,
-    hyper,
+    test_elements, near_x, near_jw, far_x, far_jw, near_phi, far_phi, normals, curls, centroids,
+    near_dist2, elements, k, single, double, hyper,
 ):  # pragma: no cover - compiled
     """Add the regular part of V, K, W for one colour of test elements (no shared rows)."""
     n_elem = normals.shape[0]
@@ -223,17 +209,11 @@ def _regular_kernel(
         ub = np.zeros(3, dtype=np.complex128)
         vb = np.zeros(3, dtype=np.complex128)
         for j in range(n_elem):
-            if (
-                elements[i, 0] == elements[j, 0]
-                or elements[i, 0] == elements[j, 1]
-                or elements[i, 0] == elements[j, 2]
-                or elements[i, 1] == elements[j, 0]
-                or elements[i, 1] == elements[j, 1]
-                or elements[i, 1] == elements[j, 2]
-                or elements[i, 2] == elements[j, 0]
-                or elements[i, 2] == elements[j, 1]
-                or elements[i, 2] == elements[j, 2]
-            ):
+            if (elements[i, 0] == elements[j, 0] or elements[i, 0] == elements[j, 1] or elements[i, 0] == elements[j, 2]
+                    or elements[i, 1] == elements[j, 0] or elements[i, 1] == elements[j, 1]
+                    or elements[i, 1] == elements[j, 2]
+                    or elements[i, 2] == elements[j, 0] or elements[i, 2] == elements[j, 1]
+                    or elements[i, 2] == elements[j, 2]):
                 continue
             dc = 0.0
             for c in range(3):
@@ -276,11 +256,8 @@ def _regular_kernel(
             nn = normals[i, 0] * nj0 + normals[i, 1] * nj1 + normals[i, 2] * nj2
             for a in range(3):
                 for b in range(3):
-                    cc = (
-                        curls[i, a, 0] * curls[j, b, 0]
-                        + curls[i, a, 1] * curls[j, b, 1]
-                        + curls[i, a, 2] * curls[j, b, 2]
-                    )
+                    cc = (curls[i, a, 0] * curls[j, b, 0] + curls[i, a, 1] * curls[j, b, 1]
+                          + curls[i, a, 2] * curls[j, b, 2])
                     row = elements[i, a]
                     col = elements[j, b]
                     single[row, col] += sl[a, b]
@@ -295,10 +272,7 @@ def _quadrature_points(corners: np.ndarray, areas: np.ndarray, phi: np.ndarray, 
 
 
 def regular_part(
-    geometry: dict,
-    wavenumber: float,
-    near_order: int = NEAR_ORDER,
-    far_order: int = FAR_ORDER,
+    geometry: dict, wavenumber: float, near_order: int = NEAR_ORDER, far_order: int = FAR_ORDER,
     near_factor: float = NEAR_FACTOR,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Regular part (element pairs sharing no vertex) of V, K and W on a P1 space.
@@ -331,45 +305,16 @@ def regular_part(
     single, double, hyper = (np.zeros((n, n), dtype=np.complex128) for _ in range(3))
     for colour in element_colours(geo["elements"]):
         _regular_kernel(
-            colour,
-            near_x,
-            near_jw,
-            far_x,
-            far_jw,
-            near_phi,
-            far_phi,
-            geo["normals"],
-            geo["curls"],
-            centroids,
-            near_dist2,
-            geo["elements"],
-            float(wavenumber),
-            single,
-            double,
-            hyper,
+            colour, near_x, near_jw, far_x, far_jw, near_phi, far_phi, geo["normals"], geo["curls"], centroids,
+            near_dist2, geo["elements"], float(wavenumber), single, double, hyper,
         )
     return single, double, hyper
 
 
 @numba.njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
 def _singular_kernel(
-    test_points,
-    trial_points,
-    weights,
-    test_elements,
-    trial_elements,
-    test_offsets,
-    trial_offsets,
-    weights_offsets,
-    n_points,
-    corners,
-    normals,
-    curls,
-    areas,
-    k,
-    single,
-    double,
-    hyper,
+    test_points, trial_points, weights, test_elements, trial_elements, test_offsets, trial_offsets,
+    weights_offsets, n_points, corners, normals, curls, areas, k, single, double, hyper,
 ):  # pragma: no cover - compiled
     """V, K, W of each singular element pair (Duffy points given), one (3, 3) block per pair."""
     inv4pi = 1.0 / (4.0 * np.pi)
@@ -385,16 +330,10 @@ def _singular_kernel(
             phi_y = (1.0 - s_y - t_y, s_y, t_y)
             d = np.zeros(3)
             for c in range(3):
-                x = (
-                    corners[i, 0, c]
-                    + s_x * (corners[i, 1, c] - corners[i, 0, c])
-                    + t_x * (corners[i, 2, c] - corners[i, 0, c])
-                )
-                y = (
-                    corners[j, 0, c]
-                    + s_y * (corners[j, 1, c] - corners[j, 0, c])
-                    + t_y * (corners[j, 2, c] - corners[j, 0, c])
-                )
+                x = (corners[i, 0, c] + s_x * (corners[i, 1, c] - corners[i, 0, c])
+                     + t_x * (corners[i, 2, c] - corners[i, 0, c]))
+                y = (corners[j, 0, c] + s_y * (corners[j, 1, c] - corners[j, 0, c])
+                     + t_y * (corners[j, 2, c] - corners[j, 0, c]))
                 d[c] = y - x
             r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
             r = np.sqrt(r2)
@@ -403,11 +342,8 @@ def _singular_kernel(
             dg = g * (1j * kr - 1.0) * (d[0] * normals[j, 0] + d[1] * normals[j, 1] + d[2] * normals[j, 2]) / r2
             for a in range(3):
                 for b in range(3):
-                    cc = (
-                        curls[i, a, 0] * curls[j, b, 0]
-                        + curls[i, a, 1] * curls[j, b, 1]
-                        + curls[i, a, 2] * curls[j, b, 2]
-                    )
+                    cc = (curls[i, a, 0] * curls[j, b, 0] + curls[i, a, 1] * curls[j, b, 1]
+                          + curls[i, a, 2] * curls[j, b, 2])
                     pp = phi_x[a] * phi_y[b]
                     single[index, a, b] += g * pp
                     double[index, a, b] += dg * pp
@@ -447,16 +383,10 @@ def singular_part(geometry: dict, wavenumber: float, order: int = NEAR_ORDER) ->
     test_pts, trial_pts, weights, test_el, trial_el, test_off, trial_off, w_off, n_pts = rule.get_arrays()
     blocks = [np.zeros((len(test_el), 3, 3), dtype=np.complex128) for _ in range(3)]
     _singular_kernel(
-        np.ascontiguousarray(test_pts, dtype=float),
-        np.ascontiguousarray(trial_pts, dtype=float),
+        np.ascontiguousarray(test_pts, dtype=float), np.ascontiguousarray(trial_pts, dtype=float),
         np.ascontiguousarray(weights, dtype=float),
         *(np.ascontiguousarray(a, dtype=np.int64) for a in (test_el, trial_el, test_off, trial_off, w_off, n_pts)),
-        geo["corners"],
-        geo["normals"],
-        geo["curls"],
-        geo["areas"],
-        float(wavenumber),
-        *blocks,
+        geo["corners"], geo["normals"], geo["curls"], geo["areas"], float(wavenumber), *blocks,
     )
     rows = np.broadcast_to(tri[test_el][:, :, None], (len(test_el), 3, 3)).ravel()
     cols = np.broadcast_to(tri[trial_el][:, None, :], (len(test_el), 3, 3)).ravel()

@@ -18,7 +18,8 @@ import scipy.sparse.linalg as spla
 import yaml
 from bench_record import write_result
 
-from axlewhine.case.housing import housing_fe_model, housing_geometry
+from axlewhine.case.housing import housing_geometry
+from axlewhine.case.housing_fe import housing_fe_model
 from axlewhine.fem.eigen import block_lanczos, count_modes_below, spd_solver
 from axlewhine.housing.geometry import mesh_housing
 

@@ -14,7 +14,8 @@ import time
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.case.housing import housing_fe_model, housing_geometry
+from axlewhine.case.housing import housing_geometry
+from axlewhine.case.housing_fe import housing_fe_model
 from axlewhine.fem.modal_damping import modal_damping_matrix
 from axlewhine.housing.geometry import tet_mesh_from_arrays
 from axlewhine.housing.modes import MASTER_LABELS, housing_craig_bampton

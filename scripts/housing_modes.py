@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.case.housing import housing_fe_model
+from axlewhine.case.housing_fe import housing_fe_model
 from axlewhine.fem.eigen import Modes
 from axlewhine.housing.geometry import tet_mesh_from_arrays
 from axlewhine.housing.modes import (

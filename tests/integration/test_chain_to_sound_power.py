@@ -68,7 +68,8 @@ def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):
     for rule in ("dynamics_modes", "dynamics_lti", "bearing_forces", "housing_response", "sound_power"):
         assert jobs.get(rule) == 1, jobs
     outputs = [line for line in (dry.stdout + dry.stderr).splitlines() if line.strip().startswith("output:")]
-    per_case = [line for line in outputs if f"results/{STUDY}/" in line and "/figures/" not in line]
+    per_case = [line for line in outputs if f"results/{STUDY}/" in line and "/figures/" not in line
+                and f"results/{STUDY}/summary.csv" not in line]
     assert per_case and all("/case1/" in line for line in per_case)
 
     # a flexible housing in one case asks for the Craig-Bampton model, once, and no other housing FE

@@ -117,13 +117,14 @@ def test_housing_builders_read_exactly_the_housing_leaves(plan, monkeypatch):
     """The housing CAD and FE model (its assembly stubbed) read the geometry and material
     leaves the per-housing stages declare, and nothing else."""
     import axlewhine.case.housing as housing
+    import axlewhine.case.housing_fe as housing_fe
 
-    monkeypatch.setattr(housing, "housing_model", lambda *args, **kwargs: None)
+    monkeypatch.setattr(housing_fe, "housing_model", lambda *args, **kwargs: None)
     case = plan.case("ch5_supports", "rigid_supports")
     params = RecordingDict(case.stage("housing_mesh"))
     housing.housing_geometry(params)
     assert_exact(case, "housing_mesh", params.record | {"housing.mesh_size"})
     params = RecordingDict(case.stage("housing_cb"))
-    housing.housing_fe_model(None, params)
+    housing_fe.housing_fe_model(None, params)
     assert_exact(case, "housing_cb", params.record | {"housing.cutoff_hz",
                                                       "housing.modal_damping_ratio"})

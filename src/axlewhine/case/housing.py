@@ -1,10 +1,9 @@
-"""The housing of one case from its merged parameters: the CAD dimensions and the FE model."""
+"""The housing CAD of one case from its merged parameters (the FE model is
+:mod:`axlewhine.case.housing_fe`, kept apart so that the BEM stage imports no FE solver)."""
 
 from __future__ import annotations
 
-from axlewhine.fem.tet_mesh import TetMesh
 from axlewhine.housing.geometry import HousingGeometry
-from axlewhine.housing.modes import HousingModel, housing_model
 
 
 def housing_geometry(config: dict) -> HousingGeometry:
@@ -40,11 +39,3 @@ def housing_geometry(config: dict) -> HousingGeometry:
         gear_seat_width=b["gear"]["width"],
         **details,
     )
-
-
-def housing_fe_model(mesh: TetMesh, config: dict) -> HousingModel:
-    """:func:`housing_model` of a case: material from ``housing`` (``youngs_modulus`` [Pa],
-    ``poisson_ratio``, ``density`` [kg/m^3]), sleeve centres from the housing geometry keys."""
-    h = config["housing"]
-    return housing_model(mesh, h["youngs_modulus"], h["poisson_ratio"], h["density"],
-                         housing_geometry(config).sleeve_centres)

@@ -29,11 +29,14 @@ def case_row(study: str, case: str, modes: str, lti: str, dbf: str) -> dict:
 
 
 def main(study: str, cases: list[str], modes: list[str], lti: list[str], dbf: list[str],
-         output: str, sound_power: list[str] = ()) -> None:
+         output: str, sound_power: list[str] = (), warnings: list[list[str]] | None = None) -> None:
     """Write ``<results>/<study>/summary.csv`` with one row per case, in the study's order;
     ``sound_power`` holds each case's ``acoustics/sound_power.json`` (overall L_WA in dB(A))
-    when the study computes it, else nothing."""
+    when the study computes it, else nothing; ``warnings`` each case's warnings (inputs outside
+    a model's validity), joined in a ``warnings`` column so the report shows them."""
     rows = [case_row(study, c, m, d, b) for c, m, d, b in zip(cases, modes, lti, dbf)]
+    for row, found in zip(rows, warnings or [[] for _ in rows]):
+        row["warnings"] = "; ".join(found)
     for row, path in zip(rows, sound_power):
         row["overall_lwa_dba"] = io.read_json(path)["overall_lwa_dba"]
     io.write_csv(output, pd.DataFrame(rows))
@@ -44,4 +47,4 @@ if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
     main(sm.wildcards.study, sm.params.cases, sm.input.modes, sm.input.lti, sm.input.dbf,
-         sm.output[0], sm.input.sound_power)
+         sm.output[0], sm.input.sound_power, sm.params.warnings)

@@ -84,6 +84,7 @@ rule study_summary:
     params:
         code=code("study_summary"),
         cases=study_cases,
+        warnings=lambda w: [list(c.warnings) for c in CASES[w.study].values()],
     script:
         "../../scripts/study_summary.py"
 

@@ -71,11 +71,8 @@ SUBSTRUCTURE_FILES = {
     "shaft_cb": res("{study}/{case}/shafts/shaft_cb.npz"),
     "housing_cb": res("housing/{housing}/cb.npz"),
 }
-#: Files of the mesh model's contact inputs, by role (axlewhine.case.case.contact_roles).
-CONTACT_FILES = {
-    "contact": res("{study}/{case}/contact/{method}/{table}_mesh_table.csv"),
-    "ltca": res("{study}/{case}/contact/{method}/ltca_mesh_table.csv"),
-}
+#: File of a contact table of the mesh model (its role's table, axlewhine.case.case.contact_roles).
+CONTACT_FILE = res("{study}/{case}/contact/{method}/{table}_mesh_table.csv")
 
 
 def substructure_input(wildcards):
@@ -90,10 +87,9 @@ def substructure_input(wildcards):
 def contact_input(wildcards):
     """The mesh model's contact tables of the case, by role."""
     case = case_of(wildcards)
-    table = "ltca" if case.params["mesh"]["model"] == "ltca" else "unloaded"
     return {
-        role: CONTACT_FILES[role].format(method=case.method, table=table, **wildcards)
-        for role in case.contact_tables
+        role: CONTACT_FILE.format(method=case.method, table=table, **wildcards)
+        for role, table in case.contact_tables.items()
     }
 
 

@@ -37,17 +37,19 @@ def substructure_files(inputs) -> dict[str, str]:
     return {role: inputs[role] for role in SUBSTRUCTURE_ROLES if role in inputs.keys()}
 
 
-def contact_roles(params: Mapping) -> tuple[str, ...]:
-    """The tooth-contact mesh tables the mesh model of a case needs.
+def contact_roles(params: Mapping) -> dict[str, str]:
+    """The tooth-contact mesh tables the mesh model of a case needs: role -> which table
+    (``unloaded`` or ``ltca``, the stem of ``<table>_mesh_table.csv``).
 
     ``contact``: the table of a TCA-based mesh model (the unloaded TCA's for ``unloaded_tca``,
     the loaded TCA's for ``ltca``); ``ltca``: the loaded TCA's, for ``mesh.excitation: ltca``
     with another model (its k_m and TE at the case's torque).
     """
     model = params["mesh"]["model"]
-    out = ("contact",) if model in ("unloaded_tca", "ltca") else ()
+    own = {"unloaded_tca": "unloaded", "ltca": "ltca"}   # mesh models with a table of their own
+    out = {"contact": own[model]} if model in own else {}
     if params["mesh"]["excitation"] == "ltca" and model != "ltca":
-        out += ("ltca",)
+        out["ltca"] = "ltca"
     return out
 
 
@@ -123,6 +125,6 @@ class Case:
         return substructure_roles(self.params)
 
     @property
-    def contact_tables(self) -> tuple[str, ...]:
-        """Roles of the mesh model's contact inputs (:func:`contact_roles`)."""
+    def contact_tables(self) -> dict[str, str]:
+        """Role -> table of the mesh model's contact inputs (:func:`contact_roles`)."""
         return contact_roles(self.params)

@@ -162,14 +162,11 @@ def support_stiffness(params: dict, shaft_bearing: dict | None) -> dict[str, np.
     params : dict
         Case parameters.
     shaft_bearing : dict or None
-        Arrays of the shaft-bearing stage (``support_stiffness_pinion``, ``..._gear``); needed
-        when the support model is ``shaft_bearing``.
+        Arrays of the shaft-bearing stage (``support_stiffness_pinion``, ``..._gear``); given
+        when the support model is ``shaft_bearing`` (:func:`rotor` checks the roles).
     """
-    model = params["system"]["support_model"]
-    if model == "table":
+    if params["system"]["support_model"] == "table":
         return {"pinion": None, "gear": None}
-    if shaft_bearing is None:
-        raise ValueError("system.support_model = 'shaft_bearing' needs the shaft-bearing results")
     out = {}
     for name in ("pinion", "gear"):
         k = np.asarray(shaft_bearing[f"support_stiffness_{name}"], float)

@@ -14,14 +14,12 @@ all (they are recomputed on demand).
 from __future__ import annotations
 
 import hashlib
-import inspect
 import json
 import logging
 import zipfile
 import zlib
 from collections.abc import Callable
 from pathlib import Path
-from types import ModuleType
 
 import numpy as np
 
@@ -38,14 +36,6 @@ def content_digest(arrays: dict[str, np.ndarray]) -> str:
         a = np.ascontiguousarray(arrays[name])
         h.update(f"{name}|{a.dtype.str}|{a.shape}|".encode())
         h.update(a.tobytes())
-    return h.hexdigest()
-
-
-def code_digest(*modules: ModuleType) -> str:
-    """SHA-256 of the source files of ``modules`` (the code a cache entry depends on)."""
-    h = hashlib.sha256()
-    for module in modules:
-        h.update(Path(inspect.getsourcefile(module)).read_bytes())
     return h.hexdigest()
 
 
@@ -82,7 +72,7 @@ def cached(path: str | Path, key: str, code: str,
     key : str
         Digest of every input of ``compute`` (the caller's cache key).
     code : str
-        :func:`code_digest` of the modules that compute the entry.
+        :func:`axlewhine.sources.source_digest` of the modules that compute the entry.
     compute : callable
         Returns the named arrays; called only on a miss.
 

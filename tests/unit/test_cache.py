@@ -2,12 +2,12 @@
 to the recorded digest; otherwise a warning names the file and it is recomputed in place."""
 
 import logging
-import sys
 
 import numpy as np
 import pytest
 
 from axlewhine import cache
+from axlewhine.sources import source_digest
 
 KEY = "a" * 64
 
@@ -83,4 +83,4 @@ def test_digests():
     assert cache.content_digest(a) == cache.content_digest({"x": np.arange(3.0)})
     assert cache.content_digest(a) != cache.content_digest({"x": np.arange(3.0).reshape(3, 1)})
     assert cache.content_digest(a) != cache.content_digest({"y": np.arange(3.0)})
-    assert cache.code_digest(cache) != cache.code_digest(sys.modules[__name__])
+    assert source_digest([cache.__file__]) != source_digest([__file__])

@@ -3,9 +3,9 @@
 # axlewhine.case, built here once when the DAG is built: any config error stops before a job.
 import os
 
-from axlewhine.case.code import code_digest
 from axlewhine.case.figures import CASE_FIGURES, STUDY_FIGURES
 from axlewhine.case.plan import Plan
+from axlewhine.sources import code_digest
 
 #: The workflow's own folder (a module's, when deployed as a Snakemake module).
 WORKFLOW_DIR = os.path.normpath(os.path.join(workflow.current_basedir, "..", ".."))

@@ -38,6 +38,7 @@ from axlewhine.fem.elasticity import assemble_elasticity, solve_static
 from axlewhine.fem.tet_mesh import tet10_mesh_from_gmsh
 from axlewhine.gears import hertz
 from axlewhine.gears.hertz import halfspace_compliance
+from axlewhine.sources import source_digest
 
 LOG = logging.getLogger(__name__)
 CACHE_VERSION = "tooth-compliance-1"
@@ -287,7 +288,7 @@ def tooth_compliance(
         key = cache_key(section, n_arc, n_face, radius_range, youngs_modulus, poisson_ratio,
                         mesh_size, flank_mesh_size)
         arrays = cache.cached(Path(cache_dir) / f"tooth_{key[:20]}.npz", key,
-                              cache.code_digest(*CODE), compute)
+                              source_digest(m.__file__ for m in CODE), compute)
     return ToothCompliance(**{k: arrays[k] for k in ToothCompliance.__dataclass_fields__
                               if k != "n_dofs"}, n_dofs=int(arrays["n_dofs"]))
 

@@ -1,4 +1,5 @@
-"""Digest of the package code a stage runs, so that a code edit reruns exactly its dependants.
+"""Digests of the package's source: of given files (what a cache entry was computed with), and
+of every module a workflow script imports, so that a code edit reruns exactly its dependants.
 
 Snakemake reruns a job when its script changes, not when a module the script imports does.
 Each rule therefore carries, among its parameters, a digest of the source of every
@@ -13,11 +14,20 @@ from __future__ import annotations
 import ast
 import functools
 import hashlib
+from collections.abc import Iterable
 from pathlib import Path
 
 PACKAGE = "axlewhine"
-#: The package's source folder (the parent of this package).
-PACKAGE_DIR = Path(__file__).resolve().parents[1]
+#: The package's source folder.
+PACKAGE_DIR = Path(__file__).resolve().parent
+
+
+def source_digest(paths: Iterable[str | Path]) -> str:
+    """SHA-256 (hex) of the bytes of the source files ``paths``, in the order given."""
+    h = hashlib.sha256()
+    for path in paths:
+        h.update(Path(path).read_bytes())
+    return h.hexdigest()
 
 
 def _module_file(module: str) -> Path | None:
@@ -76,8 +86,5 @@ def imported_modules(script: str | Path) -> tuple[Path, ...]:
 
 @functools.cache
 def code_digest(script: str | Path) -> str:
-    """SHA-256 (16 hex digits) of the sources of the package modules ``script`` imports."""
-    h = hashlib.sha256()
-    for path in imported_modules(script):
-        h.update(str(path.relative_to(PACKAGE_DIR)).encode() + b"\0" + path.read_bytes() + b"\0")
-    return h.hexdigest()[:16]
+    """:func:`source_digest` (16 hex digits) of the package modules ``script`` imports."""
+    return source_digest(imported_modules(script))[:16]

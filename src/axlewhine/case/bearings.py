@@ -10,6 +10,8 @@ import numpy as np
 from axlewhine.bearings.axle_layout import ShaftLayout, gear_layout, pinion_layout
 from axlewhine.bearings.geometry import TaperedRollerBearing
 
+from .leaves import get
+
 #: Keys of one bearing entry of ``bearings`` (Tables 4.2-4.3).
 BEARING_KEYS = ("rollers", "roller_length", "roller_large_diameter", "cup_angle_deg", "width",
                 "outer_raceway_diameter", "inner_raceway_diameter", "cup_inner_diameter",
@@ -62,16 +64,6 @@ def tapered_roller_bearing(data: Mapping[str, float], youngs_modulus: float,
     )
 
 
-def _get(params: Mapping, path: str):
-    node = params
-    for key in path.split("."):
-        if not isinstance(node, Mapping) or key not in node:
-            raise ValueError(f"config key {path!r} is missing: expected it for the shaft-bearing "
-                             "model")
-        node = node[key]
-    return node
-
-
 def shaft_layouts(params: Mapping) -> tuple[ShaftLayout, ShaftLayout]:
     """Pinion and gear layouts from the merged case parameters.
 
@@ -88,18 +80,18 @@ def shaft_layouts(params: Mapping) -> tuple[ShaftLayout, ShaftLayout]:
     pinion, gear : ShaftLayout
     """
     def bearing(name: str) -> TaperedRollerBearing:
-        return tapered_roller_bearing(_get(params, f"bearings.{name}"),
-                                      _get(params, "bearings.youngs_modulus"),
-                                      _get(params, "bearings.poisson_ratio"),
-                                      1e-3 * _get(params, "bearings.crown_drop_mm"),
-                                      _get(params, "bearings.slices"))
+        return tapered_roller_bearing(get(params, f"bearings.{name}"),
+                                      get(params, "bearings.youngs_modulus"),
+                                      get(params, "bearings.poisson_ratio"),
+                                      1e-3 * get(params, "bearings.crown_drop_mm"),
+                                      get(params, "bearings.slices"))
 
-    e, nu = _get(params, "shaft_bearing.youngs_modulus"), _get(params, "shaft_bearing.poisson_ratio")
+    e, nu = get(params, "shaft_bearing.youngs_modulus"), get(params, "shaft_bearing.poisson_ratio")
     pinion = pinion_layout(bearing("pinion_head"), bearing("pinion_tail"),
-                           _get(params, "layout.pinion_body_centre_y"),
-                           _get(params, "layout.pinion_bearing_y"),
-                           _get(params, "shaft_bearing.pinion_shaft"), e, nu)
-    gear = gear_layout(bearing("gear"), _get(params, "layout.gear_body_centre_x"),
-                       _get(params, "layout.gear_bearing_x"),
-                       _get(params, "shaft_bearing.gear_carrier"), e, nu)
+                           get(params, "layout.pinion_body_centre_y"),
+                           get(params, "layout.pinion_bearing_y"),
+                           get(params, "shaft_bearing.pinion_shaft"), e, nu)
+    gear = gear_layout(bearing("gear"), get(params, "layout.gear_body_centre_x"),
+                       get(params, "layout.gear_bearing_x"),
+                       get(params, "shaft_bearing.gear_carrier"), e, nu)
     return pinion, gear

@@ -27,9 +27,17 @@ def leaf_paths(tree: Mapping, prefix: str = "") -> list[str]:
 
 
 def get(tree: Mapping, path: str):
-    """The value at a dotted ``path`` (the whole tree for ``""``)."""
+    """The value at a dotted ``path`` (the whole tree for ``""``).
+
+    Raises
+    ------
+    KeyError
+        Naming the whole ``path`` if a key on it is missing.
+    """
     node = tree
     for key in filter(None, path.split(".")):
+        if not isinstance(node, Mapping) or key not in node:
+            raise KeyError(f"config key {path!r} is missing")
         node = node[key]
     return node
 

@@ -44,12 +44,16 @@ def dry_run(wd, configs=()):
     return {} if "Nothing to be done" in out else job_counts(out)
 
 
-def edited_module(wd, module):
-    """Append a comment to a package module of the copy; return a function undoing it."""
+def jobs_after_editing(wd, module):
+    """The dry run's jobs with a comment appended to a package module of the copy (undone
+    after)."""
     path = wd / "src" / "axlewhine" / module
     text = path.read_text()
     path.write_text(text + "\n# an edit\n")
-    return lambda: path.write_text(text)
+    try:
+        return dry_run(wd)
+    finally:
+        path.write_text(text)
 
 
 def override(wd, name, data):
@@ -63,34 +67,22 @@ def test_the_run_is_complete(workdir):
 
 
 def test_editing_the_bearing_model_reruns_the_bearing_jobs_and_their_dependants(workdir):
-    undo = edited_module(workdir, "bearings/tapered_roller.py")
-    try:
-        jobs = dry_run(workdir)
-    finally:
-        undo()
     # the shaft-bearing models, the bearing forces read from them, the figure and the summary
     # of those (the study's and the whole); not the mesh model nor the dynamics (table supports
     # in this study)
-    assert jobs == {"shaft_bearing": 3, "bearing_forces": 3, "dynamics_figures": 1,
-                    "study_summary": 1, "summary": 1, "all": 1, "total": 10}
+    assert jobs_after_editing(workdir, "bearings/tapered_roller.py") == {
+        "shaft_bearing": 3, "bearing_forces": 3, "dynamics_figures": 1, "study_summary": 1,
+        "summary": 1, "all": 1, "total": 10}
     assert dry_run(workdir) == {}
 
 
 def test_editing_a_module_no_stage_of_the_run_imports_reruns_nothing(workdir):
-    undo = edited_module(workdir, "gears/tca.py")
-    try:
-        assert dry_run(workdir) == {}
-    finally:
-        undo()
+    assert jobs_after_editing(workdir, "gears/tca.py") == {}
 
 
-def test_editing_the_rotor_builder_reruns_the_dynamics_not_the_bearings(workdir):
-    undo = edited_module(workdir, "dynamics/nonlinear.py")
-    try:
-        jobs = dry_run(workdir)
-    finally:
-        undo()
-    assert jobs == {"dynamics_nonlinear": 3, "dynamics_figures": 1, "all": 1, "total": 5}
+def test_editing_the_nonlinear_integrator_reruns_only_the_nonlinear_chain(workdir):
+    assert jobs_after_editing(workdir, "dynamics/nonlinear.py") == {
+        "dynamics_nonlinear": 3, "dynamics_figures": 1, "all": 1, "total": 5}
 
 
 def test_editing_gear_set_b_reruns_no_gear_set_a_job(workdir):

@@ -109,14 +109,10 @@ class Case:
         return stage_params(stage, self.params, method)
 
     @functools.cached_property
-    def housing_params(self) -> dict:
-        """Every leaf the per-housing stages read: cases equal here share the housing's FE."""
-        return select(self.params, housing_leaves(self.params))
-
-    @functools.cached_property
     def housing_key(self) -> str:
-        """Short hash naming the housing: cases with the same key share its FE results."""
-        text = json.dumps(self.housing_params, sort_keys=True)
+        """Short hash of every leaf the per-housing stages read, naming the housing: cases with
+        the same key share its FE results."""
+        text = json.dumps(select(self.params, housing_leaves(self.params)), sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:12]
 
     @property

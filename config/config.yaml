@@ -439,6 +439,8 @@ acoustics:
     band_hz: [20.0, 2000.0]
     step_hz: 20.0
     at_operating_speed: false
+    # an order map's pinion speeds (a study's map block sets them); none: the band above
+    speeds_rpm: []
   bem:
     # chosen: 0.04 m: 1305 skin vertices, 31 elements round the bowl (r 0.2 m); the skin mesher
     # refines the nose and tube radii by curvature. 6 elements per wavelength need finer meshes

@@ -534,6 +534,11 @@ properties:
             unit: Hz
           step_hz: {type: number, exclusiveMinimum: 0, maximum: 1000, description: frequency step of a sweep (ignored at the operating speed), unit: Hz}
           at_operating_speed: {type: boolean, description: "true: the harmonics of the operating mesh frequency; false: a sweep over the band", unit: "-"}
+          speeds_rpm:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, maximum: 5.0e+4}
+            description: "pinion speeds of an order map (set by a study's map block): every order at each speed's mesh frequency; empty: the band settings apply"
+            unit: rpm
       bem:
         type: object
         additionalProperties: false

@@ -7,7 +7,9 @@ frequency n f_m over a grid of mesh frequencies f_m. A sound-power spectrum pick
   the band grid ``band_hz[0]:step_hz:band_hz[1]`` whose mesh frequency f/n is a point of the LTI
   grid (a run-up, as the DTE/DMF spectra are plotted);
 - the *operating point* (``at_operating_speed: true``): the harmonics n f_m of the operating
-  mesh frequency that fall in the band (one speed, as the ch3 analysis at 3000 rpm).
+  mesh frequency that fall in the band (one speed, as the ch3 analysis at 3000 rpm);
+- an *order map* (``speeds_rpm`` given): for each order n, n f_m at the mesh frequency f_m of
+  every speed of the map (order x speed lines, the band and its step are not used).
 
 The housing response and the BEM stage both read the lines from here, so their frequency lists
 agree by construction.
@@ -54,6 +56,7 @@ def spectrum_lines(
     band_hz: Sequence[float],
     step_hz: float,
     at_operating_speed: bool,
+    map_mesh_hz: Sequence[float] = (),
 ) -> SpectrumLines:
     """Lines of a sound-power spectrum (the ``acoustics.spectrum`` settings).
 
@@ -71,6 +74,9 @@ def spectrum_lines(
         Step of the band grid [Hz] (sweep only).
     at_operating_speed : bool
         The operating point's harmonics (True) or a sweep over the band grid (False).
+    map_mesh_hz : sequence of float
+        Mesh frequencies of an order map's speeds [Hz]; if given, every order at each of them
+        (order x speed lines) and the band settings are not used.
 
     Returns
     -------
@@ -88,7 +94,9 @@ def spectrum_lines(
     step = float(grid_hz[1] - grid_hz[0]) if grid_hz.size > 1 else float(grid_hz[0])
     rows = []
     for order in orders:
-        if at_operating_speed:
+        if len(map_mesh_hz):
+            freqs = order * np.asarray(map_mesh_hz, dtype=float)
+        elif at_operating_speed:
             freqs = np.array([order * operating_mesh_hz])
             freqs = freqs[(freqs >= low) & (freqs <= high)]
         else:

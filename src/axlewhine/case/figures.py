@@ -21,6 +21,9 @@ STUDY_FIGURES: dict[str, tuple[str, ...]] = {
     "bearings": ("bearing_stiffness_preload", "bearing_stiffness_time", "contact_stress_preload"),
     "system_te": ("te_cycle", "te_harmonics", "pattern_shift"),
     "roller_stress": ("roller_stress_field",),
+    "operating_map": ("order_map_lwa", "order_map_dte", "order_map_dmf", "order_map_bearings",
+                      "overall_lwa", "order_cuts", "drive_coast", "transfer_paths",
+                      "modal_contributions", "panel_contributions"),
 }
 #: Family -> figures drawn per case (not per study) by the tooth-contact rules.
 CASE_FIGURES: dict[str, tuple[str, ...]] = {"contact": ("flanks", "pattern", "unloaded_te")}

@@ -22,9 +22,12 @@ def mesh_frequency_grid(dynamics: dict) -> np.ndarray:
 
 
 def case_lines(params: dict) -> SpectrumLines:
-    """Spectrum lines of one case from its merged parameters (dynamics grid, operating speed)."""
+    """Spectrum lines of one case from its merged parameters (dynamics grid, operating speed;
+    an order map's speeds ``acoustics.spectrum.speeds_rpm``)."""
     spectrum = params["acoustics"]["spectrum"]
+    teeth = params["gear_sets"][params["gear_set"]]["pinion"]["teeth"]
     return spectrum_lines(mesh_frequency_grid(params["dynamics"]), mesh_frequency(params),
                           orders=spectrum["orders"], band_hz=spectrum["band_hz"],
                           step_hz=spectrum["step_hz"],
-                          at_operating_speed=spectrum["at_operating_speed"])
+                          at_operating_speed=spectrum["at_operating_speed"],
+                          map_mesh_hz=[teeth * n / 60.0 for n in spectrum.get("speeds_rpm", [])])

@@ -21,6 +21,7 @@ import yaml
 
 from .figures import FIGURE_FAMILIES
 from .leaves import leaf_paths
+from .operating_map import MapError, expand_map, map_grid
 
 NAME = re.compile(r"^[a-z0-9_]+$")
 
@@ -43,12 +44,15 @@ class Study:
         Case name -> overrides of the baseline (``common`` already merged in).
     figures : tuple of str
         Figure families drawn for the study (default ``("dynamics",)``).
+    map : dict or None
+        The ``map`` block of an operating-map study (:mod:`axlewhine.case.operating_map`).
     """
 
     name: str
     description: str
     cases: dict
     figures: tuple = ("dynamics",)
+    map: dict | None = None
 
 
 class UniqueKeyLoader(yaml.SafeLoader):
@@ -144,16 +148,18 @@ def load_study(path: str | Path) -> Study:
     """Read a study file and merge its ``common`` overrides into every case."""
     path = Path(path)
     data = load_yaml(path)
-    unknown = set(data) - {"description", "common", "cases", "figures"}
+    unknown = set(data) - {"description", "common", "cases", "figures", "map"}
     if unknown:
         raise ConfigError(f"{path}: unknown top-level keys {sorted(unknown)} "
-                          "(expected description, common, cases, figures)")
+                          "(expected description, common, cases, figures, map)")
     figures = tuple(data.get("figures", ("dynamics",)))
     bad = [f for f in figures if f not in FIGURE_FAMILIES]
     if bad or not figures:
         raise ConfigError(f"{path}: key 'figures' = {list(figures)}: expected a non-empty list of "
                           f"{list(FIGURE_FAMILIES)}")
     cases = data.get("cases")
+    if "map" in data:
+        cases = _map_cases(data, path)
     if not isinstance(cases, dict) or not cases:
         raise ConfigError(f"{path}: key 'cases' must be a non-empty mapping of case name -> overrides")
     common = data.get("common") or {}
@@ -162,7 +168,17 @@ def load_study(path: str | Path) -> Study:
         if not NAME.match(str(name)):
             raise ConfigError(f"{path}: case name '{name}' must match {NAME.pattern}")
         merged[name] = _merge_overrides(common, overrides or {})
-    return Study(path.stem, str(data.get("description", "")), merged, figures)
+    return Study(path.stem, str(data.get("description", "")), merged, figures, data.get("map"))
+
+
+def _map_cases(data: dict, path: Path) -> dict:
+    """The cases of an operating-map study (its ``map`` block replaces ``cases``)."""
+    if "cases" in data:
+        raise ConfigError(f"{path}: keys 'map' and 'cases' both given: expected one of them")
+    try:
+        return expand_map(data["map"], str(path))
+    except MapError as err:
+        raise ConfigError(str(err)) from None
 
 
 def _merge_overrides(common: dict, overrides: dict) -> dict:
@@ -208,6 +224,8 @@ def case_params(config: dict, study: Study, case: str, schema: dict) -> dict:
                           f"(expected one of {sorted(study.cases)})")
     where = f"study '{study.name}', case '{case}'"
     params = merge(config, study.cases[case], where)
+    if study.map is not None:
+        params = merge(params, map_grid(params, study.map), where)
     validate(params, schema, where)
     unused = {k: v for k, v in study.cases[case].get("gear_sets", {}).items()
               if k != params["gear_set"]}

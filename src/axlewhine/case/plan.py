@@ -109,8 +109,9 @@ class Plan:
         return list(dict.fromkeys(c.housing_key for c in self.cases[study].values()))
 
     def acoustic_studies(self) -> list[str]:
-        """Studies whose figures include the acoustics family."""
-        return [s for s, study in self.studies.items() if "acoustics" in study.figures]
+        """Studies whose figures include the acoustics family (or an operating map's)."""
+        return [s for s, study in self.studies.items()
+                if {"acoustics", "operating_map"} & set(study.figures)]
 
     def study_acoustics(self, study: str, housing: str) -> Case:
         """The study's first case on ``housing`` (its acoustics are the band jobs')."""

@@ -1,0 +1,29 @@
+description: >
+  Operating map of gear set A (beyond the source, which proposes it as its next step): whine
+  orders 1-3 of the mesh over 1000-5000 rpm pinion speed, at five drive torques from 50 N m to
+  the rated 320 N m and one coast torque, on the shaft-bearing supports and the flexible
+  parametric housing. Per torque: loaded contact, K_SB, modes and the LTI sweep; per order and
+  speed: bearing forces, housing response and ISO 3745 sound power, with the transfer paths
+  (bearing x direction), housing-mode and skin-panel contributions of every line.
+figures: [operating_map]
+common:
+  gear_set: A
+  mesh: {model: ltca}
+  system: {support_model: shaft_bearing, housing: flexible}
+  # chosen: Gleason's crossing-point apexes, on which both flanks of set A are regular (the
+  # baseline's "beyond" layout refuses the 23 deg coast flank, see tooth_contact.pitch_apexes)
+  tooth_contact: {pitch_apexes: crossing}
+  # chosen: the response basis to 1.2 x the highest line (order 3 at 5000 rpm: 2500 Hz)
+  housing: {response_cutoff_hz: 3000.0}
+map:
+  # chosen: 50 N m to the rated 320 N m (Table 6.1), denser towards the rated torque
+  drive_torques: [50.0, 100.0, 160.0, 240.0, 320.0]
+  # chosen: coast at 160 N m, half the rated torque (a drive torque too: drive vs coast)
+  coast_torques: [160.0]
+  speed_rpm: [1000.0, 5000.0]
+  # chosen: 250 rpm, 17 speeds (the mesh frequency moves 41.7 Hz per step)
+  speed_step_rpm: 250.0
+  orders: [1, 2, 3]
+  # chosen: the skin pressures (panel contributions) at every speed: the BEM is solved at
+  # every line of the map (51 lines)
+  panel_speeds_rpm: [1000.0, 1250.0, 1500.0, 1750.0, 2000.0, 2250.0, 2500.0, 2750.0, 3000.0, 3250.0, 3500.0, 3750.0, 4000.0, 4250.0, 4500.0, 4750.0, 5000.0]

@@ -1,0 +1,65 @@
+"""Operating-map studies: expansion of the map block into ordinary cases, order x speed lines."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from axlewhine.case.lines import case_lines
+from axlewhine.case.loading import ConfigError, case_params, load_study, load_yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+CONFIG = load_yaml(ROOT / "config" / "config.yaml")
+SCHEMA = load_yaml(ROOT / "workflow" / "schemas" / "config.schema.yaml")
+MAP = {"drive_torques": [50.0, 320.0], "coast_torques": [160.0], "speed_rpm": [1000.0, 2000.0],
+       "speed_step_rpm": 500.0, "orders": [1, 3], "panel_speeds_rpm": [1500.0]}
+
+
+def write(tmp_path, data, name="map_study"):
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def test_map_point_equals_the_same_point_as_an_ordinary_case(tmp_path):
+    """A map case's merged parameters and lines equal those of a hand-written case."""
+    study = load_study(write(tmp_path, {"common": {"gear_set": "A"}, "map": MAP,
+                                        "figures": ["operating_map"]}))
+    assert list(study.cases) == ["drive_50nm", "drive_320nm", "coast_160nm"]
+    teeth = CONFIG["gear_sets"]["A"]["pinion"]["teeth"]
+    ordinary = load_study(write(tmp_path, {"cases": {"coast_160nm": {
+        "gear_set": "A", "operating": {"torque": 160.0, "direction": "coast"},
+        "dynamics": {"frequency_max_hz": teeth * 2000.0 / 60.0, "n_frequencies": 200},
+        "acoustics": {"spectrum": {"orders": [1, 3], "speeds_rpm": [1000.0, 1500.0, 2000.0]},
+                      "maps": {"frequencies_hz": [teeth * 1500.0 / 60.0, 3 * teeth * 1500.0 / 60.0]}},
+    }}}, "ordinary"))
+    a = case_params(CONFIG, study, "coast_160nm", SCHEMA)
+    b = case_params(CONFIG, ordinary, "coast_160nm", SCHEMA)
+    assert a == b
+    la, lb = case_lines(a), case_lines(b)
+    expected = sorted(n * teeth * s / 60.0 for n in (1, 3) for s in (1000.0, 1500.0, 2000.0))
+    np.testing.assert_allclose(la.frequency_hz, expected, rtol=1e-12, atol=0.0)
+    np.testing.assert_allclose(la.frequency_hz, lb.frequency_hz, rtol=1e-12, atol=0.0)
+    # every line's mesh frequency is a point of the LTI grid, at the speed's own mesh frequency
+    np.testing.assert_allclose(la.mesh_frequency_hz * 60.0 / teeth,
+                               [s for f, s in sorted((n * teeth * s / 60.0, s) for n in (1, 3)
+                                                     for s in (1000.0, 1500.0, 2000.0))],
+                               rtol=1e-12)
+
+
+@pytest.mark.parametrize("key, value, expected", [
+    ("speed_rpm", [2000.0, 1000.0], "0 < low < high"),
+    ("speed_step_rpm", -1.0, "positive step"),
+    ("drive_torques", [-50.0], "positive pinion torques"),
+    ("orders", [0], "TE orders >= 1"),
+    ("panel_speeds_rpm", [1200.0], "the map's speeds"),
+])
+def test_bad_map_names_key_value_and_expectation(tmp_path, key, value, expected):
+    with pytest.raises(ConfigError, match=rf"map\.{key}.*{expected}"):
+        load_study(write(tmp_path, {"map": {**MAP, key: value}}))
+
+
+def test_map_and_cases_together_are_refused(tmp_path):
+    with pytest.raises(ConfigError, match="'map' and 'cases'"):
+        load_study(write(tmp_path, {"map": MAP, "cases": {"a": {}}}))

@@ -181,6 +181,34 @@ def band_transfer(
     }
 
 
+def line_transfer(bands: list[dict], frequencies_hz: np.ndarray) -> np.ndarray:
+    """Microphone ATVs of the bands at a case's lines, in the case's line order.
+
+    Parameters
+    ----------
+    bands : list of dict
+        Band NPZ contents (`band_transfer` output).
+    frequencies_hz : numpy.ndarray
+        The case's line frequencies [Hz], (n_l,); must equal the bands' frequencies.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex (n_l, 20, n_b) [Pa s].
+    """
+    f_bands = np.concatenate([b["frequencies_hz"] for b in bands])
+    f = np.asarray(frequencies_hz, dtype=float)
+    if f.shape != f_bands.shape or not np.allclose(np.sort(f_bands), np.sort(f), rtol=0.0, atol=1e-6):
+        raise ValueError(
+            f"frequencies_hz: the case's {f.size} lines ({f.min():g}-{f.max():g} Hz) differ from the "
+            f"{f_bands.size} BEM lines ({f_bands.min():g}-{f_bands.max():g} Hz); rerun the acoustic_transfer jobs"
+        )
+    atv = np.concatenate([b["microphone_atv"] for b in bands])[np.argsort(f_bands)]
+    out = np.empty_like(atv)
+    out[np.argsort(f)] = atv
+    return out
+
+
 def case_sound_power(
     bands: list[dict],
     frequencies_hz: np.ndarray,
@@ -223,25 +251,14 @@ def case_sound_power(
     from axlewhine.acoustics.sound_power import iso3745_sound_power_level, power_level_db
     from axlewhine.acoustics.sphere_grid import far_field_power
 
-    f_bands = np.concatenate([b["frequencies_hz"] for b in bands])
-    order = np.argsort(f_bands)
     f = np.asarray(frequencies_hz, dtype=float)
-    if f.shape != f_bands.shape or not np.allclose(np.sort(f_bands), np.sort(f), rtol=0.0, atol=1e-6):
-        raise ValueError(
-            f"frequencies_hz: the case's {f.size} lines ({f.min():g}-{f.max():g} Hz) differ from the "
-            f"{f_bands.size} BEM lines ({f_bands.min():g}-{f_bands.max():g} Hz); rerun the acoustic_transfer jobs"
-        )
+    atv = line_transfer(bands, f)
     q = np.asarray(coordinates)
-    n_b = bands[0]["microphone_atv"].shape[2]
+    n_b = atv.shape[2]
     if q.shape != (f.size, n_b):
         raise ValueError(f"coordinates: expected shape ({f.size}, {n_b}) (lines, basis), got {q.shape}")
-    by_f = np.argsort(f)
-    qdot = np.empty(q.shape, dtype=complex)
-    qdot[by_f] = (1j * 2.0 * np.pi * f[by_f])[:, None] * q[by_f]
-    atv = np.concatenate([b["microphone_atv"] for b in bands])[order]
-    p_sorted = modal_pressure(atv, qdot[by_f])
-    p = np.empty_like(p_sorted)
-    p[by_f] = p_sorted
+    qdot = (1j * 2.0 * np.pi * f)[:, None] * q
+    p = modal_pressure(atv, qdot)
     radii = np.array([float(b["sphere_radius"]) for b in bands])
     if not np.allclose(radii, radii[0], rtol=1e-12, atol=0.0):
         raise ValueError(f"bands: their microphone spheres differ (radii {radii} m); rerun the acoustic_transfer jobs")

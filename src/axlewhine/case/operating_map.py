@@ -122,3 +122,41 @@ def map_grid(params: dict, block: dict) -> dict:
     return {"dynamics": {"frequency_max_hz": teeth * high / 60.0,
                          "n_frequencies": n_speeds * math.ceil(LTI_POINTS / n_speeds)},
             "acoustics": {"maps": {"frequencies_hz": sorted({round(m, 6) for m in maps})}}}
+
+
+def map_settings(cases: dict, block: dict) -> dict:
+    """What the map's gathering rule reads: its cases' torque and direction, the speed and order
+    axes, the pinion teeth and the carrier dimensions that name the skin panels.
+
+    Parameters
+    ----------
+    cases : dict
+        Case name -> :class:`~axlewhine.case.case.Case` of the map study.
+    block : dict
+        The study's ``map`` block.
+
+    Raises
+    ------
+    MapError
+        If the map's cases run on more than one housing (the map shares one set of BEM bands).
+    """
+    first = next(iter(cases.values()))
+    housings = {c.housing_key for c in cases.values()}
+    if len(housings) != 1:
+        raise MapError(f"study '{first.study}': the map's cases run on {len(housings)} housings; "
+                       "expected one (override no housing key per torque)")
+    p = first.params
+    h = p["housing"]
+    return {
+        "cases": list(cases),
+        "torques": [c.params["operating"]["torque"] for c in cases.values()],
+        "directions": [c.params["operating"]["direction"] for c in cases.values()],
+        "speeds_rpm": map_speeds(block),
+        "orders": list(block["orders"]),
+        "pinion_teeth": p["gear_sets"][p["gear_set"]]["pinion"]["teeth"],
+        "panels": {"offset": p["gear_sets"][p["gear_set"]]["offset"],
+                   "bowl_centre_x": h["bowl_centre_x"], "bowl_half_length": 0.5 * h["bowl_length"],
+                   "bowl_outer_radius": h["bowl_inner_radius"] + h["wall_thickness"],
+                   "nose_radius": max(h["nose_outer_radius"] + h["fillet_radius"], h["flange_radius"]),
+                   "end_wall_thickness": h["end_wall_thickness"]},
+    }

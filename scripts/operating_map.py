@@ -112,7 +112,7 @@ def main(case_files: dict[str, dict], settings: dict, modal_path: str, band_path
                      **{f"panel_{p}": data["panel_share"][line, k] for k, p in enumerate(PANELS)}}
             contrib.append(share)
     table, shares = pd.DataFrame(rows), pd.DataFrame(contrib)
-    natural = {case: pd.read_csv(modes_paths[case])["frequency_hz"].to_numpy() for case in cases}
+    natural = {case: pd.read_csv(modes_paths[case])["frequency_hz"].to_numpy(dtype=float) for case in cases}
     width = max(v.size for v in natural.values())
     io.write_npz(out["npz"], cases=np.array(cases), torques_nm=np.array(settings["torques"]),
                  directions=np.array(settings["directions"]), orders=np.array(orders), speeds_rpm=speeds,

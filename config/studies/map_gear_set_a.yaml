@@ -1,20 +1,18 @@
 description: >
   Operating map of gear set A (beyond the source, which proposes it as its next step): whine
   orders 1-3 of the mesh over 1000-5000 rpm pinion speed, at five drive torques from 50 N m to
-  the rated 320 N m and one coast torque, on the shaft-bearing supports and the flexible
-  parametric housing. Per torque: loaded contact, K_SB, modes and the LTI sweep; per order and
+  the rated 320 N m and one coast torque, on the shaft-bearing supports (bearings on a rigid
+  housing in the dynamics, as ch3) and the parametric housing's response basis (shared with ch3). Per torque: loaded contact, K_SB, modes and the LTI sweep; per order and
   speed: bearing forces, housing response and ISO 3745 sound power, with the transfer paths
   (bearing x direction), housing-mode and skin-panel contributions of every line.
 figures: [operating_map]
 common:
   gear_set: A
   mesh: {model: ltca}
-  system: {support_model: shaft_bearing, housing: flexible}
+  system: {support_model: shaft_bearing}
   # chosen: Gleason's crossing-point apexes, on which both flanks of set A are regular (the
   # baseline's "beyond" layout refuses the 23 deg coast flank, see tooth_contact.pitch_apexes)
   tooth_contact: {pitch_apexes: crossing}
-  # chosen: the response basis to 1.2 x the highest line (order 3 at 5000 rpm: 2500 Hz)
-  housing: {response_cutoff_hz: 3000.0}
 map:
   # chosen: 50 N m to the rated 320 N m (Table 6.1), denser towards the rated torque
   drive_torques: [50.0, 100.0, 160.0, 240.0, 320.0]

@@ -19,9 +19,10 @@ def _grid(n: int):
     cols = min(n, 3)
     rows = -(-n // cols)
     fig, axes = figure(rows, cols, width=2.4 * cols + 0.8, height=2.2 * rows + 0.4, sharex=True, sharey=True)
-    for ax in axes.flat[n:]:
+    axes = list(axes.flat)
+    for ax in axes[n:]:
         ax.set_visible(False)
-    return fig, axes.flat
+    return fig, axes[:n]
 
 
 def campbell_maps(m: dict, values: np.ndarray, label: str, titles: list[str], natural: list[np.ndarray],
@@ -67,10 +68,10 @@ def campbell_maps(m: dict, values: np.ndarray, label: str, titles: list[str], na
             ax.axhline(fn, color="C3", lw=0.5, ls="--", zorder=0)
         ax.set_title(title, fontsize=8)
         ax.set_ylim(0.0, top)
-    for ax in list(axes)[: len(titles)]:
+    for ax in axes:
         ax.set_xlabel("pinion speed (rpm)")
         ax.set_ylabel("frequency (Hz)")
-    fig.colorbar(sc, ax=list(axes)[: len(titles)], label=label, shrink=0.8)
+    fig.colorbar(sc, ax=axes, label=label, shrink=0.8)
     save(fig, path, pd.concat(rows, ignore_index=True))
 
 

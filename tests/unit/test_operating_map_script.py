@@ -69,8 +69,8 @@ def test_gathered_map_contributions_sum_to_one(tmp_path):
         acc = -(2 * np.pi * f[:, None]) ** 2 * basis_output(q, modal["nose_shapes"], modal["nose_residual"])
         io.write_npz(d / "response.npz", frequencies_hz=f, orders=orders, mesh_frequency_hz=mesh, coordinates=q,
                      nose_acceleration=acc)
-        io.write_csv(d / "sp.csv", pd.DataFrame({"frequency_hz": f, "order": orders, "lw_db": RNG.uniform(60, 80, f.size),
-                                                 "lwa_dba": RNG.uniform(50, 80, f.size)}))
+        levels = {"lw_db": RNG.uniform(60, 80, f.size), "lwa_dba": RNG.uniform(50, 80, f.size)}
+        io.write_csv(d / "sp.csv", pd.DataFrame({"frequency_hz": f, "order": orders, **levels}))
         io.write_csv(d / "modes.csv", pd.DataFrame({"mode": [1, 2], "frequency_hz": [350.0, 700.0]}))
         files[case] = {"response": d / "response.npz", "lti": d / "lti.npz", "forces": d / "forces.npz",
                        "sound_power": d / "sp.csv"}

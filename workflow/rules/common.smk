@@ -241,3 +241,16 @@ def case_method_files(name):
         res(f"{w.study}/{c}/contact/{case.method}/{name}")
         for c, case in CASES[w.study].items()
     ]
+
+
+def map_housing(wildcards):
+    """The modal inputs and the study's band ATVs of the map's housing."""
+    housing = PLAN.first(wildcards.study).housing_key
+    n = len(PLAN.acoustic_bands(wildcards.study, housing))
+    return {
+        "modal_inputs": res(f"housing/{housing}/modal_inputs.npz"),
+        "bands": [
+            res(f"housing/{housing}/acoustics/{wildcards.study}/band{b}.npz")
+            for b in range(n)
+        ],
+    }

@@ -6,19 +6,6 @@
 from axlewhine.case.operating_map import map_settings
 
 
-def map_housing(wildcards):
-    """The modal inputs and the study's band ATVs of the map's housing."""
-    housing = PLAN.first(wildcards.study).housing_key
-    n = len(PLAN.acoustic_bands(wildcards.study, housing))
-    return {
-        "modal_inputs": res(f"housing/{housing}/modal_inputs.npz"),
-        "bands": [
-            res(f"housing/{housing}/acoustics/{wildcards.study}/band{b}.npz")
-            for b in range(n)
-        ],
-    }
-
-
 rule operating_map:
     input:
         unpack(map_housing),

@@ -7,8 +7,9 @@ the gear axis, parallel to X at height ``offset``), not from mesh tags:
 - ``tubes``: the axle tubes and their mounting faces, beyond the bowl's end walls;
 - ``ribs``: the flat end walls that carry the differential bearing bosses (ribbed on real
   carriers), inside the bowl's outer radius about the gear axis;
-- ``nose``: the pinion nose and its flange, within the nose radius (plus the fillet) of the
-  pinion axis, in front of the bowl (y > 0);
+- ``nose``: the pinion nose and its flange: within the nose radius (flange or fillet included)
+  of the pinion axis on the front of the bowl, and all of the skin in front of the bowl's shell
+  (y > its outer radius);
 - ``cover``: the rear half of the bowl's shell (y < 0), where a carrier's bolted cover sits;
 - ``bowl``: the front half of the bowl's shell (y >= 0) outside the nose.
 """
@@ -58,5 +59,6 @@ def skin_panels(points: np.ndarray, *, offset: float, bowl_centre_x: float, bowl
     wall = (dx > bowl_half_length) & (r_gear < bowl_outer_radius - tol)
     labels[wall] = PANELS.index("ribs")
     labels[(dx > bowl_half_length + end_wall_thickness + tol)] = PANELS.index("tubes")
-    labels[(y > 0.0) & (r_pinion <= nose_radius) & (r_gear > bowl_outer_radius - tol)] = PANELS.index("nose")
+    nose = (y > 0.0) & (r_pinion <= nose_radius + tol) & (r_gear > bowl_outer_radius - tol)
+    labels[nose | (y > bowl_outer_radius + tol)] = PANELS.index("nose")
     return labels.astype(int)

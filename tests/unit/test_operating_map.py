@@ -63,3 +63,4 @@ def test_bad_map_names_key_value_and_expectation(tmp_path, key, value, expected)
 def test_map_and_cases_together_are_refused(tmp_path):
     with pytest.raises(ConfigError, match="'map' and 'cases'"):
         load_study(write(tmp_path, {"map": MAP, "cases": {"a": {}}}))
+

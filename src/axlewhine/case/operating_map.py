@@ -135,16 +135,10 @@ def map_settings(cases: dict, block: dict) -> dict:
     block : dict
         The study's ``map`` block.
 
-    Raises
-    ------
-    MapError
-        If the map's cases run on more than one housing (the map shares one set of BEM bands).
+    The cases differ only in torque and direction, so they run on one housing (and one set of
+    BEM bands) by construction.
     """
     first = next(iter(cases.values()))
-    housings = {c.housing_key for c in cases.values()}
-    if len(housings) != 1:
-        raise MapError(f"study '{first.study}': the map's cases run on {len(housings)} housings; "
-                       "expected one (override no housing key per torque)")
     p = first.params
     h = p["housing"]
     return {

@@ -131,5 +131,5 @@ def peak_contributions(peaks: pd.DataFrame, kind: str, path: str) -> None:
                      f"{h['frequency_hz']:.0f} Hz, {h['lwa_dba']:.1f} dB(A)", fontsize=7)
         ax.set_xlabel("share of the line's total (-)")
     if kind == "path":
-        axes[0, -1].legend(fontsize=6)
+        fig.legend(*axes[0, 0].get_legend_handles_labels(), loc="outside lower center", ncols=2, fontsize=7)
     save(fig, path, chosen.reset_index(drop=True))

@@ -64,3 +64,12 @@ def test_map_and_cases_together_are_refused(tmp_path):
     with pytest.raises(ConfigError, match="'map' and 'cases'"):
         load_study(write(tmp_path, {"map": MAP, "cases": {"a": {}}}))
 
+
+
+def test_coast_overrides_reach_the_coast_cases_only(tmp_path):
+    block = {**MAP, "coast_overrides": {"mesh": {"model": "pitch_cone", "excitation": "config"}}}
+    study = load_study(write(tmp_path, {"common": {"gear_set": "A"}, "map": block}))
+    assert study.cases["coast_160nm"]["mesh"] == {"model": "pitch_cone", "excitation": "config"}
+    assert "mesh" not in study.cases["drive_50nm"]
+    with pytest.raises(ConfigError, match=r"map\.coast_overrides.*other than operating"):
+        load_study(write(tmp_path, {"map": {**MAP, "coast_overrides": {"operating": {"torque": 1.0}}}}))

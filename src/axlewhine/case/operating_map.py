@@ -8,12 +8,15 @@ LTI mesh-frequency grid of every case is set so that each speed of the map is on
 ``frequency_max_hz = N_p n_max / 60`` and ``n_frequencies`` the smallest multiple of
 ``n_max / step`` that is at least :data:`LTI_POINTS`.
 
-Coast is ``operating.direction: coast``: the loaded TCA then loads the other (convex pinion)
-flank of the same gear set at the same positive torque.
+Coast is ``operating.direction: coast`` (the other, convex pinion flank at the same positive
+torque). The optional ``coast_overrides`` are merged into the coast cases only: the loaded TCA
+refuses the coast flank today (negative moment arms of its contact cells), so a map's coast
+cases name the mesh model that can run them (e.g. the pitch cone with the configured k_m and TE).
 """
 
 from __future__ import annotations
 
+import copy
 import math
 
 #: Fewest points of a map case's LTI sweep. chosen: 200, the tiny run's grid, so that the DTE
@@ -22,6 +25,7 @@ LTI_POINTS = 200
 #: Keys of a ``map`` block: required, then optional.
 REQUIRED = ("drive_torques", "coast_torques", "speed_rpm", "speed_step_rpm", "orders",
             "panel_speeds_rpm")
+OPTIONAL = ("coast_overrides",)
 
 
 class MapError(ValueError):
@@ -67,17 +71,21 @@ def expand_map(block: dict, where: str) -> dict[str, dict]:
         ``drive_torques``, ``coast_torques`` [N m] (lists, either may be empty, not both),
         ``speed_rpm`` [low, high] and ``speed_step_rpm`` [rpm], ``orders`` (TE orders [-]),
         ``panel_speeds_rpm`` (speeds of the map whose lines carry the skin pressures for the panel
-        contributions [rpm]).
+        contributions [rpm]); optional ``coast_overrides`` (overrides of the coast cases).
     where : str
         The study file, for messages.
     """
     if not isinstance(block, dict):
         raise MapError(f"{where}: key 'map' = {block!r}: expected a mapping with keys {list(REQUIRED)}")
     missing = [k for k in REQUIRED if k not in block]
-    unknown = sorted(set(block) - set(REQUIRED))
+    unknown = sorted(set(block) - set(REQUIRED) - set(OPTIONAL))
     if missing or unknown:
         raise MapError(f"{where}: key 'map' has missing keys {missing} and unknown keys {unknown}: "
-                       f"expected exactly {list(REQUIRED)}")
+                       f"expected {list(REQUIRED)} and optionally {list(OPTIONAL)}")
+    coast_overrides = block.get("coast_overrides", {})
+    if not isinstance(coast_overrides, dict) or {"operating", "acoustics"} & set(coast_overrides):
+        raise MapError(f"{where}: key 'map.coast_overrides' = {coast_overrides!r}: expected a mapping "
+                       "of overrides of the baseline other than operating and acoustics (the map sets them)")
     drive, coast = _torques(block, "drive_torques", where), _torques(block, "coast_torques", where)
     if not drive and not coast:
         raise MapError(f"{where}: keys 'map.drive_torques' and 'map.coast_torques' are both empty: "
@@ -99,7 +107,8 @@ def expand_map(block: dict, where: str) -> dict[str, dict]:
     for direction, torques in (("drive", drive), ("coast", coast)):
         for torque in torques:
             name = f"{direction}_{torque:g}nm".replace(".", "p")
-            cases[name] = {"operating": {"torque": torque, "direction": direction},
+            cases[name] = {**(copy.deepcopy(coast_overrides) if direction == "coast" else {}),
+                           "operating": {"torque": torque, "direction": direction},
                            "acoustics": {"spectrum": spectrum}}
     return cases
 

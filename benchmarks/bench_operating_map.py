@@ -50,6 +50,8 @@ def main(results: Path, study: str) -> dict:
         "study": study, "cases": len(cases), "orders": int(n_orders), "speeds": int(n_speeds),
         "load_average_at_report": os.getloadavg()[0],
         "whole_map_cached_s": float(sum(per_case.values()) + sum(j["s"] for j in study_jobs.values())),
+        "whole_map_cached_cpu_s": float(sum(j["cpu_s"] for v in jobs.values() for j in v.values())
+                                        + sum(j["cpu_s"] for j in study_jobs.values())),
         "one_more_torque_s": float(np.mean(list(per_case.values()))),
         "one_more_torque_cpu_s": float(np.mean([sum(j["cpu_s"] for j in v.values()) for v in jobs.values()])),
         "one_more_speed_line_s": float((per_line + gather) / n_speeds),

@@ -406,6 +406,25 @@ housing:
   response_cutoff_hz: 6000.0
   frf_max_hz: 4000.0          # chosen: the ch3 FRF band
   frf_step_hz: 1.0            # chosen: >= 4 points per half-power band 2 zeta f of the first mode
+  # carrier: the differential carrier of housing.carrier (housing/carrier.py), as the source's
+  # figures show one; bowl: the plain bowl and nose of round one (first mode 123 Hz on its tubes)
+  geometry: carrier
+  # faces: the carrier fixed at the bolting faces of its two axle-tube flanges (the source fixes
+  # the interface to the rest of the vehicle); tubes: fixed at the ends of tube_length stubs
+  mounting: faces
+  # chosen carrier sizes for set A's 10x43 (ring gear pitch radius 0.168 m, inside the 0.20 m
+  # bowl) and set B's 14x45 (0.150 m); cast-carrier proportions of a passenger-car rear axle
+  carrier:
+    cover_plane_y: 0.11           # chosen: rear joint plane 0.11 m behind the gear axis, clear of the 0.0845 m bearing bosses
+    cover_flange_width: 0.015     # chosen: bolt flange 15 mm beyond the bowl (M8 bolts)
+    cover_flange_thickness: 0.012 # chosen: as the nose flange
+    cover_depth: 0.05             # chosen: dished cover 50 mm deep (oil sump behind the ring gear)
+    cover_thickness: 0.006        # chosen: cast cover 6 mm (pressed-steel covers are 2-3 mm)
+    rib_thickness: 0.01           # chosen: cast ribs about the wall thickness
+    rib_height: 0.012             # chosen: rib height 1.3 x the 9 mm wall
+    nose_boss_thickness: 0.006    # chosen: 6 mm thickening of the nose over each pinion bearing
+    tube_flange_radius: 0.075     # chosen: axle-tube flange, mounting faces: radius over a 0.066 m tube spigot
+    tube_flange_thickness: 0.016  # chosen: axle-tube flange thickness (bolting face fixed)
   # The user's own housing, read when source is step or mesh (a study case may switch to it).
   # chosen: the parametric housing above exported to STEP (housing.geometry.write_step) with its
   # seats (bearings 1-4: centre, axis, bore radius, width), tube end faces and nose point.

@@ -439,7 +439,7 @@ properties:
                wall_thickness, nose_outer_radius, nose_length, tube_outer_radius, tube_length,
                mesh_size, end_wall_thickness, fillet_radius, seat_relief, shoulder_depth,
                boss_thickness, flange_radius, flange_thickness, modal_damping_ratio, cutoff_hz,
-               response_cutoff_hz, frf_max_hz, frf_step_hz, source, import]
+               response_cutoff_hz, frf_max_hz, frf_step_hz, source, import, geometry, mounting, carrier]
     description: parametric axle housing (parameters.md "Housing")
     properties:
       source: {enum: [parametric, step, mesh], description: "the housing: the parametric CAD of the keys below, or the user's own from housing.import.file (a STEP solid meshed at mesh_size, or a volume mesh used as it is)", unit: "-"}
@@ -501,6 +501,24 @@ properties:
       response_cutoff_hz: {type: number, exclusiveMinimum: 0, maximum: 100000, description: highest housing mode of the forced-response basis (above the highest spectrum line with margin; residual flexibility covers the rest), unit: Hz}
       frf_max_hz: {type: number, exclusiveMinimum: 0, maximum: 100000, description: highest frequency of the pinion-nose accelerance FRF (at most response_cutoff_hz), unit: Hz}
       frf_step_hz: {type: number, exclusiveMinimum: 0, maximum: 100, description: frequency step of the pinion-nose accelerance FRF, unit: Hz}
+      geometry: {enum: [carrier, bowl], description: "the parametric shape: the differential carrier of housing.carrier, or the plain bowl and nose", unit: "-"}
+      mounting: {enum: [faces, tubes], description: "the carrier's fixed interface: the bolting faces of its axle-tube flanges, or the ends of tube_length stubs", unit: "-"}
+      carrier:
+        type: object
+        additionalProperties: false
+        required: [cover_plane_y, cover_flange_width, cover_flange_thickness, cover_depth, cover_thickness, rib_thickness, rib_height, nose_boss_thickness, tube_flange_radius, tube_flange_thickness]
+        description: "the differential carrier (housing.geometry carrier): rear cover, ribs, nose bosses, axle-tube flanges"
+        properties:
+          cover_plane_y: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: distance of the rear cover flange's joint plane behind the gear axis, unit: m}
+          cover_flange_width: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: width of the cover flange beyond the bowl's outline, unit: m}
+          cover_flange_thickness: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: thickness of the cover flange, unit: m}
+          cover_depth: {type: number, exclusiveMinimum: 0, maximum: 0.3, description: depth of the dished rear cover behind its flange, unit: m}
+          cover_thickness: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: wall thickness of the rear cover, unit: m}
+          rib_thickness: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: thickness of the nose and end-wall ribs, unit: m}
+          rib_height: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: height of the ribs above the surface they stiffen, unit: m}
+          nose_boss_thickness: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: radial thickening of the nose over each pinion bearing seat, unit: m}
+          tube_flange_radius: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: outer radius of each axle-tube flange (mounting faces), unit: m}
+          tube_flange_thickness: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: thickness of each axle-tube flange; its outer face is fixed (mounting faces), unit: m}
   acoustics:
     type: object
     additionalProperties: false

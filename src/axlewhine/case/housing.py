@@ -5,6 +5,7 @@ housing (``housing.source``), its FE mesh and its BEM skin (the FE model is
 from __future__ import annotations
 
 from axlewhine.fem.tet_mesh import TetMesh
+from axlewhine.housing.carrier import CarrierGeometry
 from axlewhine.housing.geometry import HousingGeometry, mesh_housing
 from axlewhine.housing.imported import ImportedHousing, Seat, mesh_step, mesh_step_skin, read_volume_mesh
 from axlewhine.housing.skin import SkinMesh, mesh_skin
@@ -13,7 +14,9 @@ from axlewhine.housing.skin import SkinMesh, mesh_skin
 def housing_geometry(config: dict) -> HousingGeometry:
     """Housing dimensions from the project configuration (plain dict of the YAML).
 
-    Uses ``housing`` (sizes, fillet), ``layout`` (bearing positions), ``bearings`` (outer-raceway
+    ``housing.geometry`` selects the differential carrier (``carrier``: ``housing.carrier`` and
+    ``housing.mounting``) or the plain bowl and nose (``bowl``). Uses ``housing`` (sizes, fillet),
+    ``layout`` (bearing positions), ``bearings`` (outer-raceway
     diameters and widths for the seats) and the offset of the active gear set.
 
     Parameters
@@ -23,17 +26,27 @@ def housing_geometry(config: dict) -> HousingGeometry:
 
     Returns
     -------
-    HousingGeometry
+    HousingGeometry or CarrierGeometry
     """
     h, lay, b = config["housing"], config["layout"], config["bearings"]
+    tube = {"tube_outer_radius": h["tube_outer_radius"], "tube_length": h["tube_length"]}
+    carrier = {}
+    if h["geometry"] == "carrier":
+        c = h["carrier"]
+        carrier = {k: c[k] for k in ("cover_plane_y", "cover_flange_width", "cover_flange_thickness",
+                                     "cover_depth", "cover_thickness", "rib_thickness", "rib_height",
+                                     "nose_boss_thickness")}
+        carrier["mounting"] = h["mounting"]
+        if h["mounting"] == "faces":
+            tube = {"tube_outer_radius": c["tube_flange_radius"], "tube_length": c["tube_flange_thickness"]}
     details = {k: h[k] for k in ("end_wall_thickness", "fillet_radius", "seat_relief", "shoulder_depth",
                                  "boss_thickness", "flange_radius", "flange_thickness")}
-    return HousingGeometry(
+    return (CarrierGeometry if carrier else HousingGeometry)(
         offset=config["gear_sets"][config["gear_set"]]["offset"],
         bowl_inner_radius=h["bowl_inner_radius"], bowl_length=h["bowl_length"],
         bowl_centre_x=h["bowl_centre_x"], wall_thickness=h["wall_thickness"],
         nose_outer_radius=h["nose_outer_radius"], nose_length=h["nose_length"],
-        tube_outer_radius=h["tube_outer_radius"], tube_length=h["tube_length"],
+        **tube,
         pinion_bearing_y=tuple(lay["pinion_bearing_y"]),
         pinion_seat_radius=(0.5 * b["pinion_head"]["outer_raceway_diameter"],
                             0.5 * b["pinion_tail"]["outer_raceway_diameter"]),
@@ -41,7 +54,7 @@ def housing_geometry(config: dict) -> HousingGeometry:
         gear_bearing_x=tuple(lay["gear_bearing_x"]),
         gear_seat_radius=0.5 * b["gear"]["outer_raceway_diameter"],
         gear_seat_width=b["gear"]["width"],
-        **details,
+        **details, **carrier,
     )
 
 

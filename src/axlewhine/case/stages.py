@@ -47,7 +47,8 @@ def _geometry(p: Mapping) -> tuple[str, ...]:
     user's housing file and its named seats (:func:`axlewhine.case.housing.imported_housing`)."""
     if p["housing"]["source"] != "parametric":
         return ("housing.source", "housing.import")
-    return ("housing.source", *_GEOMETRY, *_gear_set(p, "offset"))
+    carrier = ("housing.mounting", "housing.carrier") if p["housing"]["geometry"] == "carrier" else ()
+    return ("housing.source", *_GEOMETRY, *_gear_set(p, "offset"), "housing.geometry", *carrier)
 
 
 def _tca(p: Mapping, method: str) -> tuple[str, ...]:

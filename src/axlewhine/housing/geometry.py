@@ -123,6 +123,10 @@ class HousingGeometry:
         """Pinion-nose response point: top of the nose above the head bearing [m]."""
         return np.array([0.0, self.pinion_bearing_y[0], self.nose_outer_radius])
 
+    def build_cad(self) -> dict[str, list[int]]:
+        """Create this housing in the current gmsh model (:func:`build_housing_cad`)."""
+        return build_housing_cad(self)
+
     def validate(self) -> None:
         """Raise ValueError when the dimensions cannot form the housing."""
         for name in ("bowl_inner_radius", "bowl_length", "wall_thickness", "nose_outer_radius",
@@ -184,21 +188,9 @@ def _cyl_y(y0: float, y1: float, radius: float) -> tuple[int, int]:
     return (3, gmsh.model.occ.addCylinder(0.0, y0, 0.0, 0.0, y1 - y0, 0.0, radius))
 
 
-def build_housing_cad(g: HousingGeometry) -> dict[str, list[int]]:
-    """Create the housing solid in the current gmsh model and tag its physical groups.
-
-    Parameters
-    ----------
-    g : HousingGeometry
-        Dimensions [m].
-
-    Returns
-    -------
-    dict of str to list of int
-        Entity tags per group: ``housing`` (volume), ``skin``, ``fixed``, ``seat_1..4``
-        (surfaces).
-    """
-    g.validate()
+def body_parts(g: HousingGeometry) -> tuple[list, list]:
+    """The bowl-and-nose solid of the current gmsh model as OCC dim-tags before the final cut:
+    the outer body and the connected cavity (bowl interior, seat bores, tube bores) [m]."""
     occ = gmsh.model.occ
     t, zg = g.wall_thickness, g.offset
     r_in, r_out = g.bowl_inner_radius, g.bowl_inner_radius + g.wall_thickness
@@ -240,6 +232,35 @@ def build_housing_cad(g: HousingGeometry) -> dict[str, list[int]]:
         _cyl_y(y2 + 0.5 * w2, y_end - g.flange_thickness, r2 + g.seat_relief),
     ]
     cavity, _ = occ.fuse(bowl_cavity, bores)
+    return outer, cavity
+
+
+def build_housing_cad(g: HousingGeometry) -> dict[str, list[int]]:
+    """Create the housing solid in the current gmsh model and tag its physical groups.
+
+    Parameters
+    ----------
+    g : HousingGeometry
+        Dimensions [m].
+
+    Returns
+    -------
+    dict of str to list of int
+        Entity tags per group: ``housing`` (volume), ``skin``, ``fixed``, ``seat_1..4``
+        (surfaces).
+    """
+    g.validate()
+    return tag_solid(g, *body_parts(g))
+
+
+def tag_solid(g: HousingGeometry, outer: list, cavity: list) -> dict[str, list[int]]:
+    """Cut the cavity from the outer body, find the skin, fixed faces and seats of ``g`` and
+    tag them as physical groups (as :func:`build_housing_cad` returns them)."""
+    occ = gmsh.model.occ
+    zg = g.offset
+    (x3, x4), hw = sorted(g.gear_bearing_x), 0.5 * g.gear_seat_width
+    tx_lo, tx_hi = g.tube_end_x
+    (y1, y2), (w1, w2), (r1, r2) = g.pinion_bearing_y, g.pinion_seat_width, g.pinion_seat_radius
     solid, _ = occ.cut(outer, cavity)
     if len(solid) != 1:
         raise RuntimeError(f"housing CAD: expected one solid after the Booleans, got {len(solid)}")
@@ -292,7 +313,7 @@ def write_step(g: HousingGeometry, path: str) -> None:
         Output ``.step`` file.
     """
     with gmsh_session("housing_step"):
-        build_housing_cad(g)
+        g.build_cad()
         gmsh.write(str(path))
 
 
@@ -354,7 +375,7 @@ def mesh_housing(g: HousingGeometry, mesh_size: float, *, order: int = 2,
     if not mesh_size > 0:
         raise ValueError(f"housing.mesh_size: expected > 0 m, got {mesh_size}")
     with gmsh_session("housing"):
-        build_housing_cad(g)
+        g.build_cad()
         tet = mesh_current_solid(mesh_size, elements_per_circle, order)
     # the response point is the skin node nearest to g.nose_point: embedding a CAD point in the
     # curved nose face makes gmsh leave slivers around it

@@ -15,7 +15,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.spatial import cKDTree
 
-from axlewhine.housing.geometry import HousingGeometry, build_housing_cad, gmsh_session
+from axlewhine.housing.geometry import HousingGeometry, gmsh_session
 
 
 @dataclass(frozen=True, eq=False)
@@ -141,7 +141,7 @@ def mesh_skin(g: HousingGeometry, element_size: float) -> SkinMesh:
     if not element_size > 0:
         raise ValueError(f"element_size: expected > 0 m, got {element_size}")
     with gmsh_session("housing_skin"):
-        groups = build_housing_cad(g)
+        groups = g.build_cad()
         points, triangles = mesh_current_faces(groups["skin"], element_size)
     return SkinMesh(points=points, triangles=orient_outward(points, triangles))
 

@@ -1,17 +1,23 @@
 """Housing modes against an independent FE program: CalculiX (ccx, Debian package calculix-ccx)
-on the same gmsh mesh (10-node tetrahedra C3D10, same material, tube ends fixed).
+on the same gmsh mesh (10-node tetrahedra C3D10, same material, fixed interface fixed): the
+round-one bowl and nose on its tube ends, and the default differential carrier of
+config/config.yaml on its tube-flange faces.
 
 Reference: G. Dhondt, CalculiX CrunchiX User's Manual (version 2.x), *FREQUENCY step; element
-C3D10. Tolerance: first 10 natural frequencies within 1 % (the issue's acceptance criterion).
+C3D10. Tolerance: first 10 natural frequencies within 1 % (bowl, issue 13) and 0.5 % (carrier,
+issue 19).
 """
 
 import re
 import shutil
 import subprocess
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from axlewhine.case.housing import housing_geometry
+from axlewhine.case.loading import load_yaml
 from axlewhine.fem.eigen import modes_to_cutoff
 from axlewhine.fem.elasticity import assemble_elasticity, eliminate_dofs
 from axlewhine.housing.geometry import HousingGeometry, mesh_housing
@@ -54,9 +60,8 @@ def read_frequencies(dat_text):
     return np.array([float(r[3]) for r in rows[:N_MODES]])
 
 
-@pytest.mark.slow
-def test_first_ten_housing_modes_match_calculix(tmp_path):
-    mesh = mesh_housing(GEOMETRY, 0.04, elements_per_circle=8)
+def modes_both(tmp_path, mesh):
+    """First N_MODES frequencies [Hz] of the mesh by CalculiX and by the project's FE."""
     write_inp(tmp_path / "housing.inp", mesh)
     run = subprocess.run([CCX, "-i", "housing"], cwd=tmp_path, capture_output=True, text=True,
                          timeout=600, env={"OMP_NUM_THREADS": "2", "PATH": "/usr/bin:/bin"})
@@ -67,6 +72,21 @@ def test_first_ten_housing_modes_match_calculix(tmp_path):
     model = assemble_elasticity(mesh.points, mesh.tetra10, E, NU, RHO)
     fixed = model.point_dofs[mesh.groups["fixed"]].ravel()
     (K, M), _ = eliminate_dofs((model.K, model.M), fixed)
-    f = modes_to_cutoff(K, M, n_modes=N_MODES).frequencies_hz
+    return modes_to_cutoff(K, M, n_modes=N_MODES).frequencies_hz, f_ccx
+
+
+@pytest.mark.slow
+def test_first_ten_housing_modes_match_calculix(tmp_path):
+    f, f_ccx = modes_both(tmp_path, mesh_housing(GEOMETRY, 0.04, elements_per_circle=8))
     # acceptance 1 %; measured agreement is 3e-5 (ccx integrates the C3D10 mass with 4 points)
     np.testing.assert_allclose(f, f_ccx, rtol=1e-3)
+
+
+@pytest.mark.slow
+def test_first_ten_carrier_modes_match_calculix(tmp_path):
+    """The default carrier (config/config.yaml) at a coarse 0.04 m mesh: same modes within 0.5 %."""
+    g = housing_geometry(load_yaml(Path(__file__).resolve().parents[2] / "config" / "config.yaml"))
+    f, f_ccx = modes_both(tmp_path, mesh_housing(g, 0.04, elements_per_circle=8))
+    np.testing.assert_allclose(f, f_ccx, rtol=5e-3)
+    print("carrier first 10 [Hz]:", f.round(2), "ccx:", f_ccx.round(2),
+          "max rel diff:", np.abs(f / f_ccx - 1).max())

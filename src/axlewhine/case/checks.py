@@ -172,12 +172,13 @@ CHECKS: tuple[tuple[Callable[[Mapping], str | None], frozenset[str]], ...] = (
     (_imported_housing_named, frozenset({"housing", "acoustics", "housing_fe"})),
 )
 
-#: Coarsest housing element size per wall thickness [-]. The FE needs at least one
-#: well-shaped quadratic tet through the wall, whose quadratic displacement then carries the
-#: wall's bending: up to twice the wall's thickness the elements in the wall keep an aspect
-#: ratio of about 2 or less; coarser, they are flattened and stiffen the wall (at 11x the
-#: housing modes were 9-28 % off). The baseline is 1.33 (12 mm on a 9 mm wall).
-MESH_PER_WALL = 2.0
+#: Quadratic elements the housing mesh must put through each wall (issue 19): with two, the
+#: wall's bending is carried by two quadratic fields, not by one flattened tet (one element of
+#: twice the wall's thickness stiffened the round-one housing's modes by 9-28 % at 11x).
+ELEMENTS_THROUGH_WALL = 2
+#: The walls of the parametric housing by their keys (``housing.carrier.*`` on the carrier).
+_WALLS = ("wall_thickness", "end_wall_thickness", "flange_thickness")
+_CARRIER_WALLS = ("cover_flange_thickness", "cover_thickness", "rib_thickness", "tube_flange_thickness")
 #: Allowable tooth-root bending stress of the torque bound [Pa]: chosen, a short-life level
 #: of carburized gear steel; with BENDING_FACTOR an order of magnitude, not a rating.
 ALLOWABLE_BENDING_STRESS = 5.0e8
@@ -206,14 +207,26 @@ def pinion_torque_bound(gear_set: Mapping) -> float:
     return ALLOWABLE_BENDING_STRESS * BENDING_FACTOR * width * module * r
 
 
+def housing_walls(h: Mapping) -> dict[str, float]:
+    """The wall thicknesses of the parametric housing ``h`` (the ``housing`` block) by key [m]."""
+    walls = {f"housing.{k}": h[k] for k in _WALLS}
+    if h["geometry"] == "carrier":
+        walls |= {f"housing.carrier.{k}": h["carrier"][k] for k in _CARRIER_WALLS}
+    return walls
+
+
 def _mesh_resolves_wall(p: Mapping) -> str | None:
     h = p["housing"]
-    if h["source"] == "parametric" and h["mesh_size"] > MESH_PER_WALL * h["wall_thickness"]:
-        return (f"housing.mesh_size = {h['mesh_size']:g} m with housing.wall_thickness = "
-                f"{h['wall_thickness']:g} m: coarser than {MESH_PER_WALL:g} x the wall, the "
-                "quadratic tets cannot resolve its bending; the housing modes may be 10-30 % "
-                f"off (expected mesh_size <= {MESH_PER_WALL * h['wall_thickness']:g} m)")
-    return None
+    if h["source"] != "parametric":
+        return None
+    thin = {k: t for k, t in housing_walls(h).items() if h["mesh_size"] > t / ELEMENTS_THROUGH_WALL}
+    if not thin:
+        return None
+    named = ", ".join(f"{k} = {t:g} m" for k, t in sorted(thin.items(), key=lambda kv: kv[1]))
+    return (f"housing.mesh_size = {h['mesh_size']:g} m: fewer than {ELEMENTS_THROUGH_WALL} quadratic "
+            f"elements through the walls {named} (expected mesh_size <= "
+            f"{min(thin.values()) / ELEMENTS_THROUGH_WALL:g} m); the housing modes are stiffer than "
+            "converged (see the housing's two-size modal convergence)")
 
 
 def _torque_within_teeth(p: Mapping) -> str | None:

@@ -426,21 +426,21 @@ housing:
     tube_flange_radius: 0.075     # chosen: axle-tube flange, mounting faces: radius over a 0.066 m tube spigot
     tube_flange_thickness: 0.016  # chosen: axle-tube flange thickness (bolting face fixed)
   # The user's own housing, read when source is step or mesh (a study case may switch to it).
-  # chosen: the parametric housing above exported to STEP (housing.geometry.write_step) with its
-  # seats (bearings 1-4: centre, axis, bore radius, width), tube end faces and nose point.
+  # chosen: the parametric carrier above exported to STEP (housing.geometry.write_step) with its
+  # seats (bearings 1-4: centre, axis, bore radius, width), tube-flange faces and nose point.
   import:
     file: housing.step
     length_unit: 1.0
     seats:
-      - {centre: [0.0, 0.235, 0.0], axis: [0.0, 1.0, 0.0], radius: 0.055, width: 0.022}
-      - {centre: [0.0, 0.335, 0.0], axis: [0.0, 1.0, 0.0], radius: 0.04, width: 0.0182}
+      - {centre: [0.0, 0.218, 0.0], axis: [0.0, 1.0, 0.0], radius: 0.055, width: 0.022}
+      - {centre: [0.0, 0.268, 0.0], axis: [0.0, 1.0, 0.0], radius: 0.04, width: 0.0182}
       - {centre: [-0.095, 0.0, 0.0318], axis: [1.0, 0.0, 0.0], radius: 0.0725, width: 0.0263}
       - {centre: [0.125, 0.0, 0.0318], axis: [1.0, 0.0, 0.0], radius: 0.0725, width: 0.0263}
     fixed_group: ""
     fixed_boxes:
-      - [[-0.26725, -0.046, -0.0142], [-0.26705, 0.046, 0.0778]]
-      - [[0.29705, -0.046, -0.0142], [0.29725, 0.046, 0.0778]]
-    nose_point: [0.0, 0.235, 0.065]
+      - [[-0.13325, -0.076, -0.0442], [-0.13305, 0.076, 0.1078]]
+      - [[0.16305, -0.076, -0.0442], [0.16325, 0.076, 0.1078]]
+    nose_point: [0.0, 0.218, 0.065]
 
 # Air and the ISO 3745 measurement sphere.
 acoustics:

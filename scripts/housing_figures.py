@@ -1,6 +1,6 @@
 """Housing figures of one study: the natural frequencies of its housing, the pinion-nose
-accelerance FRF with the mesh harmonics marked, and each case's nose acceleration at its
-spectrum lines."""
+accelerance FRF with the mesh harmonics marked, the housing's modal density against those
+harmonics, and each case's nose acceleration at its spectrum lines."""
 
 import logging
 
@@ -34,6 +34,8 @@ def main(modes: str, summary: str, frf: str, responses: dict[str, str], mesh_fre
     housing_plots.nose_frf(data["frequencies_hz"], data["accelerance"],
                            [str(v) for v in data["input_labels"]], data["mode_frequencies_hz"],
                            mesh_frequency_hz, out["nose_frf"])
+    housing_plots.modal_density(data["mode_frequencies_hz"], float(data["frequencies_hz"][-1]),
+                                mesh_frequency_hz, out["housing_modal_density"])
     housing_plots.nose_acceleration({case: io.read_npz(path) for case, path in responses.items()},
                                     data["mode_frequencies_hz"], out["nose_acceleration"])
     log.info("housing figures of %d cases from %s", len(responses), frf)

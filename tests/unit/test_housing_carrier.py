@@ -99,3 +99,16 @@ def test_wall_warning_names_the_walls_and_sizes():
     msg = next(w for w in case_warnings(coarse, {"housing"}) if "quadratic elements" in w)
     assert "housing.carrier.cover_thickness = 0.006 m" in msg and "housing.mesh_size = 0.012 m" in msg
     assert "housing.end_wall_thickness" in msg and "mesh_size <= 0.003 m" in msg
+
+
+def test_modal_density_counts_every_mode_below_the_top(tmp_path):
+    import pandas as pd
+
+    from axlewhine.plots.housing import modal_density
+
+    f = np.array([120.0, 260.0, 499.0, 501.0, 1900.0, 3999.0, 4500.0])
+    modal_density(f, 4000.0, 650.0, str(tmp_path / "d.png"))
+    data = pd.read_csv(tmp_path / "d.csv")
+    assert data["n_modes"].sum() == 6 and len(data) == 16
+    assert data.loc[data["band_low_hz"] == 250.0, "n_modes"].item() == 2
+    assert (tmp_path / "d.pdf").exists()

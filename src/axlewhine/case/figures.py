@@ -15,7 +15,7 @@ STUDY_FIGURES: dict[str, tuple[str, ...]] = {
     "shaft": ("campbell",),
     "mesh": ("dmf_mesh_models", "multi_harmonic_dmf", "stiffness_torque", "multi_point"),
     "nonlinear_bearings": ("nonlinear_bearing_forces",),
-    "housing": ("housing_modes", "nose_frf", "nose_acceleration"),
+    "housing": ("housing_modes", "nose_frf", "nose_acceleration", "housing_modal_density"),
     "mesh_cycle": ("mesh_cycle",),
     "acoustics": ("sound_power", "spl_maps"),
     "bearings": ("bearing_stiffness_preload", "bearing_stiffness_time", "contact_stress_preload"),

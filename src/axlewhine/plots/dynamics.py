@@ -188,5 +188,5 @@ def housing_modes(modes: pd.DataFrame, summary: dict, path: str) -> None:
     ax.set_xlabel("housing mode")
     ax.set_ylabel("natural frequency [Hz]")
     dof = summary["n_dofs"]
-    ax.set_title(f"Housing modes (quadratic tets, {dof} DOF; tube ends fixed)")
+    ax.set_title(f"Housing modes (quadratic tets, {dof} DOF; fixed interface fixed)")
     save(fig, path, modes)

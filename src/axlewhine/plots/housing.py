@@ -1,5 +1,6 @@
-"""Figures of the housing forced response: the pinion-nose accelerance FRF of a housing and the
-nose acceleration of each case at its spectrum lines.
+"""Figures of the housing forced response: the pinion-nose accelerance FRF of a housing, its
+modal density against the mesh harmonics, and the nose acceleration of each case at its
+spectrum lines.
 
 Each function draws one figure and saves PNG, PDF and CSV (the plotted data).
 """
@@ -69,6 +70,38 @@ def nose_frf(frequencies_hz: np.ndarray, accelerance: np.ndarray, input_labels: 
                          **{f"{label}_m_s2_per_N": magnitude[:, j]
                             for j, label in enumerate(input_labels)}})
     save(fig, path, data)
+
+
+def modal_density(mode_frequencies_hz: np.ndarray, top_hz: float, mesh_frequency_hz: float,
+                  path: str, band_hz: float = 250.0) -> None:
+    """Housing modes per ``band_hz`` band up to ``top_hz`` [Hz], with the mesh harmonics of the
+    study's operating point (``mesh_frequency_hz`` [Hz]) marked: where the harmonics meet
+    clustered modes.
+
+    Parameters
+    ----------
+    mode_frequencies_hz : ndarray
+        Natural frequencies of the housing [Hz].
+    top_hz, mesh_frequency_hz, band_hz : float
+        Top of the band [Hz], mesh frequency [Hz], histogram band width [Hz].
+    path : str
+        PNG path (PDF and CSV beside it).
+    """
+    edges = np.arange(0.0, top_hz + 0.5 * band_hz, band_hz)
+    counts, _ = np.histogram(mode_frequencies_hz, bins=edges)
+    fig, axes = figure(width=6.5, height=3.0)
+    ax = axes[0, 0]
+    ax.bar(edges[:-1], counts, width=band_hz, align="edge", color="0.55", edgecolor="k", lw=0.4)
+    _mark_harmonics(ax, mesh_frequency_hz, top_hz)
+    _mark_modes(ax, mode_frequencies_hz, top_hz)
+    ax.set_xlim(0.0, top_hz)
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel(f"housing modes per {band_hz:g} Hz")
+    per_khz = np.histogram(mode_frequencies_hz, bins=np.arange(0.0, top_hz + 500.0, 1000.0))[0]
+    ax.set_title("Housing modal density; per kHz: " + ", ".join(str(int(n)) for n in per_khz),
+                 fontsize=9, pad=12)
+    save(fig, path, pd.DataFrame({"band_low_hz": edges[:-1], "band_high_hz": edges[1:],
+                                  "n_modes": counts}))
 
 
 def nose_acceleration(responses: dict[str, dict[str, np.ndarray]],

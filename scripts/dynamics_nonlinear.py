@@ -47,7 +47,9 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
                  pair_dmf=resp.pair_dmf[keep], mesh_frequency_hz=lines.mesh_frequency(params),
                  pinion_support=resp.pinion_support[keep], gear_support=resp.gear_support[keep],
                  displacement=resp.displacement[keep], wall_time=resp.wall_time,
-                 roller_pass_frequency_hz=pass_hz)
+                 roller_pass_frequency_hz=pass_hz,
+                 **{f"{b}_ports": p[keep] for b in ("pinion", "gear")
+                    if (p := getattr(resp, f"{b}_ports")) is not None})
     dt = t[1] - t[0]
     freq, dmf = amplitude_spectrum(resp.dmf[keep], dt)
     _, dte = amplitude_spectrum(resp.dte[keep], dt)

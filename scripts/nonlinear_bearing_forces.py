@@ -1,7 +1,9 @@
 """Dynamic bearing forces at bearings 1-4 from the nonlinear time response (history, spectrum).
 
-The support forces of the nonlinear run are spread over the real bearings as the shaft does,
-B_k K_SB^-1 F(t) (``distribute_support_force``, a linear map, so it applies sample by sample).
+On a rigid housing the support forces of the nonlinear run are spread over the real bearings as
+the shaft does, B_k K_SB^-1 F(t); on a flexible housing they come from the coupled model's
+two-port motion (body centre and outer rings, ``<body>_ports`` of the run), K_b (inner - outer)
+(``body_bearing_forces``; both maps are linear, so they apply sample by sample).
 """
 
 import logging
@@ -10,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.bearings.bearing_forces import distribute_support_force
+from axlewhine.bearings.bearing_forces import body_bearing_forces
 from axlewhine.dynamics.spectra import amplitude_spectrum
 
 log = logging.getLogger("nonlinear_bearing_forces")
@@ -25,11 +27,8 @@ def main(nonlinear_path: str, shaft_bearing_path: str, npz_path: str, csv_path: 
     My, Mz in body axes) [N, N m], ``mesh_frequency_hz``.
     """
     nl, sb = io.read_npz(nonlinear_path), io.read_npz(shaft_bearing_path)
-    maps = sb["force_maps"]
-    forces = np.concatenate([
-        distribute_support_force(maps[:2], sb["support_stiffness_pinion"], nl["pinion_support"]),
-        distribute_support_force(maps[2:], sb["support_stiffness_gear"], nl["gear_support"]),
-    ], axis=1)
+    forces = np.concatenate([body_bearing_forces(sb, body, k, nl[f"{body}_support"], nl.get(f"{body}_ports"))
+                             for body, k in (("pinion", slice(0, 2)), ("gear", slice(2, 4)))], axis=1)
     t = nl["time"]
     io.write_npz(npz_path, time=t, bearing_forces=forces, mesh_frequency_hz=nl["mesh_frequency_hz"])
     freq, amp = amplitude_spectrum(forces[..., :3], t[1] - t[0])

@@ -184,7 +184,7 @@ def test_bearing_forces_on_a_stiff_housing_tend_to_the_grounded_ones(shaft_beari
 
     def forces(rotor):
         lti = lti_arrays(rotor, freqs)
-        return np.concatenate([script.body_bearing_forces(lti, shaft_bearing, b, k)
+        return np.concatenate([script.order_bearing_forces(lti, shaft_bearing, b, k)
                                for b, k in script.BODIES], axis=2)
 
     rigid, stiff = rotors(shaft_bearing, 1e6)
@@ -233,6 +233,17 @@ def test_time_integration_on_the_flexible_housing_matches_lti(shaft_bearing):
         first = 2 * np.mean((x - x.mean()) * phase)
         assert abs(first) == pytest.approx(abs(expected), rel=0.01)
         assert abs(np.angle(first / expected)) < 0.02
+    # the bearing forces of the run from its two-port motion (as nonlinear_bearing_forces forms
+    # them) carry the LTI two-port bearing forces (1 % of the largest), not the rigid-housing
+    # spread (here, on a stiff ~1e9 N/m housing, 0.25 % of the largest, 7 % of bearing 2's)
+    from axlewhine.bearings.bearing_forces import body_bearing_forces
+    for body, k in (("pinion", slice(0, 2)), ("gear", slice(2, 4))):
+        history = body_bearing_forces(shaft_bearing, body, k, getattr(tr, f"{body}_support"),
+                                      getattr(tr, f"{body}_ports"))[tail, :, :3]
+        first = 2 * np.mean((history - history.mean(axis=0)) * phase[:, None, None], axis=0)
+        expected = body_bearing_forces(shaft_bearing, body, k, getattr(lti, f"{body}_support")[:1],
+                                       getattr(lti, f"{body}_ports")[:1])[0, :, :3]
+        assert np.abs(first - expected).max() < 0.01 * np.abs(expected).max()
 
 
 def test_rigid_motion_of_bodies_and_housing_strains_no_bearing(shaft_bearing):

@@ -132,3 +132,39 @@ def two_port_bearing_forces(two_port_maps: np.ndarray, two_port_stiffness: np.nd
                          f"(n, {d}) for a {d} x {d} two-port")
     rest = np.asarray(support_force) - v @ k2[:5].T
     return np.einsum("kij,nj->nki", g, v) + distribute_support_force(force_maps, k2[:5, :5], rest)
+
+
+def body_bearing_forces(shaft_bearing, body: str, bearings: slice, support_force: np.ndarray,
+                        ports: np.ndarray | None = None) -> np.ndarray:
+    """Forces at one body's real bearings from its support force, on a rigid or flexible housing.
+
+    Rigid housing (``ports`` None): the support force spread over the bearings,
+    :func:`distribute_support_force`. Flexible housing: from the coupled model's two-port
+    coordinates (body centre and outer rings), :func:`two_port_bearing_forces`. Both maps are
+    linear, so they apply to spectra (per frequency) and to time histories (per sample) alike.
+
+    Parameters
+    ----------
+    shaft_bearing : mapping of str to ndarray
+        The shaft-bearing arrays: ``force_maps``, ``support_stiffness_<body>`` and, for a
+        flexible housing, ``two_port_force_maps``, ``two_port_stiffness_<body>``.
+    body : str
+        ``pinion`` or ``gear``.
+    bearings : slice
+        The body's bearings among 1-4 (rows of the force maps).
+    support_force : ndarray, shape (n, 5)
+        Force the body puts on its supports [N, N m].
+    ports : ndarray, shape (n, d), optional
+        Two-port coordinates [m, rad] on a flexible housing.
+
+    Returns
+    -------
+    ndarray, shape (n, 2, 6)
+        (Fx, Fy, Fz, Mx, My, Mz) at each bearing [N, N m].
+    """
+    maps = shaft_bearing["force_maps"][bearings]
+    if ports is None:
+        return distribute_support_force(maps, shaft_bearing[f"support_stiffness_{body}"], support_force)
+    return two_port_bearing_forces(shaft_bearing["two_port_force_maps"][bearings],
+                                   shaft_bearing[f"two_port_stiffness_{body}"], maps, support_force,
+                                   ports)

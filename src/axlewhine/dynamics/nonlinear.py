@@ -64,6 +64,9 @@ class TimeResponse:
     gear_support: np.ndarray
     newton_iterations: int
     wall_time: float
+    #: two-port coordinates of each body's supports on a flexible housing (nt, d), else None
+    pinion_ports: np.ndarray | None = None
+    gear_ports: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -292,4 +295,6 @@ def _response(rotor, t, xs, vs, fm, iterations, wall):
         pinion_support=rotor.support_force("pinion", xs, vs),
         gear_support=rotor.support_force("gear", xs, vs),
         newton_iterations=iterations, wall_time=wall,
+        **{f"{b}_ports": None if (link := rotor.support_link(b)) is None else xs @ link.ports.T
+           for b in ("pinion", "gear")},
     )

@@ -388,8 +388,9 @@ housing:
   nose_length: 0.20
   tube_outer_radius: 0.045
   tube_length: 0.15
-  # chosen: 0.012 m (272k DOF, 24 modes below 2 kHz, first ten within 1.6 % of 0.008 m); the
-  # spec's 0.008 m gives 635k DOF, 9.5 GB and over 5 minutes of eigen-solution on 2 cores
+  # chosen: 0.012 m; on the default carrier 278k DOF, 19 modes below 2 kHz, the first 20 within
+  # 2.7 % of those at 0.018 m (benchmarks/bench_housing_convergence.py; round one's bowl: first
+  # ten within 1.6 % of 0.008 m, which gives 635k DOF, 9.5 GB, over 5 min of eigen-solution)
   mesh_size: 0.012
   end_wall_thickness: 0.02    # chosen: flat bowl end walls carrying the gear bearing bosses (ribbed in practice)
   fillet_radius: 0.01         # chosen: outer nose-to-bowl fillet; 0 = sharp
@@ -401,8 +402,9 @@ housing:
   modal_damping_ratio: 0.02   # chosen: cast-iron housing with joints
   cutoff_hz: 2000.0
   # chosen: 6 kHz, 1.5 x the highest spectrum line of any study (4 kHz, ch3), plus the residual
-  # flexibility of the 24 sleeve DOFs: 117 modes at mesh size 0.012 m; a 5 kHz basis differs from
-  # it by 3.7 % in the 1-4 kHz nose accelerance (0.35 % median), without the residual by 60 %
+  # flexibility of the 24 sleeve DOFs: 111 modes on the carrier at mesh size 0.012 m (round one's
+  # bowl: 117; there a 5 kHz basis differed by 3.7 % in the 1-4 kHz nose accelerance, 0.35 %
+  # median, without the residual by 60 %)
   response_cutoff_hz: 6000.0
   frf_max_hz: 4000.0          # chosen: the ch3 FRF band
   frf_step_hz: 1.0            # chosen: >= 4 points per half-power band 2 zeta f of the first mode

@@ -388,8 +388,9 @@ housing:
   nose_length: 0.20
   tube_outer_radius: 0.045
   tube_length: 0.15
-  # chosen: 0.012 m (272k DOF, 24 modes below 2 kHz, first ten within 1.6 % of 0.008 m); the
-  # spec's 0.008 m gives 635k DOF, 9.5 GB and over 5 minutes of eigen-solution on 2 cores
+  # chosen: 0.012 m; on the default carrier 278k DOF, 19 modes below 2 kHz, the first 20 within
+  # 2.7 % of those at 0.018 m (benchmarks/bench_housing_convergence.py; round one's bowl: first
+  # ten within 1.6 % of 0.008 m, which gives 635k DOF, 9.5 GB, over 5 min of eigen-solution)
   mesh_size: 0.012
   end_wall_thickness: 0.02    # chosen: flat bowl end walls carrying the gear bearing bosses (ribbed in practice)
   fillet_radius: 0.01         # chosen: outer nose-to-bowl fillet; 0 = sharp
@@ -401,27 +402,47 @@ housing:
   modal_damping_ratio: 0.02   # chosen: cast-iron housing with joints
   cutoff_hz: 2000.0
   # chosen: 6 kHz, 1.5 x the highest spectrum line of any study (4 kHz, ch3), plus the residual
-  # flexibility of the 24 sleeve DOFs: 117 modes at mesh size 0.012 m; a 5 kHz basis differs from
-  # it by 3.7 % in the 1-4 kHz nose accelerance (0.35 % median), without the residual by 60 %
+  # flexibility of the 24 sleeve DOFs: 111 modes on the carrier at mesh size 0.012 m (round one's
+  # bowl: 117; there a 5 kHz basis differed by 3.7 % in the 1-4 kHz nose accelerance, 0.35 %
+  # median, without the residual by 60 %)
   response_cutoff_hz: 6000.0
   frf_max_hz: 4000.0          # chosen: the ch3 FRF band
   frf_step_hz: 1.0            # chosen: >= 4 points per half-power band 2 zeta f of the first mode
+  # carrier: the differential carrier of housing.carrier (housing/carrier.py), as the source's
+  # figures show one; bowl: the plain bowl and nose of round one (first mode 123 Hz on its tubes)
+  geometry: carrier
+  # faces: the carrier fixed at the bolting faces of its two axle-tube flanges (the source fixes
+  # the interface to the rest of the vehicle); tubes: fixed at the ends of tube_length stubs
+  mounting: faces
+  # chosen carrier sizes for set A's 10x43 (ring gear pitch radius 0.168 m, inside the 0.20 m
+  # bowl) and set B's 14x45 (0.150 m); cast-carrier proportions of a passenger-car rear axle
+  carrier:
+    cover_plane_y: 0.11           # chosen: rear joint plane 0.11 m behind the gear axis, clear of the 0.0845 m bearing bosses
+    cover_flange_width: 0.015     # chosen: bolt flange 15 mm beyond the bowl (M8 bolts)
+    cover_flange_thickness: 0.012 # chosen: as the nose flange
+    cover_depth: 0.05             # chosen: dished cover 50 mm deep (oil sump behind the ring gear)
+    cover_thickness: 0.006        # chosen: cast cover 6 mm (pressed-steel covers are 2-3 mm)
+    rib_thickness: 0.01           # chosen: cast ribs about the wall thickness
+    rib_height: 0.012             # chosen: rib height 1.3 x the 9 mm wall
+    nose_boss_thickness: 0.006    # chosen: 6 mm thickening of the nose over each pinion bearing
+    tube_flange_radius: 0.075     # chosen: axle-tube flange, mounting faces: radius over a 0.066 m tube spigot
+    tube_flange_thickness: 0.016  # chosen: axle-tube flange thickness (bolting face fixed)
   # The user's own housing, read when source is step or mesh (a study case may switch to it).
-  # chosen: the parametric housing above exported to STEP (housing.geometry.write_step) with its
-  # seats (bearings 1-4: centre, axis, bore radius, width), tube end faces and nose point.
+  # chosen: the parametric carrier above exported to STEP (housing.geometry.write_step) with its
+  # seats (bearings 1-4: centre, axis, bore radius, width), tube-flange faces and nose point.
   import:
     file: housing.step
     length_unit: 1.0
     seats:
-      - {centre: [0.0, 0.235, 0.0], axis: [0.0, 1.0, 0.0], radius: 0.055, width: 0.022}
-      - {centre: [0.0, 0.335, 0.0], axis: [0.0, 1.0, 0.0], radius: 0.04, width: 0.0182}
+      - {centre: [0.0, 0.218, 0.0], axis: [0.0, 1.0, 0.0], radius: 0.055, width: 0.022}
+      - {centre: [0.0, 0.268, 0.0], axis: [0.0, 1.0, 0.0], radius: 0.04, width: 0.0182}
       - {centre: [-0.095, 0.0, 0.0318], axis: [1.0, 0.0, 0.0], radius: 0.0725, width: 0.0263}
       - {centre: [0.125, 0.0, 0.0318], axis: [1.0, 0.0, 0.0], radius: 0.0725, width: 0.0263}
     fixed_group: ""
     fixed_boxes:
-      - [[-0.26725, -0.046, -0.0142], [-0.26705, 0.046, 0.0778]]
-      - [[0.29705, -0.046, -0.0142], [0.29725, 0.046, 0.0778]]
-    nose_point: [0.0, 0.235, 0.065]
+      - [[-0.13325, -0.076, -0.0442], [-0.13305, 0.076, 0.1078]]
+      - [[0.16305, -0.076, -0.0442], [0.16325, 0.076, 0.1078]]
+    nose_point: [0.0, 0.218, 0.065]
 
 # Air and the ISO 3745 measurement sphere.
 acoustics:

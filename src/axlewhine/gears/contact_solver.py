@@ -11,7 +11,10 @@ These are the optimality conditions of the convex quadratic programme
 min 1/2 f^T C f + s^T f subject to f >= 0 and lambda^T f = T, with dtheta the multiplier of the
 torque constraint and g the multipliers of f >= 0. It is solved by a primal active-set method
 (Lawson-Hanson type, with the torque equality kept in every sub-problem), which terminates in a
-finite number of steps for a symmetric positive definite C.
+finite number of steps for a symmetric positive definite C. The cells join in batches (all those
+interpenetrating by at least half the worst), and the sub-problems reuse one Cholesky factor of
+the active block, grown as cells join: a heavy-load roll angle with hundreds of loaded cells
+needs a handful of sub-problems instead of one dense bordered solve per loaded cell.
 """
 
 from __future__ import annotations
@@ -116,41 +119,42 @@ def solve_contact(
 
     first = int(np.argmin(s / lam))
     theta0 = float(s[first] / lam[first])
-    active = [first]
+    active = np.array([first])
     f = np.zeros(n)
     f[first] = torque / lam[first]
-    theta = theta0
+    factor = _ActiveCholesky(c, active)
 
-    def subproblem(idx: list[int]) -> tuple[np.ndarray, float]:
-        k = len(idx)
-        a = np.zeros((k + 1, k + 1))
-        a[:k, :k] = c[np.ix_(idx, idx)]
-        a[:k, k] = -lam[idx]
-        a[k, :k] = lam[idx]
-        rhs = np.concatenate([-s[idx], [torque]])
-        sol = scipy.linalg.solve(a, rhs, assume_a="gen")
-        return sol[:k], float(sol[k])
-
+    previous = np.array([], dtype=int)  # the active set before the last join
     for iteration in range(max_iter):
         while True:
-            z, theta = subproblem(active)
+            z, theta = factor.subproblem(s, lam, torque)
             if np.all(z > 0.0):
                 break
             fa = f[active]
             neg = z <= 0.0
             alpha = np.min(fa[neg] / (fa[neg] - z[neg]))
             fa = fa + alpha * (z - fa)
-            keep = fa > 1e-14 * np.max(fa)
-            f[active] = np.where(keep, fa, 0.0)
-            active = [i for i, k in zip(active, keep) if k]
+            # only cells driven to zero leave (a joined cell at f = 0 with z > 0 stays free)
+            drop = neg & (fa <= 1e-14 * np.max(fa))
+            f[active] = np.where(drop, 0.0, fa)
+            active = active[~drop]
+            factor = _ActiveCholesky(c, active)
         f[:] = 0.0
         f[active] = z
-        g = s - lam * theta + c @ f
+        g = s - lam * theta + c[:, active] @ z
         g_free = np.where(f > 0.0, np.inf, g)
         worst = int(np.argmin(g_free))
         if g_free[worst] >= -gap_tol:
             break
-        active.append(worst)
+        # Every cell interpenetrating by more than half the worst one joins at once: far fewer
+        # sub-problems than one cell per change. The energy never rises along the way; if the
+        # batch left nothing new (the joined cells all dropped out again) only the worst cell
+        # joins, the classical step whose sub-problem is known to load it (finite termination).
+        stalled = np.array_equal(np.sort(active), np.sort(previous))
+        join = np.array([worst]) if stalled else np.flatnonzero(g_free <= 0.5 * g_free[worst])
+        previous = active
+        active = np.concatenate([active, join])
+        factor.extend(c, join)
     else:
         raise RuntimeError(
             f"contact active set did not converge in max_iter = {max_iter} changes "
@@ -174,3 +178,38 @@ def solve_contact(
         iterations=iteration + 1,
         torque_residual=residual,
     )
+
+
+class _ActiveCholesky:
+    """Lower Cholesky factor of C_AA over the active cells, grown by blocks as cells join.
+
+    The sub-problem C_AA z - lambda_A dtheta = -s_A, lambda_A^T z = T is solved by
+    elimination: z = -C_AA^-1 s_A + dtheta C_AA^-1 lambda_A with dtheta from the torque, two
+    triangular solve pairs instead of a fresh factorisation of the bordered matrix per change.
+    """
+
+    def __init__(self, c: np.ndarray, active: np.ndarray):
+        self.index = np.asarray(active, dtype=int)
+        self.lower = scipy.linalg.cholesky(c[np.ix_(self.index, self.index)], lower=True)
+
+    def extend(self, c: np.ndarray, join: np.ndarray) -> None:
+        """Add the cells ``join`` (block update: L21 = C_JA L^-T, L22 = chol(C_JJ - L21 L21^T))."""
+        l21 = scipy.linalg.solve_triangular(self.lower, c[np.ix_(self.index, join)],
+                                            lower=True).T
+        l22 = scipy.linalg.cholesky(c[np.ix_(join, join)] - l21 @ l21.T, lower=True)
+        k, m = self.index.size, join.size
+        lower = np.zeros((k + m, k + m))
+        lower[:k, :k] = self.lower
+        lower[k:, :k] = l21
+        lower[k:, k:] = l22
+        self.lower = lower
+        self.index = np.concatenate([self.index, join])
+
+    def subproblem(self, s: np.ndarray, lam: np.ndarray, torque: float) -> tuple[np.ndarray, float]:
+        """Forces z of the active cells [N] and the rotation dtheta [rad] with all of them in
+        contact and the torque balanced."""
+        ab = scipy.linalg.cho_solve((self.lower, True),
+                                    np.column_stack([s[self.index], lam[self.index]]))
+        lam_a = lam[self.index]
+        theta = (torque + lam_a @ ab[:, 0]) / (lam_a @ ab[:, 1])
+        return theta * ab[:, 1] - ab[:, 0], float(theta)

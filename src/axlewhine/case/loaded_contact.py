@@ -10,7 +10,13 @@ import numpy as np
 
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.hertz import contact_modulus
-from axlewhine.gears.ltca import ContactCells, RollAngleResult, hypoid_cells, loaded_tca
+from axlewhine.gears.ltca import (
+    ContactCells,
+    RollAngleCompliance,
+    RollAngleResult,
+    hypoid_cells,
+    loaded_tca,
+)
 from axlewhine.gears.solid_compliance import SolidCompliance, hypoid_sectors
 from axlewhine.gears.solid_sector import SectorLayout
 from axlewhine.gears.spur_limit import virtual_pair
@@ -39,7 +45,10 @@ class LtcaCase:
     modulus : float
         Contact modulus E* [Pa].
     cells_at : callable
-        Roll angle [rad] -> :class:`ContactCells`.
+        Roll angle [rad] -> :class:`ContactCells` (the same at every torque, built once).
+    compliance_at : RollAngleCompliance
+        Compliance of the cells per roll angle, assembled by the first solve and reused at
+        every further torque.
     """
 
     blank: HypoidBlank
@@ -49,11 +58,12 @@ class LtcaCase:
     gear: ToothCompliance | SolidCompliance
     modulus: float
     cells_at: Callable[[float], ContactCells]
+    compliance_at: RollAngleCompliance
 
     def solve(self, torque: float, progress: bool = True) -> list[RollAngleResult]:
         """Loaded TCA over the mesh cycle at pinion torque ``torque`` [N m]."""
         return loaded_tca(self.cells_at, self.roll_angles, self.pinion, self.gear, self.modulus,
-                          float(torque), progress)
+                          float(torque), progress, self.compliance_at)
 
 
 def ltca_case(params: dict, method: str, cache_dir: str) -> LtcaCase:
@@ -86,9 +96,15 @@ def ltca_case(params: dict, method: str, cache_dir: str) -> LtcaCase:
     tca = unloaded_tca(blank, case.side, rolls, case.ease_off, case.misalignment, case.pairs,
                        case.n_l, case.n_h, case.compound)
     index = {float(p): i for i, p in enumerate(rolls)}
+    built: dict[float, ContactCells] = {}
 
-    def cells(phi):
-        return hypoid_cells(tca, index[float(phi)], blank.pinion_teeth, vp.pitch_radius,
-                            vg.pitch_radius, lc["reach"], tuple(lc["refine"]))
+    def cells(phi):  # the cells of a roll angle do not depend on the torque: built once
+        if float(phi) not in built:
+            built[float(phi)] = hypoid_cells(tca, index[float(phi)], blank.pinion_teeth,
+                                             vp.pitch_radius, vg.pitch_radius, lc["reach"],
+                                             tuple(lc["refine"]))
+        return built[float(phi)]
 
-    return LtcaCase(blank, rolls, tca, *teeth, contact_modulus(e, nu, e, nu), cells)
+    modulus = contact_modulus(e, nu, e, nu)
+    return LtcaCase(blank, rolls, tca, *teeth, modulus, cells,
+                    RollAngleCompliance(cells, *teeth, modulus))

@@ -113,7 +113,8 @@ def solve_contact(
         raise ValueError(f"arm min = {lam.min()!r} m/rad: expected positive arms")
     if not np.isfinite(torque) or torque <= 0.0:
         raise ValueError(f"torque = {torque!r} N m: expected a finite positive pinion torque")
-    if not np.allclose(c, c.T, rtol=1e-8, atol=1e-12 * np.abs(c).max()):
+    mag = np.abs(c)
+    if np.any(np.abs(c - c.T) > 1e-12 * mag.max() + 1e-8 * mag.T):  # np.allclose, cheaper
         raise ValueError("compliance is not symmetric: expected C_ij = C_ji (Maxwell-Betti)")
     max_iter = 10 * n + 50 if max_iter is None else int(max_iter)
 

@@ -282,6 +282,33 @@ def cell_compliance(cells: ContactCells, pinion, gear, contact_modulus: float) -
     return 0.5 * (c + c.T)
 
 
+class RollAngleCompliance:
+    """:func:`cell_compliance` of the cells of each roll angle, evaluated on first use and kept:
+    it does not depend on the torque, so a torque sweep assembles it once per roll angle.
+
+    Parameters
+    ----------
+    cells_at : callable
+        Roll angle [rad] -> :class:`ContactCells` (the same cells on every call).
+    pinion, gear, contact_modulus
+        As in :func:`cell_compliance`.
+    """
+
+    def __init__(self, cells_at: Callable[[float], ContactCells], pinion, gear,
+                 contact_modulus: float):
+        self.cells_at, self.pinion, self.gear = cells_at, pinion, gear
+        self.contact_modulus = contact_modulus
+        self.kept: dict[float, np.ndarray] = {}
+
+    def __call__(self, roll_angle: float) -> np.ndarray:
+        """(N, N) compliance of the cells at ``roll_angle`` [rad] [m/N]."""
+        key = float(roll_angle)
+        if key not in self.kept:
+            self.kept[key] = cell_compliance(self.cells_at(key), self.pinion, self.gear,
+                                             self.contact_modulus)
+        return self.kept[key]
+
+
 def compliance_split(cells, forces: np.ndarray, pinion: SolidCompliance,
                      gear: SolidCompliance,
                      contact_modulus: float) -> dict[str, float]:
@@ -327,6 +354,7 @@ def solve_roll_angle(
     contact_modulus: float,
     torque: float,
     gap_tol: float = 1.0e-12,
+    compliance: np.ndarray | None = None,
 ) -> RollAngleResult:
     """Loaded contact and condensation at one roll angle.
 
@@ -342,14 +370,18 @@ def solve_roll_angle(
         Pinion torque [N m].
     gap_tol : float, optional
         Contact tolerance [m] (see :func:`solve_contact`).
+    compliance : numpy.ndarray, optional
+        :func:`cell_compliance` of the cells [m/N], when already at hand (it does not depend on
+        the torque); evaluated when None.
 
     Returns
     -------
     RollAngleResult
     """
     arms = cells.arms
-    sol = solve_contact(cells.separation, arms, cell_compliance(cells, pinion, gear, contact_modulus),
-                        torque, gap_tol=gap_tol)
+    if compliance is None:
+        compliance = cell_compliance(cells, pinion, gear, contact_modulus)
+    sol = solve_contact(cells.separation, arms, compliance, torque, gap_tol=gap_tol)
     if np.max(arms) * sol.rotation >= cells.reach:
         raise RuntimeError(
             f"loaded approach {np.max(arms) * sol.rotation:.3e} m reaches the separation cut-off "
@@ -368,6 +400,7 @@ def loaded_tca(
     contact_modulus: float,
     torque: float,
     progress: bool = True,
+    compliance_at: Callable[[float], np.ndarray] | None = None,
 ) -> list[RollAngleResult]:
     """Loaded TCA over a set of roll angles at one torque.
 
@@ -384,6 +417,9 @@ def loaded_tca(
         Pinion torque [N m].
     progress : bool, optional
         Show a tqdm progress bar.
+    compliance_at : callable, optional
+        Roll angle [rad] -> :func:`cell_compliance` of ``cells_at`` there [m/N], e.g. kept from
+        an earlier torque; evaluated per roll angle when None.
 
     Returns
     -------
@@ -391,7 +427,8 @@ def loaded_tca(
     """
     start = time.perf_counter()
     out = [
-        solve_roll_angle(phi, cells_at(phi), pinion, gear, contact_modulus, torque)
+        solve_roll_angle(phi, cells_at(phi), pinion, gear, contact_modulus, torque,
+                         compliance=None if compliance_at is None else compliance_at(phi))
         for phi in tqdm(np.asarray(roll_angles, float), desc=f"LTCA {torque:g} N m",
                         disable=not progress, leave=False)
     ]
@@ -413,7 +450,8 @@ def torque_sweep(
     Parameters
     ----------
     cells_at, roll_angles, pinion, gear, contact_modulus, progress
-        As in :func:`loaded_tca`.
+        As in :func:`loaded_tca`; ``cells_at`` must give the same cells on every call (the
+        compliance of each roll angle is assembled once for all torques).
     torques : numpy.ndarray
         Pinion torques [N m].
 
@@ -421,7 +459,9 @@ def torque_sweep(
     -------
     dict of float to list of RollAngleResult
     """
+    kept = RollAngleCompliance(cells_at, pinion, gear, contact_modulus)
     return {
-        float(t): loaded_tca(cells_at, roll_angles, pinion, gear, contact_modulus, t, progress)
+        float(t): loaded_tca(cells_at, roll_angles, pinion, gear, contact_modulus, t, progress,
+                             kept)
         for t in torques
     }

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import RectBivariateSpline
 from scipy.ndimage import binary_erosion, distance_transform_edt
+from threadpoolctl import threadpool_limits
 from tqdm import tqdm
 
 from axlewhine.gears.condensation import MeshState, condense
@@ -426,12 +427,15 @@ def loaded_tca(
     list of RollAngleResult
     """
     start = time.perf_counter()
-    out = [
-        solve_roll_angle(phi, cells_at(phi), pinion, gear, contact_modulus, torque,
-                         compliance=None if compliance_at is None else compliance_at(phi))
-        for phi in tqdm(np.asarray(roll_angles, float), desc=f"LTCA {torque:g} N m",
-                        disable=not progress, leave=False)
-    ]
+    # One BLAS thread: the dense blocks here (a few hundred to a thousand cells) gain little from
+    # threads, and on a loaded machine oversubscribed BLAS threads made them up to 70x slower.
+    with threadpool_limits(limits=1, user_api="blas"):
+        out = [
+            solve_roll_angle(phi, cells_at(phi), pinion, gear, contact_modulus, torque,
+                             compliance=None if compliance_at is None else compliance_at(phi))
+            for phi in tqdm(np.asarray(roll_angles, float), desc=f"LTCA {torque:g} N m",
+                            disable=not progress, leave=False)
+        ]
     LOG.info("LTCA at %g N m: %d roll angles in %.2f s", torque, len(out), time.perf_counter() - start)
     return out
 

@@ -4,7 +4,9 @@ For gear sets A and B with the baseline settings: the influence matrices of both
 sectors, built afresh into a temporary cache: target <= 10 min and <= 8 GB peak per gear set on
 2 cores), then the LTCA over one mesh cycle (21 roll angles, target <= 30 s per torque) at 100,
 350, 700 and 2000 N m with both compliance models (``loaded_contact.compliance`` solid and
-virtual_spur): mean mesh stiffness k_m, loaded TE peak-to-peak and the pairs in contact.
+virtual_spur): mean mesh stiffness k_m, loaded TE peak-to-peak and the pairs in contact; then
+the torque sweep of ``loaded_contact.sweep_torques`` (10 torques, target <= 5 min). Wall and
+process CPU times (the machine is shared: the CPU time is the single process's own cost).
 Gear sets and models from the command line (default all); writes
 benchmarks/results/bench_ltca_solid[_<set>..][_<model>..].json (no suffix for all).
 """
@@ -26,28 +28,43 @@ ROOT = Path(__file__).resolve().parents[1]
 TORQUES = (100.0, 350.0, 700.0, 2000.0)
 
 
+def timed(fn):
+    """``fn()`` with its wall and process CPU time [s]."""
+    wall, cpu = time.perf_counter(), time.process_time()
+    out = fn()
+    return out, time.perf_counter() - wall, time.process_time() - cpu
+
+
 def run(params: dict, cache: str) -> dict:
-    """Setup time, peak memory and the per-torque summary of one gear set and model."""
-    start = time.perf_counter()
-    case = ltca_case(params, params["tooth_contact"]["method"], cache)
-    out = {"setup_s": time.perf_counter() - start, "torques": {},
+    """Setup time, peak memory, the per-torque summary and the sweep of one gear set and model."""
+    method = params["tooth_contact"]["method"]
+    case, wall, cpu = timed(lambda: ltca_case(params, method, cache))
+    out = {"setup_s": wall, "setup_cpu_s": cpu, "torques": {},
            "peak_rss_GB": {"value": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e6,
                            "target": 8.0}}
     if params["loaded_contact"]["compliance"] == "solid":
-        start = time.perf_counter()  # again, the influence matrices from the cache: TCA alone
-        case = ltca_case(params, params["tooth_contact"]["method"], cache)
-        out["influence_matrices_s"] = {"value": out["setup_s"] - (time.perf_counter() - start),
-                                       "target": 600.0}
+        # again, the influence matrices from the cache: the TCA alone
+        case, again, again_cpu = timed(lambda: ltca_case(params, method, cache))
+        out["influence_matrices_s"] = {"value": wall - again, "target": 600.0}
+        out["influence_matrices_cpu_s"] = cpu - again_cpu
     for torque in TORQUES:
-        start = time.perf_counter()
-        res = case.solve(torque, progress=False)
+        res, wall, cpu = timed(lambda: case.solve(torque, progress=False))
         pairs = [r.loaded_pairs for r in res]
         out["torques"][f"{torque:g}"] = {
-            "ltca_21_roll_angles_s": {"value": time.perf_counter() - start, "target": 30.0},
+            "ltca_21_roll_angles_s": {"value": wall, "target": 30.0},
+            "ltca_21_roll_angles_cpu_s": cpu,
+            "max_loaded_approach_m": float(max(np.max(r.cells.arms) * r.solution.rotation
+                                               for r in res)),
             "mean_mesh_stiffness_N_per_m": float(np.mean([r.single.k_m for r in res])),
             "loaded_te_peak_to_peak_m": float(np.ptp([r.single.e_L for r in res])),
             "pairs_min": min(pairs), "pairs_max": max(pairs),
         }
+    # the torque sweep on a fresh case (the TCA and cells again; influence matrices cached)
+    torques = params["loaded_contact"]["sweep_torques"]
+    sweep = ltca_case(params, method, cache)
+    _, wall, cpu = timed(lambda: [sweep.solve(t, progress=False) for t in torques])
+    out["sweep"] = {"torques": len(torques), "wall_s": {"value": wall, "target": 300.0},
+                    "cpu_s": cpu}
     return out
 
 
@@ -56,9 +73,10 @@ def main(sets: list[str], models: list[str]):
     base = load_yaml(ROOT / "config/config.yaml")
     tags = () if (sets, models) == (["A", "B"], ["solid", "virtual_spur"]) else (*sets, *models)
     name = "bench_ltca_solid" + "".join(f"_{x}" for x in tags)
-    result = {"note": "timings on a shared 2-core machine; setup_s includes the unloaded TCA, "
-                      "influence_matrices_s is setup_s less a second setup from the cache; peak "
-                      "RSS is the process's so far"}
+    result = {"note": "timings on a shared 2-core machine (load 10-16 when run); setup_s "
+                      "includes the unloaded TCA, influence_matrices_s is setup_s less a second "
+                      "setup from the cache; the first torque also assembles the cells' "
+                      "compliance, which later torques reuse; peak RSS is the process's so far"}
     for gear_set in sets:
         for model in models:
             params = copy.deepcopy(base)

@@ -163,10 +163,13 @@ loaded_contact:
   poisson_ratio: 0.3
   grid: {lengthwise: 41, profile: 17}   # pinion cells of the TCA feeding the LTCA (21 x 11 is too coarse)
   refine: [2, 3]                 # spline refinement of the TCA separation field (lengthwise, profile)
-  reach: 1.2e-4                  # cells separated by more than this are left out (checked) [m]
-  # chosen: pinion torques of the k_m(T) sweep, from 1/16 to 3x the rated 320 N m, denser at
+  # chosen: 1.3x the largest loaded approach of the sweep (1.72e-4 m, set A at 5 kN m; set B
+  # 1.47e-4 m); cells separated by more than this are left out (checked per roll angle) [m]
+  reach: 2.2e-4
+  # chosen: pinion torques of the k_m(T) sweep, from 1/16 of the rated 320 N m up to 5 kN m
+  # (issue 16: the pinion's rating; the solid model carries it, 3-4 pairs on set A), denser at
   # light load where k_m rises fast (read only by the ltca_torque_sweep rule)
-  sweep_torques: [20.0, 50.0, 100.0, 200.0, 350.0, 500.0, 700.0, 1000.0]
+  sweep_torques: [20.0, 50.0, 100.0, 200.0, 350.0, 700.0, 1000.0, 2000.0, 3500.0, 5000.0]
   fe:
     n_arc: 6                     # flank load patches along the profile
     n_face: 10                   # flank load patches along the face

@@ -12,9 +12,8 @@ import logging
 import numpy as np
 
 from axlewhine import io, runlog
+from axlewhine.case.loaded_contact import rest_cells
 from axlewhine.case.system_contact import system_contact
-from axlewhine.gears.gear_flank import rotate
-from axlewhine.gears.pinion_flank import E_Y
 from axlewhine.housing.forced_response import static_flexibility
 
 log = logging.getLogger("loaded_tca")
@@ -59,10 +58,7 @@ def main(params: dict, method: str, cells_path: str, cache_dir: str, torque: flo
     def cat(get):
         return np.concatenate([get(r) for r in res])
 
-    position = cat(lambda r: r.cells.positions)
-    # pinion at rest (each cell turned back by its pair's roll angle), for the loaded pattern
-    turn = cat(lambda r: r.roll_angle + 2.0 * np.pi * tca.pairs[r.cells.pair] / blank.pinion_teeth)
-    cone_distance, height = blank.pinion_cone().blank_coordinates(position)
+    rest = rest_cells(case, res)
 
     io.write_npz(
         cells_path,
@@ -72,8 +68,9 @@ def main(params: dict, method: str, cells_path: str, cache_dir: str, torque: flo
         pinion_teeth=np.array(blank.pinion_teeth), gear_teeth=np.array(blank.gear_teeth),
         offset=np.array(blank.offset), pair_offset=np.asarray(tca.pairs),
         cell_roll=np.repeat(np.arange(len(res)), sizes),
-        pair=cat(lambda r: r.cells.pair), position=position,
-        rest_position=rotate(position, E_Y, -turn), cone_distance=cone_distance, height=height,
+        pair=cat(lambda r: r.cells.pair), position=rest["position"],
+        rest_position=rest["rest_position"], cone_distance=rest["cone_distance"],
+        height=rest["height"],
         normal=cat(lambda r: r.cells.normals), force=cat(lambda r: r.solution.forces),
         separation=cat(lambda r: r.cells.separation), arm=cat(lambda r: r.cells.arms),
         cell_area=np.array(4.0 * np.prod(res[0].cells.half_size)),

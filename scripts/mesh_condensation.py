@@ -14,6 +14,7 @@ import numpy as np
 from axlewhine import io, runlog
 from axlewhine.gears.condensation import condense, condensed_mesh_table
 from axlewhine.gears.excitation import harmonics_from_samples
+from axlewhine.gears.flank_vtu import write_point_vtu
 from axlewhine.gears.mesh_table import write_mesh_table
 from axlewhine.plots.tca import loaded_pattern
 
@@ -64,19 +65,10 @@ def main(params: dict, cells_path: str, table_path: str, summary_path: str, patt
     io.write_json(summary_path, summary)
     pressure = d["force"] / d["cell_area"]
     loaded_pattern(d["cone_distance"], d["height"], pressure, float(d["torque"]), pattern_path)
-    write_pattern_vtu(pattern_vtu, d["rest_position"], pressure, d["cell_roll"])
+    write_point_vtu(pattern_vtu, d["rest_position"],
+                    {"pressure_Pa": pressure, "roll_index": d["cell_roll"]})
     log.info("k_m mean %.3e N/m, TE p-p %.3e m, pairs %s", k_mean, np.ptp(e_l),
              summary["loaded_pairs_min_max"])
-
-
-def write_pattern_vtu(path: str, points: np.ndarray, pressure: np.ndarray, roll: np.ndarray) -> None:
-    """Contact cells of every roll angle on the pinion at rest, with their pressure [Pa]."""
-    import meshio
-
-    cells = [("vertex", np.arange(len(points))[:, None])]
-    with io.atomic_path(path, ".vtu") as tmp:
-        meshio.write(tmp, meshio.Mesh(points, cells, point_data={
-            "pressure_Pa": pressure, "roll_index": roll.astype(float)}), file_format="vtu")
 
 
 if __name__ == "__main__":

@@ -29,7 +29,7 @@ ROLLS = np.array([-0.2, 0.0, 0.25, -0.2 + 1.0]) * CYCLE  # the last one is the f
 
 @pytest.fixture(scope="module")
 def model(tmp_path_factory):
-    cache = tmp_path_factory.mktemp("tooth_cache")
+    cache = tmp_path_factory.getbasetemp() / "virtual_spur_cache"  # shared with test_ltca_solid
     vp, vg = virtual_pair(BLANK, SET["pinion"]["spiral_angle"], BLANK.pressure_angle_concave)
     teeth = [tooth_compliance(g.section(), g.flank_radii, 3, 4, E, NU, 8e-3, 4e-3, cache_dir=cache)
              for g in (vp, vg)]

@@ -16,8 +16,9 @@ from axlewhine.gears.ltca import cell_compliance, compliance_split, hypoid_cells
 from axlewhine.gears.pinion_flank import EaseOff
 from axlewhine.gears.solid_compliance import hypoid_sectors
 from axlewhine.gears.solid_sector import SectorLayout
-from axlewhine.gears.spur_limit import virtual_pair
+from axlewhine.gears.spur_limit import SpurPair, virtual_pair
 from axlewhine.gears.tca import unloaded_tca
+from axlewhine.gears.tooth_compliance import tooth_compliance
 
 CFG = yaml.safe_load((Path(__file__).resolve().parents[2] / "config/config.yaml").read_text())
 SET = CFG["gear_sets"]["A"]
@@ -48,6 +49,44 @@ def model(tmp_path_factory):
 def sweep(model):
     cells, teeth = model
     return torque_sweep(cells, ROLLS, *teeth, E_STAR, [100.0, 350.0, 700.0], progress=False)
+
+
+def iso_mesh_stiffness(pinion, gear) -> float:
+    """ISO 6336-1 mean mesh stiffness [N/m] of the virtual spur pair (ISO 10300-1: a bevel or
+    hypoid set as the virtual cylindrical gears of its mean normal section): c' = C_M C_B / q'
+    (eq 9.3, zero shift; C_M = 0.8, C_B = 0.975 for real gears on the ISO 53 rack),
+    c_gamma = c' (0.75 eps_alpha + 0.25), on the smaller face width."""
+    q = 0.04723 + 0.15551 / pinion.teeth + 0.25791 / gear.teeth
+    eps = SpurPair(pinion, gear).contact_ratio
+    c_gamma = 0.8 * 0.975 / q * (0.75 * eps + 0.25) * 1e9     # N/(mm um) -> N/m per m
+    return c_gamma * min(pinion.face_width, gear.face_width)
+
+
+@pytest.mark.slow
+def test_mean_stiffness_against_virtual_spur_and_iso(model, sweep, tmp_path_factory):
+    """Mean k_m of the solid sectors against the virtual spur teeth (same cells, same near
+    field) and against ISO 6336-1 on the ISO 10300 virtual gears, at 100-700 N m.
+
+    Bands fixed by the physics, not by the result: the solid bodies add the rim and blank down
+    to the mounting and free sector cuts to the same contact, so they are softer than the
+    virtual spur teeth clamped at their rim cuts (ratio < 1), but the shared contact near field
+    holds about half of the compliance (ratio > 0.6); ISO's value is the full-face line contact
+    of unmodified flanks, which the ease-off localises to a patch, so the solid k_m stays below
+    it (ratio < 1) and rises towards it with the torque as the patch spreads.
+    """
+    cells, _ = model
+    vp, vg = virtual_pair(BLANK, SET["pinion"]["spiral_angle"], BLANK.pressure_angle_concave)
+    cache = tmp_path_factory.getbasetemp() / "virtual_spur_cache"  # test_ltca_hypoid's teeth
+    spur = [tooth_compliance(g.section(), g.flank_radii, 3, 4, E, NU, 8e-3, 4e-3, cache_dir=cache)
+            for g in (vp, vg)]
+    torques = sorted(sweep)
+    spur_sweep = torque_sweep(cells, ROLLS[:3], *spur, E_STAR, torques, progress=False)
+    k_solid = np.array([np.mean([r.single.k_m for r in sweep[t][:3]]) for t in torques])
+    k_spur = np.array([np.mean([r.single.k_m for r in spur_sweep[t]]) for t in torques])
+    ratio_spur, ratio_iso = k_solid / k_spur, k_solid / iso_mesh_stiffness(vp, vg)
+    assert np.all((ratio_spur > 0.6) & (ratio_spur < 1.0)), ratio_spur
+    assert np.all((ratio_iso > 0.2) & (ratio_iso < 1.0)), ratio_iso
+    assert np.all(np.diff(ratio_iso) > 0.0)
 
 
 @pytest.mark.slow

@@ -116,6 +116,18 @@ rule mesh_condensation:
 rule ltca_torque_sweep:
     output:
         csv=res("{study}/{case}/contact/{method}/ltca_torque_sweep.csv"),
+        pattern_vtu=res("{study}/{case}/contact/{method}/ltca_sweep_patterns.vtu"),
+        pattern=report(
+            res("{study}/{case}/contact/{method}/ltca_sweep_patterns.png"),
+            caption="../report/ltca_sweep_patterns.rst",
+            category=report_chapter,
+            subcategory="{study}",
+            labels={
+                "figure": "loaded patterns vs torque",
+                "case": "{case}",
+                "method": "{method}",
+            },
+        ),
     log:
         res("{study}/{case}/logs/ltca_torque_sweep_{method}.log"),
     benchmark:

@@ -9,6 +9,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from axlewhine.gears.blank import HypoidBlank
+from axlewhine.gears.gear_flank import rotate
 from axlewhine.gears.hertz import contact_modulus
 from axlewhine.gears.ltca import (
     ContactCells,
@@ -17,6 +18,7 @@ from axlewhine.gears.ltca import (
     hypoid_cells,
     loaded_tca,
 )
+from axlewhine.gears.pinion_flank import E_Y
 from axlewhine.gears.solid_compliance import SolidCompliance, hypoid_sectors
 from axlewhine.gears.solid_sector import SectorLayout
 from axlewhine.gears.spur_limit import virtual_pair
@@ -108,3 +110,18 @@ def ltca_case(params: dict, method: str, cache_dir: str) -> LtcaCase:
     modulus = contact_modulus(e, nu, e, nu)
     return LtcaCase(blank, rolls, tca, *teeth, modulus, cells,
                     RollAngleCompliance(cells, *teeth, modulus))
+
+
+def rest_cells(case: LtcaCase, results: list[RollAngleResult]) -> dict[str, np.ndarray]:
+    """The contact cells of every roll angle on the pinion at rest (each turned back by its
+    pair's roll angle), for the loaded pattern: ``position`` and ``rest_position`` (N, 3) [m],
+    the pinion blank coordinates ``cone_distance`` and ``height`` (N,) [m] and the cells'
+    ``pressure`` (N,) [Pa]."""
+    position = np.concatenate([r.cells.positions for r in results])
+    turn = np.concatenate([r.roll_angle + 2.0 * np.pi * case.tca.pairs[r.cells.pair]
+                           / case.blank.pinion_teeth for r in results])
+    cone_distance, height = case.blank.pinion_cone().blank_coordinates(position)
+    area = 4.0 * np.prod(results[0].cells.half_size)
+    return dict(position=position, rest_position=rotate(position, E_Y, -turn),
+                cone_distance=cone_distance, height=height,
+                pressure=np.concatenate([r.solution.forces for r in results]) / area)

@@ -43,3 +43,11 @@ def write_flank_vtu(path: str | Path, grid: FlankGrid,
     """Write a flank grid as a VTU file, atomically (see ``flank_mesh``)."""
     with io.atomic_path(path, ".vtu") as tmp:
         meshio.write(tmp, flank_mesh(grid, fields), file_format="vtu")
+
+
+def write_point_vtu(path: str | Path, points: np.ndarray, fields: dict[str, np.ndarray]) -> None:
+    """Write points (N, 3) [m] as VTU vertices with point fields of shape (N,), atomically."""
+    cells = [("vertex", np.arange(len(points))[:, None])]
+    with io.atomic_path(path, ".vtu") as tmp:
+        meshio.write(tmp, meshio.Mesh(points, cells, point_data={
+            k: np.asarray(v, float) for k, v in fields.items()}), file_format="vtu")

@@ -87,12 +87,7 @@ def loaded_pattern(cone_distance: np.ndarray, height: np.ndarray, pressure: np.n
                    torque: float, path: str) -> None:
     """Loaded contact pattern on the pinion flank: the largest contact pressure of each cell
     over the mesh cycle, in blank coordinates (cone distance, height) [m, Pa]."""
-    data = pd.DataFrame({"cone_distance_m": cone_distance, "height_m": height,
-                         "pressure_Pa": pressure})
-    key = [np.round(data.cone_distance_m, 9), np.round(data.height_m, 9)]
-    peak = data.groupby(key).pressure_Pa.max().reset_index()
-    peak.columns = ["cone_distance_m", "height_m", "max_pressure_Pa"]
-    peak = peak.sort_values("max_pressure_Pa")
+    peak = _peak_pressure(cone_distance, height, pressure)
     fig, axes = figure(width=6.0, height=3.2)
     ax = axes[0, 0]
     sc = ax.scatter(1e3 * peak.cone_distance_m, 1e3 * peak.height_m, c=peak.max_pressure_Pa / 1e6,
@@ -102,3 +97,48 @@ def loaded_pattern(cone_distance: np.ndarray, height: np.ndarray, pressure: np.n
     ax.set_ylabel("height above the pitch cone [mm]")
     ax.set_title(f"loaded pattern at {torque:g} N m", fontsize=9)
     save(fig, path, peak)
+
+
+def _peak_pressure(cone_distance, height, pressure) -> pd.DataFrame:
+    """Largest pressure of each cell (blank coordinates to 1 nm) over the mesh cycle."""
+    data = pd.DataFrame({"cone_distance_m": cone_distance, "height_m": height,
+                         "pressure_Pa": pressure})
+    key = [np.round(data.cone_distance_m, 9), np.round(data.height_m, 9)]
+    peak = data.groupby(key).pressure_Pa.max().reset_index()
+    peak.columns = ["cone_distance_m", "height_m", "max_pressure_Pa"]
+    return peak.sort_values("max_pressure_Pa")
+
+
+def sweep_patterns(cone_distance: np.ndarray, height: np.ndarray,
+                   pressures: dict[float, np.ndarray], path: str) -> None:
+    """Loaded patterns of a torque sweep, one panel per torque on a shared pressure scale.
+
+    Parameters
+    ----------
+    cone_distance, height : numpy.ndarray
+        (N,) blank coordinates of the contact cells of every roll angle [m] (the same cells at
+        every torque).
+    pressures : dict of float to numpy.ndarray
+        Pinion torque [N m] -> (N,) cell pressures [Pa].
+    path : str
+        PNG path (PDF and CSV beside it).
+    """
+    peaks = {t: _peak_pressure(cone_distance, height, p) for t, p in pressures.items()}
+    top = max(float(p.max_pressure_Pa.max()) for p in peaks.values()) / 1e6
+    ncols = min(5, len(peaks))
+    nrows = -(-len(peaks) // ncols)
+    fig, axes = figure(nrows, ncols, width=2.0 * ncols + 0.8, height=1.7 * nrows + 0.4,
+                       sharex=True, sharey=True)
+    for ax in axes.flat[len(peaks):]:
+        ax.set_visible(False)
+    for ax, (torque, peak) in zip(axes.flat, peaks.items()):
+        sc = ax.scatter(1e3 * peak.cone_distance_m, 1e3 * peak.height_m,
+                        c=peak.max_pressure_Pa / 1e6, s=2, cmap="viridis", vmin=0.0, vmax=top)
+        ax.set_title(f"{torque:g} N m", fontsize=8)
+    for ax in axes[-1]:
+        ax.set_xlabel("cone distance [mm]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("height [mm]")
+    fig.colorbar(sc, ax=axes, label="largest contact pressure [MPa]")
+    data = pd.concat([p.assign(torque_N_m=t) for t, p in peaks.items()], ignore_index=True)
+    save(fig, path, data)

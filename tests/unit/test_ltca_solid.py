@@ -4,6 +4,7 @@ periodicity, and the teeth's coupling through the rim.
 The coarse sectors keep the test short; the production layout is loaded_contact.solid.
 """
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -11,8 +12,15 @@ import pytest
 import yaml
 
 from axlewhine.case.gear_set import hypoid_blank
-from axlewhine.gears.hertz import contact_modulus
-from axlewhine.gears.ltca import cell_compliance, compliance_split, hypoid_cells, torque_sweep
+from axlewhine.gears.hertz import contact_modulus, line_contact
+from axlewhine.gears.ltca import (
+    ContactCells,
+    cell_compliance,
+    compliance_split,
+    hypoid_cells,
+    solve_roll_angle,
+    torque_sweep,
+)
 from axlewhine.gears.pinion_flank import EaseOff
 from axlewhine.gears.solid_compliance import hypoid_sectors
 from axlewhine.gears.solid_sector import SectorLayout
@@ -147,3 +155,35 @@ def test_region_energies_sum_to_the_fe_compliance_and_split_the_work(model, swee
     assert sum(shares) == pytest.approx(1.0, abs=1e-12)
     assert split["work_N_m"] == pytest.approx(r.solution.forces @ cell_compliance(
         r.cells, *teeth, E_STAR) @ r.solution.forces, rel=1e-12)
+
+
+@pytest.mark.slow
+def test_hertz_line_contact_through_the_solid_path(model):
+    """A cylinder pair (R = 20 and 30 mm) as contact cells of one tooth pair through the solid
+    path (cell_compliance with the sectors, solve_roll_angle): with the sectors' far field set
+    to zero (Hertz is the half-space limit), the mid-face row's pressure matches Hertz at that
+    row's own line load, p^2 = p0^2 (1 - x^2/a^2): a and p0 within 2 %. The face is 40 a long,
+    so mid-face is plane strain; the free ends carry more (the end rise), hence the row's load."""
+    _, teeth = model
+    rigid = [dataclasses.replace(t, far_field=np.zeros_like(t.far_field)) for t in teeth]
+    r1, r2 = 0.02, 0.03
+    hz0 = line_contact(1.0e5, r1, r2, E, NU, E, NU)
+    x = np.linspace(-1.4, 1.4, 41) * hz0.half_width
+    y = np.linspace(-20.0, 20.0, 41) * hz0.half_width
+    dx, dy = x[1] - x[0], y[1] - y[0]
+    across, face = (g.ravel() for g in np.meshgrid(x, y, indexing="ij"))
+    n = across.size
+    arm = 0.05  # m: cells at z = arm with normals along x have the arm n . (Y x r) = z
+    cells = ContactCells(
+        positions=np.column_stack([across, face, np.full(n, arm)]),
+        normals=np.tile([1.0, 0.0, 0.0], (n, 1)),
+        separation=across**2 / (2.0 * hz0.effective_radius), pair=np.zeros(n, int),
+        pinion_radius=np.full(n, r1), gear_radius=np.full(n, r2), face=face, across=across,
+        half_size=np.array([dx / 2.0, dy / 2.0]), tooth=np.zeros(n, int))
+    res = solve_roll_angle(0.0, cells, *rigid, E_STAR, 1.0e5 * (y[-1] - y[0] + dy) * arm)
+    p = (res.solution.forces / (dx * dy)).reshape(x.size, y.size)[:, y.size // 2]
+    hz = line_contact(p.sum() * dx, r1, r2, E, NU, E, NU)
+    on = p > 0.0
+    slope, intercept = np.polyfit(x[on] ** 2, p[on] ** 2, 1)
+    assert np.sqrt(intercept) == pytest.approx(hz.peak_pressure, rel=0.02)
+    assert np.sqrt(-intercept / slope) == pytest.approx(hz.half_width, rel=0.02)

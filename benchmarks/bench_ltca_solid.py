@@ -7,7 +7,8 @@ sectors, built afresh into a temporary cache: target <= 10 min and <= 8 GB peak 
 virtual_spur): mean mesh stiffness k_m, loaded TE peak-to-peak and the pairs in contact; then
 the torque sweep of ``loaded_contact.sweep_torques`` (10 torques, target <= 5 min). Wall and
 process CPU times (the machine is shared: the CPU time is the single process's own cost).
-Gear sets and models from the command line (default all); writes
+Gear sets and models from the command line (default all), and optionally ``cache=<dir>``: the
+influence matrices from that cache instead of a fresh one (then not timed); writes
 benchmarks/results/bench_ltca_solid[_<set>..][_<model>..].json (no suffix for all).
 """
 
@@ -68,8 +69,9 @@ def run(params: dict, cache: str) -> dict:
     return out
 
 
-def main(sets: list[str], models: list[str]):
-    """Run the gear ``sets`` with the compliance ``models``; JSON named after them."""
+def main(sets: list[str], models: list[str], cache_dir: str | None = None):
+    """Run the gear ``sets`` with the compliance ``models`` (influence matrices into a fresh
+    cache, or from ``cache_dir``); JSON named after them."""
     base = load_yaml(ROOT / "config/config.yaml")
     tags = () if (sets, models) == (["A", "B"], ["solid", "virtual_spur"]) else (*sets, *models)
     name = "bench_ltca_solid" + "".join(f"_{x}" for x in tags)
@@ -82,8 +84,13 @@ def main(sets: list[str], models: list[str]):
             params = copy.deepcopy(base)
             params["gear_set"] = gear_set
             params["loaded_contact"]["compliance"] = model
-            with tempfile.TemporaryDirectory() as cache:
-                result[f"{gear_set}/{model}"] = run(params, cache)
+            if cache_dir is not None:
+                result[f"{gear_set}/{model}"] = run(params, cache_dir)
+                result[f"{gear_set}/{model}"].pop("influence_matrices_s", None)
+                result[f"{gear_set}/{model}"].pop("influence_matrices_cpu_s", None)
+            else:
+                with tempfile.TemporaryDirectory() as cache:
+                    result[f"{gear_set}/{model}"] = run(params, cache)
             write_result(name, result)
 
 
@@ -91,4 +98,5 @@ if __name__ == "__main__":
     # arguments: gear sets and models to run (default A B solid virtual_spur)
     args = sys.argv[1:]
     main([a for a in args if a in ("A", "B")] or ["A", "B"],
-         [a for a in args if a in ("solid", "virtual_spur")] or ["solid", "virtual_spur"])
+         [a for a in args if a in ("solid", "virtual_spur")] or ["solid", "virtual_spur"],
+         next((a.split("=", 1)[1] for a in args if a.startswith("cache=")), None))

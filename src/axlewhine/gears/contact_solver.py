@@ -40,7 +40,7 @@ class ContactSolution:
     unloaded_rotation : float
         Rigid pinion rotation at first contact, min_i s_i / lambda_i [rad].
     iterations : int
-        Active-set changes used.
+        Active-set enlargements used (each adds a batch of cells).
     torque_residual : float
         |sum_i lambda_i f_i - T| / T [-].
     """
@@ -82,7 +82,7 @@ def solve_contact(
         Accepted gap violation on unloaded cells and complementarity residual on loaded
         cells [m]; 1e-12 m (1 pm), six orders below the micrometre deflections of tooth contact.
     max_iter : int, optional
-        Maximum number of active-set changes (default 10 N + 50).
+        Maximum number of active-set enlargements (default 10 N + 50).
 
     Returns
     -------

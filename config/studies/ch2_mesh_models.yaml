@@ -42,3 +42,17 @@ cases:
     mesh: {model: ltca}
     operating: {torque: 700.0}
     dynamics: {nonlinear: {mesh_points: multi}}
+  # the loaded-TCA cases on face-hobbed teeth of the same set (tooth_contact.method overridden)
+  ltca_light_face_hobbed:
+    mesh: {model: ltca}
+    operating: {torque: 100.0}
+    tooth_contact: {method: face_hobbed}
+  ltca_heavy_face_hobbed:
+    mesh: {model: ltca}
+    operating: {torque: 700.0}
+    tooth_contact: {method: face_hobbed}
+  ltca_multi_heavy_face_hobbed:
+    mesh: {model: ltca}
+    operating: {torque: 700.0}
+    tooth_contact: {method: face_hobbed}
+    dynamics: {nonlinear: {mesh_points: multi}}

@@ -9,8 +9,16 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from axlewhine.gears.blank import HypoidBlank
+from axlewhine.gears.gear_flank import rotate
 from axlewhine.gears.hertz import contact_modulus
-from axlewhine.gears.ltca import ContactCells, RollAngleResult, hypoid_cells, loaded_tca
+from axlewhine.gears.ltca import (
+    ContactCells,
+    RollAngleCompliance,
+    RollAngleResult,
+    hypoid_cells,
+    loaded_tca,
+)
+from axlewhine.gears.pinion_flank import E_Y
 from axlewhine.gears.solid_compliance import SolidCompliance, hypoid_sectors
 from axlewhine.gears.solid_sector import SectorLayout
 from axlewhine.gears.spur_limit import virtual_pair
@@ -39,7 +47,10 @@ class LtcaCase:
     modulus : float
         Contact modulus E* [Pa].
     cells_at : callable
-        Roll angle [rad] -> :class:`ContactCells`.
+        Roll angle [rad] -> :class:`ContactCells` (the same at every torque, built once).
+    compliance_at : RollAngleCompliance
+        Compliance of the cells per roll angle, assembled by the first solve and reused at
+        every further torque.
     """
 
     blank: HypoidBlank
@@ -49,11 +60,12 @@ class LtcaCase:
     gear: ToothCompliance | SolidCompliance
     modulus: float
     cells_at: Callable[[float], ContactCells]
+    compliance_at: RollAngleCompliance
 
     def solve(self, torque: float, progress: bool = True) -> list[RollAngleResult]:
         """Loaded TCA over the mesh cycle at pinion torque ``torque`` [N m]."""
         return loaded_tca(self.cells_at, self.roll_angles, self.pinion, self.gear, self.modulus,
-                          float(torque), progress)
+                          float(torque), progress, self.compliance_at)
 
 
 def ltca_case(params: dict, method: str, cache_dir: str) -> LtcaCase:
@@ -86,9 +98,30 @@ def ltca_case(params: dict, method: str, cache_dir: str) -> LtcaCase:
     tca = unloaded_tca(blank, case.side, rolls, case.ease_off, case.misalignment, case.pairs,
                        case.n_l, case.n_h, case.compound)
     index = {float(p): i for i, p in enumerate(rolls)}
+    built: dict[float, ContactCells] = {}
 
-    def cells(phi):
-        return hypoid_cells(tca, index[float(phi)], blank.pinion_teeth, vp.pitch_radius,
-                            vg.pitch_radius, lc["reach"], tuple(lc["refine"]))
+    def cells(phi):  # the cells of a roll angle do not depend on the torque: built once
+        if float(phi) not in built:
+            built[float(phi)] = hypoid_cells(tca, index[float(phi)], blank.pinion_teeth,
+                                             vp.pitch_radius, vg.pitch_radius, lc["reach"],
+                                             tuple(lc["refine"]))
+        return built[float(phi)]
 
-    return LtcaCase(blank, rolls, tca, *teeth, contact_modulus(e, nu, e, nu), cells)
+    modulus = contact_modulus(e, nu, e, nu)
+    return LtcaCase(blank, rolls, tca, *teeth, modulus, cells,
+                    RollAngleCompliance(cells, *teeth, modulus))
+
+
+def rest_cells(case: LtcaCase, results: list[RollAngleResult]) -> dict[str, np.ndarray]:
+    """The contact cells of every roll angle on the pinion at rest (each turned back by its
+    pair's roll angle), for the loaded pattern: ``position`` and ``rest_position`` (N, 3) [m],
+    the pinion blank coordinates ``cone_distance`` and ``height`` (N,) [m] and the cells'
+    ``pressure`` (N,) [Pa]."""
+    position = np.concatenate([r.cells.positions for r in results])
+    turn = np.concatenate([r.roll_angle + 2.0 * np.pi * case.tca.pairs[r.cells.pair]
+                           / case.blank.pinion_teeth for r in results])
+    cone_distance, height = case.blank.pinion_cone().blank_coordinates(position)
+    area = 4.0 * np.prod(results[0].cells.half_size)
+    return dict(position=position, rest_position=rotate(position, E_Y, -turn),
+                cone_distance=cone_distance, height=height,
+                pressure=np.concatenate([r.solution.forces for r in results]) / area)

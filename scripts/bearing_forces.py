@@ -6,27 +6,10 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.bearings.bearing_forces import distribute_support_force, two_port_bearing_forces
+from axlewhine.bearings.bearing_forces import BODIES, lti_bearing_forces
 
 log = logging.getLogger("bearing_forces")
 DIRECTIONS = ("horizontal", "axial", "vertical")
-BODIES = (("pinion", slice(0, 2)), ("gear", slice(2, 4)))
-
-
-def body_bearing_forces(lti: dict, sb: dict, body: str, bearings: slice) -> np.ndarray:
-    """Forces (orders, frequencies, 2, 6) at one body's bearings [N, N m].
-
-    Rigid housing: the support force spread over the real bearings, B_k K_SB^-1 F. Flexible
-    housing (``<body>_ports`` in the LTI results): K_b (inner - outer ring motion) plus the
-    support damping's share, :func:`two_port_bearing_forces`.
-    """
-    maps, support = sb["force_maps"][bearings], lti[f"{body}_support"]
-    if f"{body}_ports" not in lti:
-        return np.stack([distribute_support_force(maps, sb[f"support_stiffness_{body}"], f)
-                         for f in support])
-    return np.stack([two_port_bearing_forces(sb["two_port_force_maps"][bearings],
-                                             sb[f"two_port_stiffness_{body}"], maps, f, v)
-                     for f, v in zip(support, lti[f"{body}_ports"])])
 
 
 def main(lti_path: str, shaft_bearing_path: str, npz_path: str, csv_path: str) -> None:
@@ -37,7 +20,7 @@ def main(lti_path: str, shaft_bearing_path: str, npz_path: str, csv_path: str) -
     ``outer_ring_displacement`` (orders, frequencies, 4, 5: x, y, z, th_x, th_z) [m, rad].
     """
     lti, sb = io.read_npz(lti_path), io.read_npz(shaft_bearing_path)
-    forces = np.concatenate([body_bearing_forces(lti, sb, body, k) for body, k in BODIES], axis=2)
+    forces = lti_bearing_forces(lti, sb)
     extra = {}
     if "pinion_ports" in lti:
         rings = [lti[f"{body}_ports"][..., 5:] for body, _ in BODIES]

@@ -7,10 +7,9 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.case import lines
 from axlewhine.case import rotor as case_rotor
 from axlewhine.case.case import substructure_files
-from axlewhine.dynamics.forced import te_response
+from axlewhine.case.lti import lti_arrays, lti_sweep, stacked
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
 from axlewhine.dynamics.spectra import rms_of_harmonics
 from axlewhine.gears.mesh_table import read_mesh_table
@@ -29,30 +28,13 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
     """
     rotor, excitation = case_rotor.rotor(params, read_mesh_table(table_path),
                                      io.read_npz_inputs(substructures or {}))
-    dyn = params["dynamics"]
-    teeth = excitation.pinion_teeth
-    f_mesh = lines.mesh_frequency_grid(dyn)
-    orders = excitation.orders[np.abs(excitation.te_harmonics) > 0]
     t0 = time.perf_counter()
-    results = {}
-    for n in orders:
-        f_exc = n * f_mesh
-        spin = (2 * np.pi * f_mesh / teeth if dyn["gyro_speed"] == "tracking"
-                else np.full_like(f_mesh, rotor.spin_speed))
-        results[n] = te_response(rotor, f_exc, excitation.te_harmonics[n - 1], spin)
+    f_mesh, orders, results = lti_sweep(params, rotor, excitation)
+    teeth = excitation.pinion_teeth
     log.info("LTI sweep: %d orders x %d frequencies in %.3f s", len(orders), f_mesh.size,
              time.perf_counter() - t0)
-
-    def stack(field):
-        return np.stack([getattr(results[n], field) for n in orders])
-
-    # on a flexible housing the shaft-bearing two-port coordinates [body centre; outer rings]
-    ports = {f"{b}_ports": stack(f"{b}_ports") for b in ("pinion", "gear")
-             if getattr(results[orders[0]], f"{b}_ports") is not None}
-    io.write_npz(npz_path, mesh_frequency_hz=f_mesh, orders=orders, dte=stack("dte"),
-                 dmf=stack("dmf"), displacement=stack("displacement"),
-                 pinion_support=stack("pinion_support"), gear_support=stack("gear_support"),
-                 **ports)
+    # on a flexible housing also the shaft-bearing two-port coordinates [body centre; outer rings]
+    io.write_npz(npz_path, mesh_frequency_hz=f_mesh, orders=orders, **lti_arrays(results, orders))
     cols = {"mesh_frequency_hz": f_mesh, "pinion_speed_rpm": f_mesh / teeth * 60}
     for n in orders:
         r = results[n]
@@ -61,7 +43,7 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
         for body, forces in (("pinion", r.pinion_support), ("gear", r.gear_support)):
             for j, comp in enumerate(SUPPORT_COMPONENTS):
                 cols[f"{body}_{comp}_order{n}"] = np.abs(forces[:, j])
-    cols["dmf_total_rms_N"] = rms_of_harmonics(stack("dmf"))
+    cols["dmf_total_rms_N"] = rms_of_harmonics(stacked(results, orders, "dmf"))
     io.write_csv(csv_path, pd.DataFrame(cols))
 
 

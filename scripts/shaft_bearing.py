@@ -5,98 +5,18 @@ import logging
 import numpy as np
 
 from axlewhine import io, runlog
-from axlewhine.bearings.axle_layout import body_mesh_loads, layout_model
-from axlewhine.bearings.misalignment import mesh_misalignments
-from axlewhine.bearings.roller_pass import bearing_static_modes, cage_ratio, roller_pass_stiffness
-from axlewhine.bearings.shaft_bearing import (
-    point_load,
-    resultant_about_centre,
-    solve_shaft_bearing,
-    translational_support_stiffness,
-)
-from axlewhine.case.bearings import shaft_layouts
-from axlewhine.frames import GEAR_AXES, gear_origin, pinion_origin
+from axlewhine.case.shaft_bearing import shaft_bearing_arrays
 
 log = logging.getLogger("shaft_bearing")
-#: Cage positions per roller pitch of the K(t) tables: chosen, the stiffness steps of a roller
-#: entering the load zone are resolved to a thirty-second of the pitch.
-PASS_STEPS = 32
 
 
 def main(params: dict, mesh_summary_path: str, npz_path: str, summary_path: str) -> None:
-    """Solve both shaft-bearing systems; write K_SB, B_k, static loads (NPZ) and a JSON summary.
-
-    NPZ arrays: ``support_stiffness_pinion``, ``support_stiffness_gear`` (5 x 5, DOFs
-    x, y, z, th_x, th_z at the body centre); ``force_maps`` (4, 6, 5), B_k of bearings 1-4;
-    ``static_bearing_loads`` (4, 6) and ``bearing_stiffness`` (4, 5, 5) at the static state;
-    ``iterations`` (2,); for a flexible housing, ``two_port_stiffness_pinion`` / ``_gear``
-    (15 x 15, [body centre; outer rings of its 2 bearings], body frame), ``two_port_force_maps``
-    (4, 6, 15) and ``bearing_centres`` (4, 3), the bearing load centres in the fixed frame [m];
-    ``simply_supported_stiffness_pinion`` / ``_gear`` (5 x 5), the support on the bearings'
-    translational stiffness alone at their real positions (``system.support_model:
-    simply_supported``); ``bearing_static_modes`` (4, 5, 5), ``roller_pass_stiffness``
-    (4, PASS_STEPS, 5, 5), ``cage_ratio`` (4,) and ``rollers`` (4,) for the bearings' K(t) over
-    the roller passes (``dynamics.nonlinear.bearing_stiffness: time_varying``);
-    ``bearing_displacements`` (4, 5), each inner ring's static motion in its body frame [m, rad].
-    """
+    """Solve both shaft-bearing systems; write the arrays of
+    :func:`~axlewhine.case.shaft_bearing.shaft_bearing_arrays` (NPZ) and its summary (JSON)."""
     mesh = io.read_json(mesh_summary_path)
-    lay = params["layout"]
-    loads = body_mesh_loads(np.array(mesh["mesh_point_fixed_m"]),
-                            np.array(mesh["line_of_action_fixed"]), params["operating"]["torque"],
-                            lay["pinion_body_centre_y"], lay["gear_body_centre_x"],
-                            params["gear_sets"][params["gear_set"]]["offset"])
-    b, h, sbp = params["bearings"], params["housing"], params["shaft_bearing"]
-    out, summary, axis_motion, centres, simple = {}, {"model": b["model"]}, {}, [], {}
-    passes, modes, cages, rollers = [], [], [], []
-    offset = params["gear_sets"][params["gear_set"]]["offset"]
-    frames = {"pinion": (pinion_origin(lay["pinion_body_centre_y"]), np.array([0.0, 1.0, 0.0])),
-              "gear": (gear_origin(lay["gear_body_centre_x"], offset), GEAR_AXES[1])}
-    for body, layout, point, force in zip(("pinion", "gear"), shaft_layouts(params),
-                                          (loads.pinion_point, loads.gear_point),
-                                          (loads.pinion_force, loads.gear_force)):
-        model = layout_model(layout, b["model"], 1e-3 * b["axial_clearance_mm"],
-                             h["youngs_modulus"], h["poisson_ratio"], float(point[1]))
-        sol = solve_shaft_bearing(model, point_load(model, point, force),
-                                  tol=sbp["tolerance"], max_iter=sbp["max_iterations"])
-        applied = np.concatenate([force, np.cross(point, force)])[[0, 1, 2, 3, 5]]
-        imbalance = resultant_about_centre(model, sol.bearing_loads) - applied
-        out[body] = sol
-        simple[body] = translational_support_stiffness(model, sol.bearing_stiffness)
-        passes.append(roller_pass_stiffness(model, sol, PASS_STEPS))
-        modes.append(bearing_static_modes(sol))
-        cages += [cage_ratio(mb.bearing) for mb in model.bearings]
-        rollers += [mb.bearing.rollers for mb in model.bearings]
-        origin, axis = frames[body]
-        centres += [origin + model.nodes[n] * axis for n in model.bearing_nodes]
-        axis_motion[body] = sol.displacement[model.load_node]
-        summary[body] = {"iterations": sol.iterations,
-                         "support_stiffness_diagonal": np.diag(sol.support_stiffness),
-                         "static_bearing_loads_N": sol.bearing_loads[:, :3],
-                         "equilibrium_residual_relative":
-                             float(np.abs(imbalance).max() / np.abs(applied).max())}
-        log.info("%s: %d iterations, K_SB diagonal %s", body, sol.iterations,
-                 np.diag(sol.support_stiffness))
-    mis = mesh_misalignments(axis_motion["pinion"], axis_motion["gear"])
-    summary["misalignment"] = {"delta_e_m": mis.delta_e, "delta_h_m": mis.delta_h,
-                               "delta_q_m": mis.delta_q, "delta_sigma_rad": mis.delta_sigma}
-    p, g = out["pinion"], out["gear"]
-    io.write_npz(npz_path, support_stiffness_pinion=p.support_stiffness,
-                 support_stiffness_gear=g.support_stiffness,
-                 force_maps=np.concatenate([p.force_maps, g.force_maps]),
-                 static_bearing_loads=np.concatenate([p.bearing_loads, g.bearing_loads]),
-                 bearing_stiffness=np.concatenate([p.bearing_stiffness, g.bearing_stiffness]),
-                 two_port_stiffness_pinion=p.two_port_stiffness,
-                 two_port_stiffness_gear=g.two_port_stiffness,
-                 two_port_force_maps=np.concatenate([p.two_port_force_maps, g.two_port_force_maps]),
-                 bearing_centres=np.array(centres),
-                 simply_supported_stiffness_pinion=simple["pinion"],
-                 simply_supported_stiffness_gear=simple["gear"],
-                 roller_pass_stiffness=np.concatenate(passes),
-                 bearing_static_modes=np.concatenate(modes), cage_ratio=np.array(cages),
-                 rollers=np.array(rollers),
-                 bearing_displacements=np.concatenate([p.bearing_displacements,
-                                                       g.bearing_displacements]),
-                 iterations=np.array([p.iterations, g.iterations]))
+    arrays, summary = shaft_bearing_arrays(params, np.array(mesh["mesh_point_fixed_m"]),
+                                           np.array(mesh["line_of_action_fixed"]))
+    io.write_npz(npz_path, **arrays)
     io.write_json(summary_path, summary)
 
 

@@ -11,6 +11,7 @@ import yaml
 
 from axlewhine import io
 from axlewhine.bearings.axle_layout import GEAR_CARRIER, PINION_SHAFT
+from axlewhine.bearings.bearing_forces import lti_bearing_forces
 from axlewhine.case import rotor as case_rotor
 from axlewhine.dynamics.forced import dynamic_stiffness, te_response
 from axlewhine.dynamics.modal import ENERGY_GROUPS, strain_energy_split, undamped_modes
@@ -177,15 +178,12 @@ def lti_arrays(rotor, freqs):
 
 
 def test_bearing_forces_on_a_stiff_housing_tend_to_the_grounded_ones(shaft_bearing):
-    """scripts/bearing_forces: K_b (inner - outer) on the flexible housing; K_h x 1e6 gives the
-    rigid-housing distribution within 3e-5, a real housing changes it."""
-    script = load_script("bearing_forces")
+    """The bearing forces (rule bearing_forces): K_b (inner - outer) on the flexible housing;
+    K_h x 1e6 gives the rigid-housing distribution within 3e-5, a real housing changes it."""
     freqs = np.linspace(20.0, 2000.0, 40)
 
     def forces(rotor):
-        lti = lti_arrays(rotor, freqs)
-        return np.concatenate([script.body_bearing_forces(lti, shaft_bearing, b, k)
-                               for b, k in script.BODIES], axis=2)
+        return lti_bearing_forces(lti_arrays(rotor, freqs), shaft_bearing)
 
     rigid, stiff = rotors(shaft_bearing, 1e6)
     f_r, f_s = forces(rigid), forces(stiff)

@@ -132,3 +132,29 @@ def two_port_bearing_forces(two_port_maps: np.ndarray, two_port_stiffness: np.nd
                          f"(n, {d}) for a {d} x {d} two-port")
     rest = np.asarray(support_force) - v @ k2[:5].T
     return np.einsum("kij,nj->nki", g, v) + distribute_support_force(force_maps, k2[:5, :5], rest)
+
+
+#: Each body and the slice of its bearings among bearings 1-4.
+BODIES = (("pinion", slice(0, 2)), ("gear", slice(2, 4)))
+
+
+def body_bearing_forces(lti: dict, sb: dict, body: str, bearings: slice) -> np.ndarray:
+    """Forces (orders, frequencies, 2, 6) at one body's bearings [N, N m].
+
+    Rigid housing: the support force spread over the real bearings, B_k K_SB^-1 F. Flexible
+    housing (``<body>_ports`` in the LTI results): K_b (inner - outer ring motion) plus the
+    support damping's share, :func:`two_port_bearing_forces`.
+    """
+    maps, support = sb["force_maps"][bearings], lti[f"{body}_support"]
+    if f"{body}_ports" not in lti:
+        return np.stack([distribute_support_force(maps, sb[f"support_stiffness_{body}"], f)
+                         for f in support])
+    return np.stack([two_port_bearing_forces(sb["two_port_force_maps"][bearings],
+                                             sb[f"two_port_stiffness_{body}"], maps, f, v)
+                     for f, v in zip(support, lti[f"{body}_ports"])])
+
+
+def lti_bearing_forces(lti: dict, sb: dict) -> np.ndarray:
+    """Forces (orders, frequencies, 4, 6) at bearings 1-4 [N, N m] from the LTI arrays
+    (``<body>_support``, on a flexible housing ``<body>_ports``) and the shaft-bearing arrays."""
+    return np.concatenate([body_bearing_forces(lti, sb, body, k) for body, k in BODIES], axis=2)

@@ -13,12 +13,13 @@ from __future__ import annotations
 import copy
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import jsonschema
 import yaml
 
+from .design_study import DESIGN_KINDS, parse_design
 from .figures import FIGURE_FAMILIES
 from .leaves import leaf_paths
 
@@ -43,12 +44,15 @@ class Study:
         Case name -> overrides of the baseline (``common`` already merged in).
     figures : tuple of str
         Figure families drawn for the study (default ``("dynamics",)``).
+    design : dict
+        Design-study entries, kind -> parsed entry (:func:`axlewhine.case.design_study.parse_design`).
     """
 
     name: str
     description: str
     cases: dict
     figures: tuple = ("dynamics",)
+    design: dict = field(default_factory=dict)
 
 
 class UniqueKeyLoader(yaml.SafeLoader):
@@ -144,10 +148,10 @@ def load_study(path: str | Path) -> Study:
     """Read a study file and merge its ``common`` overrides into every case."""
     path = Path(path)
     data = load_yaml(path)
-    unknown = set(data) - {"description", "common", "cases", "figures"}
+    unknown = set(data) - {"description", "common", "cases", "figures", *DESIGN_KINDS}
     if unknown:
         raise ConfigError(f"{path}: unknown top-level keys {sorted(unknown)} "
-                          "(expected description, common, cases, figures)")
+                          f"(expected description, common, cases, figures, {', '.join(DESIGN_KINDS)})")
     figures = tuple(data.get("figures", ("dynamics",)))
     bad = [f for f in figures if f not in FIGURE_FAMILIES]
     if bad or not figures:
@@ -162,7 +166,8 @@ def load_study(path: str | Path) -> Study:
         if not NAME.match(str(name)):
             raise ConfigError(f"{path}: case name '{name}' must match {NAME.pattern}")
         merged[name] = _merge_overrides(common, overrides or {})
-    return Study(path.stem, str(data.get("description", "")), merged, figures)
+    design = parse_design(data, str(path))
+    return Study(path.stem, str(data.get("description", "")), merged, figures, design)
 
 
 def _merge_overrides(common: dict, overrides: dict) -> dict:

@@ -22,6 +22,7 @@ from axlewhine.acoustics.meshes import frequency_bands
 
 from .case import Case
 from .checks import case_warnings, check_case
+from .design_study import check_design
 from .lines import case_lines, mesh_frequency
 from .loading import ConfigError, Study, case_params, load_studies
 
@@ -67,6 +68,9 @@ class Plan:
                 check_case(case.params, case.where, parts)
                 cases[name][c] = replace(
                     case, warnings=case_warnings(case.params, parts))
+            if study.design:
+                check_design(study.design, next(iter(cases[name].values())).params, schema,
+                             f"study '{name}'")
         plan = cls(studies, cases)
         for where, message in plan.warnings:
             log.warning("%s: %s", where, message)

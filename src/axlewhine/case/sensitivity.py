@@ -1,0 +1,81 @@
+"""Normalised sensitivities by central differences in the logarithm of a parameter.
+
+For a parameter x and step h the derivative of an output y with respect to ln x is
+(g(x (1 + h)) - g(x (1 - h))) / ln((1 + h) / (1 - h)), with g = ln y for an amplitude (the
+elasticity d ln y / d ln x, [-]) and g = L for a level in dB; a level's slope is reported as
+dB per 10 % of x, dL/d ln x * ln 1.1. The difference is centred in ln x, so its error is of
+order h^2; two steps that agree show the step is inside the smooth range and above round-off.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+
+from .leaves import get, with_leaf
+
+#: ln 1.1: a level's slope per unit ln x -> dB per 10 % of x.
+PER_TEN_PERCENT = math.log(1.1)
+
+
+def scaled(params: Mapping, key: str, factor: float) -> dict:
+    """A deep copy of ``params`` with the leaf ``key`` multiplied by ``factor``."""
+    return with_leaf(params, key, float(get(params, key)) * factor)
+
+
+def normalised_slope(minus: float, plus: float, step: float, kind: str) -> float:
+    """The normalised central difference of an output (values at x (1 -+ step)).
+
+    Parameters
+    ----------
+    minus, plus : float
+        Output at x (1 - step) and x (1 + step) [its unit; dB for a level].
+    step : float
+        Relative step h [-].
+    kind : {"level", "amplitude"}
+        ``level``: dB per 10 % of x; ``amplitude``: d ln y / d ln x (both values must be > 0).
+    """
+    span = math.log((1.0 + step) / (1.0 - step))
+    if kind == "level":
+        return (plus - minus) / span * PER_TEN_PERCENT
+    if minus <= 0.0 or plus <= 0.0:
+        raise ValueError(f"elasticity of an amplitude needs positive values, got {minus}, {plus}")
+    return (math.log(plus) - math.log(minus)) / span
+
+
+def agree(a: float, b: float, relative: float, absolute: float) -> bool:
+    """Whether two steps' slopes agree: |a - b| <= relative max(|a|, |b|) + absolute."""
+    return abs(a - b) <= relative * max(abs(a), abs(b)) + absolute
+
+
+def parameter_sensitivity(outputs: Callable[[dict], Mapping[str, float]], params: Mapping,
+                          key: str, steps: tuple[float, ...], kinds: Mapping[str, str]
+                          ) -> dict[str, list[float]]:
+    """Normalised slopes of every output to the parameter ``key`` at each step.
+
+    Parameters
+    ----------
+    outputs : callable
+        Case parameters -> output name -> value.
+    params : Mapping
+        Baseline case parameters.
+    key : str
+        Dotted key path of the parameter (non-zero at the baseline).
+    steps : tuple of float
+        Relative steps [-].
+    kinds : Mapping
+        Output name -> ``level`` or ``amplitude`` (:func:`normalised_slope`).
+
+    Returns
+    -------
+    dict
+        Output name -> slope at each step, in the order of ``steps``.
+    """
+    if float(get(params, key)) == 0.0:
+        raise ValueError(f"sensitivity parameter '{key}' = 0: relative steps need a non-zero value")
+    out = {name: [] for name in kinds}
+    for h in steps:
+        lo, hi = outputs(scaled(params, key, 1.0 - h)), outputs(scaled(params, key, 1.0 + h))
+        for name, kind in kinds.items():
+            out[name].append(normalised_slope(lo[name], hi[name], h, kind))
+    return out

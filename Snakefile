@@ -33,9 +33,11 @@ include: "workflow/rules/shafts.smk"
 include: "workflow/rules/housing.smk"
 include: "workflow/rules/acoustics.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/design_studies.smk"
 
 
 rule all:
     default_target: True
     input:
         all_targets(),
+        design_targets(),

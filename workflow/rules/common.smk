@@ -155,6 +155,7 @@ CHAPTERS = {
     "ch5": "Chapter 5: component flexibility",
     "ch6": "Chapter 6: gear-shaft coupling and gyroscopic moments",
     "ch7": "Chapter 7: housing flexibility",
+    "ch8": "Chapter 8: design sensitivities and robustness",
 }
 
 

@@ -15,7 +15,15 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
+from .case import contact_roles, substructure_roles
 from .leaves import get
+from .stages import stage_leaves
+
+#: Stages whose results a design study takes from their cached jobs (the loaded contact, the
+#: housing FE and BEM, the propeller shaft's Craig-Bampton model): a parameter they read would
+#: need its own cases.
+CACHED_STAGES = ("unloaded_tca", "loaded_tca", "mesh_condensation", "housing_mesh",
+                 "housing_modes", "housing_cb", "acoustic_transfer", "shaft_cb")
 
 #: Top-level keys of a study file that make it a design study.
 DESIGN_KINDS = ("sensitivity", "robustness")
@@ -236,6 +244,21 @@ def _numeric_leaf(params: Mapping, key: str, where: str, what: str) -> float:
     return float(value)
 
 
+def cached_reader(params: Mapping, key: str) -> str | None:
+    """The first of :data:`CACHED_STAGES` the case runs that reads ``key`` (None if none)."""
+    runs = set(CACHED_STAGES) - {"unloaded_tca", "loaded_tca", "mesh_condensation",
+                                 "shaft_cb", "housing_cb"}
+    tables = set(contact_roles(params).values())
+    runs |= {"unloaded_tca"} if "unloaded" in tables else set()
+    runs |= {"loaded_tca", "mesh_condensation"} if "ltca" in tables else set()
+    runs |= set(substructure_roles(params)) & {"shaft_cb", "housing_cb"}
+    for stage in CACHED_STAGES:
+        if stage in runs and any(key == leaf or key.startswith(leaf + ".")
+                                 for leaf in stage_leaves(stage, params)):
+            return stage
+    return None
+
+
 def check_design(design: dict, params: Mapping, schema: Mapping, where: str) -> None:
     """Check every key of the design entries against the merged case ``params`` (the study's
     first case) and the schema's units."""
@@ -245,6 +268,11 @@ def check_design(design: dict, params: Mapping, schema: Mapping, where: str) -> 
             if _numeric_leaf(params, key, where, "sensitivity parameter") == 0.0:
                 raise DesignError(f"{where}: sensitivity parameter '{key}' = 0 at the baseline: "
                                   "expected a non-zero value (the steps are relative)")
+            if (stage := cached_reader(params, key)) is not None:
+                raise DesignError(f"{where}: sensitivity parameter '{key}' is read by stage "
+                                  f"'{stage}', whose result the study takes from its cached job: "
+                                  "expected a parameter of the per-case chain (the contact and "
+                                  "housing parameters need cases of their own)")
     rob = design.get("robustness")
     if rob is not None:
         for t in rob.tolerances:

@@ -79,3 +79,45 @@ def parameter_sensitivity(outputs: Callable[[dict], Mapping[str, float]], params
         for name, kind in kinds.items():
             out[name].append(normalised_slope(lo[name], hi[name], h, kind))
     return out
+
+
+def sensitivity_table(outputs: Callable[[dict], Mapping[str, float]], params: Mapping,
+                      parameters: tuple[str, ...], steps: tuple[float, float],
+                      kinds: Mapping[str, str], relative: float, absolute: float,
+                      progress: Callable[[int, str], None] | None = None) -> list[dict]:
+    """One row per parameter and output: the slopes at both steps and whether they agree.
+
+    Parameters
+    ----------
+    outputs, params, steps, kinds
+        As :func:`parameter_sensitivity`.
+    parameters : tuple of str
+        Dotted key paths.
+    relative, absolute : float
+        Agreement tolerances of the two steps (:func:`agree`).
+    progress : callable, optional
+        Called with (index, key) before each parameter.
+
+    Returns
+    -------
+    list of dict
+        ``parameter``, ``value`` (baseline), ``output``, ``kind``, ``slope`` (the smaller
+        step's), ``slope_step1``, ``slope_step2``, ``steps_agree``, ``rank`` (by |slope| within
+        the output, 1 = most influential).
+    """
+    rows = []
+    for i, key in enumerate(parameters):
+        if progress is not None:
+            progress(i, key)
+        slopes = parameter_sensitivity(outputs, params, key, steps, kinds)
+        small = int(min(range(len(steps)), key=lambda j: steps[j]))
+        for name, kind in kinds.items():
+            s = slopes[name]
+            rows.append({"parameter": key, "value": float(get(params, key)), "output": name,
+                         "kind": kind, "slope": s[small], "slope_step1": s[0],
+                         "slope_step2": s[1], "steps_agree": agree(s[0], s[1], relative, absolute)})
+    for name in kinds:
+        mine = sorted((r for r in rows if r["output"] == name), key=lambda r: -abs(r["slope"]))
+        for rank, r in enumerate(mine, start=1):
+            r["rank"] = rank
+    return rows

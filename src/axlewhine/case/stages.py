@@ -167,6 +167,8 @@ STAGES: dict[str, Callable[[Mapping, str], tuple[str, ...]]] = {
                                        "acoustics.bem.interpolation"),
     "sound_power": lambda p, m: tuple(f"acoustics.{k}" for k in (
         "pressure", "temperature_c", "density", "sound_speed")),
+    # the design studies perturb the whole case in-process (axlewhine.case.evaluate)
+    "design_sensitivity": lambda p, m: (*(k for k in p if k != "gear_sets"), *_gear_set(p, "")),
 }
 
 

@@ -39,9 +39,7 @@ def design_inputs(wildcards):
     stem = res(f"housing/{case.housing_key}")
     out["modal_inputs"] = f"{stem}/modal_inputs.npz"
     n = len(PLAN.acoustic_bands(wildcards.study, case.housing_key))
-    out["bands"] = [
-        f"{stem}/acoustics/{wildcards.study}/band{b}.npz" for b in range(n)
-    ]
+    out["bands"] = [f"{stem}/acoustics/{wildcards.study}/band{b}.npz" for b in range(n)]
     return out
 
 
@@ -66,9 +64,9 @@ rule design_sensitivity:
     input:
         unpack(design_inputs),
     output:
+        **design_figures(OUTPUTS),
         table=res("{study}/design/sensitivity.csv"),
         summary=res("{study}/design/sensitivity.json"),
-        **design_figures(OUTPUTS),
     log:
         res("{study}/logs/design_sensitivity.log"),
     benchmark:

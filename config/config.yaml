@@ -6,7 +6,7 @@
 run:
   # Studies expanded by `rule all`; each names config/studies/<study>.yaml.
   studies: [ch2_tooth_contact, ch2_mesh_models, ch3_integrated, ch4_preload, ch5_supports, ch6_gyroscopic, ch6_pinion_inertia, ch6_bearing_rotational,
-            ch6_shaft_stiffness, ch6_design, ch7_housing, ch8_sensitivity]
+            ch6_shaft_stiffness, ch6_design, ch7_housing, ch8_sensitivity, ch8_robustness]
   # Folder of every result of the run (config/test/config.yaml gives the tiny run its own).
   results: results
 

@@ -5,7 +5,7 @@ description: >
   with respect to the per-case chain's parameters, by central differences at two steps. The
   contact (ease-off, Delta E/P/G) and housing-geometry (wall thickness, ribs, bearing spacing)
   parameters change cached stages (loaded TCA, housing FE and BEM) and are not in this list.
-figures: [acoustics]
+figures: [dynamics]
 # the ch3 operating point (config/studies/ch3_integrated.yaml)
 common:
   gear_set: A

@@ -4,6 +4,10 @@
 import dataclasses
 
 from axlewhine.case.evaluate import OUTPUTS
+from axlewhine.case.robustness import TE_ORDERS
+
+#: Outputs of the robustness study's percentile figures.
+ROBUSTNESS_OUTPUTS = ("overall_lwa_dba", *(f"te_order{n}_m" for n in range(1, TE_ORDERS + 1)))
 
 
 def design_studies(kind):
@@ -21,6 +25,31 @@ def design_case(wildcards):
     return PLAN.first(wildcards.study).stage("design_sensitivity")
 
 
+def band_study(study, housing):
+    """The study whose band ATVs of ``housing`` the design study reads: the first acoustic study
+    on that housing with the same bands and BEM inputs (its ATVs are the same), else its own."""
+    case = PLAN.first(study)
+    mine = (PLAN.acoustic_bands(study, housing), case.stage("acoustic_transfer"))
+    for other in PLAN.acoustic_studies():
+        if housing in PLAN.study_housings(other):
+            theirs = PLAN.study_acoustics(other, housing).stage("acoustic_transfer")
+            if (PLAN.acoustic_bands(other, housing), theirs) == mine:
+                return other
+    return study
+
+
+def housing_inputs(wildcards):
+    """The modal inputs and the band ATVs (:func:`band_study`) of the first case's housing."""
+    housing = PLAN.first(wildcards.study).housing_key
+    stem = res(f"housing/{housing}")
+    source = band_study(wildcards.study, housing)
+    n = len(PLAN.acoustic_bands(source, housing))
+    return {
+        "modal_inputs": f"{stem}/modal_inputs.npz",
+        "bands": [f"{stem}/acoustics/{source}/band{b}.npz" for b in range(n)],
+    }
+
+
 def design_inputs(wildcards):
     """Cached results the in-process chain of the study's first case reads, by role."""
     case = PLAN.first(wildcards.study)
@@ -29,6 +58,7 @@ def design_inputs(wildcards):
         role: CONTACT_FILE.format(method=case.method, table=table, **names)
         for role, table in case.contact_tables.items()
     }
+    out.update(housing_inputs(wildcards))
     out.update(
         {
             role: SUBSTRUCTURE_FILES[role].format(housing=case.housing_key, **names)
@@ -36,27 +66,24 @@ def design_inputs(wildcards):
             if role != "shaft_bearing"
         }
     )
-    stem = res(f"housing/{case.housing_key}")
-    out["modal_inputs"] = f"{stem}/modal_inputs.npz"
-    n = len(PLAN.acoustic_bands(wildcards.study, case.housing_key))
-    out["bands"] = [f"{stem}/acoustics/{wildcards.study}/band{b}.npz" for b in range(n)]
     return out
 
 
-def design_figures(names):
-    """Report-registered PNGs (with PDFs and CSVs) of a design study, one per name."""
+def design_figures(figure, names):
+    """Report-registered PNGs ``<figure>_<name>`` (with PDFs and CSVs) of a design study, one
+    per name; caption ``workflow/report/<figure>.rst``."""
     out = {
         name: report(
-            res(f"{{study}}/design/tornado_{name}.png"),
-            caption="../report/tornado.rst",
+            res(f"{{study}}/design/{figure}_{name}.png"),
+            caption=f"../report/{figure}.rst",
             category=report_chapter,
             subcategory="{study}",
-            labels={"figure": f"tornado {name}", "family": "sensitivity"},
+            labels={"figure": f"{figure} {name}", "family": "design"},
         )
         for name in names
     }
-    out["pdf"] = [res(f"{{study}}/design/tornado_{name}.pdf") for name in names]
-    out["csv"] = [res(f"{{study}}/design/tornado_{name}.csv") for name in names]
+    out["pdf"] = [res(f"{{study}}/design/{figure}_{name}.pdf") for name in names]
+    out["csv"] = [res(f"{{study}}/design/{figure}_{name}.csv") for name in names]
     return out
 
 
@@ -64,7 +91,7 @@ rule design_sensitivity:
     input:
         unpack(design_inputs),
     output:
-        **design_figures(OUTPUTS),
+        **design_figures("tornado", OUTPUTS),
         table=res("{study}/design/sensitivity.csv"),
         summary=res("{study}/design/sensitivity.json"),
     log:
@@ -83,6 +110,35 @@ rule design_sensitivity:
         "../../scripts/design_sensitivity.py"
 
 
+rule design_robustness:
+    input:
+        unpack(housing_inputs),
+    output:
+        **design_figures("robustness", ROBUSTNESS_OUTPUTS),
+        samples=res("{study}/design/robustness_samples.csv"),
+        percentiles=res("{study}/design/robustness_percentiles.csv"),
+        summary=res("{study}/design/robustness.json"),
+    log:
+        res("{study}/logs/design_robustness.log"),
+    benchmark:
+        res("{study}/benchmarks/design_robustness.tsv")
+    container:
+        CONTAINERS["core"]
+    resources:
+        mem_mb=4000,
+    params:
+        case=lambda w: PLAN.first(w.study).stage("design_robustness"),
+        design=design_entry("robustness"),
+        method=lambda w: PLAN.first(w.study).method,
+        cache_dir=rules.loaded_tca.params.cache_dir,
+        code=code("design_robustness"),
+    script:
+        "../../scripts/design_robustness.py"
+
+
 def design_targets():
     """The design studies' outputs for `rule all`."""
-    return [res(f"{s}/design/sensitivity.csv") for s in design_studies("sensitivity")]
+    return [res(f"{s}/design/sensitivity.csv") for s in design_studies("sensitivity")] + [
+        res(f"{s}/design/robustness_percentiles.csv")
+        for s in design_studies("robustness")
+    ]

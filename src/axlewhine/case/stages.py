@@ -169,6 +169,7 @@ STAGES: dict[str, Callable[[Mapping, str], tuple[str, ...]]] = {
         "pressure", "temperature_c", "density", "sound_speed")),
     # the design studies perturb the whole case in-process (axlewhine.case.evaluate)
     "design_sensitivity": lambda p, m: (*(k for k in p if k != "gear_sets"), *_gear_set(p, "")),
+    "design_robustness": lambda p, m: (*(k for k in p if k != "gear_sets"), *_gear_set(p, "")),
 }
 
 

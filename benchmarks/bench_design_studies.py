@@ -1,0 +1,46 @@
+"""Cost of the design studies (targets: the 15-parameter sensitivity <= 10 min without new
+housing FE, the 100-sample robustness <= 10 min, on 2 cores).
+
+Reads the records the workflow's design jobs wrote (results/<study>/benchmarks/design_*.tsv:
+wall and CPU seconds; results/<study>/design/*.json: evaluations, samples and seconds per
+evaluation) and writes benchmarks/results/design_studies.json. Run the jobs first, e.g.
+``snakemake --cores 2 results/ch8_sensitivity/design/sensitivity.csv``.
+"""
+
+import json
+import sys
+from pathlib import Path
+
+import pandas as pd
+from bench_record import write_result
+
+ROOT = Path(__file__).resolve().parents[1]
+TARGET_S = 600.0
+JOBS = {"sensitivity": ("design_sensitivity", "sensitivity.json"),
+        "robustness": ("design_robustness", "robustness.json")}
+
+
+def record(results: Path, study: str, kind: str) -> dict:
+    """Wall and CPU time of the study's design job, and its own counts and timing."""
+    rule, summary = JOBS[kind]
+    bench = pd.read_csv(results / study / "benchmarks" / f"{rule}.tsv", sep="\t").iloc[-1]
+    info = json.loads((results / study / "design" / summary).read_text())
+    keep = ("evaluations", "seconds_per_evaluation", "samples", "torques", "seconds_per_sample",
+            "elapsed_s")
+    return {"study": study, "wall_s": float(bench["s"]), "cpu_s": float(bench["cpu_time"]),
+            "max_rss_mb": float(bench["max_rss"]), "target_s": TARGET_S,
+            "within_target": bool(bench["s"] <= TARGET_S),
+            **{k: info[k] for k in keep if k in info}}
+
+
+def main(results: Path = ROOT / "results", studies: dict | None = None) -> dict:
+    """The records of the given design studies (kind -> study)."""
+    studies = studies or {"sensitivity": "ch8_sensitivity", "robustness": "ch8_robustness"}
+    out = {kind: record(results, study, kind) for kind, study in studies.items()
+           if (results / study / "design" / JOBS[kind][1]).is_file()}
+    write_result("design_studies", out)
+    return out
+
+
+if __name__ == "__main__":
+    main(Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "results")

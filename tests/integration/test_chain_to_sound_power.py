@@ -17,10 +17,12 @@ import pandas as pd
 import yaml
 from workflow_runs import ROOT, job_counts, private_copy
 
+from axlewhine.case.evaluate import ChainInputs, evaluate
 from axlewhine.case.housing import housing_geometry
 from axlewhine.case.loading import load_yaml
 from axlewhine.housing.geometry import write_step
 from axlewhine.housing.imported import parametric_fixed_boxes, parametric_seats
+from axlewhine.io import read_npz
 
 STUDY = "ch6_design"
 TINY = {
@@ -47,6 +49,22 @@ def step_housing(path):
     boxes = [[[float(x) for x in corner] for corner in box] for box in parametric_fixed_boxes(g)]
     return {"source": "step", "import": {"file": path.name, "length_unit": 1.0, "seats": seats, "fixed_group": "",
                                          "fixed_boxes": boxes, "nose_point": [float(x) for x in g.nose_point]}}
+
+
+def in_process_chain_matches(root, case):
+    """The in-process chain (axlewhine.case.evaluate, the design studies' evaluator) on the run's
+    cached shaft CB, modal inputs and band ATVs gives the DAG chain's L_WA per line (1e-6 dB)."""
+    params = json.loads((root / f"results/{STUDY}/{case}/params.json").read_text())
+    params.pop("warnings", None)
+    (housing,) = root.glob("results/housing/*/modal_inputs.npz")
+    bands = sorted(housing.parent.glob(f"acoustics/{STUDY}/band*.npz"),
+                   key=lambda p: int(p.stem.removeprefix("band")))
+    inputs = ChainInputs(modal_inputs=read_npz(housing), bands=[read_npz(b) for b in bands],
+                         shaft_cb=read_npz(root / f"results/{STUDY}/{case}/shafts/shaft_cb.npz"))
+    result = evaluate(params, inputs)
+    power = pd.read_csv(root / f"results/{STUDY}/{case}/acoustics/sound_power.csv")
+    np.testing.assert_allclose(result.frequency_hz, power["frequency_hz"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(result.lwa_dba, power["lwa_dba"], rtol=0, atol=1e-6)
 
 
 def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):
@@ -78,6 +96,7 @@ def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):
     assert summary["overall_lwa_dba"].notna().sum() == 3
     # every case has a rigid housing: the housing's Craig-Bampton model is never built
     assert not list(tmp_path.glob("results/housing/*/cb.npz"))
+    in_process_chain_matches(tmp_path, "baseline")
 
     study.write_text(study.read_text().replace("bending_inertia: 0.992", "bending_inertia: 1.1"))
     dry = subprocess.run([*base, "-n"], capture_output=True, text=True, cwd=tmp_path, timeout=600)

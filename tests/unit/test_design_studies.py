@@ -130,6 +130,7 @@ def test_sensitivity_entry_errors_name_the_key(entry, message):
     ("bearings.model", "expected a numeric leaf"),
     ("bearings.pinion_head", "expected a numeric leaf"),
     ("tooth_contact.misalignment.offset", "= 0 at the baseline"),
+    ("housing.wall_thickness", "read by stage 'housing_mesh'"),
 ])
 def test_sensitivity_keys_are_checked_against_the_case(key, message):
     design = {"sensitivity": parse_sensitivity({**SENS, "parameters": [key]}, "s")}
@@ -151,3 +152,19 @@ def test_robustness_entry_and_unit_are_checked():
         parse_robustness(bad, "s")
     with pytest.raises(DesignError, match="robustness.samples"):
         parse_robustness({**entry, "samples": 3}, "s")
+
+
+def test_the_design_studies_of_the_run_load_and_check(tmp_path):
+    """The ch8 studies parse, check against their first case, and a misspelt key stops the plan."""
+    from axlewhine.case.plan import Plan
+
+    config = {**CONFIG, "run": {**CONFIG["run"], "studies": ["ch8_sensitivity", "ch8_robustness"]}}
+    plan = Plan.load(config, ROOT / "config" / "studies", SCHEMA)
+    assert len(plan.studies["ch8_sensitivity"].design["sensitivity"].parameters) >= 15
+    assert plan.studies["ch8_robustness"].design["robustness"].samples >= 100
+    text = (ROOT / "config" / "studies" / "ch8_sensitivity.yaml").read_text()
+    (tmp_path / "ch8_sensitivity.yaml").write_text(
+        text.replace("system.gear.mass", "system.gear.mas"))
+    config["run"]["studies"] = ["ch8_sensitivity"]
+    with pytest.raises(DesignError, match="'system.gear.mas': not a key"):
+        Plan.load(config, tmp_path, SCHEMA)

@@ -33,6 +33,7 @@ include: "workflow/rules/shafts.smk"
 include: "workflow/rules/housing.smk"
 include: "workflow/rules/acoustics.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/design_common.smk"
 include: "workflow/rules/design_studies.smk"
 
 

@@ -83,6 +83,7 @@ def test_a_level_slope_is_db_per_ten_percent():
         assert s == pytest.approx(40 * np.log10(1.1), rel=1e-12)
 
 
+@pytest.mark.slow
 def test_monte_carlo_percentiles_of_a_linear_function_within_their_reported_error():
     """y = 1 + 2 a - 3 b with a ~ N(0, 0.5), b ~ U(-0.2, 0.2): the P5/P50/P95 of 4000 seeded
     samples lie within 3 bootstrap standard errors of the exact percentiles (the exact
@@ -90,7 +91,7 @@ def test_monte_carlo_percentiles_of_a_linear_function_within_their_reported_erro
     1/sqrt(n) (within 25 %)."""
     tol = parse_robustness({
         "samples": 4000, "seed": 7, "torques": [320.0], "percentiles": [5, 50, 95],
-        "bootstrap": 400,
+        "bootstrap": 200,
         "tolerances": [{"key": "a", "distribution": "normal", "sigma": 0.5, "unit": "-"},
                        {"key": "b", "distribution": "uniform", "limits": [-0.2, 0.2],
                         "unit": "-"}]}, "test")

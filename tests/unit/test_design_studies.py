@@ -145,8 +145,13 @@ def test_robustness_entry_and_unit_are_checked():
                  {"key": "bearings.axial_clearance_mm", "distribution": "normal", "sigma": 0.01,
                   "unit": "m"}]}
     design = {"robustness": parse_robustness(entry, "s")}
-    with pytest.raises(DesignError, match="expected the key's unit 'mm'"):
+    with pytest.raises(DesignError, match="expected 'ltca' and 'system'"):
         check_design(design, table_params(), SCHEMA, "study 's'")
+    on_system = table_params()
+    on_system["mesh"]["model"] = "ltca"
+    on_system["tooth_contact"]["mounting"] = "system"
+    with pytest.raises(DesignError, match="expected the key's unit 'mm'"):
+        check_design(design, on_system, SCHEMA, "study 's'")
     bad = copy.deepcopy(entry)
     bad["tolerances"][0].update(distribution="uniform")
     with pytest.raises(DesignError, match="limits"):

@@ -24,6 +24,8 @@ from .stages import stage_leaves
 #: need its own cases.
 CACHED_STAGES = ("unloaded_tca", "loaded_tca", "mesh_condensation", "housing_mesh",
                  "housing_modes", "housing_cb", "acoustic_transfer", "shaft_cb")
+#: The cached stages of a robustness study, which solves each sample's contact itself.
+CONTACT_FREE = CACHED_STAGES[3:]
 
 #: Top-level keys of a study file that make it a design study.
 DESIGN_KINDS = ("sensitivity", "robustness")
@@ -244,15 +246,17 @@ def _numeric_leaf(params: Mapping, key: str, where: str, what: str) -> float:
     return float(value)
 
 
-def cached_reader(params: Mapping, key: str) -> str | None:
-    """The first of :data:`CACHED_STAGES` the case runs that reads ``key`` (None if none)."""
+def cached_reader(params: Mapping, key: str, stages: tuple[str, ...] = CACHED_STAGES
+                  ) -> str | None:
+    """The first of ``stages`` (of :data:`CACHED_STAGES`) the case runs that reads ``key``
+    (None if none)."""
     runs = set(CACHED_STAGES) - {"unloaded_tca", "loaded_tca", "mesh_condensation",
                                  "shaft_cb", "housing_cb"}
     tables = set(contact_roles(params).values())
     runs |= {"unloaded_tca"} if "unloaded" in tables else set()
     runs |= {"loaded_tca", "mesh_condensation"} if "ltca" in tables else set()
     runs |= set(substructure_roles(params)) & {"shaft_cb", "housing_cb"}
-    for stage in CACHED_STAGES:
+    for stage in stages:
         if stage in runs and any(key == leaf or key.startswith(leaf + ".")
                                  for leaf in stage_leaves(stage, params)):
             return stage
@@ -275,8 +279,17 @@ def check_design(design: dict, params: Mapping, schema: Mapping, where: str) -> 
                                   "housing parameters need cases of their own)")
     rob = design.get("robustness")
     if rob is not None:
+        setting = (params["mesh"]["model"], params["tooth_contact"]["mounting"])
+        if setting != ("ltca", "system"):
+            raise DesignError(f"{where}: robustness with mesh.model = {setting[0]!r}, "
+                              f"tooth_contact.mounting = {setting[1]!r}: expected 'ltca' and "
+                              "'system' (each sample's loaded contact on the system mounting)")
         for t in rob.tolerances:
             _numeric_leaf(params, t.key, where, "robustness tolerance")
+            if (stage := cached_reader(params, t.key, CONTACT_FREE)) is not None:
+                raise DesignError(f"{where}: robustness tolerance '{t.key}' is read by stage "
+                                  f"'{stage}', whose result the study takes from its cached job: "
+                                  "expected a parameter of the contact or the per-case chain")
             unit = schema_unit(schema, t.key)
             if unit is not None and t.unit != unit:
                 raise DesignError(f"{where}: robustness tolerance '{t.key}' unit = {t.unit!r}: "

@@ -3,7 +3,7 @@ central differences) and ``robustness:`` (Monte-Carlo over assembly tolerances).
 
 A study file with one of these keys runs its cases as usual and, in one job, perturbs its first
 case in-process (:mod:`axlewhine.case.evaluate`). The parameters are configuration key paths;
-:func:`parse_design` checks the structure when the study is read and :func:`check_design` each
+when the plan is built, :func:`parse_design` checks the structure and :func:`check_design` each
 key against the merged case (a leaf of the config, a number, a non-zero baseline for a relative
 step, the unit of the schema), so a wrong entry stops before any job with a message naming the
 key, the value and what was expected.
@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 from .case import contact_roles, substructure_roles
 from .leaves import get
+from .loading import DESIGN_KINDS
 from .stages import stage_leaves
 
 #: Stages whose results a design study takes from their cached jobs (the loaded contact, the
@@ -27,8 +28,6 @@ CACHED_STAGES = ("unloaded_tca", "loaded_tca", "mesh_condensation", "housing_mes
 #: The cached stages of a robustness study, which solves each sample's contact itself.
 CONTACT_FREE = CACHED_STAGES[3:]
 
-#: Top-level keys of a study file that make it a design study.
-DESIGN_KINDS = ("sensitivity", "robustness")
 DISTRIBUTIONS = ("normal", "uniform")
 
 

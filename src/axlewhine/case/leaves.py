@@ -94,16 +94,3 @@ class RecordingDict(Mapping):
 
     def __len__(self):
         return len(self._data)
-
-
-def with_leaf(tree: Mapping, path: str, value) -> dict:
-    """A deep copy of ``tree`` with the leaf at the dotted ``path`` set to ``value``."""
-    out = copy.deepcopy(dict(tree))
-    *parents, leaf = path.split(".")
-    node = out
-    for key in parents:
-        node = node[key]
-    if leaf not in node:
-        raise KeyError(f"config key {path!r} is missing")
-    node[leaf] = value
-    return out

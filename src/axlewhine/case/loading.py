@@ -19,11 +19,13 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-from .design_study import DESIGN_KINDS, parse_design
 from .figures import FIGURE_FAMILIES
 from .leaves import leaf_paths
 
 NAME = re.compile(r"^[a-z0-9_]+$")
+#: Top-level keys of a study file that make it a design study (:mod:`axlewhine.case.design_study`,
+#: which the plan parses them with).
+DESIGN_KINDS = ("sensitivity", "robustness")
 
 
 class ConfigError(ValueError):
@@ -45,7 +47,8 @@ class Study:
     figures : tuple of str
         Figure families drawn for the study (default ``("dynamics",)``).
     design : dict
-        Design-study entries, kind -> parsed entry (:func:`axlewhine.case.design_study.parse_design`).
+        Design-study entries, kind -> entry: as read, then parsed by the plan
+        (:func:`axlewhine.case.design_study.parse_design`).
     """
 
     name: str
@@ -166,7 +169,7 @@ def load_study(path: str | Path) -> Study:
         if not NAME.match(str(name)):
             raise ConfigError(f"{path}: case name '{name}' must match {NAME.pattern}")
         merged[name] = _merge_overrides(common, overrides or {})
-    design = parse_design(data, str(path))
+    design = {kind: data[kind] for kind in DESIGN_KINDS if kind in data}
     return Study(path.stem, str(data.get("description", "")), merged, figures, design)
 
 

@@ -14,7 +14,8 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from .design_study import Tolerance
-from .leaves import get, with_leaf
+from .leaves import get
+from .sensitivity import with_leaf
 
 
 def draw_offsets(tolerances: Sequence[Tolerance], samples: int, rng: np.random.Generator

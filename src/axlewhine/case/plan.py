@@ -22,7 +22,7 @@ from axlewhine.acoustics.meshes import frequency_bands
 
 from .case import Case
 from .checks import case_warnings, check_case
-from .design_study import check_design
+from .design_study import check_design, parse_design
 from .lines import case_lines, mesh_frequency
 from .loading import ConfigError, Study, case_params, load_studies
 
@@ -69,6 +69,8 @@ class Plan:
                 cases[name][c] = replace(
                     case, warnings=case_warnings(case.params, parts))
             if study.design:
+                studies[name] = study = replace(
+                    study, design=parse_design(study.design, f"study '{name}'"))
                 check_design(study.design, next(iter(cases[name].values())).params, schema,
                              f"study '{name}'")
         plan = cls(studies, cases)

@@ -21,9 +21,9 @@ from axlewhine.housing.forced_response import static_flexibility
 from .contact_table import contact_mesh_table
 from .design_study import Robustness
 from .evaluate import ChainInputs, evaluate
-from .leaves import with_leaf
 from .monte_carlo import draw_offsets, offset_params, percentiles_with_error
 from .rotor import N_HARMONICS
+from .sensitivity import with_leaf
 from .system_contact import system_contact
 
 #: TE harmonics reported per sample (orders 1..TE_ORDERS).

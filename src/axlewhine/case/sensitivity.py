@@ -9,13 +9,27 @@ order h^2; two steps that agree show the step is inside the smooth range and abo
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Callable, Mapping
 
-from .leaves import get, with_leaf
+from .leaves import get
 
 #: ln 1.1: a level's slope per unit ln x -> dB per 10 % of x.
 PER_TEN_PERCENT = math.log(1.1)
+
+
+def with_leaf(tree: Mapping, path: str, value) -> dict:
+    """A deep copy of ``tree`` with the leaf at the dotted ``path`` set to ``value``."""
+    out = copy.deepcopy(dict(tree))
+    *parents, leaf = path.split(".")
+    node = out
+    for key in parents:
+        node = node[key]
+    if leaf not in node:
+        raise KeyError(f"config key {path!r} is missing")
+    node[leaf] = value
+    return out
 
 
 def scaled(params: Mapping, key: str, factor: float) -> dict:

@@ -10,12 +10,11 @@ common:
   operating: {torque: 320.0, speed_rpm: 3000.0}
   system: {support_model: shaft_bearing}
   mesh: {model: ltca}
-  # chosen: 11 roll angles per mesh cycle (the baseline 21) and 5 per loop iteration (7): a
-  # sample is three loaded contacts, and the solid model's cost per roll angle makes 100 samples
-  # at 21 angles hours of work; 11 angles still resolve TE harmonics 1-3 (Nyquist 5)
+  # chosen: 5 roll angles per loop iteration (baseline 7; its comment: the cycle-mean mesh point
+  # to 15 um, the line of action to 4e-5), as a sample is about three loaded contacts; the final
+  # contact keeps the baseline 21 angles, which the 8 TE harmonics of the dynamics need (> 16)
   tooth_contact:
     mounting: system
-    roll_angles: 11
     system: {iteration_roll_angles: 5}
   acoustics:
     spectrum: {orders: [1, 2, 3, 4, 5, 6, 7, 8], band_hz: [1000.0, 4000.0], step_hz: 20.0,

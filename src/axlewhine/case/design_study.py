@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from .case import contact_roles, substructure_roles
 from .leaves import get
 from .loading import DESIGN_KINDS
+from .rotor import N_HARMONICS
 from .stages import stage_leaves
 
 #: Stages whose results a design study takes from their cached jobs (the loaded contact, the
@@ -283,6 +284,11 @@ def check_design(design: dict, params: Mapping, schema: Mapping, where: str) -> 
             raise DesignError(f"{where}: robustness with mesh.model = {setting[0]!r}, "
                               f"tooth_contact.mounting = {setting[1]!r}: expected 'ltca' and "
                               "'system' (each sample's loaded contact on the system mounting)")
+        rolls = params["tooth_contact"]["roll_angles"]
+        if rolls <= 2 * N_HARMONICS:
+            raise DesignError(f"{where}: robustness with tooth_contact.roll_angles = {rolls}: "
+                              f"expected more than {2 * N_HARMONICS} (the dynamics take "
+                              f"{N_HARMONICS} TE harmonics from each sample's mesh table)")
         for t in rob.tolerances:
             _numeric_leaf(params, t.key, where, "robustness tolerance")
             if (stage := cached_reader(params, t.key, CONTACT_FREE)) is not None:

@@ -27,10 +27,19 @@ def record(results: Path, study: str, kind: str) -> dict:
     info = json.loads((results / study / "design" / summary).read_text())
     keep = ("evaluations", "seconds_per_evaluation", "samples", "torques", "seconds_per_sample",
             "elapsed_s")
-    return {"study": study, "wall_s": float(bench["s"]), "cpu_s": float(bench["cpu_time"]),
-            "max_rss_mb": float(bench["max_rss"]), "target_s": TARGET_S,
-            "within_target": bool(bench["s"] <= TARGET_S),
-            **{k: info[k] for k in keep if k in info}}
+    out = {"study": study, "wall_s": float(bench["s"]), "cpu_s": float(bench["cpu_time"]),
+           "max_rss_mb": float(bench["max_rss"]), "mean_load": float(bench["mean_load"]),
+           "target_s": TARGET_S, **{k: info[k] for k in keep if k in info}}
+    if kind == "robustness":
+        # the target is for 100 samples: a reduced run is scaled by its samples (+1 baseline
+        # contact per torque) to 100 samples at each of its torques
+        scale = len(info["torques"]) * 101 / (len(info["torques"]) * (info["samples"] + 1))
+        out["projected_100_samples_wall_s"] = out["wall_s"] * scale
+        out["projected_100_samples_cpu_s"] = out["cpu_s"] * scale
+        out["within_target"] = bool(out["projected_100_samples_wall_s"] <= TARGET_S)
+    else:
+        out["within_target"] = bool(out["wall_s"] <= TARGET_S)
+    return out
 
 
 def main(results: Path = ROOT / "results", studies: dict | None = None) -> dict:

@@ -34,9 +34,12 @@ include: "workflow/rules/housing.smk"
 include: "workflow/rules/acoustics.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/operating_map.smk"
+include: "workflow/rules/design_common.smk"
+include: "workflow/rules/design_studies.smk"
 
 
 rule all:
     default_target: True
     input:
         all_targets(),
+        design_targets(),

@@ -6,19 +6,10 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.bearings.bearing_forces import body_bearing_forces
+from axlewhine.bearings.bearing_forces import BODIES, lti_bearing_forces
 
 log = logging.getLogger("bearing_forces")
 DIRECTIONS = ("horizontal", "axial", "vertical")
-BODIES = (("pinion", slice(0, 2)), ("gear", slice(2, 4)))
-
-
-def order_bearing_forces(lti: dict, sb: dict, body: str, bearings: slice) -> np.ndarray:
-    """Forces (orders, frequencies, 2, 6) at one body's bearings [N, N m]; from the two-port
-    coordinates ``<body>_ports`` of the LTI results on a flexible housing."""
-    ports = lti.get(f"{body}_ports")
-    return np.stack([body_bearing_forces(sb, body, bearings, f, None if ports is None else ports[o])
-                     for o, f in enumerate(lti[f"{body}_support"])])
 
 
 def main(lti_path: str, shaft_bearing_path: str, npz_path: str, csv_path: str) -> None:
@@ -29,7 +20,7 @@ def main(lti_path: str, shaft_bearing_path: str, npz_path: str, csv_path: str) -
     ``outer_ring_displacement`` (orders, frequencies, 4, 5: x, y, z, th_x, th_z) [m, rad].
     """
     lti, sb = io.read_npz(lti_path), io.read_npz(shaft_bearing_path)
-    forces = np.concatenate([order_bearing_forces(lti, sb, body, k) for body, k in BODIES], axis=2)
+    forces = lti_bearing_forces(lti, sb)
     extra = {}
     if "pinion_ports" in lti:
         rings = [lti[f"{body}_ports"][..., 5:] for body, _ in BODIES]

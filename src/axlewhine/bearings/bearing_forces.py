@@ -168,3 +168,19 @@ def body_bearing_forces(shaft_bearing, body: str, bearings: slice, support_force
     return two_port_bearing_forces(shaft_bearing["two_port_force_maps"][bearings],
                                    shaft_bearing[f"two_port_stiffness_{body}"], maps, support_force,
                                    ports)
+
+
+#: Each body and the slice of its bearings among bearings 1-4.
+BODIES = (("pinion", slice(0, 2)), ("gear", slice(2, 4)))
+
+
+def lti_bearing_forces(lti: dict, sb: dict) -> np.ndarray:
+    """Forces (orders, frequencies, 4, 6) at bearings 1-4 [N, N m] from the LTI arrays
+    (``<body>_support``, on a flexible housing ``<body>_ports``) and the shaft-bearing arrays,
+    order by order through :func:`body_bearing_forces`."""
+    def order_forces(body, bearings):
+        ports = lti.get(f"{body}_ports")
+        return np.stack([body_bearing_forces(sb, body, bearings, f,
+                                             None if ports is None else ports[o])
+                         for o, f in enumerate(lti[f"{body}_support"])])
+    return np.concatenate([order_forces(body, k) for body, k in BODIES], axis=2)

@@ -13,7 +13,7 @@ from __future__ import annotations
 import copy
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import jsonschema
@@ -24,6 +24,9 @@ from .leaves import leaf_paths
 from .operating_map import MapError, expand_map, map_grid
 
 NAME = re.compile(r"^[a-z0-9_]+$")
+#: Top-level keys of a study file that make it a design study (:mod:`axlewhine.case.design_study`,
+#: which the plan parses them with).
+DESIGN_KINDS = ("sensitivity", "robustness")
 
 
 class ConfigError(ValueError):
@@ -46,6 +49,9 @@ class Study:
         Figure families drawn for the study (default ``("dynamics",)``).
     map : dict or None
         The ``map`` block of an operating-map study (:mod:`axlewhine.case.operating_map`).
+    design : dict
+        Design-study entries, kind -> entry: as read, then parsed by the plan
+        (:func:`axlewhine.case.design_study.parse_design`).
     """
 
     name: str
@@ -53,6 +59,7 @@ class Study:
     cases: dict
     figures: tuple = ("dynamics",)
     map: dict | None = None
+    design: dict = field(default_factory=dict)
 
 
 class UniqueKeyLoader(yaml.SafeLoader):
@@ -148,10 +155,11 @@ def load_study(path: str | Path) -> Study:
     """Read a study file and merge its ``common`` overrides into every case."""
     path = Path(path)
     data = load_yaml(path)
-    unknown = set(data) - {"description", "common", "cases", "figures", "map"}
+    unknown = set(data) - {"description", "common", "cases", "figures", "map", *DESIGN_KINDS}
     if unknown:
         raise ConfigError(f"{path}: unknown top-level keys {sorted(unknown)} "
-                          "(expected description, common, cases, figures, map)")
+                          f"(expected description, common, cases, figures, map, "
+                          f"{', '.join(DESIGN_KINDS)})")
     figures = tuple(data.get("figures", ("dynamics",)))
     bad = [f for f in figures if f not in FIGURE_FAMILIES]
     if bad or not figures:
@@ -168,7 +176,9 @@ def load_study(path: str | Path) -> Study:
         if not NAME.match(str(name)):
             raise ConfigError(f"{path}: case name '{name}' must match {NAME.pattern}")
         merged[name] = _merge_overrides(common, overrides or {})
-    return Study(path.stem, str(data.get("description", "")), merged, figures, data.get("map"))
+    design = {kind: data[kind] for kind in DESIGN_KINDS if kind in data}
+    return Study(path.stem, str(data.get("description", "")), merged, figures, data.get("map"),
+                 design)
 
 
 def _map_cases(data: dict, path: Path) -> dict:

@@ -1,0 +1,53 @@
+# Design studies (config/studies/<study>.yaml with a `sensitivity:` or `robustness:` entry):
+# one job per study perturbs the study's first case in-process (axlewhine.case.evaluate) on
+# the cached results of its expensive stages (contact table, housing modal inputs, band ATVs);
+# the functions are in design_common.smk.
+
+
+rule design_sensitivity:
+    input:
+        unpack(design_inputs),
+    output:
+        **design_figures("tornado", OUTPUTS),
+        table=res("{study}/design/sensitivity.csv"),
+        summary=res("{study}/design/sensitivity.json"),
+    log:
+        res("{study}/logs/design_sensitivity.log"),
+    benchmark:
+        res("{study}/benchmarks/design_sensitivity.tsv")
+    container:
+        CONTAINERS["core"]
+    resources:
+        mem_mb=3000,
+    params:
+        case=design_case,
+        design=design_entry("sensitivity"),
+        code=code("design_sensitivity"),
+    script:
+        "../../scripts/design_sensitivity.py"
+
+
+rule design_robustness:
+    input:
+        unpack(housing_inputs),
+    output:
+        **design_figures("robustness", ROBUSTNESS_OUTPUTS),
+        samples=res("{study}/design/robustness_samples.csv"),
+        percentiles=res("{study}/design/robustness_percentiles.csv"),
+        summary=res("{study}/design/robustness.json"),
+    log:
+        res("{study}/logs/design_robustness.log"),
+    benchmark:
+        res("{study}/benchmarks/design_robustness.tsv")
+    container:
+        CONTAINERS["core"]
+    resources:
+        mem_mb=4000,
+    params:
+        case=lambda w: PLAN.first(w.study).stage("design_robustness"),
+        design=design_entry("robustness"),
+        method=lambda w: PLAN.first(w.study).method,
+        cache_dir=rules.loaded_tca.params.cache_dir,
+        code=code("design_robustness"),
+    script:
+        "../../scripts/design_robustness.py"

@@ -22,12 +22,14 @@ map:
   # chosen: 250 rpm, 17 speeds (the mesh frequency moves 41.7 Hz per step)
   speed_step_rpm: 250.0
   orders: [1, 2, 3]
-  # chosen: the skin pressures (panel contributions) at every speed: the BEM is solved at
-  # every line of the map (51 lines)
   # chosen: the coast case on the pitch-cone mesh (crossing apexes, both flanks regular) with the
   # configured k_m and TE harmonics: the loaded TCA refuses the coast flank today (negative
   # moment arms of its contact cells: "arm min < 0 m/rad"), so coast is not at its own torque's
   # loaded contact and drive vs coast compares two mesh models (see the report)
   coast_overrides:
     mesh: {model: pitch_cone, excitation: config}
-  panel_speeds_rpm: [1000.0, 1250.0, 1500.0, 1750.0, 2000.0, 2250.0, 2500.0, 2750.0, 3000.0, 3250.0, 3500.0, 3750.0, 4000.0, 4250.0, 4500.0, 4750.0, 5000.0]
+  # chosen: the skin pressures (panel contributions) every 1000 rpm, 15 of the 51 lines: each
+  # needs its own BEM solve (the microphone ATVs of the other lines are splined between BEM
+  # nodes), so all 17 speeds would add about 36 solves up to 2.5 kHz to the reproduction;
+  # paths and modes are given at every line
+  panel_speeds_rpm: [1000.0, 2000.0, 3000.0, 4000.0, 5000.0]

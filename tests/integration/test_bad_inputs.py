@@ -238,9 +238,19 @@ def test_warnings_are_logged_once_and_kept_by_the_case(tmp_path, caplog):
     warnings = plan.case("s", "c").warnings
     assert len(warnings) == 2 and plan.warnings == [("study 's', case 'c'", w) for w in warnings]
     assert "operating.torque = 2500" in warnings[1] and "1912 N m" in warnings[1]
-    assert "housing.mesh_size = 0.05" in warnings[0] and "0.018 m" in warnings[0]
+    assert "housing.mesh_size = 0.05" in warnings[0] and "0.003 m" in warnings[0]
     logged = [r.getMessage() for r in caplog.records if r.levelname == "WARNING"]
     assert len(logged) == 2 and all("study 's', case 'c'" in m for m in logged)
+
+
+def test_a_warning_of_many_cases_is_logged_once(tmp_path, caplog):
+    coarse = {"housing": {"mesh_size": 0.05}}
+    text = yaml.safe_dump({"description": "three cases", "figures": ["housing"],
+                           "cases": {"a": coarse, "b": coarse, "c": coarse}})
+    plan = load_plan(tmp_path, study_text=text)
+    assert len(plan.warnings) == 3
+    logged = [r.getMessage() for r in caplog.records if r.levelname == "WARNING"]
+    assert len(logged) == 1 and "case 'a' (and 2 more cases)" in logged[0]
 
 
 def test_a_coarse_mesh_warns_only_where_the_housing_fe_runs(tmp_path):

@@ -5,7 +5,8 @@ every cross-key check, including those between the cases of a study (the cases o
 share its BEM bands, so their spectrum lines must agree), so that any error stops the workflow
 before its first job. The rules ask the plan for everything that depends on more than one key.
 Inputs that are legal but outside a model's validity are warnings: logged once when the plan is
-built, and kept by each case (:attr:`Case.warnings`) for its parameter record.
+built (each distinct message once, naming its first case and how many more), and kept by
+each case (:attr:`Case.warnings`) for its parameter record.
 """
 
 from __future__ import annotations
@@ -74,8 +75,9 @@ class Plan:
                 check_design(study.design, next(iter(cases[name].values())).params, schema,
                              f"study '{name}'")
         plan = cls(studies, cases)
-        for where, message in plan.warnings:
-            log.warning("%s: %s", where, message)
+        for message, wheres in plan.grouped_warnings().items():
+            others = f" (and {len(wheres) - 1} more cases)" if len(wheres) > 1 else ""
+            log.warning("%s%s: %s", wheres[0], others, message)
         for study in plan.acoustic_studies():
             for housing in plan.study_housings(study):
                 plan.acoustic_bands(study, housing)
@@ -88,6 +90,14 @@ class Plan:
         """Every case's warnings as (case in messages, warning), in study and case order."""
         return [(case.where, w) for cases in self.cases.values() for case in cases.values()
                 for w in case.warnings]
+
+    def grouped_warnings(self) -> dict[str, list[str]]:
+        """Each distinct warning -> the cases it holds for, so a baseline warning is logged once
+        for the run rather than once per case."""
+        out: dict[str, list[str]] = {}
+        for where, message in self.warnings:
+            out.setdefault(message, []).append(where)
+        return out
 
     def case(self, study: str, name: str) -> Case:
         """One case; an unknown one is an error naming the study's cases."""

@@ -153,6 +153,117 @@ def pair_damping(rotor: GearedRotor, k: np.ndarray) -> np.ndarray:
     return rotor.c_mesh * np.sqrt(total / rotor.k_mesh) * k / total
 
 
+class NewmarkStep:
+    """The trapezoidal step of the mesh-spring equations, shared by the time integration and the
+    shooting method (which also propagates its tangent, the variational equations).
+
+    Parameters are those of :func:`integrate`.
+    """
+
+    def __init__(self, rotor: GearedRotor, excitation, law: MeshLaw, steps_per_cycle: int,
+                 load: bool = True, tol: float = 1e-12, max_iter: int = 50,
+                 support_variation: Callable[[float], np.ndarray] | None = None):
+        if steps_per_cycle < 8:
+            raise ValueError(f"steps_per_cycle = {steps_per_cycle}: expected >= 8")
+        self.rotor, self.law, self.tol, self.max_iter = rotor, law, tol, max_iter
+        self.springs = _springs(rotor, excitation)
+        self.w_mesh = self.springs.pinion_teeth * rotor.spin_speed
+        self.dt = 2 * np.pi / self.w_mesh / steps_per_cycle
+        self.m = rotor.M
+        self.d = rotor.C_structure + rotor.spin_speed * rotor.G
+        self.k_s = rotor.K_structure
+        self.f_static = rotor.static_load if load else np.zeros(self.m.shape[0])
+        self.support_variation = support_variation
+        self.s_inv = self._s_inv(0)
+
+    def _k_at(self, i: int) -> np.ndarray:
+        if self.support_variation is None:
+            return self.k_s
+        return self.k_s + self.support_variation(i * self.dt)
+
+    def _s_inv(self, i: int) -> np.ndarray:
+        dt = self.dt
+        return np.linalg.inv(4 / dt ** 2 * self.m + 2 / dt * self.d + self._k_at(i))
+
+    def mesh_state(self, i: int):
+        """Mesh matrix H, stiffnesses, unloaded TE and its rate of the springs at step i."""
+        st = self.springs.at(self.w_mesh * i * self.dt)
+        return (_mesh_matrix(st, self.m.shape[0], self.rotor.gear_spin_ratio), st.k, st.eps0,
+                st.eps0_slope * self.w_mesh)
+
+    def forces(self, u, u_dot, k, c):
+        """Spring forces [N] and their derivatives in u [N/m] and u' [N s/m]."""
+        out = np.array([self.law.force(*args) for args in zip(u, u_dot, k, c)])
+        return out[:, 0], out[:, 1], out[:, 2]
+
+    def start(self, x: np.ndarray, v: np.ndarray, i: int = 0):
+        """Acceleration of the equation of motion at state (x, v), step i, and spring forces.
+
+        Returns a, f and, for the tangent, da/dx and da/dv.
+        """
+        h, k, e, e_dot = self.mesh_state(i)
+        f, df_du, df_dv = self.forces(h @ x - e, h @ v - e_dot, k, pair_damping(self.rotor, k))
+        a = np.linalg.solve(self.m, self.f_static - self.d @ v - self._k_at(i) @ x - h.T @ f)
+        da_dx = -np.linalg.solve(self.m, self._k_at(i) + h.T @ (df_du[:, None] * h))
+        da_dv = -np.linalg.solve(self.m, self.d + h.T @ (df_dv[:, None] * h))
+        return a, f, da_dx, da_dv
+
+    def step(self, i: int, x: np.ndarray, v: np.ndarray, a: np.ndarray,
+             tangent: np.ndarray | None = None):
+        """Advance (x, v, a) from step i - 1 to step i.
+
+        Returns x, v, a, the spring forces, the Newton iterations and, if ``tangent`` (the
+        derivatives of (x, v, a) stacked, shape (3 n, q)) is given, its value at step i.
+        """
+        dt, m, d = self.dt, self.m, self.d
+        h, k, e, e_dot = self.mesh_state(i)
+        c = pair_damping(self.rotor, k)   # eq 6.20 at the instantaneous stiffness
+        if self.support_variation is not None:
+            self.s_inv = self._s_inv(i)
+        s_inv = self.s_inv
+        b_mat = s_inv @ h.T
+        w = h @ b_mat
+        rhs = self.f_static + m @ (4 / dt ** 2 * (x + dt * v) + a) + d @ (2 / dt * x + v)
+        a_vec = s_inv @ rhs
+        d0 = h @ a_vec
+        delta_n, delta_dot_n = h @ x, h @ v
+        delta = d0.copy()
+        eye = np.eye(len(k))
+        for it in range(self.max_iter):
+            delta_dot = 2 / dt * (delta - delta_n) - delta_dot_n
+            f, df_du, df_dv = self.forces(delta - e, delta_dot - e_dot, k, c)
+            res = delta - d0 + w @ f
+            step = np.linalg.solve(eye + w * (df_du + df_dv * 2 / dt)[None, :], res)
+            delta -= step
+            if np.max(np.abs(step)) <= self.tol * max(np.max(np.abs(delta)), 1e-9):
+                break
+        else:
+            raise RuntimeError(f"mesh-force Newton did not converge at step {i} (t = {i * dt:.6e} s) "
+                               f"in {self.max_iter} iterations; residual {np.max(np.abs(res)):.3e} m")
+        delta_dot = 2 / dt * (delta - delta_n) - delta_dot_n
+        f, df_du, df_dv = self.forces(delta - e, delta_dot - e_dot, k, c)
+        x_new = a_vec - b_mat @ f
+        a_new = 4 / dt ** 2 * (x_new - x - dt * v) - a
+        v_new = 2 / dt * (x_new - x) - v
+        if tangent is not None:
+            tangent = self._tangent(tangent, h, s_inv, b_mat, w, df_du, df_dv)
+        return x_new, v_new, a_new, f, it + 1, tangent
+
+    def _tangent(self, tangent, h, s_inv, b_mat, w, df_du, df_dv):
+        """Derivative of the step (variational equation of the discrete map)."""
+        dt, m, d = self.dt, self.m, self.d
+        n = m.shape[0]
+        dx, dv, da = tangent[:n], tangent[n:2 * n], tangent[2 * n:]
+        da_vec = s_inv @ (m @ (4 / dt ** 2 * (dx + dt * dv) + da) + d @ (2 / dt * dx + dv))
+        ddn, dddn = h @ dx, h @ dv
+        lhs = np.eye(len(df_du)) + w * (df_du + df_dv * 2 / dt)[None, :]
+        ddelta = np.linalg.solve(lhs, h @ da_vec + w @ (df_dv[:, None] * (2 / dt * ddn + dddn)))
+        df = df_du[:, None] * ddelta + df_dv[:, None] * (2 / dt * (ddelta - ddn) - dddn)
+        dx_new = da_vec - b_mat @ df
+        return np.vstack([dx_new, 2 / dt * (dx_new - dx) - dv,
+                          4 / dt ** 2 * (dx_new - dx - dt * dv) - da])
+
+
 def integrate(rotor: GearedRotor, excitation, law: MeshLaw, mesh_cycles: int,
               steps_per_cycle: int, x0: np.ndarray | None = None, v0: np.ndarray | None = None,
               load: bool = True, tol: float = 1e-12, max_iter: int = 50,
@@ -191,79 +302,27 @@ def integrate(rotor: GearedRotor, excitation, law: MeshLaw, mesh_cycles: int,
         support forces of the response stay those of the mean K_s.
     """
     t_start = time.perf_counter()
-    if steps_per_cycle < 8:
-        raise ValueError(f"steps_per_cycle = {steps_per_cycle}: expected >= 8")
-    springs = _springs(rotor, excitation)
-    w_mesh = springs.pinion_teeth * rotor.spin_speed
-    dt = 2 * np.pi / w_mesh / steps_per_cycle
+    stepper = NewmarkStep(rotor, excitation, law, steps_per_cycle, load, tol, max_iter,
+                          support_variation)
     n_steps = int(mesh_cycles) * steps_per_cycle
-    m = rotor.M
-    d = rotor.C_structure + rotor.spin_speed * rotor.G
-    k_s = rotor.K_structure
-    f_static = rotor.static_load if load else np.zeros(m.shape[0])
-    s_inv = np.linalg.inv(4 / dt ** 2 * m + 2 / dt * d + k_s)
-
-    def k_at(i):
-        return k_s if support_variation is None else k_s + support_variation(i * dt)
-
-    def mesh_state(i):
-        st = springs.at(w_mesh * i * dt)
-        return (_mesh_matrix(st, m.shape[0], rotor.gear_spin_ratio), st.k, st.eps0,
-                st.eps0_slope * w_mesh)
-
-    def forces(u, u_dot, k, c):
-        out = np.array([law.force(*args) for args in zip(u, u_dot, k, c)])
-        return out[:, 0], out[:, 1], out[:, 2]
-
     if x0 is None:
-        x0 = static_equilibrium(rotor, law, f_static, springs.at(0.0))
+        x0 = static_equilibrium(rotor, law, stepper.f_static, stepper.springs.at(0.0))
     x = np.array(x0, float)
     v = np.zeros_like(x) if v0 is None else np.array(v0, float)
-    h, k, e, e_dot = mesh_state(0)
-    f_m = forces(h @ x - e, h @ v - e_dot, k, pair_damping(rotor, k))[0]
-    a = np.linalg.solve(m, f_static - d @ v - k_at(0) @ x - h.T @ f_m)
-
+    a, f_m = stepper.start(x, v)[:2]
     xs = np.empty((n_steps + 1, x.size))
     vs = np.empty_like(xs)
     fm = np.empty((n_steps + 1, f_m.size))
     xs[0], vs[0], fm[0] = x, v, f_m
     iterations = 0
     report = max(n_steps // 10, 1)
-    eye = np.eye(f_m.size)
     for i in range(1, n_steps + 1):
-        h, k, e, e_dot = mesh_state(i)
-        c = pair_damping(rotor, k)   # eq 6.20 at the instantaneous stiffness
-        if support_variation is not None:
-            s_inv = np.linalg.inv(4 / dt ** 2 * m + 2 / dt * d + k_at(i))
-        b_mat = s_inv @ h.T
-        w = h @ b_mat
-        rhs = f_static + m @ (4 / dt ** 2 * (x + dt * v) + a) + d @ (2 / dt * x + v)
-        a_vec = s_inv @ rhs
-        d0 = h @ a_vec
-        delta_n, delta_dot_n = h @ x, h @ v
-        delta = d0.copy()
-        for it in range(max_iter):
-            delta_dot = 2 / dt * (delta - delta_n) - delta_dot_n
-            f, df_du, df_dv = forces(delta - e, delta_dot - e_dot, k, c)
-            res = delta - d0 + w @ f
-            step = np.linalg.solve(eye + w * (df_du + df_dv * 2 / dt)[None, :], res)
-            delta -= step
-            if np.max(np.abs(step)) <= tol * max(np.max(np.abs(delta)), 1e-9):
-                break
-        else:
-            raise RuntimeError(f"mesh-force Newton did not converge at step {i} (t = {i * dt:.6e} s) "
-                               f"in {max_iter} iterations; residual {np.max(np.abs(res)):.3e} m")
-        iterations += it + 1
-        delta_dot = 2 / dt * (delta - delta_n) - delta_dot_n
-        f = forces(delta - e, delta_dot - e_dot, k, c)[0]
-        x_new = a_vec - b_mat @ f
-        a = 4 / dt ** 2 * (x_new - x - dt * v) - a
-        v = 2 / dt * (x_new - x) - v
-        x = x_new
+        x, v, a, f, its, _ = stepper.step(i, x, v, a)
+        iterations += its
         xs[i], vs[i], fm[i] = x, v, f
         if i % report == 0:
             log.info("nonlinear mesh: step %d / %d (%.0f %%)", i, n_steps, 100 * i / n_steps)
-    return _response(rotor, np.arange(n_steps + 1) * dt, xs, vs, fm, iterations,
+    return _response(rotor, np.arange(n_steps + 1) * stepper.dt, xs, vs, fm, iterations,
                      time.perf_counter() - t_start)
 
 

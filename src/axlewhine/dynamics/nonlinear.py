@@ -322,7 +322,7 @@ def integrate(rotor: GearedRotor, excitation, law: MeshLaw, mesh_cycles: int,
         xs[i], vs[i], fm[i] = x, v, f
         if i % report == 0:
             log.info("nonlinear mesh: step %d / %d (%.0f %%)", i, n_steps, 100 * i / n_steps)
-    return _response(rotor, np.arange(n_steps + 1) * stepper.dt, xs, vs, fm, iterations,
+    return time_response(rotor, np.arange(n_steps + 1) * stepper.dt, xs, vs, fm, iterations,
                      time.perf_counter() - t_start)
 
 
@@ -345,7 +345,7 @@ def static_equilibrium(rotor: GearedRotor, law: MeshLaw, f_static: np.ndarray,
     return np.linalg.lstsq(k, rhs, rcond=None)[0]
 
 
-def _response(rotor, t, xs, vs, fm, iterations, wall):
+def time_response(rotor, t, xs, vs, fm, iterations, wall):
     return TimeResponse(
         time=t, displacement=xs, velocity=vs, dte=xs @ rotor.h, dmf=fm.sum(axis=1), pair_dmf=fm,
         pinion_support=rotor.support_force("pinion", xs, vs),

@@ -1,6 +1,11 @@
-"""Benchmark of the 14-DOF dynamics: LTI sweep of 4000 frequencies, 100 nonlinear mesh cycles.
+"""Benchmark of the 14-DOF dynamics: LTI sweep of 4000 frequencies, 100 nonlinear mesh cycles,
+and the periodic steady state by shooting against the time integration (issue 22).
 
-Targets (issue 2): sweep < 0.2 s, nonlinear 100 mesh cycles < 30 s, on 2 cores.
+Targets (issue 2): sweep < 0.2 s, nonlinear 100 mesh cycles < 30 s, on 2 cores. The steady-state
+comparison is on the baseline rotor and backlash with its TE scaled up until the mesh loses
+contact: wall time of each method for the configured cycles, and the largest relative difference
+of the mesh-harmonic DMF lines (those above 1 % of the largest) against the configured time
+integration and against one settled over ten times as many cycles.
 Writes benchmarks/results/bench_dynamics.json.
 """
 
@@ -14,6 +19,9 @@ from axlewhine.case import rotor as case_rotor
 from axlewhine.case.loading import load_yaml
 from axlewhine.dynamics.forced import te_response
 from axlewhine.dynamics.nonlinear import MeshLaw, integrate
+from axlewhine.dynamics.periodic import steady_state
+from axlewhine.dynamics.spectra import amplitude_spectrum
+from axlewhine.gears.excitation import MeshExcitation
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -25,6 +33,44 @@ def best_of(fn, repeat):
         fn()
         times.append(time.perf_counter() - t)
     return min(times), float(np.median(times))
+
+
+def line_difference(reference, other):
+    """Largest relative difference of the DMF lines above 1 % of the reference's largest."""
+    dt = reference.time[1] - reference.time[0]
+    _, a_ref = amplitude_spectrum(reference.dmf, dt)
+    _, a = amplitude_spectrum(other.dmf, dt)
+    lines = a_ref > 0.01 * a_ref.max()
+    return float(np.max(np.abs(a[lines] / a_ref[lines] - 1.0)))
+
+
+def steady_state_comparison(params, rotor, excitation, te_scale):
+    """Shooting against time integration at the configured cycles (and ten times longer)."""
+    nl = params["dynamics"]["nonlinear"]
+    backlash = 0.5 * case_rotor.gear_set(params)["backlash_mm"] * 1e-3
+    exc = MeshExcitation(excitation.pinion_teeth, excitation.k_mean, excitation.stiffness_harmonics,
+                         te_scale * excitation.te_harmonics)
+    law = MeshLaw(backlash=backlash)
+    cycles, settle, steps = nl["mesh_cycles"], nl["settle_cycles"], nl["steps_per_cycle"]
+    runs = {}
+    for method in ("shooting", "time_integration"):
+        t = time.perf_counter()
+        runs[method] = steady_state(rotor, exc, law, method, cycles, settle, steps)
+        runs[method + "_s"] = time.perf_counter() - t
+    keep = cycles - settle
+    long = steady_state(rotor, exc, law, "time_integration", 10 * cycles, 10 * cycles - keep, steps)
+    shot = runs["shooting"]
+    return {"te_scale": te_scale, "method_used": shot.method, "fallback_reason": shot.reason,
+            "out_of_contact_fraction": float(np.mean(long.response.dmf == 0.0)),
+            "shooting_s": runs["shooting_s"], "time_integration_s": runs["time_integration_s"],
+            "speed_up": runs["time_integration_s"] / runs["shooting_s"],
+            "mesh_cycles": cycles, "settle_cycles": settle, "steps_per_cycle": steps,
+            "max_line_difference_vs_time_integration": line_difference(runs["time_integration"].response,
+                                                                        shot.response),
+            f"max_line_difference_vs_time_integration_{10 * cycles}_cycles":
+                line_difference(long.response, shot.response),
+            f"max_line_difference_time_integration_{cycles}_vs_{10 * cycles}_cycles":
+                line_difference(long.response, runs["time_integration"].response)}
 
 
 def main():
@@ -40,6 +86,9 @@ def main():
         "lti_sweep_4000_frequencies_s": {"best": sweep_best, "median": sweep_median, "target": 0.2},
         "nonlinear_100_mesh_cycles_s": {"best": nl_best, "median": nl_median, "target": 30.0,
                                         "steps_per_cycle": nl["steps_per_cycle"]},
+        # the baseline TE, and scaled up 30 times: the mesh then loses contact
+        "steady_state": [steady_state_comparison(params, rotor, excitation, scale)
+                         for scale in (1.0, 30.0)],
     }
     write_result("bench_dynamics", result)
 

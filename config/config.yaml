@@ -232,6 +232,13 @@ dynamics:
     mesh_cycles: 100
     settle_cycles: 60
     steps_per_cycle: 256
+    # chosen: shooting (Newton on the one-mesh-period map of the same trapezoidal step, its
+    # Jacobian from the variational equations) because it gives the settled periodic orbit in
+    # 2-4 periods instead of 100 cycles (benchmarks/bench_dynamics.py), with no residual
+    # transient of the slow 17 Hz support mode (Floquet multiplier 0.998 per mesh cycle, which
+    # the 60 settle cycles leave at 90 %); it falls back to time_integration, logged, where
+    # there is no stable mesh-periodic orbit (bearing K(t), rattle, period doubling).
+    steady_state: shooting
 
 # Tapered roller bearings, Tables 4.2-4.3 (mm converted to m; angles in degrees in the key).
 bearings:

@@ -10,7 +10,8 @@ from axlewhine.case import lines
 from axlewhine.case import rotor as case_rotor
 from axlewhine.case.case import substructure_files
 from axlewhine.dynamics.lumped import SUPPORT_COMPONENTS
-from axlewhine.dynamics.nonlinear import MeshLaw, integrate
+from axlewhine.dynamics.nonlinear import MeshLaw
+from axlewhine.dynamics.periodic import steady_state
 from axlewhine.dynamics.roller_pass import support_variation
 from axlewhine.dynamics.spectra import amplitude_spectrum
 from axlewhine.gears.mesh_table import multi_point_mesh, read_mesh_table
@@ -20,7 +21,7 @@ log = logging.getLogger("dynamics_nonlinear")
 
 def main(params: dict, table_path: str, npz_path: str, csv_path: str,
          substructures: dict[str, str] | None = None) -> None:
-    """Integrate to a steady state; keep the cycles after the transient and their spectra."""
+    """Steady state (shooting or time integration past the transient), its cycles and spectra."""
     table = read_mesh_table(table_path)
     rotor, excitation = case_rotor.rotor(params, table, io.read_npz_inputs(substructures or {}))
     nl = params["dynamics"]["nonlinear"]
@@ -37,30 +38,29 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
         variation = support_variation(sb["bearing_static_modes"], sb["roller_pass_stiffness"],
                                       pass_hz, rotor.M.shape[0])
         log.info("bearing K(t): roller-pass frequencies of bearings 1-4 %s Hz", pass_hz)
-    resp = integrate(rotor, mesh, MeshLaw(backlash=backlash), nl["mesh_cycles"],
-                     nl["steps_per_cycle"], support_variation=variation)
-    log.info("integrated %d mesh cycles in %.2f s (%d Newton iterations)", nl["mesh_cycles"],
-             resp.wall_time, resp.newton_iterations)
-    keep = slice(nl["settle_cycles"] * nl["steps_per_cycle"], -1)   # whole cycles, end excluded
-    t = resp.time[keep]
-    io.write_npz(npz_path, time=t, dte=resp.dte[keep], dmf=resp.dmf[keep],
-                 pair_dmf=resp.pair_dmf[keep], mesh_frequency_hz=lines.mesh_frequency(params),
-                 pinion_support=resp.pinion_support[keep], gear_support=resp.gear_support[keep],
-                 displacement=resp.displacement[keep], wall_time=resp.wall_time,
-                 roller_pass_frequency_hz=pass_hz)
+    steady = steady_state(rotor, mesh, MeshLaw(backlash=backlash), nl["steady_state"],
+                          nl["mesh_cycles"], nl["settle_cycles"], nl["steps_per_cycle"],
+                          support_variation=variation)
+    resp, t = steady.response, steady.response.time
+    io.write_npz(npz_path, time=t, dte=resp.dte, dmf=resp.dmf, pair_dmf=resp.pair_dmf,
+                 mesh_frequency_hz=lines.mesh_frequency(params),
+                 pinion_support=resp.pinion_support, gear_support=resp.gear_support,
+                 displacement=resp.displacement, wall_time=resp.wall_time,
+                 roller_pass_frequency_hz=pass_hz, steady_state_method=steady.method,
+                 steady_state_fallback_reason=steady.reason)
     dt = t[1] - t[0]
-    freq, dmf = amplitude_spectrum(resp.dmf[keep], dt)
-    _, dte = amplitude_spectrum(resp.dte[keep], dt)
-    _, sp = amplitude_spectrum(resp.pinion_support[keep], dt)
-    _, sg = amplitude_spectrum(resp.gear_support[keep], dt)
+    freq, dmf = amplitude_spectrum(resp.dmf, dt)
+    _, dte = amplitude_spectrum(resp.dte, dt)
+    _, sp = amplitude_spectrum(resp.pinion_support, dt)
+    _, sg = amplitude_spectrum(resp.gear_support, dt)
     cols = {"frequency_hz": freq, "dmf_N": dmf, "dte_m": dte}
     for j, comp in enumerate(SUPPORT_COMPONENTS):
         cols[f"pinion_{comp}"], cols[f"gear_{comp}"] = sp[:, j], sg[:, j]
     frame = pd.DataFrame(cols)
     io.write_csv(csv_path, frame[frame.frequency_hz <= params["dynamics"]["spectrum_max_hz"] + 1e-9])
-    contact_loss = float(np.mean(np.abs(resp.dte[keep] - excitation.te(
+    contact_loss = float(np.mean(np.abs(resp.dte - excitation.te(
         excitation.pinion_teeth * rotor.spin_speed * t)) < backlash))
-    log.info("mean DMF %.1f N, fraction of time out of contact %.4f", resp.dmf[keep].mean(), contact_loss)
+    log.info("mean DMF %.1f N, fraction of time out of contact %.4f", resp.dmf.mean(), contact_loss)
 
 
 if __name__ == "__main__":

@@ -332,7 +332,7 @@ properties:
       nonlinear:
         type: object
         additionalProperties: false
-        required: [mesh_cycles, settle_cycles, steps_per_cycle, mesh_points, bearing_stiffness]
+        required: [mesh_cycles, settle_cycles, steps_per_cycle, mesh_points, bearing_stiffness, steady_state]
         description: time integration of eq 3.5 at the operating speed
         properties:
           bearing_stiffness: {enum: [mean, time_varying], description: "bearing supports: the mean K_SB at the static state, or with the bearings' K(t) over their roller passes about it (needs system.support_model shaft_bearing, system.housing rigid)", unit: "-"}
@@ -340,6 +340,7 @@ properties:
           mesh_cycles: {type: integer, minimum: 2, maximum: 100000, description: mesh cycles integrated, unit: "-"}
           settle_cycles: {type: integer, minimum: 0, maximum: 100000, description: leading mesh cycles discarded as transient (fewer than mesh_cycles), unit: "-"}
           steps_per_cycle: {type: integer, minimum: 16, maximum: 100000, description: time steps per mesh cycle, unit: "-"}
+          steady_state: {enum: [time_integration, shooting], description: "periodic steady state: time integration of mesh_cycles past settle_cycles, or shooting for the mesh-periodic orbit (repeated over the kept cycles; falls back to time integration, logged, with bearing K(t) or without a stable periodic orbit)", unit: "-"}
   bearings:
     type: object
     additionalProperties: false

@@ -97,8 +97,9 @@ def test_killed_twice_then_resumed_redoes_no_finished_job(tmp_path):
     wd.mkdir()
     private_copy(wd)
     test_config = (ROOT / "config/test/config.yaml").read_text()
-    (wd / "config/test/config.yaml").write_text(test_config.replace("mesh_cycles: 12",
-                                                                    "mesh_cycles: 300"))
+    # long only by time integration (shooting takes a few mesh periods whatever mesh_cycles is)
+    (wd / "config/test/config.yaml").write_text(test_config.replace(
+        "mesh_cycles: 12", "mesh_cycles: 300\n    steady_state: time_integration"))
     config = ["--configfile", str(wd / "config/test/config.yaml")]
     finished = {}
     for log, after in ((CASE / "logs/dynamics_nonlinear.log", 1.0),

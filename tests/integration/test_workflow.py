@@ -112,7 +112,8 @@ def test_a_killed_job_leaves_nothing_a_rerun_trusts(tmp_path):
 
     wd = tmp_path / "wd"
     cfg = config_file(tmp_path, {"run": {"studies": ["ch6_pinion_inertia"]}, "dynamics": {
-        "n_frequencies": 50, "nonlinear": {"mesh_cycles": 3000, "settle_cycles": 100, "steps_per_cycle": 256}}})
+        "n_frequencies": 50, "nonlinear": {"mesh_cycles": 3000, "settle_cycles": 100, "steps_per_cycle": 256,
+                                    "steady_state": "time_integration"}}})
     target = "results/ch6_pinion_inertia/inertia_0p5/dynamics/nonlinear_response.npz"
     job_log = wd / "results/ch6_pinion_inertia/inertia_0p5/logs/dynamics_nonlinear.log"
     proc = subprocess.Popen([*SNAKEMAKE, target, "-d", str(wd), "--cores", "1", "--configfile", cfg],

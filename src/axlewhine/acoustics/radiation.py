@@ -15,8 +15,6 @@ import time
 
 import numpy as np
 
-from axlewhine.acoustics.atv import acoustic_transfer
-from axlewhine.acoustics.bem import assemble_exterior_problem
 from axlewhine.acoustics.frequency_interpolation import interpolate_adaptively, propagation_delay
 
 LOG = logging.getLogger(__name__)
@@ -122,6 +120,11 @@ def band_transfer(
         (0 at interpolated and repeated lines), ``solved`` (n_f,) True where the BEM was solved,
         ``leave_one_out_error`` (n_f,) the nodes' leave-one-out relative error (NaN elsewhere).
     """
+    # here, not at module level: the BEM pulls in numba (some 0.3-0.8 s of start-up), which the
+    # sound-power jobs, using only case_sound_power, do not need
+    from axlewhine.acoustics.atv import acoustic_transfer
+    from axlewhine.acoustics.bem import assemble_exterior_problem
+
     frequencies = np.asarray(frequencies, dtype=float)
     maps = np.asarray(map_frequencies, dtype=float)
     # lines of two orders may share a frequency: solve each frequency once

@@ -86,9 +86,9 @@ def main():
         "lti_sweep_4000_frequencies_s": {"best": sweep_best, "median": sweep_median, "target": 0.2},
         "nonlinear_100_mesh_cycles_s": {"best": nl_best, "median": nl_median, "target": 30.0,
                                         "steps_per_cycle": nl["steps_per_cycle"]},
-        # the baseline TE, and scaled up 30 times: the mesh then loses contact
+        # the baseline TE, and scaled up 60 times: the mesh then loses contact (27 % of the time)
         "steady_state": [steady_state_comparison(params, rotor, excitation, scale)
-                         for scale in (1.0, 30.0)],
+                         for scale in (1.0, 60.0)],
     }
     write_result("bench_dynamics", result)
 

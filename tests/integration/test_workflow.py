@@ -56,11 +56,23 @@ def test_bad_config_stops_before_any_job_naming_the_key(tmp_path, overrides, mes
     assert not (tmp_path / "wd" / "results").exists()
 
 
-def test_test_config_runs_end_to_end(tmp_path):
-    wd = tmp_path / "wd"
-    run(["--cores", "2", "--configfile", str(ROOT / "config/test/config.yaml")], wd)
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    """One complete run of the test config in a private copy of the workflow (its study files
+    editable), shared by the tests that read or dry-run on it."""
+    wd = tmp_path_factory.mktemp("tiny_run")
+    snakefile = private_copy(wd)
+    base = [sys.executable, "-m", "snakemake", "-s", str(snakefile), "-d", str(wd),
+            "--configfile", str(ROOT / "config/test/config.yaml")]
+    proc = subprocess.run([*base, "--cores", "2"], capture_output=True, text=True, cwd=wd, timeout=1200)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return wd, base
+
+
+def test_test_config_runs_end_to_end(tiny_run):
+    wd, base = tiny_run
     # only under its own folder (run.results), never over a full reproduction's results/
-    assert sorted(p.name for p in wd.iterdir() if p.name != ".snakemake") == ["results_test"]
+    assert (wd / "results_test").is_dir() and not (wd / "results").exists()
     results = wd / "results_test" / "ch6_pinion_inertia"
     for name in ("modal_frequencies", "mode_shapes", "strain_energy", "dte_dmf",
                  "support_forces", "nonlinear_dmf"):
@@ -78,18 +90,19 @@ def test_test_config_runs_end_to_end(tmp_path):
     assert len(scorecard) == len(CRITERIA) and scorecard["verdict"].isin(VERDICTS).all()
     assert (scorecard[scorecard["study"] == "ch2"]["verdict"] == "no evidence").all()
     # nothing is left to do: a second run is a no-op
-    again = run(["-n", "--configfile", str(ROOT / "config/test/config.yaml")], wd)
+    again = subprocess.run([*base, "-n"], check=True, capture_output=True, text=True, cwd=wd)
     assert "Nothing to be done" in again.stdout + again.stderr
 
 
-def test_editing_one_case_reruns_only_that_case(tmp_path):
-    snakefile = private_copy(tmp_path)
-    base = [sys.executable, "-m", "snakemake", "-s", str(snakefile), "-d", str(tmp_path),
-            "--configfile", str(ROOT / "config/test/config.yaml")]
-    subprocess.run([*base, "--cores", "2"], check=True, capture_output=True, cwd=tmp_path)
-    study = tmp_path / "config/studies/ch6_pinion_inertia.yaml"
-    study.write_text(study.read_text().replace("bending_inertia: 1.0}", "bending_inertia: 1.2}"))
-    dry = subprocess.run([*base, "-n"], check=True, capture_output=True, text=True, cwd=tmp_path)
+def test_editing_one_case_reruns_only_that_case(tiny_run):
+    wd, base = tiny_run
+    study = wd / "config/studies/ch6_pinion_inertia.yaml"
+    text = study.read_text()
+    study.write_text(text.replace("bending_inertia: 1.0}", "bending_inertia: 1.2}"))
+    try:
+        dry = subprocess.run([*base, "-n"], check=True, capture_output=True, text=True, cwd=wd)
+    finally:
+        study.write_text(text)
     out = dry.stdout + dry.stderr
     jobs = job_counts(out)
     # the edited case's record, dynamics and bearing forces, the study's figures and summaries,

@@ -82,10 +82,14 @@ def run(workdir: Path, configfile: str, *targets: str) -> tuple[float, str]:
 
 
 def jobs_run(log: str, results: Path, since: float) -> list[dict]:
-    """Rules of the jobs that ran, with the wall time of their benchmark records."""
+    """Rules of the jobs that ran, with the wall and CPU time [s] of their benchmark records."""
     rules = re.findall(r"\(Rule: (\w+)\)", log)
-    rows = [{"rule": tsv.stem, "s": float(pd.read_csv(tsv, sep="\t")["s"].iloc[-1])}
-            for tsv in results.rglob("benchmarks/*.tsv") if tsv.stat().st_mtime >= since]
+    rows = []
+    for tsv in results.rglob("benchmarks/*.tsv"):
+        if tsv.stat().st_mtime >= since:
+            t = pd.read_csv(tsv, sep="\t").iloc[-1]
+            rows.append({"rule": tsv.stem, "s": float(t["s"]), "cpu_s": float(t["cpu_time"]),
+                         "mean_load": float(t["mean_load"])})
     assert len(rows) == len(rules), (rows, rules)
     return rows
 
@@ -114,7 +118,8 @@ def main():
         wall, log = run(args.workdir, args.configfile, target)
         jobs = jobs_run(log, results, since)
         steps.append({"bending_inertia": value, "wall_s": wall, "jobs": len(jobs),
-                      "sum_of_job_wall_times_s": sum(j["s"] for j in jobs), "job_wall_s": jobs})
+                      "sum_of_job_wall_times_s": sum(j["s"] for j in jobs),
+                      "sum_of_job_cpu_times_s": sum(j["cpu_s"] for j in jobs), "job_times": jobs})
         print(f"bending_inertia {value}: {wall:.1f} s to sound power over {len(jobs)} jobs")
     write_result("bench_design_loop", {
         "configfile": args.configfile, "tiny": args.tiny, "study": args.study, "case": args.case, "target": target,

@@ -1,42 +1,24 @@
 """Exact reruns: an edit reruns exactly the jobs whose stage reads it, in config and in code.
 
-The test configuration runs once in a private copy of the workflow and of the package (the jobs
-import the copy through PYTHONPATH); then each edit is made, the dry run's jobs counted, and the
-edit undone.
+The test configuration runs once (the session's ``tiny_run``) in a private copy of the workflow
+and of the package (the jobs import the copy through PYTHONPATH); then each edit is made, the dry
+run's jobs counted, and the edit undone.
 """
-
-import os
-import shutil
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
 import yaml
-from workflow_runs import job_counts, private_copy
+from workflow_runs import job_counts, run_test_config
 
-ROOT = Path(__file__).resolve().parents[2]
-TEST_CONFIG = ROOT / "config/test/config.yaml"
 pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
-def workdir(tmp_path_factory):
-    wd = tmp_path_factory.mktemp("reruns")
-    private_copy(wd)
-    shutil.copytree(ROOT / "src", wd / "src", ignore=shutil.ignore_patterns("*.egg-info", "__pycache__"))
-    snakemake(wd, "--cores", "2")
-    return wd
+def workdir(tiny_run):
+    return tiny_run
 
 
 def snakemake(wd, *args, configs=()):
-    env = {**os.environ, "PYTHONPATH": str(wd / "src")}
-    files = [str(TEST_CONFIG), *map(str, configs)]
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(wd / "Snakefile"), "-d",
-                           str(wd), "--configfile", *files, *args], capture_output=True,
-                          text=True, cwd=wd, env=env, timeout=900)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    return proc.stdout + proc.stderr
+    return run_test_config(wd, *args, configs=configs)
 
 
 def dry_run(wd, configs=()):

@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from workflow_runs import job_counts, private_copy
+from workflow_runs import job_counts, run_test_config
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile")]
@@ -56,21 +56,8 @@ def test_bad_config_stops_before_any_job_naming_the_key(tmp_path, overrides, mes
     assert not (tmp_path / "wd" / "results").exists()
 
 
-@pytest.fixture(scope="module")
-def tiny_run(tmp_path_factory):
-    """One complete run of the test config in a private copy of the workflow (its study files
-    editable), shared by the tests that read or dry-run on it."""
-    wd = tmp_path_factory.mktemp("tiny_run")
-    snakefile = private_copy(wd)
-    base = [sys.executable, "-m", "snakemake", "-s", str(snakefile), "-d", str(wd),
-            "--configfile", str(ROOT / "config/test/config.yaml")]
-    proc = subprocess.run([*base, "--cores", "2"], capture_output=True, text=True, cwd=wd, timeout=1200)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    return wd, base
-
-
 def test_test_config_runs_end_to_end(tiny_run):
-    wd, base = tiny_run
+    wd = tiny_run
     # only under its own folder (run.results), never over a full reproduction's results/
     assert (wd / "results_test").is_dir() and not (wd / "results").exists()
     results = wd / "results_test" / "ch6_pinion_inertia"
@@ -90,20 +77,18 @@ def test_test_config_runs_end_to_end(tiny_run):
     assert len(scorecard) == len(CRITERIA) and scorecard["verdict"].isin(VERDICTS).all()
     assert (scorecard[scorecard["study"] == "ch2"]["verdict"] == "no evidence").all()
     # nothing is left to do: a second run is a no-op
-    again = subprocess.run([*base, "-n"], check=True, capture_output=True, text=True, cwd=wd)
-    assert "Nothing to be done" in again.stdout + again.stderr
+    assert "Nothing to be done" in run_test_config(wd, "-n")
 
 
 def test_editing_one_case_reruns_only_that_case(tiny_run):
-    wd, base = tiny_run
+    wd = tiny_run
     study = wd / "config/studies/ch6_pinion_inertia.yaml"
     text = study.read_text()
     study.write_text(text.replace("bending_inertia: 1.0}", "bending_inertia: 1.2}"))
     try:
-        dry = subprocess.run([*base, "-n"], check=True, capture_output=True, text=True, cwd=wd)
+        out = run_test_config(wd, "-n")
     finally:
         study.write_text(text)
-    out = dry.stdout + dry.stderr
     jobs = job_counts(out)
     # the edited case's record, dynamics and bearing forces, the study's figures and summaries,
     # the findings scorecard; not its mesh model, shaft-bearing model or any other case

@@ -6,13 +6,19 @@ comparison is on the baseline rotor and backlash with its TE scaled up until the
 contact: wall time of each method for the configured cycles, and the largest relative difference
 of the mesh-harmonic DMF lines (those above 1 % of the largest) against the configured time
 integration and against one settled over ten times as many cycles.
+With ``--job CONFIGFILE TARGET`` it also reruns one dynamics_nonlinear job by each method (the
+job's wall and CPU time from its benchmark record, start-up included).
 Writes benchmarks/results/bench_dynamics.json.
 """
 
+import argparse
+import subprocess
+import sys
 import time
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 from bench_record import write_result
 
 from axlewhine.case import rotor as case_rotor
@@ -73,7 +79,28 @@ def steady_state_comparison(params, rotor, excitation, te_scale):
                 line_difference(long.response, runs["time_integration"].response)}
 
 
+def job_times(configfile: str, target: str) -> dict:
+    """Wall and CPU time of the dynamics_nonlinear job making ``target`` (a nonlinear_response.npz
+    whose inputs exist), rerun with each steady-state method, from its benchmark record."""
+    record = Path(target).parents[1] / "benchmarks" / "dynamics_nonlinear.tsv"
+    out = {}
+    for method in ("time_integration", "shooting"):
+        extra = ROOT / "benchmarks" / "results" / f"steady_state_{method}.yaml"
+        extra.parent.mkdir(parents=True, exist_ok=True)
+        extra.write_text(f"dynamics: {{nonlinear: {{steady_state: {method}}}}}\n")
+        subprocess.run([str(Path(sys.executable).parent / "snakemake"), "--cores", "1", "--configfile",
+                        configfile, str(extra), "--forcerun", "dynamics_nonlinear", "--", target],
+                       cwd=ROOT, check=True, capture_output=True)
+        t = pd.read_csv(ROOT / record, sep="\t").iloc[-1]
+        out[method] = {"wall_s": float(t["s"]), "cpu_s": float(t["cpu_time"]), "mean_load": float(t["mean_load"])}
+    return {"configfile": configfile, "target": target, **out}
+
+
 def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--job", nargs=2, metavar=("CONFIGFILE", "TARGET"),
+                        help="also time the dynamics_nonlinear job of TARGET by each method")
+    args = parser.parse_args()
     params = load_yaml(ROOT / "config/config.yaml")
     rotor, excitation = case_rotor.rotor(params, case_rotor.case_mesh_table(params))
     freqs = np.linspace(0.5, 4000.0, 4000)
@@ -90,6 +117,8 @@ def main():
         "steady_state": [steady_state_comparison(params, rotor, excitation, scale)
                          for scale in (1.0, 60.0)],
     }
+    if args.job:
+        result["dynamics_nonlinear_job"] = job_times(*args.job)
     write_result("bench_dynamics", result)
 
 

@@ -4,11 +4,13 @@ settled spectrum with contact loss, and the logged fall-back to time integration
 import numpy as np
 import pytest
 from test_lumped_dynamics import N_P, table_6_1_rotor
+from test_multipoint_mesh import common_te, engagement, tooth_table
 
 from axlewhine.dynamics.nonlinear import MeshLaw
 from axlewhine.dynamics.periodic import shoot, steady_state
 from axlewhine.dynamics.spectra import amplitude_spectrum
 from axlewhine.gears.excitation import MeshExcitation
+from axlewhine.gears.mesh_table import multi_point_mesh
 
 
 def discrete_lti_dmf(r, te, steps, t):
@@ -79,3 +81,23 @@ def test_falls_back_to_time_integration_and_says_why():
     assert failed.response is None and "did not converge" in failed.reason
     with pytest.raises(ValueError, match="harmonic_balance"):
         steady_state(r, exc, MeshLaw(), "harmonic_balance", 3, 1, 16)
+
+
+@pytest.mark.slow
+def test_multi_point_mesh_shooting_equals_the_settled_time_integration():
+    """One spring per tooth pair, whose stiffness jumps at the engagement limits: the settled
+    time integration repeats the shooting orbit (every DMF line within 1e-4), which needs the
+    step's mesh phase exactly periodic in the step count."""
+    multi = multi_point_mesh(tooth_table(engagement, common_te), N_P)
+    r = table_6_1_rotor(k_mesh=float(np.mean([multi.at(t).k.sum() for t in np.linspace(0, 2 * np.pi, 64)])),
+                        support_zeta=0.3)
+    law = MeshLaw(backlash=2e-6)
+    shot = steady_state(r, multi, law, "shooting", 250, 230, 48)
+    ti = steady_state(r, multi, law, "time_integration", 250, 230, 48)
+    assert shot.method == "shooting"
+    dt = ti.response.time[1] - ti.response.time[0]
+    _, a_ti = amplitude_spectrum(ti.response.dmf, dt)
+    _, a_sh = amplitude_spectrum(shot.response.dmf, dt)
+    lines = a_ti > 0.01 * a_ti.max()
+    assert lines.sum() >= 5
+    np.testing.assert_allclose(a_sh[lines], a_ti[lines], rtol=1e-4)

@@ -169,6 +169,7 @@ class NewmarkStep:
         self.springs = _springs(rotor, excitation)
         self.w_mesh = self.springs.pinion_teeth * rotor.spin_speed
         self.dt = 2 * np.pi / self.w_mesh / steps_per_cycle
+        self.steps_per_cycle = steps_per_cycle
         self.m = rotor.M
         self.d = rotor.C_structure + rotor.spin_speed * rotor.G
         self.k_s = rotor.K_structure
@@ -187,7 +188,10 @@ class NewmarkStep:
 
     def mesh_state(self, i: int):
         """Mesh matrix H, stiffnesses, unloaded TE and its rate of the springs at step i."""
-        st = self.springs.at(self.w_mesh * i * self.dt)
+        # the phase of the step within its cycle, exactly periodic in the step count (w_mesh i dt
+        # drifts by round-off from cycle to cycle, which flips a spring sampled at a jump of
+        # its stiffness, e.g. a tooth pair's engagement limit, on or off from cycle to cycle)
+        st = self.springs.at(2 * np.pi * (i % self.steps_per_cycle) / self.steps_per_cycle)
         return (_mesh_matrix(st, self.m.shape[0], self.rotor.gear_spin_ratio), st.k, st.eps0,
                 st.eps0_slope * self.w_mesh)
 

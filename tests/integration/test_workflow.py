@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from workflow_runs import job_counts, private_copy
+from workflow_runs import job_counts, run_test_config
 
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile")]
@@ -56,11 +56,10 @@ def test_bad_config_stops_before_any_job_naming_the_key(tmp_path, overrides, mes
     assert not (tmp_path / "wd" / "results").exists()
 
 
-def test_test_config_runs_end_to_end(tmp_path):
-    wd = tmp_path / "wd"
-    run(["--cores", "2", "--configfile", str(ROOT / "config/test/config.yaml")], wd)
+def test_test_config_runs_end_to_end(tiny_run):
+    wd = tiny_run
     # only under its own folder (run.results), never over a full reproduction's results/
-    assert sorted(p.name for p in wd.iterdir() if p.name != ".snakemake") == ["results_test"]
+    assert (wd / "results_test").is_dir() and not (wd / "results").exists()
     results = wd / "results_test" / "ch6_pinion_inertia"
     for name in ("modal_frequencies", "mode_shapes", "strain_energy", "dte_dmf",
                  "support_forces", "nonlinear_dmf"):
@@ -78,19 +77,18 @@ def test_test_config_runs_end_to_end(tmp_path):
     assert len(scorecard) == len(CRITERIA) and scorecard["verdict"].isin(VERDICTS).all()
     assert (scorecard[scorecard["study"] == "ch2"]["verdict"] == "no evidence").all()
     # nothing is left to do: a second run is a no-op
-    again = run(["-n", "--configfile", str(ROOT / "config/test/config.yaml")], wd)
-    assert "Nothing to be done" in again.stdout + again.stderr
+    assert "Nothing to be done" in run_test_config(wd, "-n")
 
 
-def test_editing_one_case_reruns_only_that_case(tmp_path):
-    snakefile = private_copy(tmp_path)
-    base = [sys.executable, "-m", "snakemake", "-s", str(snakefile), "-d", str(tmp_path),
-            "--configfile", str(ROOT / "config/test/config.yaml")]
-    subprocess.run([*base, "--cores", "2"], check=True, capture_output=True, cwd=tmp_path)
-    study = tmp_path / "config/studies/ch6_pinion_inertia.yaml"
-    study.write_text(study.read_text().replace("bending_inertia: 1.0}", "bending_inertia: 1.2}"))
-    dry = subprocess.run([*base, "-n"], check=True, capture_output=True, text=True, cwd=tmp_path)
-    out = dry.stdout + dry.stderr
+def test_editing_one_case_reruns_only_that_case(tiny_run):
+    wd = tiny_run
+    study = wd / "config/studies/ch6_pinion_inertia.yaml"
+    text = study.read_text()
+    study.write_text(text.replace("bending_inertia: 1.0}", "bending_inertia: 1.2}"))
+    try:
+        out = run_test_config(wd, "-n")
+    finally:
+        study.write_text(text)
     jobs = job_counts(out)
     # the edited case's record, dynamics and bearing forces, the study's figures and summaries,
     # the findings scorecard; not its mesh model, shaft-bearing model or any other case
@@ -112,7 +110,8 @@ def test_a_killed_job_leaves_nothing_a_rerun_trusts(tmp_path):
 
     wd = tmp_path / "wd"
     cfg = config_file(tmp_path, {"run": {"studies": ["ch6_pinion_inertia"]}, "dynamics": {
-        "n_frequencies": 50, "nonlinear": {"mesh_cycles": 3000, "settle_cycles": 100, "steps_per_cycle": 256}}})
+        "n_frequencies": 50, "nonlinear": {"mesh_cycles": 3000, "settle_cycles": 100, "steps_per_cycle": 256,
+                                    "steady_state": "time_integration"}}})
     target = "results/ch6_pinion_inertia/inertia_0p5/dynamics/nonlinear_response.npz"
     job_log = wd / "results/ch6_pinion_inertia/inertia_0p5/logs/dynamics_nonlinear.log"
     proc = subprocess.Popen([*SNAKEMAKE, target, "-d", str(wd), "--cores", "1", "--configfile", cfg],

@@ -11,6 +11,8 @@ import pytest
 import yaml
 from workflow_runs import job_counts, run_test_config
 
+from axlewhine.case.loading import load_study
+
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile")]
 ALL_STUDIES = sorted(p.stem for p in (ROOT / "config/studies").glob("*.yaml"))
@@ -34,7 +36,9 @@ def test_dry_run_resolves_every_study(tmp_path):
     cfg = config_file(tmp_path, {"run": {"studies": ALL_STUDIES}})
     out = run(["-n", "--configfile", cfg], tmp_path / "wd").stdout
     for study in ALL_STUDIES:
-        assert f"results/{study}/figures/dte_dmf.png" in out
+        assert f"results/{study}/summary.csv" in out
+        if "dynamics" in load_study(ROOT / "config/studies" / f"{study}.yaml").figures:
+            assert f"results/{study}/figures/dte_dmf.png" in out
 
 
 def test_lint_is_clean(tmp_path):

@@ -24,7 +24,7 @@ rule operating_map:
     benchmark:
         res("{study}/benchmarks/operating_map.tsv")
     container:
-        CONTAINERS["core"]
+        CONTAINERS["bem"]
     resources:
         mem_mb=3000,
     params:

@@ -12,7 +12,11 @@ common:
   operating: {torque: 350.0, speed_rpm: 3000.0}
   # chosen: the response basis to 1.5 x the 2 kHz band top (the baseline's 6 kHz serves ch3's
   # 4 kHz lines); the nose FRF over the study's band
-  housing: {response_cutoff_hz: 3000.0, frf_max_hz: 2000.0}
+  # chosen: a bowl 5 mm smaller in radius for set B's smaller ring gear (pitch radius 0.150 m
+  # against set A's 0.168 m): at the baseline's 0.200 m and set B's zero offset, the bowl's outer
+  # wall reaches y = 0.209 m along the pinion axis and would cover the first 2 mm of the head
+  # bearing's seat (0.207-0.229 m at the identified layout)
+  housing: {response_cutoff_hz: 3000.0, frf_max_hz: 2000.0, bowl_inner_radius: 0.195}
   system:
     support_model: shaft_bearing
     pinion: {polar_inertia: 0.06, bending_inertia: 0.5, shaft_torsional_stiffness: 1.24e+4}

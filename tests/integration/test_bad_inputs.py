@@ -243,6 +243,14 @@ def test_warnings_are_logged_once_and_kept_by_the_case(tmp_path, caplog):
     assert len(logged) == 2 and all("study 's', case 'c'" in m for m in logged)
 
 
+def test_a_housing_seat_outside_the_nose_stops_the_plan_where_the_housing_is_built(tmp_path):
+    inside_bowl = {"layout": {"pinion_bearing_y": [0.21, 0.26]}}
+    with pytest.raises(ConfigError, match=r"case 'c': layout.pinion_bearing_y: expected seats in "
+                                          r"order inside the nose \(0.2066 m"):
+        load_plan(tmp_path, inside_bowl, ("housing",))
+    assert load_plan(tmp_path, inside_bowl).cases["s"]["c"]   # no housing built: no check
+
+
 def test_a_warning_of_many_cases_is_logged_once(tmp_path, caplog):
     coarse = {"housing": {"mesh_size": 0.05}}
     text = yaml.safe_dump({"description": "three cases", "figures": ["housing"],

@@ -37,7 +37,22 @@ BEM_BASE_MEMORY_MB = 1000.0
 #: operators, their sum and its LU factor).
 BEM_DENSE_MATRICES = 4
 
+#: Workflow parts that build the case's housing (its FE model, forced response or BEM skin).
+HOUSING_PARTS = frozenset({"housing", "acoustics", "housing_fe", "operating_map"})
+
 log = logging.getLogger(__name__)
+
+
+def check_housing_geometry(case: Case) -> None:
+    """Stop when the parametric housing's dimensions cannot form it (its seats outside the nose,
+    an offset beyond the bowl: :meth:`HousingGeometry.validate`), before any job rather than in
+    the first housing job. Imported here, so only a plan with such a case loads gmsh."""
+    from .housing import housing_geometry
+
+    try:
+        housing_geometry(case.params).validate()
+    except ValueError as err:
+        raise ConfigError(f"{case.where}: {err}") from None
 
 
 @dataclass(frozen=True, eq=False)
@@ -67,6 +82,8 @@ class Plan:
                 parts = set(study.figures) | ({"tca"} if case.needs_tca else set())
                 parts |= {"housing_fe"} if "housing_cb" in case.substructures else set()
                 check_case(case.params, case.where, parts)
+                if parts & HOUSING_PARTS and case.params["housing"]["source"] == "parametric":
+                    check_housing_geometry(case)
                 cases[name][c] = replace(
                     case, warnings=case_warnings(case.params, parts))
             if study.design:

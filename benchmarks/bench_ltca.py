@@ -17,7 +17,7 @@ from bench_record import write_result
 from axlewhine.case.loading import load_yaml
 from axlewhine.case.tooth_contact import tca_case
 from axlewhine.gears.hertz import contact_modulus
-from axlewhine.gears.ltca import hypoid_cells, loaded_tca
+from axlewhine.gears.ltca import loaded_tca, roll_angle_cells
 from axlewhine.gears.spur_limit import SpurGear, SpurPair, virtual_pair
 from axlewhine.gears.tca import unloaded_tca
 from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles
@@ -46,9 +46,7 @@ def hypoid_a(cache):
     rolls = mesh_cycle_roll_angles(blank.pinion_teeth, 21)
     tca, t_tca = timed(lambda: unloaded_tca(blank, case.side, rolls, case.ease_off,
                                             case.misalignment, case.pairs, 41, 17))
-    index = {float(p): i for i, p in enumerate(rolls)}
-    cells = lambda p: hypoid_cells(tca, index[float(p)], 10, vp.pitch_radius, vg.pitch_radius,  # noqa: E731
-                                   120e-6)
+    cells = roll_angle_cells(tca, 10, vp.pitch_radius, vg.pitch_radius, 120e-6)
     res, t_ltca = timed(lambda: loaded_tca(cells, rolls, *teeth, contact_modulus(E, NU, E, NU),
                                            350.0, progress=False))
     return {

@@ -11,7 +11,7 @@ import yaml
 
 from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.hertz import contact_modulus
-from axlewhine.gears.ltca import hypoid_cells, loaded_tca, torque_sweep
+from axlewhine.gears.ltca import loaded_tca, roll_angle_cells, torque_sweep
 from axlewhine.gears.pinion_flank import EaseOff
 from axlewhine.gears.pitch_cone import mesh_point
 from axlewhine.gears.spur_limit import virtual_pair
@@ -34,11 +34,7 @@ def model(tmp_path_factory):
     teeth = [tooth_compliance(g.section(), g.flank_radii, 3, 4, E, NU, 8e-3, 4e-3, cache_dir=cache)
              for g in (vp, vg)]
     tca = unloaded_tca(BLANK, roll_angles=ROLLS, ease_off=EaseOff(0.06, 0.8), n_l=41, n_h=17)
-
-    def cells(phi):
-        i = int(np.argmin(np.abs(ROLLS - phi)))
-        return hypoid_cells(tca, i, BLANK.pinion_teeth, vp.pitch_radius, vg.pitch_radius, 120e-6)
-
+    cells = roll_angle_cells(tca, BLANK.pinion_teeth, vp.pitch_radius, vg.pitch_radius, 120e-6)
     return cells, teeth
 
 

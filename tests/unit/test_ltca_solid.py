@@ -17,7 +17,7 @@ from axlewhine.gears.ltca import (
     ContactCells,
     cell_compliance,
     compliance_split,
-    hypoid_cells,
+    roll_angle_cells,
     solve_roll_angle,
     torque_sweep,
 )
@@ -45,11 +45,7 @@ def model(tmp_path_factory):
                            tmp_path_factory.mktemp("sector_cache"))
     vp, vg = virtual_pair(BLANK, SET["pinion"]["spiral_angle"], BLANK.pressure_angle_concave)
     tca = unloaded_tca(BLANK, roll_angles=ROLLS, ease_off=EaseOff(0.06, 0.8), n_l=41, n_h=17)
-
-    def cells(phi):
-        i = int(np.argmin(np.abs(ROLLS - phi)))
-        return hypoid_cells(tca, i, BLANK.pinion_teeth, vp.pitch_radius, vg.pitch_radius, 120e-6)
-
+    cells = roll_angle_cells(tca, BLANK.pinion_teeth, vp.pitch_radius, vg.pitch_radius, 120e-6)
     return cells, teeth
 
 

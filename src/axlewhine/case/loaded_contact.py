@@ -15,8 +15,8 @@ from axlewhine.gears.ltca import (
     ContactCells,
     RollAngleCompliance,
     RollAngleResult,
-    hypoid_cells,
     loaded_tca,
+    roll_angle_cells,
 )
 from axlewhine.gears.pinion_flank import E_Y
 from axlewhine.gears.solid_compliance import SolidCompliance, hypoid_sectors
@@ -97,16 +97,8 @@ def ltca_case(params: dict, method: str, cache_dir: str) -> LtcaCase:
     rolls = mesh_cycle_roll_angles(blank.pinion_teeth, case.n_roll)
     tca = unloaded_tca(blank, case.side, rolls, case.ease_off, case.misalignment, case.pairs,
                        case.n_l, case.n_h, case.compound)
-    index = {float(p): i for i, p in enumerate(rolls)}
-    built: dict[float, ContactCells] = {}
-
-    def cells(phi):  # the cells of a roll angle do not depend on the torque: built once
-        if float(phi) not in built:
-            built[float(phi)] = hypoid_cells(tca, index[float(phi)], blank.pinion_teeth,
-                                             vp.pitch_radius, vg.pitch_radius, lc["reach"],
-                                             tuple(lc["refine"]))
-        return built[float(phi)]
-
+    cells = roll_angle_cells(tca, blank.pinion_teeth, vp.pitch_radius, vg.pitch_radius,
+                             lc["reach"], tuple(lc["refine"]))
     modulus = contact_modulus(e, nu, e, nu)
     return LtcaCase(blank, rolls, tca, *teeth, modulus, cells,
                     RollAngleCompliance(cells, *teeth, modulus))

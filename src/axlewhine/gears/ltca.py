@@ -233,6 +233,25 @@ def hypoid_cells(
     return ContactCells(**cat, half_size=half, unloaded_te=eps0, reach=reach)
 
 
+def roll_angle_cells(tca: TcaResult, pinion_teeth: int, pinion_reference_radius: float,
+                     gear_reference_radius: float, reach: float = 50e-6,
+                     refine: tuple[int, int] = (2, 3)) -> Callable[[float], ContactCells]:
+    """The contact cells at each roll angle of ``tca`` [rad], as :func:`loaded_tca` asks for
+    them: :func:`hypoid_cells` of that angle (arguments as there), built once per angle, since
+    they do not depend on the torque."""
+    index = {float(p): i for i, p in enumerate(tca.roll_angle)}
+    built: dict[float, ContactCells] = {}
+
+    def cells(phi: float) -> ContactCells:
+        if float(phi) not in built:
+            built[float(phi)] = hypoid_cells(tca, index[float(phi)], pinion_teeth,
+                                             pinion_reference_radius, gear_reference_radius,
+                                             reach, refine)
+        return built[float(phi)]
+
+    return cells
+
+
 def _bilinear_mask(valid: np.ndarray, refine: tuple[int, int]) -> np.ndarray:
     """Refined points whose surrounding coarse cell has four valid corners."""
     n_l, n_h = valid.shape

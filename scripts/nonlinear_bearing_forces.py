@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.bearings.bearing_forces import body_bearing_forces
+from axlewhine.bearings.bearing_forces import BODIES, body_bearing_forces
 from axlewhine.dynamics.spectra import amplitude_spectrum
 
 log = logging.getLogger("nonlinear_bearing_forces")
@@ -28,7 +28,7 @@ def main(nonlinear_path: str, shaft_bearing_path: str, npz_path: str, csv_path: 
     """
     nl, sb = io.read_npz(nonlinear_path), io.read_npz(shaft_bearing_path)
     forces = np.concatenate([body_bearing_forces(sb, body, k, nl[f"{body}_support"], nl.get(f"{body}_ports"))
-                             for body, k in (("pinion", slice(0, 2)), ("gear", slice(2, 4)))], axis=1)
+                             for body, k in BODIES], axis=1)
     t = nl["time"]
     io.write_npz(npz_path, time=t, bearing_forces=forces, mesh_frequency_hz=nl["mesh_frequency_hz"])
     freq, amp = amplitude_spectrum(forces[..., :3], t[1] - t[0])

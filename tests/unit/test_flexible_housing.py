@@ -11,7 +11,7 @@ import yaml
 
 from axlewhine import io
 from axlewhine.bearings.axle_layout import GEAR_CARRIER, PINION_SHAFT
-from axlewhine.bearings.bearing_forces import lti_bearing_forces
+from axlewhine.bearings.bearing_forces import BODIES, body_bearing_forces, lti_bearing_forces
 from axlewhine.case import rotor as case_rotor
 from axlewhine.dynamics.forced import dynamic_stiffness, te_response
 from axlewhine.dynamics.modal import ENERGY_GROUPS, strain_energy_split, undamped_modes
@@ -234,8 +234,7 @@ def test_time_integration_on_the_flexible_housing_matches_lti(shaft_bearing):
     # the bearing forces of the run from its two-port motion (as nonlinear_bearing_forces forms
     # them) carry the LTI two-port bearing forces (1 % of the largest), not the rigid-housing
     # spread (here, on a stiff ~1e9 N/m housing, 0.25 % of the largest, 7 % of bearing 2's)
-    from axlewhine.bearings.bearing_forces import body_bearing_forces
-    for body, k in (("pinion", slice(0, 2)), ("gear", slice(2, 4))):
+    for body, k in BODIES:
         history = body_bearing_forces(shaft_bearing, body, k, getattr(tr, f"{body}_support"),
                                       getattr(tr, f"{body}_ports"))[tail, :, :3]
         first = 2 * np.mean((history - history.mean(axis=0)) * phase[:, None, None], axis=0)

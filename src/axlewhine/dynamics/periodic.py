@@ -20,7 +20,7 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -190,15 +190,10 @@ def steady_state(rotor: GearedRotor, excitation, law: MeshLaw, method: str, mesh
 
 
 def _slice(resp: TimeResponse, index) -> TimeResponse:
-    """The samples ``index`` (an index array or slice) of every time history."""
-    return TimeResponse(
-        time=resp.time[index], displacement=resp.displacement[index],
-        velocity=resp.velocity[index], dte=resp.dte[index], dmf=resp.dmf[index],
-        pair_dmf=resp.pair_dmf[index], pinion_support=resp.pinion_support[index],
-        gear_support=resp.gear_support[index], newton_iterations=resp.newton_iterations,
-        wall_time=resp.wall_time,
-        **{f"{b}_ports": None if (p := getattr(resp, f"{b}_ports")) is None else p[index]
-           for b in ("pinion", "gear")})
+    """The samples ``index`` (an index array or slice) of every time history (each array field,
+    so a history added to :class:`TimeResponse` is sliced too; None and scalars kept)."""
+    return TimeResponse(**{f.name: v[index] if isinstance(v := getattr(resp, f.name), np.ndarray)
+                           else v for f in fields(resp)})
 
 
 def _repeat(period: TimeResponse, n: int, first_step: int) -> TimeResponse:

@@ -73,12 +73,16 @@ def _nose_rib(p: np.ndarray, g: CarrierGeometry, along: int, across: int) -> np.
         base[on_boss] = rn + g.nose_boss_thickness
     r_bowl = np.hypot(p[:, 1], p[:, 2] - g.offset)
     rho = np.abs(p[:, along])
-    rib = ((np.abs(p[:, across]) <= 0.5 * tr + tol) & (rho > base) & (rho <= rn + hr + tol)
-           & (r_bowl >= g.bowl_inner_radius + g.wall_thickness - tol) & (p[:, 1] >= -tol)
-           & (p[:, 1] <= g.nose_end_y - g.flange_thickness + tol))
+    rib = (
+        (np.abs(p[:, across]) <= 0.5 * tr + tol)
+        & (rho > base)
+        & (rho <= rn + hr + tol)
+        & (r_bowl >= g.bowl_inner_radius + g.wall_thickness - tol)
+        & (p[:, 1] >= -tol)
+        & (p[:, 1] <= g.nose_end_y - g.flange_thickness + tol)
+    )
     out = np.zeros_like(p)
-    out[rib, along] = (np.sign(p[rib, along]) * hr * (rho[rib] - base[rib])
-                       / (rn + hr - base[rib]))
+    out[rib, along] = np.sign(p[rib, along]) * hr * (rho[rib] - base[rib]) / (rn + hr - base[rib])
     return out
 
 
@@ -95,8 +99,7 @@ def _end_wall_ribs(p: np.ndarray, g: CarrierGeometry) -> np.ndarray:
         across = y * np.cos(a) + z * np.sin(a)
         radial = -y * np.sin(a) + z * np.cos(a)
         in_slab |= (np.abs(across) <= 0.5 * g.rib_thickness + tol) & (radial > 0.0)
-    rib = (in_slab & (r >= g.gear_seat_radius + g.boss_thickness - tol)
-           & (y >= -g.cover_plane_y - tol))
+    rib = in_slab & (r >= g.gear_seat_radius + g.boss_thickness - tol) & (y >= -g.cover_plane_y - tol)
     out = np.zeros_like(p)
     lo, hi = rib & (p[:, 0] < x_lo), rib & (p[:, 0] > x_hi)
     out[lo, 0] = p[lo, 0] - x_lo
@@ -107,16 +110,14 @@ def _end_wall_ribs(p: np.ndarray, g: CarrierGeometry) -> np.ndarray:
 def rib_height_field(points: np.ndarray, g: CarrierGeometry) -> np.ndarray:
     """Displacement per unit relative change of ``carrier.rib_height`` [m], (n_points, 3)."""
     p = np.asarray(points, dtype=float)
-    return _nose_rib(p, g, along=2, across=0) + _nose_rib(p, g, along=0, across=2) \
-        + _end_wall_ribs(p, g)
+    return _nose_rib(p, g, along=2, across=0) + _nose_rib(p, g, along=0, across=2) + _end_wall_ribs(p, g)
 
 
 def morph_field(mesh: TetMesh, g: CarrierGeometry, key: str) -> np.ndarray:
     """The displacement field of ``key`` (:data:`MORPH_KEYS`) on ``mesh`` [m per unit relative
     change], corner nodes evaluated, edge nodes at their edge midpoints; the fixed interface
     and the bearing seats never move."""
-    fields = {"housing.wall_thickness": wall_thickness_field,
-              "housing.carrier.rib_height": rib_height_field}
+    fields = {"housing.wall_thickness": wall_thickness_field, "housing.carrier.rib_height": rib_height_field}
     if key not in fields:
         raise KeyError(f"morph key {key!r}: expected one of {MORPH_KEYS}")
     if not isinstance(g, CarrierGeometry):
@@ -126,8 +127,9 @@ def morph_field(mesh: TetMesh, g: CarrierGeometry, key: str) -> np.ndarray:
     u[tet[:, 4:]] = 0.5 * (u[tet[:, _EDGES[:, 0]]] + u[tet[:, _EDGES[:, 1]]])
     for name in ("fixed", "seat_1", "seat_2", "seat_3", "seat_4"):
         if np.abs(u[mesh.groups[name]]).max(initial=0.0) > 0.0:
-            raise ValueError(f"morph of {key!r} moves the {name!r} nodes: the morph must keep "
-                             "the interface and the seats")
+            raise ValueError(
+                f"morph of {key!r} moves the {name!r} nodes: the morph must keep the interface and the seats"
+            )
     return u
 
 
@@ -149,8 +151,9 @@ def morphed(mesh: TetMesh, field: np.ndarray, h: float) -> TetMesh:
 def volume_ratios(base: TetMesh, other: TetMesh) -> np.ndarray:
     """Signed corner-tetrahedron volume of ``other`` over that of ``base`` per element [-]; a
     value <= 0 is an inverted element (the mesh-quality check of a morph)."""
+
     def volume(points):
         v = points[base.tetra10[:, :4]]
-        return np.einsum("ij,ij->i", v[:, 1] - v[:, 0],
-                         np.cross(v[:, 2] - v[:, 0], v[:, 3] - v[:, 0]))
+        return np.einsum("ij,ij->i", v[:, 1] - v[:, 0], np.cross(v[:, 2] - v[:, 0], v[:, 3] - v[:, 0]))
+
     return volume(other.points) / volume(base.points)

@@ -1,7 +1,8 @@
 """Design sensitivities of a study's first case: normalised central differences of the overall
 L_WA, the three largest L_WA lines, the peak DTE and each bearing's peak force with respect to
 the study's parameters, by the in-process case chain (:mod:`axlewhine.case.evaluate`) on the
-cached contact table, housing modal inputs and band ATVs."""
+cached contact table, housing modal inputs and band ATVs; a housing parameter's evaluations take
+their housing from rule design_housing_reanalysis (:mod:`axlewhine.case.housing_reanalysis`)."""
 
 import logging
 import time
@@ -11,6 +12,7 @@ import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.case.evaluate import OUTPUTS, ChainInputs, evaluate
+from axlewhine.case.housing_reanalysis import changed_morph, morph_keys, reanalysed_inputs
 from axlewhine.case.leaves import select
 from axlewhine.case.robustness import own_contact
 from axlewhine.case.sensitivity import sensitivity_table
@@ -48,7 +50,8 @@ def main(params: dict, design: dict, inputs: dict, out: dict, method: str = "",
     design : dict
         The study's ``sensitivity`` entry (parameters, steps, relative/absolute tolerances).
     inputs : dict
-        Named input paths (:func:`chain_inputs`).
+        Named input paths (:func:`chain_inputs`), and ``housing_reanalysis`` (the reanalysed
+        housings' NPZ) when the study steps a housing parameter.
     out : dict
         ``table``, ``summary`` and one PNG path per output (:data:`OUTPUTS`).
     method, cache_dir : str
@@ -66,12 +69,16 @@ def main(params: dict, design: dict, inputs: dict, out: dict, method: str = "",
 
     leaves = contact_leaves(params)
     contact = select(params, leaves)
+    housing_keys = morph_keys(design["parameters"])
+    housings = io.read_npz(inputs["housing_reanalysis"]) if housing_keys else {}
 
     def outputs(p):
         count[0] += 1
         inputs = cached
         if select(p, leaves) != contact:
             inputs, _ = own_contact(p, method, cache_dir, p["operating"]["torque"], cached)
+        if (morph := changed_morph(params, p, housing_keys)) is not None:
+            inputs = reanalysed_inputs(inputs, housings, *morph)
         return evaluate(p, inputs).outputs(peaks)
 
     n = len(design["parameters"])

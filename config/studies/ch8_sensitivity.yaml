@@ -4,8 +4,9 @@ description: >
   of the overall L_WA, the three largest L_WA lines, the peak DTE and each bearing's peak force
   with respect to the per-case chain's parameters and the contact's (ease-off crowning and bias,
   Delta E/P/G: each of their evaluations solves its own loaded contact), by central differences
-  at two steps. The housing-geometry parameters (wall thickness, ribs) change the housing FE and
-  BEM and are not in this list. The bearing spacing moves the bearings about each pair's centre
+  at two steps. The housing's wall thickness and rib height morph the baseline carrier mesh and
+  reanalyse it on the baseline's response basis (rule design_housing_reanalysis): no remesh and no
+  new BEM; the acoustic geometry stays the baseline's. The bearing spacing moves the bearings about each pair's centre
   in the shaft-bearing model (K_SB) only; the housing seats, and so the housing FE, stay.
 figures: [dynamics]
 # the ch3 operating point (config/studies/ch3_integrated.yaml)
@@ -46,6 +47,9 @@ sensitivity:
     - system.load_inertia
     - system.mesh_damping_ratio
     - system.support_damping_ratio
+    # the housing's: the baseline mesh morphed, reanalysed on its basis (housing/morph.py)
+    - housing.wall_thickness                   # bowl shell, thickened inwards (0.009 m)
+    - housing.carrier.rib_height               # every rib's height (0.012 m)
     # the contact's: each evaluation solves its own loaded contact (rigid mounts, as the case)
     - tooth_contact.ease_off.lengthwise        # lengthwise crowning (0.05 1/m)
     - tooth_contact.ease_off.profile           # profile crowning (0.4 1/m)

@@ -131,12 +131,37 @@ def test_sensitivity_entry_errors_name_the_key(entry, message):
     ("bearings.model", "expected a numeric leaf"),
     ("bearings.pinion_head", "expected a numeric leaf"),
     ("tooth_contact.misalignment.offset", "= 0 at the baseline"),
-    ("housing.wall_thickness", "read by stage 'housing_mesh'"),
+    ("housing.bowl_inner_radius", "read by stage 'housing_mesh'"),
 ])
 def test_sensitivity_keys_are_checked_against_the_case(key, message):
     design = {"sensitivity": parse_sensitivity({**SENS, "parameters": [key]}, "s")}
     with pytest.raises(DesignError, match=message):
         check_design(design, table_params(), SCHEMA, "study 's'")
+
+
+@pytest.mark.parametrize("key", ["housing.wall_thickness", "housing.carrier.rib_height"])
+def test_a_housing_morph_is_a_sensitivity_parameter_of_the_carrier(key):
+    """The parametric carrier, relative steps and a rigid housing in the dynamics, else an
+    error naming the key."""
+    entry = {**SENS, "parameters": [key]}
+
+    def check(params, entry):
+        check_design({"sensitivity": parse_sensitivity(entry, "s")}, params, SCHEMA, "study 's'")
+
+    check(table_params(), entry)
+    bowl = table_params()
+    bowl["housing"]["geometry"] = "bowl"
+    with pytest.raises(DesignError, match=f"'{key}' with housing.source = 'parametric', "
+                                          "housing.geometry = 'bowl': expected"):
+        check(bowl, entry)
+    flexible = table_params()
+    flexible["system"]["housing"] = "flexible"
+    with pytest.raises(DesignError, match="system.housing = 'flexible': expected a rigid housing"):
+        check(flexible, entry)
+    absolute = {**entry, "parameters": [{"key": key, "steps": [1e-4, 2e-4], "per": 1e-3,
+                                         "unit": "m"}]}
+    with pytest.raises(DesignError, match="expected relative steps"):
+        check(table_params(), absolute)
 
 
 def test_robustness_entry_and_unit_are_checked():

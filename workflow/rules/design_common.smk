@@ -2,6 +2,7 @@
 import dataclasses
 
 from axlewhine.case.evaluate import OUTPUTS
+from axlewhine.case.housing_reanalysis import morph_keys
 from axlewhine.case.robustness import TE_ORDERS
 
 #: Outputs of the robustness study's percentile figures.
@@ -52,6 +53,18 @@ def housing_inputs(wildcards):
     }
 
 
+def housing_morph_keys(study):
+    """The housing parameters (mesh morphs) of the study's sensitivity entry."""
+    design = PLAN.studies[study].design.get("sensitivity")
+    return morph_keys(design.parameters) if design is not None else ()
+
+
+def reanalysis_inputs(wildcards):
+    """The baseline mesh and the stored modal inputs of the first case's housing."""
+    stem = res(f"housing/{PLAN.first(wildcards.study).housing_key}")
+    return {"mesh": f"{stem}/mesh.npz", "modal_inputs": f"{stem}/modal_inputs.npz"}
+
+
 def design_inputs(wildcards):
     """Cached results the in-process chain of the study's first case reads, by role."""
     case = PLAN.first(wildcards.study)
@@ -68,6 +81,10 @@ def design_inputs(wildcards):
             if role != "shaft_bearing"
         }
     )
+    if housing_morph_keys(wildcards.study):
+        out["housing_reanalysis"] = res(
+            f"{wildcards.study}/design/housing_reanalysis.npz"
+        )
     return out
 
 

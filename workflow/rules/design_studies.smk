@@ -29,6 +29,31 @@ rule design_sensitivity:
         "../../scripts/design_sensitivity.py"
 
 
+# the housing parameters of a sensitivity study: the baseline mesh morphed at each step and
+# reanalysed on the baseline's response basis (one baseline eigen-solve, no remesh, no new BEM)
+rule design_housing_reanalysis:
+    input:
+        unpack(reanalysis_inputs),
+    output:
+        reanalysis=res("{study}/design/housing_reanalysis.npz"),
+        summary=res("{study}/design/housing_reanalysis.json"),
+    log:
+        res("{study}/logs/design_housing_reanalysis.log"),
+    benchmark:
+        res("{study}/benchmarks/design_housing_reanalysis.tsv")
+    container:
+        CONTAINERS["fem"]
+    threads: 2
+    resources:
+        mem_mb=8000,
+    params:
+        case=design_case,
+        design=design_entry("sensitivity"),
+        code=code("design_sensitivity_housing"),
+    script:
+        "../../scripts/design_sensitivity_housing.py"
+
+
 rule design_robustness:
     input:
         unpack(housing_inputs),

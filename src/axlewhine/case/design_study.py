@@ -15,6 +15,8 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
+from axlewhine.housing.morph import MORPH_KEYS
+
 from .case import contact_roles, substructure_roles
 from .leaves import get
 from .loading import DESIGN_KINDS
@@ -296,6 +298,25 @@ def cached_reader(params: Mapping, key: str, stages: tuple[str, ...] = CACHED_ST
     return None
 
 
+def _check_morph(params: Mapping, key: str, sens: Sensitivity, where: str) -> None:
+    """A housing morph parameter (:mod:`axlewhine.housing.morph`) needs the parametric carrier,
+    relative steps, and a rigid housing in the dynamics (the reanalysis gives the forced
+    response's basis, not a Craig-Bampton model)."""
+    h = params["housing"]
+    setting = (h["source"], h["geometry"])
+    if setting != ("parametric", "carrier"):
+        raise DesignError(f"{where}: sensitivity parameter '{key}' with housing.source = "
+                          f"{setting[0]!r}, housing.geometry = {setting[1]!r}: expected "
+                          "'parametric' and 'carrier' (the morph moves the carrier's mesh)")
+    if key in sens.absolute:
+        raise DesignError(f"{where}: sensitivity parameter '{key}': expected relative steps "
+                          "(a plain key), got an absolute-step entry")
+    if "housing_cb" in substructure_roles(params):
+        raise DesignError(f"{where}: sensitivity parameter '{key}' with system.housing = "
+                          f"{params['system']['housing']!r}: expected a rigid housing in the "
+                          "dynamics (the reanalysis gives the forced response's basis only)")
+
+
 def check_design(design: dict, params: Mapping, schema: Mapping, where: str) -> None:
     """Check every key of the design entries against the merged case ``params`` (the study's
     first case) and the schema's units."""
@@ -314,12 +335,14 @@ def check_design(design: dict, params: Mapping, schema: Mapping, where: str) -> 
                 raise DesignError(f"{where}: sensitivity parameter '{key}' = 0 at the baseline: "
                                   "expected a non-zero value (the steps are relative), or an "
                                   "entry {key, steps, per, unit} with absolute steps")
-            if (stage := cached_reader(params, key, cached)) is not None:
+            if key in MORPH_KEYS:
+                _check_morph(params, key, sens, where)
+            elif (stage := cached_reader(params, key, cached)) is not None:
                 raise DesignError(f"{where}: sensitivity parameter '{key}' is read by stage "
                                   f"'{stage}', whose result the study takes from its cached job: "
                                   "expected a parameter of the per-case chain, or of the contact "
-                                  "with mesh.model 'ltca' (the housing parameters need cases of "
-                                  "their own)")
+                                  "with mesh.model 'ltca', or a housing morph "
+                                  f"{list(MORPH_KEYS)}")
     rob = design.get("robustness")
     if rob is not None:
         setting = (params["mesh"]["model"], params["tooth_contact"]["mounting"])

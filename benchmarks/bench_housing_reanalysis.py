@@ -60,9 +60,15 @@ def main(mesh_size: float) -> dict:
     t0 = time.perf_counter()
     basis = response_basis(model, CUTOFF_HZ, 0.02)
     T = np.hstack([basis.modes.shapes, basis.transfer.residual])
-    out = {"mesh_size_m": mesh_size, "n_dofs": model.K.shape[0], "basis_cutoff_hz": CUTOFF_HZ,
-           "basis_size": T.shape[1], "baseline_basis_s": time.perf_counter() - t0,
-           "baseline_hz": basis.modes.frequencies_hz[:N_MODES].tolist(), "keys": {}}
+    out = {
+        "mesh_size_m": mesh_size,
+        "n_dofs": model.K.shape[0],
+        "basis_cutoff_hz": CUTOFF_HZ,
+        "basis_size": T.shape[1],
+        "baseline_basis_s": time.perf_counter() - t0,
+        "baseline_hz": basis.modes.frequencies_hz[:N_MODES].tolist(),
+        "keys": {},
+    }
     f0 = basis.modes.frequencies_hz[:N_MODES]
     for key in MORPH_KEYS:
         u = morph_field(mesh, g, key)
@@ -83,19 +89,26 @@ def main(mesh_size: float) -> dict:
                 "ritz_error_minus": (ritz[-1] / full[-1] - 1).tolist(),
                 "elasticity_ritz": (np.log(ritz[1] / ritz[-1]) / span).tolist(),
                 "elasticity_full": (np.log(full[1] / full[-1]) / span).tolist(),
-                "min_volume_ratio": min(quality.values()), "ritz_s": t_ritz}
+                "min_volume_ratio": min(quality.values()),
+                "ritz_s": t_ritz,
+            }
             out["keys"][key] = rows
             write_result("bench_housing_reanalysis", out, echo=False)
         h = max(STEPS)
-        remesh = housing_fe_model(mesh_housing(housing_geometry(with_key(key, 1 + h)), mesh_size,
-                                               elements_per_circle=6), with_key(key, 1 + h))
+        remesh = housing_fe_model(
+            mesh_housing(housing_geometry(with_key(key, 1 + h)), mesh_size, elements_per_circle=6), with_key(key, 1 + h)
+        )
         f_remesh = frequencies(remesh)
         f_morph = frequencies(housing_fe_model(morphed(mesh, u, h), CONFIG))
-        rows["remesh"] = {"step": h, "remesh_shift": (f_remesh / f0 - 1).tolist(),
-                          "morph_shift": (f_morph / f0 - 1).tolist()}
+        rows["remesh"] = {
+            "step": h,
+            "remesh_shift": (f_remesh / f0 - 1).tolist(),
+            "morph_shift": (f_morph / f0 - 1).tolist(),
+        }
         write_result("bench_housing_reanalysis", out, echo=False)
-    noise = housing_fe_model(mesh_housing(housing_geometry(with_key(MORPH_KEYS[0], 1 + 1e-6)),
-                                          mesh_size, elements_per_circle=6), CONFIG)
+    noise = housing_fe_model(
+        mesh_housing(housing_geometry(with_key(MORPH_KEYS[0], 1 + 1e-6)), mesh_size, elements_per_circle=6), CONFIG
+    )
     out["remesh_noise_1e-6"] = (frequencies(noise) / f0 - 1).tolist()
     return write_result("bench_housing_reanalysis", out)
 

@@ -71,6 +71,6 @@ def test_contact_parameters_pass_on_the_ltca_mesh_and_housing_ones_stop():
     in_mm = {**SENS, "parameters": [{**ENTRY, "unit": "mm"}]}
     with pytest.raises(DesignError, match="unit = 'mm': expected the key's unit 'm'"):
         check_design({"sensitivity": parse_sensitivity(in_mm, "s")}, params, SCHEMA, "study 's'")
-    housing = {**SENS, "parameters": ["housing.wall_thickness"]}
+    housing = {**SENS, "parameters": ["housing.bowl_inner_radius"]}  # not a morph
     with pytest.raises(DesignError, match="read by stage 'housing_mesh'"):
         check_design({"sensitivity": parse_sensitivity(housing, "s")}, params, SCHEMA, "study 's'")

@@ -9,7 +9,11 @@ noise a morph avoids), and the remeshed baseline at x (1 + 1e-6) against the bas
 alone). Writes benchmarks/results/bench_housing_reanalysis.json (after every key, so a partial
 run keeps its numbers).
 
-Usage: nice -n 19 .venv/bin/python benchmarks/bench_housing_reanalysis.py [mesh_size_m]
+With ``cost`` instead: the cost of one reanalysed housing at the production mesh size (morph,
+assembly, projection onto a basis of the production size, Ritz), without the baseline's
+eigen-solve; writes bench_housing_reanalysis_cost.json.
+
+Usage: nice -n 19 .venv/bin/python benchmarks/bench_housing_reanalysis.py [mesh_size_m | cost]
 """
 
 from __future__ import annotations
@@ -113,5 +117,37 @@ def main(mesh_size: float) -> dict:
     return write_result("bench_housing_reanalysis", out)
 
 
+def cost(basis_size: int = 135) -> dict:
+    """Seconds of one reanalysed housing at ``housing.mesh_size`` (a random basis of the
+    production size: 111 modes + 24 residual shapes), and the peak memory [GB]."""
+    import resource
+
+    from axlewhine.fem.reanalysis import reanalysed_basis
+
+    g = housing_geometry(CONFIG)
+    t0 = time.perf_counter()
+    mesh = mesh_housing(g, CONFIG["housing"]["mesh_size"])
+    t_mesh = time.perf_counter() - t0
+    model = housing_fe_model(mesh, CONFIG)
+    T = np.random.default_rng(0).normal(size=(model.K.shape[0], basis_size))
+    out = {"mesh_size_m": CONFIG["housing"]["mesh_size"], "n_dofs": model.K.shape[0], "mesh_s": t_mesh}
+    for key in MORPH_KEYS:
+        t1 = time.perf_counter()
+        m = morphed(mesh, morph_field(mesh, g, key), 0.05)
+        fe = housing_fe_model(m, CONFIG)
+        t2 = time.perf_counter()
+        reanalysed_basis(T, model.master_dofs.ravel(), fe.K, fe.M, CONFIG["housing"]["response_cutoff_hz"])
+        out[key] = {
+            "morph_and_assembly_s": t2 - t1,
+            "projection_and_ritz_s": time.perf_counter() - t2,
+            "min_volume_ratio_5pct": float(volume_ratios(mesh, m).min()),
+        }
+    out["peak_rss_gb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e6
+    return write_result("bench_housing_reanalysis_cost", out)
+
+
 if __name__ == "__main__":
-    main(float(sys.argv[1]) if len(sys.argv) > 1 else 0.035)
+    if len(sys.argv) > 1 and sys.argv[1] == "cost":
+        cost()
+    else:
+        main(float(sys.argv[1]) if len(sys.argv) > 1 else 0.035)

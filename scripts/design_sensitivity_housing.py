@@ -9,7 +9,8 @@ import time
 
 from axlewhine import io, runlog
 from axlewhine.case.housing_fe import housing_fe_model
-from axlewhine.case.housing_reanalysis import aligned_basis, morph_keys, reanalyse
+from axlewhine.case.housing_reanalysis import morph_keys
+from axlewhine.case.reanalysed_housings import aligned_basis, reanalyse
 from axlewhine.housing.geometry import tet_mesh_from_arrays
 from axlewhine.housing.modes import response_basis
 

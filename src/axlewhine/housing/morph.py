@@ -23,10 +23,14 @@ each edge node is put back at its edge's midpoint, so the straight-sided P2 mesh
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from axlewhine.fem.tet_mesh import TetMesh
-from axlewhine.housing.carrier import CarrierGeometry
+
+if TYPE_CHECKING:  # the carrier's module needs gmsh; the morph keys are read at plan build
+    from axlewhine.housing.carrier import CarrierGeometry
 
 #: Configuration keys a morph changes, each with its field (:func:`morph_field`).
 MORPH_KEYS = ("housing.wall_thickness", "housing.carrier.rib_height")
@@ -120,7 +124,7 @@ def morph_field(mesh: TetMesh, g: CarrierGeometry, key: str) -> np.ndarray:
     fields = {"housing.wall_thickness": wall_thickness_field, "housing.carrier.rib_height": rib_height_field}
     if key not in fields:
         raise KeyError(f"morph key {key!r}: expected one of {MORPH_KEYS}")
-    if not isinstance(g, CarrierGeometry):
+    if not hasattr(g, "rib_height"):
         raise TypeError(f"morph of {key!r}: expected the parametric carrier, got {type(g).__name__}")
     u = fields[key](mesh.points, g)
     tet = mesh.tetra10

@@ -23,14 +23,12 @@ each edge node is put back at its edge's midpoint, so the straight-sided P2 mesh
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from dataclasses import replace
 
 import numpy as np
 
-from axlewhine.fem.tet_mesh import TetMesh
-
-if TYPE_CHECKING:  # the carrier's module needs gmsh; the morph keys are read at plan build
-    from axlewhine.housing.carrier import CarrierGeometry
+# g is a housing.carrier.CarrierGeometry and mesh a fem.tet_mesh.TetMesh throughout, neither
+# imported: their modules reach gmsh, and the morph keys are read by core-container jobs
 
 #: Configuration keys a morph changes, each with its field (:func:`morph_field`).
 MORPH_KEYS = ("housing.wall_thickness", "housing.carrier.rib_height")
@@ -38,13 +36,13 @@ MORPH_KEYS = ("housing.wall_thickness", "housing.carrier.rib_height")
 _EDGES = np.array([[0, 1], [1, 2], [0, 2], [0, 3], [1, 3], [2, 3]])
 
 
-def _tol(g: CarrierGeometry) -> float:
+def _tol(g) -> float:
     """Geometric tolerance of the node selections [m]: far below any dimension, far above
     gmsh's round-off."""
     return 1e-6 * g.bowl_inner_radius
 
 
-def wall_thickness_field(points: np.ndarray, g: CarrierGeometry) -> np.ndarray:
+def wall_thickness_field(points: np.ndarray, g) -> np.ndarray:
     """Displacement per unit relative change of ``wall_thickness`` [m], (n_points, 3)."""
     p = np.asarray(points, dtype=float)
     t0, r_i = g.wall_thickness, g.bowl_inner_radius
@@ -64,7 +62,7 @@ def wall_thickness_field(points: np.ndarray, g: CarrierGeometry) -> np.ndarray:
     return out
 
 
-def _nose_rib(p: np.ndarray, g: CarrierGeometry, along: int, across: int) -> np.ndarray:
+def _nose_rib(p: np.ndarray, g, along: int, across: int) -> np.ndarray:
     """Field of the nose rib in the plane ``across`` = 0 (coordinate index), growing along
     ``along``: rib nodes outside the bowl move by their height above the nose (or boss)."""
     tol = _tol(g)
@@ -90,7 +88,7 @@ def _nose_rib(p: np.ndarray, g: CarrierGeometry, along: int, across: int) -> np.
     return out
 
 
-def _end_wall_ribs(p: np.ndarray, g: CarrierGeometry) -> np.ndarray:
+def _end_wall_ribs(p: np.ndarray, g) -> np.ndarray:
     """Field of the radial end-wall ribs: nodes beyond an end wall's outer face, in a rib's
     slab and outside the bearing boss, move along the gear axis by their height."""
     tol = _tol(g)
@@ -111,13 +109,13 @@ def _end_wall_ribs(p: np.ndarray, g: CarrierGeometry) -> np.ndarray:
     return out
 
 
-def rib_height_field(points: np.ndarray, g: CarrierGeometry) -> np.ndarray:
+def rib_height_field(points: np.ndarray, g) -> np.ndarray:
     """Displacement per unit relative change of ``carrier.rib_height`` [m], (n_points, 3)."""
     p = np.asarray(points, dtype=float)
     return _nose_rib(p, g, along=2, across=0) + _nose_rib(p, g, along=0, across=2) + _end_wall_ribs(p, g)
 
 
-def morph_field(mesh: TetMesh, g: CarrierGeometry, key: str) -> np.ndarray:
+def morph_field(mesh, g, key: str) -> np.ndarray:
     """The displacement field of ``key`` (:data:`MORPH_KEYS`) on ``mesh`` [m per unit relative
     change], corner nodes evaluated, edge nodes at their edge midpoints; the fixed interface
     and the bearing seats never move."""
@@ -137,7 +135,7 @@ def morph_field(mesh: TetMesh, g: CarrierGeometry, key: str) -> np.ndarray:
     return u
 
 
-def morphed(mesh: TetMesh, field: np.ndarray, h: float) -> TetMesh:
+def morphed(mesh, field: np.ndarray, h: float):
     """The mesh with nodes ``points + h field`` (same tetrahedra and groups).
 
     Parameters
@@ -149,10 +147,10 @@ def morphed(mesh: TetMesh, field: np.ndarray, h: float) -> TetMesh:
     h : float
         Relative change of the parameter [-].
     """
-    return TetMesh(mesh.points + h * np.asarray(field), mesh.tetra10, mesh.groups)
+    return replace(mesh, points=mesh.points + h * np.asarray(field))
 
 
-def volume_ratios(base: TetMesh, other: TetMesh) -> np.ndarray:
+def volume_ratios(base, other) -> np.ndarray:
     """Signed corner-tetrahedron volume of ``other`` over that of ``base`` per element [-]; a
     value <= 0 is an inverted element (the mesh-quality check of a morph)."""
 

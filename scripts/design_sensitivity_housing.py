@@ -28,7 +28,7 @@ def main(params: dict, design: dict, inputs: dict, out: dict) -> None:
     design : dict
         The study's ``sensitivity`` entry (``parameters``, relative ``steps``).
     inputs : dict
-        ``mesh`` (the baseline housing mesh NPZ) and ``modal_inputs`` (its stored modal inputs).
+        ``mesh`` (the baseline housing mesh NPZ) and ``skin_basis`` (its stored skin basis).
     out : dict
         ``reanalysis`` (NPZ) and ``summary`` (JSON) paths.
     """
@@ -37,7 +37,7 @@ def main(params: dict, design: dict, inputs: dict, out: dict) -> None:
     mesh = tet_mesh_from_arrays(io.read_npz(inputs["mesh"]))
     model = housing_fe_model(mesh, params)
     basis = response_basis(model, h["response_cutoff_hz"], h["modal_damping_ratio"])
-    T = aligned_basis(model, basis, io.read_npz(inputs["modal_inputs"]))
+    T = aligned_basis(model, basis, io.read_npz(inputs["skin_basis"]))
     t_basis = time.perf_counter() - t0
     log.info(
         "baseline basis: %d modes + 24 residual shapes, %d DOF, in %.0f s", basis.n_modes, model.K.shape[0], t_basis

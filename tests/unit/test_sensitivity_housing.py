@@ -15,6 +15,7 @@ from axlewhine.case.evaluate import ChainInputs
 from axlewhine.case.housing import housing_geometry
 from axlewhine.case.housing_reanalysis import reanalysed_inputs
 from axlewhine.case.loading import load_yaml
+from axlewhine.case.reanalysed_housings import basis_rotation
 from axlewhine.fem.reanalysis import eigenvalue_derivatives, reanalysed_basis, ritz_modes
 from axlewhine.housing.forced_response import basis_coordinates, basis_transfer
 from axlewhine.housing.geometry import mesh_housing
@@ -152,3 +153,15 @@ def test_ritz_eigenvalues_are_exact_to_first_order():
         full = scipy.linalg.eigh(*chain(p=p), eigvals_only=True)[:n]
         errors.append(np.abs(ritz / full - 1).max())
     assert errors[1] > 0.0 and 3.0 < errors[0] / errors[1] < 5.0
+
+
+def test_the_recomputed_basis_is_turned_onto_the_stored_one():
+    """Signs and a rotation within a repeated frequency are recovered; other modes are refused."""
+    rng = np.random.default_rng(5)
+    own = np.linalg.qr(rng.normal(size=(60, 5)))[0]
+    c, s = np.cos(0.7), np.sin(0.7)
+    R = np.diag([1.0, -1.0, 1.0, 1.0, -1.0])
+    R[2:4, 2:4] = [[c, -s], [s, c]]  # modes 3 and 4 share a frequency
+    np.testing.assert_allclose(basis_rotation(own, own @ R), R, atol=1e-12)
+    with pytest.raises(ValueError, match="cannot reuse the band ATVs"):
+        basis_rotation(own, own @ R + 1e-3 * rng.normal(size=own.shape))

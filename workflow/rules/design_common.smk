@@ -60,9 +60,9 @@ def housing_morph_keys(study):
 
 
 def reanalysis_inputs(wildcards):
-    """The baseline mesh and the stored modal inputs of the first case's housing."""
+    """The baseline mesh and the stored skin basis of the first case's housing."""
     stem = res(f"housing/{PLAN.first(wildcards.study).housing_key}")
-    return {"mesh": f"{stem}/mesh.npz", "modal_inputs": f"{stem}/modal_inputs.npz"}
+    return {"mesh": f"{stem}/mesh.npz", "skin_basis": f"{stem}/skin_basis.npz"}
 
 
 def design_inputs(wildcards):

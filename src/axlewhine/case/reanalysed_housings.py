@@ -14,6 +14,7 @@ from axlewhine.fem.reanalysis import reanalysed_basis
 from axlewhine.fem.tet_mesh import TetMesh
 from axlewhine.housing.modes import HousingModel, ResponseBasis
 from axlewhine.housing.morph import morph_field, morphed, volume_ratios
+from axlewhine.housing.skin import fe_skin
 
 from .housing import housing_geometry
 from .housing_fe import housing_fe_model
@@ -21,38 +22,58 @@ from .housing_reanalysis import entries
 
 log = logging.getLogger(__name__)
 
-#: Agreement of the recomputed baseline basis with the stored modal inputs, whose band ATVs the
-#: reanalysis reuses: frequencies and master values to this relative tolerance (the same code on
-#: the same mesh; only the eigen-solver's round-off and the modes' signs differ).
+#: Agreement of the recomputed baseline basis with the stored skin basis, whose band ATVs the
+#: reanalysis reuses, relative (the same code on the same mesh: only the eigen-solver's
+#: round-off, the modes' signs and rotations within repeated frequencies differ).
 BASIS_TOLERANCE = 1e-5
 
 
+def basis_rotation(own: np.ndarray, stored: np.ndarray) -> np.ndarray:
+    """The orthogonal R with own @ R = stored, for two mass-normalised sets of the same modes
+    sampled at the same points, (n_out, n_m) each: signs, and rotations within repeated
+    frequencies, are the eigen-solver's choice. Raises when no such R fits to
+    :data:`BASIS_TOLERANCE` (the two are not the same modes)."""
+    R = np.linalg.lstsq(own, stored, rcond=None)[0]
+    fit = np.linalg.norm(own @ R - stored) / np.linalg.norm(stored)
+    orthogonal = np.abs(R.T @ R - np.eye(R.shape[1])).max()
+    if not (fit <= BASIS_TOLERANCE and orthogonal <= BASIS_TOLERANCE):
+        raise ValueError(
+            f"housing reanalysis: the recomputed modes fit the stored ones to {fit:.2e} "
+            f"(orthogonality {orthogonal:.2e}), expected {BASIS_TOLERANCE}: cannot "
+            "reuse the band ATVs (rerun rule housing_modes)"
+        )
+    return R
+
+
 def aligned_basis(model: HousingModel, basis: ResponseBasis, stored: dict) -> np.ndarray:
-    """The basis [modes, residual shapes] in the reduced coordinates, (n_q, n_b), each mode's
-    sign that of the stored modal inputs (whose ATVs the study reuses); raises when the
-    recomputed basis is not the stored one."""
-    masters = model.master_dofs.ravel()
-    freqs, ref = np.asarray(stored["mode_frequencies_hz"]), np.asarray(stored["master_shapes"])
-    f = basis.modes.frequencies_hz
-    if f.shape != freqs.shape or np.abs(f / freqs - 1.0).max() > BASIS_TOLERANCE:
+    """The basis [modes, residual shapes] in the reduced coordinates, (n_q, n_b), with its modes
+    turned onto those of the stored skin basis (:func:`basis_rotation` on the skin), whose band
+    ATVs the study reuses; raises when the recomputed basis is not the stored one.
+
+    Parameters
+    ----------
+    model, basis : HousingModel, ResponseBasis
+        The baseline FE model and its recomputed response basis.
+    stored : dict
+        The skin basis NPZ of rule housing_modes (``shapes`` (n_b, n_s, 3) [m per coordinate]).
+    """
+    nodes, _ = fe_skin(model.mesh.points, model.mesh.tetra10, model.mesh.groups["skin"])
+    own = basis.at(model.point_operator(nodes))  # (3 n_s, n_b), point by point
+    ref = np.asarray(stored["shapes"]).transpose(1, 2, 0).reshape(own.shape)
+    n = basis.n_modes
+    if ref.shape != own.shape:
         raise ValueError(
-            f"housing reanalysis: the recomputed basis has {f.size} modes, the stored "
-            f"modal inputs {freqs.size} (or their frequencies differ by more than "
-            f"{BASIS_TOLERANCE}): rerun rule housing_modes"
+            f"housing reanalysis: the stored skin basis has shape {ref.shape}, the "
+            f"recomputed one {own.shape}: rerun rule housing_modes"
         )
-    shapes = basis.modes.shapes
-    mine = shapes[masters].T  # (n_modes, 24)
-    sign = np.where(np.einsum("ij,ij->i", mine, ref) < 0.0, -1.0, 1.0)
-    err = np.linalg.norm(sign[:, None] * mine - ref, axis=1) / np.linalg.norm(ref, axis=1)
-    res = basis.transfer.residual
-    err_r = np.abs(res[masters] - stored["master_residual"]).max() / np.abs(res[masters]).max()
-    if err.max() > BASIS_TOLERANCE or err_r > BASIS_TOLERANCE:
+    R = basis_rotation(own[:, :n], ref[:, :n])
+    residual = np.linalg.norm(own[:, n:] - ref[:, n:]) / np.linalg.norm(ref[:, n:])
+    if not residual <= BASIS_TOLERANCE:
         raise ValueError(
-            f"housing reanalysis: recomputed modes differ from the stored ones at the "
-            f"sleeve DOFs by {err.max():.2e} (residual {err_r:.2e}) > "
-            f"{BASIS_TOLERANCE} (a repeated frequency?): cannot reuse the band ATVs"
+            f"housing reanalysis: the recomputed residual shapes differ from the "
+            f"stored ones by {residual:.2e}: cannot reuse the band ATVs"
         )
-    return np.hstack([shapes * sign, res])
+    return np.hstack([basis.modes.shapes @ R, basis.transfer.residual])
 
 
 def reanalyse(

@@ -59,6 +59,15 @@ def housing_morph_keys(study):
     return morph_keys(design.parameters) if design is not None else ()
 
 
+def housing_design(wildcards):
+    """Params function: the housing parameters of the study's sensitivity and its steps."""
+    steps = PLAN.studies[wildcards.study].design["sensitivity"].steps
+    return {
+        "parameters": list(housing_morph_keys(wildcards.study)),
+        "steps": list(steps),
+    }
+
+
 def reanalysis_inputs(wildcards):
     """The baseline mesh and the stored skin basis of the first case's housing."""
     stem = res(f"housing/{PLAN.first(wildcards.study).housing_key}")

@@ -47,8 +47,9 @@ rule design_housing_reanalysis:
     resources:
         mem_mb=8000,
     params:
-        case=design_case,
-        design=design_entry("sensitivity"),
+        # the housing FE's keys only, so that a change elsewhere keeps the cached job
+        case=lambda w: PLAN.first(w.study).stage("housing_modes"),
+        design=housing_design,
         code=code("design_sensitivity_housing"),
     script:
         "../../scripts/design_sensitivity_housing.py"

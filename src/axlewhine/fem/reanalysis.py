@@ -27,10 +27,19 @@ def project(T: np.ndarray, A) -> np.ndarray:
     return 0.5 * (R + R.T)
 
 
+def _scaling(K_r: np.ndarray) -> np.ndarray:
+    """Column scales D making diag(D K_r D) = 1: a basis of mass-normalised modes [kg^-1/2]
+    and residual shapes [m/N] differs in scale by ~1e12, which the dense solves would not bear."""
+    return 1.0 / np.sqrt(np.diag(K_r))
+
+
 def ritz_modes(T: np.ndarray, K, M) -> tuple[np.ndarray, np.ndarray]:
     """Eigenpairs of (T^T K T, T^T M T): eigenvalues lambda [rad^2/s^2], ascending, and the
     coordinates C in the basis, mass-normalised (C^T M_r C = I) [kg^-1/2]."""
-    return sla.eigh(project(T, K), project(T, M))
+    K_r, M_r = project(T, K), project(T, M)
+    d = _scaling(K_r)
+    lam, C = sla.eigh(d[:, None] * K_r * d, d[:, None] * M_r * d)
+    return lam, d[:, None] * C
 
 
 def eigenvalue_derivatives(shapes: np.ndarray, eigenvalues: np.ndarray, dK, dM) -> np.ndarray:
@@ -80,7 +89,10 @@ def reanalysed_basis(T: np.ndarray, loaded: np.ndarray, K, M, cutoff_hz: float) 
     keep = lam <= omega_c2
     P = T[np.asarray(loaded)].T  # (n_b, n_in): generalised force of a unit load
     Ck = C[:, keep]
-    residual = sla.solve(project(T, K), P, assume_a="pos") - Ck @ ((Ck.T @ P) / lam[keep, None])
+    K_r = project(T, K)
+    d = _scaling(K_r)
+    static = d[:, None] * sla.solve(d[:, None] * K_r * d, d[:, None] * P, assume_a="pos")
+    residual = static - Ck @ ((Ck.T @ P) / lam[keep, None])
     return ReanalysedBasis(
         frequencies_hz=np.sqrt(np.maximum(lam[keep], 0.0)) / (2.0 * np.pi),
         master_shapes=Ck.T @ P,

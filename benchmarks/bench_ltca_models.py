@@ -58,7 +58,8 @@ def main():
         per_model["k_m_ratio_solid_over_virtual_spur"] = {
             f"{t:g}": per_model["solid"][f"{t:g}"]["mean_mesh_stiffness_N_per_m"]
             / per_model["virtual_spur"][f"{t:g}"]["mean_mesh_stiffness_N_per_m"]
-            for t in TORQUES}
+            for t in TORQUES
+        }
         result["sets"][gear_set] = per_model
     write_result("bench_ltca_models", result)
 

@@ -38,6 +38,15 @@ include: "workflow/rules/design_common.smk"
 include: "workflow/rules/design_studies.smk"
 
 
+# The result tables (per study, of the run, the findings scorecard) read a few small files each:
+# on a cluster they run on the submitting node, not through the queue, where every job waits a
+# round of status checks (40 s after a job ends, with the SLURM plugin).
+localrules:
+    study_summary,
+    summary,
+    findings,
+
+
 rule all:
     default_target: True
     input:

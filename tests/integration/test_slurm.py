@@ -1,6 +1,8 @@
 """The test configuration runs through the SLURM profile on a real single-node SLURM cluster
 started on this machine (see slurm_cluster.py); skipped, with the cause, where SLURM cannot
-start here."""
+start here. Its study keeps one case: what is checked is the executor (every job submitted,
+accounted and finished), and the plugin polls 40 s after a job ends, so the run's wall is set by
+the depth of the DAG's cluster jobs (5 deep with one case or three), not by its width."""
 
 import re
 import subprocess
@@ -10,9 +12,14 @@ from collections import Counter
 from pathlib import Path
 
 import pytest
+import yaml
 from slurm_cluster import ClusterUnavailable, single_node_cluster
 
 ROOT = Path(__file__).resolve().parents[2]
+STUDY, CASE = "ch6_pinion_inertia", "inertia_0p5"
+LOCAL_RULES = ("all", "study_summary", "summary", "findings")  # Snakefile's localrules
+CLUSTER_RULES = ("case_params", "mesh_model", "shaft_cb", "shaft_bearing", "support_fit", "dynamics_modes",
+                 "dynamics_lti", "dynamics_nonlinear", "bearing_forces", "dynamics_figures")
 FIGURES = ("modal_frequencies", "mode_shapes", "strain_energy", "dte_dmf", "support_forces",
            "nonlinear_dmf")
 
@@ -28,6 +35,16 @@ def cluster(tmp_path):
         pytest.skip(f"cannot start a single-node SLURM cluster here: {err}")
 
 
+def one_case_config(folder: Path) -> Path:
+    """A config file whose study folder holds the test configuration's study with CASE alone."""
+    study = yaml.safe_load((ROOT / f"config/studies/{STUDY}.yaml").read_text())
+    study["cases"] = {CASE: study["cases"][CASE]}
+    (folder / "studies").mkdir(parents=True)
+    (folder / f"studies/{STUDY}.yaml").write_text(yaml.safe_dump(study))
+    (folder / "one_case.yaml").write_text(yaml.safe_dump({"run": {"study_dir": str(folder / "studies")}}))
+    return folder / "one_case.yaml"
+
+
 def job_stats(log: str) -> Counter:
     """Rule -> job count from the 'Job stats' table Snakemake prints before running."""
     table = log.split("Job stats:", 1)[1].split("total", 1)[0]
@@ -41,7 +58,7 @@ def test_test_config_runs_through_the_slurm_profile(cluster, tmp_path):
     proc = subprocess.run(
         [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(wd),
          "--profile", str(ROOT / "workflow/profiles/slurm"),
-         "--configfile", str(ROOT / "config/test/config.yaml"),
+         "--configfile", str(ROOT / "config/test/config.yaml"), str(one_case_config(tmp_path / "one_case")),
          # no account (the plugin finds none in sacct), the default partition; first status
          # check after 5 s instead of 40 s
          "--slurm-init-seconds-before-status-checks", "5", "--slurm-keep-successful-logs",
@@ -52,16 +69,19 @@ def test_test_config_runs_through_the_slurm_profile(cluster, tmp_path):
         cluster.log("slurmctld").read_text()[-2000:]
     print(f"workflow through SLURM: {time.monotonic() - start:.0f} s")
 
-    results = wd / "results_test" / "ch6_pinion_inertia"
+    results = wd / "results_test" / STUDY
     for name in FIGURES:
         for ext in ("png", "pdf", "csv"):
             assert (results / "figures" / f"{name}.{ext}").stat().st_size > 0
-    assert (results / "inertia_0p5" / "dynamics" / "lti_response.csv").stat().st_size > 0
+    assert (results / CASE / "dynamics" / "lti_response.csv").stat().st_size > 0
+    assert sorted(p.name for p in results.iterdir() if (p / "params.json").exists()) == [CASE]
 
-    # every job except the local target rule went through sbatch: one plugin log per job ...
+    # every job except the local rules (the target and the result tables) went through sbatch:
+    # one plugin log per job ...
     expected = job_stats(log)
-    expected.pop("all")
-    assert sum(expected.values()) > 10
+    for rule in LOCAL_RULES:
+        assert expected.pop(rule) == 1 and f"localrule {rule}:" in log, rule
+    assert expected == Counter(dict.fromkeys(CLUSTER_RULES, 1))
     logs = sorted((tmp_path / "slurm_logs").rglob("*.log"))
     per_rule = Counter(p.relative_to(tmp_path / "slurm_logs").parts[0] for p in logs)
     assert per_rule == Counter({f"rule_{rule}": n for rule, n in expected.items()})

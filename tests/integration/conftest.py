@@ -1,4 +1,5 @@
-"""Shared fixture of the workflow tests: one complete run of the test configuration."""
+"""Shared fixtures of the workflow tests: one complete run of the test configuration, and copies
+of it for the tests that change it."""
 
 import shutil
 
@@ -15,4 +16,14 @@ def tiny_run(tmp_path_factory):
     private_copy(wd)
     shutil.copytree(ROOT / "src", wd / "src", ignore=shutil.ignore_patterns("*.egg-info", "__pycache__"))
     run_test_config(wd, "--cores", "2")
+    return wd
+
+
+@pytest.fixture
+def tiny_copy(tiny_run, tmp_path):
+    """A copy of the session's finished run of the test configuration (its workflow, package,
+    results and Snakemake's records, mtimes kept), for a test that breaks, edits or extends it
+    instead of running the test configuration again."""
+    wd = tmp_path / "wd"
+    shutil.copytree(tiny_run, wd, symlinks=True)
     return wd

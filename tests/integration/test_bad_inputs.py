@@ -15,7 +15,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
-from workflow_runs import private_copy
+from workflow_runs import run_test_config
 
 from axlewhine.case.checks import PITCH_TOLERANCE, pinion_torque_bound
 from axlewhine.case.loading import ConfigError, load_yaml, validate
@@ -24,7 +24,6 @@ from axlewhine.case.plan import Plan
 ROOT = Path(__file__).resolve().parents[2]
 BASE = load_yaml(ROOT / "config/config.yaml")
 SCHEMA = load_yaml(ROOT / "workflow/schemas/config.schema.yaml")
-TEST_CONFIG = ROOT / "config/test/config.yaml"
 NAN, INF = float("nan"), float("inf")
 
 
@@ -287,29 +286,23 @@ def test_the_record_keeps_a_case_s_warnings(tmp_path):
 
 
 @pytest.mark.slow
-def test_a_subset_of_studies_keeps_the_other_studies_summary_rows(tmp_path):
-    """A full-reproduction-like run (one study), then a user's own study alone: the whole
-    summary holds both studies' rows, the first's unchanged, and its per-study file untouched."""
-    snakefile = private_copy(tmp_path)
-    (tmp_path / "config/studies/my_study.yaml").write_text(
+def test_a_subset_of_studies_keeps_the_other_studies_summary_rows(tiny_copy):
+    """A full-reproduction-like run (one study: the session's finished test run), then a user's
+    own study alone: the whole summary holds both studies' rows, the first's unchanged, and its
+    per-study file untouched."""
+    (tiny_copy / "config/studies/my_study.yaml").write_text(
         "description: mine\ncases:\n  stiff: {system: {pinion: {support: {bending: 3.1e+8}}}}\n")
-    base = [sys.executable, "-m", "snakemake", "-s", str(snakefile), "-d", str(tmp_path),
-            "--cores", "2", "--configfile", str(TEST_CONFIG)]
-
-    def run(*studies):
-        cfg = tmp_path / "studies.yaml"
-        cfg.write_text(yaml.safe_dump({"run": {"studies": list(studies)}}))
-        subprocess.run([*base, str(cfg)], check=True, capture_output=True, cwd=tmp_path)
-
-    results = tmp_path / "results_test"
-    run("ch6_pinion_inertia")
+    results = tiny_copy / "results_test"
     first = pd.read_csv(results / "summary.csv")
+    assert list(first["study"].unique()) == ["ch6_pinion_inertia"]
     study_file = results / "ch6_pinion_inertia/summary.csv"
     mtime = study_file.stat().st_mtime_ns
-    run("my_study")
+    mine = tiny_copy / "studies.yaml"
+    mine.write_text(yaml.safe_dump({"run": {"studies": ["my_study"]}}))
+    run_test_config(tiny_copy, "--cores", "2", configs=[mine])
     both = pd.read_csv(results / "summary.csv")
     assert list(both["study"].unique()) == ["ch6_pinion_inertia", "my_study"]
     kept = both[both["study"] == "ch6_pinion_inertia"].dropna(axis=1, how="all")
     pd.testing.assert_frame_equal(kept.reset_index(drop=True), first[kept.columns])
     assert study_file.stat().st_mtime_ns == mtime
-    assert not (tmp_path / "results").exists()
+    assert not (tiny_copy / "results").exists()

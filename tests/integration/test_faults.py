@@ -190,11 +190,12 @@ def test_unwritable_results_folder_is_named(tiny_copy):
 
 @pytest.mark.slow
 def test_second_instance_refuses_and_the_first_finishes(tiny_copy):
-    """On the finished test run, the first instance reruns the dynamics_nonlinear jobs and all
-    made from them (seven jobs in a chain five deep); a second one started once the first holds
-    the lock refuses, and the first finishes."""
+    """On the finished test run, the first instance reruns the dynamics_lti and
+    dynamics_nonlinear jobs and all made from them (13 jobs, 4 deep: a few times the second's DAG
+    build); a second one started once the first holds the lock refuses, and the first finishes."""
     wd = tiny_copy
-    first = subprocess.Popen(snakemake(wd, "--cores", "2", "--forcerun", "dynamics_nonlinear", *CONFIG),
+    rerun = ("--forcerun", "dynamics_lti", "dynamics_nonlinear")
+    first = subprocess.Popen(snakemake(wd, "--cores", "2", *rerun, *CONFIG),
                              cwd=wd, text=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                              start_new_session=True)
     deadline = time.monotonic() + 120

@@ -158,19 +158,29 @@ class _Mesh:
         return self.ease(cd - self.pcone.mean_cone_distance, h)
 
     def gap(self, p: np.ndarray, n: np.ndarray, phi1: np.ndarray, delta: np.ndarray,
-            inside_only: bool = True):
+            inside_only: bool = True, start: np.ndarray | None = None):
         """Separation s (ease-off included) [m], gear arm times ``sense`` [m], validity, params.
 
         p, n: pinion rest points and normals (..., 3); phi1, delta broadcast over the leading axes.
         ``inside_only``: valid only where the ray meets the gear's active flank (else anywhere on
         the generated surface, which the contact refinement's difference stencil may reach).
+        ``start``: the params (..., 2) of the same rays' hits at a nearby gear rotation (NaN
+        where those missed); each ray starts from its hit, and rays that missed are not cast
+        (invalid: they do not reach the gear surface within the Newton steps). None: every ray
+        from the nearest gear-grid point. The params returned are NaN where the ray missed.
         """
         phi2 = self.blank.ratio * phi1 + delta
         q = self.to_gear_rest(self.pinion_fixed(p, phi1, False), phi2, False)
         m = self.to_gear_rest(self.pinion_fixed(n, phi1, True), phi2, True)
-        near = self.tree.query(q.reshape(-1, 3))[1]
-        guess = self.tree_params[near].reshape(q.shape[:-1] + (2,))
-        x, t, ok = self._ray_cast(q, m, guess)
+        if start is None:
+            near = self.tree.query(q.reshape(-1, 3))[1]
+            x, t, ok = self._ray_cast(q, m, self.tree_params[near].reshape(q.shape[:-1] + (2,)))
+        else:
+            cast = np.isfinite(start).all(axis=-1)
+            x, t = np.full(q.shape[:-1] + (2,), np.nan), np.full(q.shape[:-1], np.nan)
+            ok = np.zeros(q.shape[:-1], bool)
+            x[cast], t[cast], ok[cast] = self._ray_cast(q[cast], m[cast], start[cast])
+        x = np.where(ok[..., None], x, np.nan)
         hit = self.gear.points(x)
         lam = self.sense * np.sum(m * np.cross(self.u, hit - self.g0), axis=-1)
         cd, h = self.gcone.blank_coordinates(hit)
@@ -181,31 +191,38 @@ class _Mesh:
         return t + self.ease_off(p), lam, valid, x
 
     def _ray_cast(self, q, m, guess, max_iter: int = 12):
-        """Solve gear(x) = q + t m for (x, t) by Newton with finite-difference tangents."""
-        x = np.array(guess, float)
+        """Solve gear(x) = q + t m for (x, t) by Newton with finite-difference tangents, each
+        ray iterated until its own residual is below 1e-14 m (scaled), at most ``max_iter``."""
+        shape = q.shape[:-1]
+        q, m = q.reshape(-1, 3), m.reshape(-1, 3)
+        x = np.array(guess, float).reshape(-1, 2)
         t = np.sum((self.gear.points(x) - q) * m, axis=-1)
         steps = (1e-7, 1e-6)
+        act = np.arange(len(t))                   # rays not yet converged
         for _ in range(max_iter):
-            r = self.gear.points(x)
-            res = r - q - t[..., None] * m
-            if np.max(np.abs(res)) < 1e-14 * self.scale:
+            r = self.gear.points(x[act])
+            res = r - q[act] - t[act, None] * m[act]
+            keep = ~(np.max(np.abs(res), axis=-1) < 1e-14 * self.scale)
+            if not keep.any():
                 break
+            act, r, res, xa = act[keep], r[keep], res[keep], x[act[keep]]
             jac = np.empty(res.shape + (3,))
             for k in range(2):
                 dx = np.zeros(2)
                 dx[k] = steps[k]
-                jac[..., k] = (self.gear.points(x + dx) - r) / steps[k]
-            jac[..., 2] = -m
+                jac[..., k] = (self.gear.points(xa + dx) - r) / steps[k]
+            jac[..., 2] = -m[act]
             step = np.linalg.solve(jac, -res[..., None])[..., 0]
             step = np.where(np.isfinite(step), step, 0.0)
             step[..., 0] = np.clip(step[..., 0], -2e-3, 2e-3)
             step[..., 1] = np.clip(step[..., 1], -0.05, 0.05)
-            x, t = x + step[..., :2], t + step[..., 2]
+            x[act], t[act] = xa + step[..., :2], t[act] + step[..., 2]
         r, n_g = self.gear.surface(x)
         res = r - q - t[..., None] * m
         # distance along the ray to the tangent plane at the hit: removes the in-plane residual
         t = t + np.sum(res * n_g, axis=-1) / np.sum(m * n_g, axis=-1)
-        return x, t, np.max(np.abs(res), axis=-1) < 1e-10 * self.scale
+        ok = np.max(np.abs(res), axis=-1) < 1e-10 * self.scale
+        return x.reshape(shape + (2,)), t.reshape(shape), ok.reshape(shape)
 
 
 def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndarray | None = None,
@@ -249,7 +266,7 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     phi_eff = (phis[:, None] + shift[None, :])[..., None]          # (n, P, 1)
     cells_p = grid.points.reshape(1, 1, -1, 3)
     cells_n = grid.normals.reshape(1, 1, -1, 3)
-    s, lam, ok, _ = mesh.gap(cells_p, cells_n, phi_eff, np.zeros_like(phi_eff))
+    s, lam, ok, hit = mesh.gap(cells_p, cells_n, phi_eff, np.zeros_like(phi_eff))
     sense = mesh.sense
     ang = np.where(ok, -s / np.where(ok, lam, 1.0), -np.inf)       # sense x gear turn to touch
     cell = ang.argmax(axis=2)                                      # best cell of every pair
@@ -296,8 +313,9 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     point = mesh.pinion_fixed(p_rest - mesh.ease_off(p_rest)[..., None] * n_rest, phi_c, False)
     normal = mesh.pinion_fixed(n_eased, phi_c, True)
     arm = np.sum(normal * np.cross(-blank.gear_axis, point - blank.gear_axis_point), axis=-1)
+    # the cells at the contact's gear rotation, each ray from its hit at zero rotation
     s_fin, _, ok_fin, _ = mesh.gap(cells_p, cells_n, phi_eff,
-                                   np.broadcast_to(delta[:, None, None], phi_eff.shape))
+                                   np.broadcast_to(delta[:, None, None], phi_eff.shape), start=hit)
     sep = np.where(ok_fin, s_fin, np.nan).reshape(len(phis), len(pairs_a), n_l, n_h)
     axes, angle = _ellipse(hess * arm[:, None, None], compound, grid)
     te = delta - delta[-1]

@@ -2,10 +2,11 @@
 that the cut leaves the samples' answers within the tolerance stated before measuring.
 
 The cut (``gears/tca.py``): each ray cast onto the gear flank iterates only its own
-unconverged rays (before: every ray until all had converged, or 12 steps), and the final
-separation field's rays start from the same cells' hits at zero gear rotation (before: from the
-nearest gear-grid point). Not bitwise identical: converged rays stop at their 1e-14 m residual
-instead of taking further round-off steps.
+unconverged rays (before: every ray until all had converged, or 12 steps); the final
+separation field's rays start from the same cells' hits at zero gear rotation, and a sample's
+first pass from its baseline's hits (before: both from the nearest gear-grid point); rays that
+missed there are not cast. Not bitwise identical: converged rays stop at their 1e-14 m
+residual instead of taking further round-off steps.
 
 The ch8_robustness study's first case (production contact settings: solid tooth compliance,
 41 x 17 LTCA grid, 21 roll angles, 5 per mounting iteration), at each ``--torques`` the exact
@@ -114,7 +115,7 @@ def run(path: str, params: dict, method: str, keys, offsets, cached) -> dict:
     for o in offsets:
         p = offset_params(params, keys, o)
         t1 = time.process_time()
-        system = rb.lm.sample_contact(p, method, CACHE, p["operating"]["torque"], fit, None, start)
+        system = rb.lm.sample_contact(p, method, CACHE, p["operating"]["torque"], fit, None, *start)
         cpu = time.process_time() - t1
         rows.append({**outputs(system, p, cached), "contact_cpu_s": cpu})
     return {"baseline_cpu_s": t_base, "fit_cpu_s": t_fit, "samples": rows}

@@ -68,9 +68,10 @@ class LtcaCase:
                           float(torque), progress, self.compliance_at)
 
 
-def ltca_case(params: dict, method: str, cache_dir: str) -> LtcaCase:
+def ltca_case(params: dict, method: str, cache_dir: str, tca_start: np.ndarray | None = None) -> LtcaCase:
     """Unloaded TCA, tooth compliance (from or into ``cache_dir``) and contact cells of a case,
-    for the gear cutting ``method`` (``face_milled`` or ``face_hobbed``)."""
+    for the gear cutting ``method`` (``face_milled`` or ``face_hobbed``); the TCA's ray casts
+    started from ``tca_start`` (the ``ray_hits`` of a nearby case's TCA) if given."""
     lc = params["loaded_contact"]
     fe = lc["fe"]
     case = tca_case(params, method)
@@ -96,7 +97,7 @@ def ltca_case(params: dict, method: str, cache_dir: str) -> LtcaCase:
                  for g in (vp, vg)]
     rolls = mesh_cycle_roll_angles(blank.pinion_teeth, case.n_roll)
     tca = unloaded_tca(blank, case.side, rolls, case.ease_off, case.misalignment, case.pairs,
-                       case.n_l, case.n_h, case.compound)
+                       case.n_l, case.n_h, case.compound, start=tca_start)
     cells = roll_angle_cells(tca, blank.pinion_teeth, vp.pitch_radius, vg.pitch_radius,
                              lc["reach"], tuple(lc["refine"]))
     modulus = contact_modulus(e, nu, e, nu)

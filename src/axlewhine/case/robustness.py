@@ -79,25 +79,32 @@ def outputs(system: SystemContact, params: dict, cached: ChainInputs) -> dict[st
     }
 
 
-def baseline(params: dict, method: str, cache_dir: str, cached: ChainInputs) -> np.ndarray:
+def baseline(params: dict, method: str, cache_dir: str, cached: ChainInputs) -> tuple[np.ndarray, np.ndarray]:
     """Fixed-point deflection [m, rad] of the exact baseline's mounting loop at its torque (the
-    samples' loop starts there and their mesh-load fit is centred on it)."""
+    samples' loop starts there and their mesh-load fit is centred on it), and its final
+    unloaded TCA's ray hits (the samples' TCA starts from them)."""
     torque = params["operating"]["torque"]
-    return system_contact(params, method, cache_dir, torque, _seat(params, cached)).fixed_point.misalignment
+    system = system_contact(params, method, cache_dir, torque, _seat(params, cached))
+    return system.fixed_point.misalignment, system.case.tca.ray_hits
 
 
 def sample(
-    params: dict, method: str, cache_dir: str, cached: ChainInputs, load_at: lm.LinearMeshLoad, start: np.ndarray
+    params: dict,
+    method: str,
+    cache_dir: str,
+    cached: ChainInputs,
+    load_at: lm.LinearMeshLoad,
+    start: tuple[np.ndarray, np.ndarray],
 ) -> dict[str, float]:
-    """Outputs of one sample at its torque, on its torque's mesh-load fit ``load_at``, the loop
-    started from the baseline's deflection ``start`` [m, rad]."""
-    system = lm.sample_contact(
-        params, method, cache_dir, params["operating"]["torque"], load_at, _seat(params, cached), start
-    )
+    """Outputs of one sample at its torque, on its torque's mesh-load fit ``load_at``, started
+    from its :func:`baseline` ``start`` (the loop from its deflection [m, rad], the TCA from its
+    ray hits)."""
+    torque = params["operating"]["torque"]
+    system = lm.sample_contact(params, method, cache_dir, torque, load_at, _seat(params, cached), *start)
     return outputs(system, params, cached)
 
 
-def _baseline(params: dict) -> np.ndarray:
+def _baseline(params: dict) -> tuple[np.ndarray, np.ndarray]:
     """:func:`baseline` in a pool worker."""
     return baseline(params, _SHARED["method"], _SHARED["cache_dir"], _SHARED["cached"])
 
@@ -109,18 +116,19 @@ def _secant(job: tuple[dict, np.ndarray, str, str]) -> MeshLoad:
 
 
 def mesh_load_fits(
-    at: list[dict], starts: list[np.ndarray], method: str, cache_dir: str, run: Callable = map
+    at: list[dict], starts: list[tuple[np.ndarray, np.ndarray]], method: str, cache_dir: str, run: Callable = map
 ) -> list[lm.LinearMeshLoad]:
-    """The secant fit of the loop's mesh load at each baseline (params at a torque, its fixed
-    point deflection [m, rad]), its 8 reduced contacts each mapped with ``run``."""
-    centres = [lm.misalignment(p) + m for p, m in zip(at, starts)]
+    """The secant fit of the loop's mesh load at each baseline (params at a torque, its
+    :func:`baseline`: fixed point deflection [m, rad], ray hits), its 8 reduced contacts each
+    mapped with ``run``."""
+    centres = [lm.misalignment(p) + m[0] for p, m in zip(at, starts)]
     jobs = [(p, e, method, cache_dir) for p, c in zip(at, centres) for e in lm.secant_points(c)]
     loads = list(run(_secant, jobs))
     return [lm.fit(c, loads[8 * i : 8 * i + 8]) for i, c in enumerate(centres)]
 
 
-def _sample(job: tuple[dict, lm.LinearMeshLoad, np.ndarray]) -> dict[str, float]:
-    """:func:`sample` of (params, mesh-load fit, start [m, rad]) in a pool worker."""
+def _sample(job: tuple[dict, lm.LinearMeshLoad, tuple[np.ndarray, np.ndarray]]) -> dict[str, float]:
+    """:func:`sample` of (params, mesh-load fit, baseline start) in a pool worker."""
     return sample(job[0], _SHARED["method"], _SHARED["cache_dir"], _SHARED["cached"], *job[1:])
 
 

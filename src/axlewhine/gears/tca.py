@@ -98,6 +98,10 @@ class TcaResult:
         Tooth-pair indices.
     pinion : FlankGrid
         Pinion flank grid (the potential contact cells).
+    ray_hits : ndarray, shape (n + 1, n_pairs, n_l * n_h, 2)
+        Gear-flank params (blade height [m], cutter angle [rad]) of every cell's ray hit at zero
+        gear rotation, the last row at the mean-point roll angle; NaN where the ray missed the
+        gear surface. The ``start`` of the TCA of a nearby geometry.
     """
 
     roll_angle: np.ndarray
@@ -114,6 +118,7 @@ class TcaResult:
     pattern: np.ndarray
     pairs: np.ndarray
     pinion: FlankGrid
+    ray_hits: np.ndarray
 
 
 class _Mesh:
@@ -228,7 +233,8 @@ class _Mesh:
 def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndarray | None = None,
                  ease_off: EaseOff = EaseOff(), misalignment: Misalignment = Misalignment(),
                  pairs: tuple[int, ...] = (-2, -1, 0, 1, 2), n_l: int = 21, n_h: int = 11,
-                 compound: float = MARKING_COMPOUND, hand: float = RIGHT_HAND) -> TcaResult:
+                 compound: float = MARKING_COMPOUND, hand: float = RIGHT_HAND,
+                 start: np.ndarray | None = None) -> TcaResult:
     """Unloaded TCA of the loaded pinion flank ``side`` over the given pinion roll angles.
 
     Parameters
@@ -251,12 +257,16 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
         Marking-compound thickness for the bearing pattern [m], > 0.
     hand : float
         Gear spiral sign at zero offset (see ``gear_generator``).
+    start : ndarray, optional
+        ``ray_hits`` of the TCA of a nearby geometry (the same blank, flank, cells, roll angles
+        and pairs; e.g. a robustness sample's baseline): each cell's ray starts from that hit
+        and the rays that missed there are not cast. None: from the nearest gear-grid point.
     """
     if compound <= 0.0:
         raise ValueError(f"marking compound thickness = {compound} m: expected > 0")
     if roll_angles is None:
         roll_angles = np.linspace(-np.pi, np.pi, 21) / blank.pinion_teeth
-    start = time.perf_counter()
+    t0 = time.perf_counter()
     pgen = pinion_generator(blank, side, hand)
     grid = pinion_flank_grid(blank, side, n_l, n_h, hand)
     mesh = _Mesh(blank, pgen, ease_off, misalignment, pinion_side_to_gear(side), hand)
@@ -266,7 +276,11 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     phi_eff = (phis[:, None] + shift[None, :])[..., None]          # (n, P, 1)
     cells_p = grid.points.reshape(1, 1, -1, 3)
     cells_n = grid.normals.reshape(1, 1, -1, 3)
-    s, lam, ok, hit = mesh.gap(cells_p, cells_n, phi_eff, np.zeros_like(phi_eff))
+    shape = (len(phis), len(pairs_a), n_l * n_h, 2)
+    if start is not None and np.shape(start) != shape:
+        raise ValueError(f"unloaded TCA start of shape {np.shape(start)}: expected {shape} (roll angles + 1, "
+                         "pairs, cells, 2) of a TCA on the same cells, roll angles and pairs")
+    s, lam, ok, hit = mesh.gap(cells_p, cells_n, phi_eff, np.zeros_like(phi_eff), start=start)
     sense = mesh.sense
     ang = np.where(ok, -s / np.where(ok, lam, 1.0), -np.inf)       # sense x gear turn to touch
     cell = ang.argmax(axis=2)                                      # best cell of every pair
@@ -321,13 +335,13 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     te = delta - delta[-1]
     n = len(phis) - 1
     LOG.info("unloaded TCA: %d roll angles x %d pairs in %.2f s, %d edge contacts", n,
-             len(pairs_a), time.perf_counter() - start, held[:n].any(axis=-1).sum())
+             len(pairs_a), time.perf_counter() - t0, held[:n].any(axis=-1).sum())
     return TcaResult(
         roll_angle=phis[:n], transmission_error=te[:n], pair=pairs_a[k_best][:n],
         contact_point=point[:n], contact_normal=normal[:n], contact_blank=lh[:n],
         gear_arm=arm[:n], ellipse_axes=axes[:n], ellipse_angle=angle[:n], separation=sep[:n],
         edge_contact=held[:n], pattern=np.any(sep[:n] <= compound, axis=(0, 1)), pairs=pairs_a,
-        pinion=grid)
+        pinion=grid, ray_hits=hit)
 
 
 class _Refiner:

@@ -1,8 +1,9 @@
 """Monte-Carlo robustness of a study's first case over its assembly tolerances, through the
 system-deflection contact (:mod:`axlewhine.case.robustness`: the samples' mounting loop on
 the mesh load linearised about the baseline): every sample (CSV), the P5/P50/P95
-(the study's percentiles) of the overall L_WA and TE harmonics per torque with their bootstrap
-standard errors (CSV, JSON) and a figure per output."""
+(the study's percentiles) of the overall L_WA and of the loaded (e_L) and unloaded (eps0) TE
+harmonics per torque with their bootstrap standard errors (CSV, JSON), and a figure of the
+L_WA and of each e_L harmonic."""
 
 import logging
 
@@ -11,14 +12,14 @@ import pandas as pd
 from axlewhine import io, runlog
 from axlewhine.case.design_study import Robustness, Tolerance
 from axlewhine.case.evaluate import ChainInputs
-from axlewhine.case.robustness import TE_ORDERS, monte_carlo
+from axlewhine.case.robustness import TE_ORDERS, monte_carlo, te_output
 from axlewhine.plots.design import percentile_bands
 
 log = logging.getLogger("design_robustness")
-#: Output -> axis label of its percentile figure.
+#: Output -> axis label of its percentile figure (the unloaded TE's are in the tables only).
 LABELS = {
     "overall_lwa_dba": "overall $L_{WA}$ (dB(A))",
-    **{f"te_order{n}_m": f"TE harmonic {n} (m)" for n in range(1, TE_ORDERS + 1)},
+    **{te_output("loaded", n): f"loaded TE $e_L$, harmonic {n} (m)" for n in range(1, TE_ORDERS + 1)},
 }
 
 

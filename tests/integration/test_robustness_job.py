@@ -65,17 +65,20 @@ def test_the_robustness_job_runs_and_its_seeded_samples_reproduce(tmp_path):
     table = pd.read_csv(tmp_path / out / "robustness_percentiles.csv")
     summary = json.loads((tmp_path / out / "robustness.json").read_text())
     assert len(samples) == SAMPLES and summary["workers"] == 2
-    for name in ("overall_lwa_dba", "te_order1_m", "te_order2_m", "te_order3_m"):
+    te_names = [rl.te_output(k, n) for k in rl.TE_KINDS for n in range(1, rl.TE_ORDERS + 1)]
+    assert te_names[0] == "loaded_te_order1_m" and "unloaded_te_order1_m" in te_names
+    for name in ("overall_lwa_dba", *te_names):
         assert np.isfinite(samples[name]).all()
         p = table[table["output"] == name].sort_values("percentile")["value"].to_numpy()
         assert np.all(np.diff(p) >= 0) and samples[name].min() <= p[0] and p[-1] <= samples[name].max()
-    # micrometre assembly errors move the contact a little: TE of order 1 within +-50 % of its
-    # median. The level is not bounded here: the study's single 1000 Hz line sits on the gear's
+    # micrometre assembly errors move the contact a little: TE of order 1 (loaded and unloaded)
+    # within +-50 % of its median. The level is not bounded here: the study's single 1000 Hz line sits on the gear's
     # lateral mode (964 Hz at ch3), which the preload scatter moves, so one line's level can
     # spread by ~10 dB while the TE moves by ~5 %; the samples' levels are checked by the repeat
     # below instead.
-    te1 = samples["te_order1_m"]
-    assert te1.min() > 0.5 * te1.median() and te1.max() < 1.5 * te1.median()
+    for kind in rl.TE_KINDS:
+        te1 = samples[rl.te_output(kind, 1)]
+        assert te1.min() > 0.5 * te1.median() and te1.max() < 1.5 * te1.median(), kind
 
     # the job's first two drawn samples again in this process (no pool): the same outputs
     params = json.loads((tmp_path / f"results_test/{STUDY}/baseline/params.json").read_text())

@@ -2,12 +2,12 @@
 import dataclasses
 
 from axlewhine.case.evaluate import OUTPUTS
-from axlewhine.case.robustness import TE_ORDERS
+from axlewhine.case.robustness import TE_ORDERS, te_output
 
-#: Outputs of the robustness study's percentile figures.
+#: Outputs of the robustness study's percentile figures (the loaded TE e_L's harmonics).
 ROBUSTNESS_OUTPUTS = (
     "overall_lwa_dba",
-    *(f"te_order{n}_m" for n in range(1, TE_ORDERS + 1)),
+    *(te_output("loaded", n) for n in range(1, TE_ORDERS + 1)),
 )
 
 

@@ -39,6 +39,14 @@ from .system_contact import SystemContact, system_contact
 
 #: TE harmonics reported per sample (orders 1..TE_ORDERS).
 TE_ORDERS = 3
+#: The two TE of a sample, by output-name prefix: the static loaded TE e_L (eq 2.10, which drives
+#: the LTI model on ``dynamics.lti_excitation: loaded_te``) and the unloaded TE eps0.
+TE_KINDS = ("loaded", "unloaded")
+
+
+def te_output(kind: str, order: int) -> str:
+    """Output name of |TE| of ``order`` [m] of the TE ``kind`` (of :data:`TE_KINDS`)."""
+    return f"{kind}_te_order{order}_m"
 
 
 def own_contact(
@@ -69,13 +77,15 @@ def _seat(params: dict, cached: ChainInputs) -> np.ndarray | None:
 
 
 def outputs(system: SystemContact, params: dict, cached: ChainInputs) -> dict[str, float]:
-    """Overall L_WA [dB(A)] and |TE| of orders 1..TE_ORDERS [m] of a sample's loaded contact."""
+    """Overall L_WA [dB(A)] (the chain's LTI, on ``dynamics.lti_excitation`` as every case) and
+    |e_L| and |eps0| of orders 1..TE_ORDERS [m] of a sample's loaded contact."""
     inputs = replace(cached, contact=contact_mesh_table(system, params))
     teeth = params["gear_sets"][params["gear_set"]]["pinion"]["teeth"]
-    te = excitation_from_table(inputs.contact, teeth, N_HARMONICS)[2].te_harmonics
+    ex = excitation_from_table(inputs.contact, teeth, N_HARMONICS)[2]
+    te = dict(zip(TE_KINDS, (ex.loaded_te_harmonics, ex.te_harmonics)))
     return {
         "overall_lwa_dba": float(total_level_db(evaluate(params, inputs).lwa_dba)),
-        **{f"te_order{n}_m": float(abs(te[n - 1])) for n in range(1, TE_ORDERS + 1)},
+        **{te_output(k, n): float(abs(te[k][n - 1])) for k in TE_KINDS for n in range(1, TE_ORDERS + 1)},
     }
 
 

@@ -12,7 +12,7 @@ The ch8_robustness study's first case (production contact settings: solid tooth 
 41 x 17 LTCA grid, 21 roll angles, 5 per mounting iteration), at each ``--torques`` the exact
 baseline, its mesh-load fit and the first ``--samples`` seeded draws, once with the TCA before
 the cut (``slow``) and once after (``fast``), one process. With ``--housing`` (a results folder
-holding a ``housing/*/modal_inputs.npz``, ``acoustics/ch8_robustness/band*.npz`` and
+holding ``housing/*/modal_inputs.npz``, ``housing/*/acoustics/ch8_robustness/band*.npz`` and
 ``ch8_robustness/baseline/params.json``, e.g. the tiny one of
 tests/integration/test_robustness_job.py) each sample's overall L_WA on that housing and its
 acoustic lines (the contact settings stay the production ones).
@@ -126,7 +126,9 @@ def housing_inputs(root: Path | None, params: dict) -> tuple[dict, ChainInputs |
     if root is None:
         return params, None
     (modal,) = root.glob("housing/*/modal_inputs.npz")
-    bands = sorted(root.glob("acoustics/ch8_robustness/band*.npz"), key=lambda p: int(p.stem.removeprefix("band")))
+    bands = sorted(
+        root.glob("housing/*/acoustics/ch8_robustness/band*.npz"), key=lambda p: int(p.stem.removeprefix("band"))
+    )
     tiny = json.loads((root / "ch8_robustness/baseline/params.json").read_text())
     params = {**params, "acoustics": tiny["acoustics"], "housing": tiny["housing"]}
     return params, ChainInputs(modal_inputs=read_npz(modal), bands=[read_npz(b) for b in bands])

@@ -124,8 +124,9 @@ class TcaResult:
 class _Mesh:
     """Positions, gear-flank ray casts and separations of pinion points (internal)."""
 
-    def __init__(self, blank: HypoidBlank, pinion: PinionGenerator, ease: EaseOff,
-                 mis: Misalignment, gear_side: str, hand: float):
+    def __init__(
+        self, blank: HypoidBlank, pinion: PinionGenerator, ease: EaseOff, mis: Misalignment, gear_side: str, hand: float
+    ):
         self.blank, self.pinion, self.ease, self.mis = blank, pinion, ease, mis
         self.gear = pinion.gear
         self.g0 = blank.gear_axis_point
@@ -162,8 +163,15 @@ class _Mesh:
         cd, h = self.pcone.blank_coordinates(p)
         return self.ease(cd - self.pcone.mean_cone_distance, h)
 
-    def gap(self, p: np.ndarray, n: np.ndarray, phi1: np.ndarray, delta: np.ndarray,
-            inside_only: bool = True, start: np.ndarray | None = None):
+    def gap(
+        self,
+        p: np.ndarray,
+        n: np.ndarray,
+        phi1: np.ndarray,
+        delta: np.ndarray,
+        inside_only: bool = True,
+        start: np.ndarray | None = None,
+    ):
         """Separation s (ease-off included) [m], gear arm times ``sense`` [m], validity, params.
 
         p, n: pinion rest points and normals (..., 3); phi1, delta broadcast over the leading axes.
@@ -190,8 +198,12 @@ class _Mesh:
         lam = self.sense * np.sum(m * np.cross(self.u, hit - self.g0), axis=-1)
         cd, h = self.gcone.blank_coordinates(hit)
         scale = self.blank.depth_scale(cd, self.gcone.mean_cone_distance)
-        inside = ((cd >= self.gear_l[0] - 1e-9) & (cd <= self.gear_l[1] + 1e-9)
-                  & (h >= self.gear_h[0] * scale - 1e-9) & (h <= self.gear_h[1] * scale + 1e-9))
+        inside = (
+            (cd >= self.gear_l[0] - 1e-9)
+            & (cd <= self.gear_l[1] + 1e-9)
+            & (h >= self.gear_h[0] * scale - 1e-9)
+            & (h <= self.gear_h[1] * scale + 1e-9)
+        )
         valid = ok & (lam > 0.0) & (inside if inside_only else True)
         return t + self.ease_off(p), lam, valid, x
 
@@ -203,7 +215,7 @@ class _Mesh:
         x = np.array(guess, float).reshape(-1, 2)
         t = np.sum((self.gear.points(x) - q) * m, axis=-1)
         steps = (1e-7, 1e-6)
-        act = np.arange(len(t))                   # rays not yet converged
+        act = np.arange(len(t))  # rays not yet converged
         for _ in range(max_iter):
             r = self.gear.points(x[act])
             res = r - q[act] - t[act, None] * m[act]
@@ -230,11 +242,19 @@ class _Mesh:
         return x.reshape(shape + (2,)), t.reshape(shape), ok.reshape(shape)
 
 
-def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndarray | None = None,
-                 ease_off: EaseOff = EaseOff(), misalignment: Misalignment = Misalignment(),
-                 pairs: tuple[int, ...] = (-2, -1, 0, 1, 2), n_l: int = 21, n_h: int = 11,
-                 compound: float = MARKING_COMPOUND, hand: float = RIGHT_HAND,
-                 start: np.ndarray | None = None) -> TcaResult:
+def unloaded_tca(
+    blank: HypoidBlank,
+    side: str = "concave",
+    roll_angles: np.ndarray | None = None,
+    ease_off: EaseOff = EaseOff(),
+    misalignment: Misalignment = Misalignment(),
+    pairs: tuple[int, ...] = (-2, -1, 0, 1, 2),
+    n_l: int = 21,
+    n_h: int = 11,
+    compound: float = MARKING_COMPOUND,
+    hand: float = RIGHT_HAND,
+    start: np.ndarray | None = None,
+) -> TcaResult:
     """Unloaded TCA of the loaded pinion flank ``side`` over the given pinion roll angles.
 
     Parameters
@@ -273,22 +293,26 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     phis = np.append(np.asarray(roll_angles, float), 0.0)
     pairs_a = np.asarray(pairs)
     shift = 2.0 * np.pi * pairs_a / blank.pinion_teeth
-    phi_eff = (phis[:, None] + shift[None, :])[..., None]          # (n, P, 1)
+    phi_eff = (phis[:, None] + shift[None, :])[..., None]  # (n, P, 1)
     cells_p = grid.points.reshape(1, 1, -1, 3)
     cells_n = grid.normals.reshape(1, 1, -1, 3)
     shape = (len(phis), len(pairs_a), n_l * n_h, 2)
     if start is not None and np.shape(start) != shape:
-        raise ValueError(f"unloaded TCA start of shape {np.shape(start)}: expected {shape} (roll angles + 1, "
-                         "pairs, cells, 2) of a TCA on the same cells, roll angles and pairs")
+        raise ValueError(
+            f"unloaded TCA start of shape {np.shape(start)}: expected {shape} (roll angles + 1, "
+            "pairs, cells, 2) of a TCA on the same cells, roll angles and pairs"
+        )
     s, lam, ok, hit = mesh.gap(cells_p, cells_n, phi_eff, np.zeros_like(phi_eff), start=start)
     sense = mesh.sense
-    ang = np.where(ok, -s / np.where(ok, lam, 1.0), -np.inf)       # sense x gear turn to touch
-    cell = ang.argmax(axis=2)                                      # best cell of every pair
+    ang = np.where(ok, -s / np.where(ok, lam, 1.0), -np.inf)  # sense x gear turn to touch
+    cell = ang.argmax(axis=2)  # best cell of every pair
     delta = np.take_along_axis(ang, cell[..., None], axis=2)[..., 0]
     live = np.isfinite(delta)
     if not live.any(axis=1).all():
-        raise RuntimeError("unloaded TCA: no pinion cell meets the gear flank at some roll angles;"
-                           " expected the tooth pairs in reach to overlap the gear flank")
+        raise RuntimeError(
+            "unloaded TCA: no pinion cell meets the gear flank at some roll angles;"
+            " expected the tooth pairs in reach to overlap the gear flank"
+        )
     # pairs whose grid estimate is within reach of the best one (refining can raise a pair's
     # estimate by the grid's sampling error only, O(curvature x spacing^2))
     live &= delta >= delta.max(axis=1, keepdims=True) - CANDIDATE_WINDOW
@@ -297,29 +321,31 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     lh = np.stack([grid.cone_distance.ravel()[cell], grid.height.ravel()[cell]], axis=-1)
     params = grid.params.reshape(-1, 2)[cell]
     refine = _Refiner(mesh, pgen, blank, phis[roll_i] + shift[pair_i])
-    lost = np.zeros(len(delta), bool)    # stencil off the generated gear surface
+    lost = np.zeros(len(delta), bool)  # stencil off the generated gear surface
     for _ in range(8):
         lh, params, a, hess, tangents, forgone = refine.step(lh, params, delta)
         lost |= ~np.isfinite(a)
         a = np.where(lost, 0.0, a)
-        delta = delta - a          # in units of sense x gear rotation
+        delta = delta - a  # in units of sense x gear rotation
         if np.max(np.abs(a)) * blank.gear_pitch_radius < CONTACT_TOL * mesh.scale:
             break
     # the pair that touches first holds the gear back (largest gear rotation)
     full = np.full((len(phis), len(pairs_a)), -np.inf)
     full[roll_i, pair_i] = delta
     k_best = full.argmax(axis=1)
-    pick = np.array([np.nonzero((roll_i == i) & (pair_i == k))[0][0]
-                     for i, k in enumerate(k_best)])
+    pick = np.array([np.nonzero((roll_i == i) & (pair_i == k))[0][0] for i, k in enumerate(k_best)])
     if lost[pick].any():
-        raise RuntimeError(f"unloaded TCA contact refinement left the generated gear surface at "
-                           f"roll angles {phis[lost[pick]]} rad; expected the contact and its "
-                           "difference stencil on the gear flank")
+        raise RuntimeError(
+            f"unloaded TCA contact refinement left the generated gear surface at "
+            f"roll angles {phis[lost[pick]]} rad; expected the contact and its "
+            "difference stencil on the gear flank"
+        )
     if np.max(np.abs(a[pick])) * blank.gear_pitch_radius > CONTACT_TOL * mesh.scale:
-        raise RuntimeError(f"unloaded TCA contact refinement did not converge: angular separation "
-                           f"{np.max(np.abs(a[pick])):.3e} rad, expected < {CONTACT_TOL * mesh.scale} m / R_G")
-    delta, lh, params, hess, tangents = (sense * delta[pick], lh[pick], params[pick], hess[pick],
-                                         tangents[pick])
+        raise RuntimeError(
+            f"unloaded TCA contact refinement did not converge: angular separation "
+            f"{np.max(np.abs(a[pick])):.3e} rad, expected < {CONTACT_TOL * mesh.scale} m / R_G"
+        )
+    delta, lh, params, hess, tangents = (sense * delta[pick], lh[pick], params[pick], hess[pick], tangents[pick])
     held = forgone[pick] * blank.gear_pitch_radius > EDGE_GAP
     phi_c = phis + shift[k_best]
     p_rest, n_rest = pgen.surface(params)
@@ -328,20 +354,37 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     normal = mesh.pinion_fixed(n_eased, phi_c, True)
     arm = np.sum(normal * np.cross(-blank.gear_axis, point - blank.gear_axis_point), axis=-1)
     # the cells at the contact's gear rotation, each ray from its hit at zero rotation
-    s_fin, _, ok_fin, _ = mesh.gap(cells_p, cells_n, phi_eff,
-                                   np.broadcast_to(delta[:, None, None], phi_eff.shape), start=hit)
+    s_fin, _, ok_fin, _ = mesh.gap(
+        cells_p, cells_n, phi_eff, np.broadcast_to(delta[:, None, None], phi_eff.shape), start=hit
+    )
     sep = np.where(ok_fin, s_fin, np.nan).reshape(len(phis), len(pairs_a), n_l, n_h)
     axes, angle = _ellipse(hess * arm[:, None, None], compound, grid)
     te = delta - delta[-1]
     n = len(phis) - 1
-    LOG.info("unloaded TCA: %d roll angles x %d pairs in %.2f s, %d edge contacts", n,
-             len(pairs_a), time.perf_counter() - t0, held[:n].any(axis=-1).sum())
+    LOG.info(
+        "unloaded TCA: %d roll angles x %d pairs in %.2f s, %d edge contacts",
+        n,
+        len(pairs_a),
+        time.perf_counter() - t0,
+        held[:n].any(axis=-1).sum(),
+    )
     return TcaResult(
-        roll_angle=phis[:n], transmission_error=te[:n], pair=pairs_a[k_best][:n],
-        contact_point=point[:n], contact_normal=normal[:n], contact_blank=lh[:n],
-        gear_arm=arm[:n], ellipse_axes=axes[:n], ellipse_angle=angle[:n], separation=sep[:n],
-        edge_contact=held[:n], pattern=np.any(sep[:n] <= compound, axis=(0, 1)), pairs=pairs_a,
-        pinion=grid, ray_hits=hit)
+        roll_angle=phis[:n],
+        transmission_error=te[:n],
+        pair=pairs_a[k_best][:n],
+        contact_point=point[:n],
+        contact_normal=normal[:n],
+        contact_blank=lh[:n],
+        gear_arm=arm[:n],
+        ellipse_axes=axes[:n],
+        ellipse_angle=angle[:n],
+        separation=sep[:n],
+        edge_contact=held[:n],
+        pattern=np.any(sep[:n] <= compound, axis=(0, 1)),
+        pairs=pairs_a,
+        pinion=grid,
+        ray_hits=hit,
+    )
 
 
 class _Refiner:
@@ -356,13 +399,10 @@ class _Refiner:
     def __init__(self, mesh: _Mesh, pgen: PinionGenerator, blank: HypoidBlank, phi: np.ndarray):
         self.mesh, self.pgen, self.blank, self.phi = mesh, pgen, blank, phi
         self.a_m = mesh.pcone.mean_cone_distance
-        self.lo = np.array([self.a_m - blank.pinion_face_width / 2,
-                            -GEAR_TIP_REACH * blank.gear_addendum])
-        self.hi = np.array([self.a_m + blank.pinion_face_width / 2,
-                            blank.working_depth - blank.gear_addendum])
+        self.lo = np.array([self.a_m - blank.pinion_face_width / 2, -GEAR_TIP_REACH * blank.gear_addendum])
+        self.hi = np.array([self.a_m + blank.pinion_face_width / 2, blank.working_depth - blank.gear_addendum])
         self.slope = blank.depth_scale_slope(self.a_m)
-        offs = np.array([[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [-1, -1], [1, -1],
-                         [-1, 1]], float)
+        offs = np.array([[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [-1, -1], [1, -1], [-1, 1]], float)
         self.offsets = offs * REFINE_STEPS
 
     def to_box(self, lh: np.ndarray) -> np.ndarray:
@@ -386,19 +426,18 @@ class _Refiner:
         """
         le = self.to_box(lh)
         scale = self.blank.depth_scale(le[:, 0], self.a_m)
-        jac = np.zeros(lh.shape + (2,))                     # d(L, h) / d(L, eta)
+        jac = np.zeros(lh.shape + (2,))  # d(L, h) / d(L, eta)
         jac[:, 0, 0], jac[:, 1, 0], jac[:, 1, 1] = 1.0, le[:, 1] * self.slope, scale
         jt = np.swapaxes(jac, -1, -2)
         gb = (jt @ g[..., None])[..., 0]
         hb = jt @ hess @ jac + (g[:, 1] * self.slope)[:, None, None] * np.array([[0, 1], [1, 0]])
-        held = (((le <= self.lo + EDGE_TOL) & (gb > 0.0))
-                | ((le >= self.hi - EDGE_TOL) & (gb < 0.0)))
+        held = ((le <= self.lo + EDGE_TOL) & (gb > 0.0)) | ((le >= self.hi - EDGE_TOL) & (gb < 0.0))
         free = ~held
         big = np.abs(hb).max(axis=(-1, -2))
         floor = np.maximum(CURVATURE_FLOOR * big, 1e-300)[:, None]
         # gap decrease a step off the edge would give (the edge's hold on the contact) [rad]
         curv = np.maximum(np.diagonal(hb, axis1=-2, axis2=-1), floor)
-        forgone = np.where(held, 0.5 * gb ** 2 / curv, 0.0)
+        forgone = np.where(held, 0.5 * gb**2 / curv, 0.0)
         gb = np.where(free, gb, 0.0)
         hb = hb * free[:, :, None] * free[:, None, :] + held[:, :, None] * np.eye(2) * big[:, None, None]
         w, v = np.linalg.eigh(hb)
@@ -413,23 +452,24 @@ class _Refiner:
         return point, params, angular gap, Hessian, tangents and the edges' hold (see ``move``)."""
         hl, hh = REFINE_STEPS
         for it in range(iterations + 1):
-            pts = lh[:, None, :] + self.offsets[None]                   # (n, 9, 2)
+            pts = lh[:, None, :] + self.offsets[None]  # (n, 9, 2)
             guess = np.broadcast_to(params[:, None, :], pts.shape)
-            prm = newton_blank_points(self.pgen.points, self.mesh.pcone, pts.reshape(-1, 2),
-                                      guess.reshape(-1, 2), tol=1e-12).reshape(pts.shape)
+            prm = newton_blank_points(
+                self.pgen.points, self.mesh.pcone, pts.reshape(-1, 2), guess.reshape(-1, 2), tol=1e-12
+            ).reshape(pts.shape)
             p, n = self.pgen.surface(prm)
-            s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None],
-                                          self.mesh.sense * delta[:, None], inside_only=False)
+            s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None], self.mesh.sense * delta[:, None], inside_only=False)
             a = np.where(ok, s / np.where(ok, lam, 1.0), np.nan)
             params = prm[:, 0]
             g = np.stack([(a[:, 1] - a[:, 2]) / (2 * hl), (a[:, 3] - a[:, 4]) / (2 * hh)], -1)
-            h11 = (a[:, 1] - 2 * a[:, 0] + a[:, 2]) / hl ** 2
-            h22 = (a[:, 3] - 2 * a[:, 0] + a[:, 4]) / hh ** 2
+            h11 = (a[:, 1] - 2 * a[:, 0] + a[:, 2]) / hl**2
+            h22 = (a[:, 3] - 2 * a[:, 0] + a[:, 4]) / hh**2
             h12 = (a[:, 5] + a[:, 6] - a[:, 7] - a[:, 8]) / (4 * hl * hh)
             hess = np.stack([np.stack([h11, h12], -1), np.stack([h12, h22], -1)], -2)
             bad = ~np.isfinite(hess).all(axis=(-1, -2)) | ~np.isfinite(g).all(axis=-1)
-            moved, forgone = self.move(lh, np.where(bad[:, None], 0.0, g),
-                                    np.where(bad[:, None, None], np.eye(2), hess))
+            moved, forgone = self.move(
+                lh, np.where(bad[:, None], 0.0, g), np.where(bad[:, None, None], np.eye(2), hess)
+            )
             if it == iterations:
                 break
             lh = moved
@@ -437,11 +477,10 @@ class _Refiner:
         return lh, params, a[:, 0], hess, tangents, forgone
 
 
-def _eased_normal(mesh: _Mesh, p: np.ndarray, n: np.ndarray, tangents: np.ndarray,
-                  lh: np.ndarray) -> np.ndarray:
+def _eased_normal(mesh: _Mesh, p: np.ndarray, n: np.ndarray, tangents: np.ndarray, lh: np.ndarray) -> np.ndarray:
     """Normal of the eased pinion flank: n minus the surface gradient of the ease-off."""
     cd, h = lh[..., 0] - mesh.pcone.mean_cone_distance, lh[..., 1]
-    grad = np.stack(mesh.ease.gradient(cd, h), axis=-1)                    # d delta / d(L, h)
+    grad = np.stack(mesh.ease.gradient(cd, h), axis=-1)  # d delta / d(L, h)
     metric = np.swapaxes(tangents, -1, -2) @ tangents
     coef = np.linalg.solve(metric, grad[..., None])
     out = n - (tangents @ coef)[..., 0]
@@ -455,5 +494,5 @@ def _ellipse(hess: np.ndarray, compound: float, grid: FlankGrid) -> tuple[np.nda
     with np.errstate(divide="ignore", invalid="ignore"):
         axes = np.where(w > 0, np.sqrt(2.0 * compound / np.where(w > 0, w, 1.0)), np.inf)
     axes = np.minimum(axes, cap)
-    major = v[..., :, 0]                                 # smallest curvature: longest axis
+    major = v[..., :, 0]  # smallest curvature: longest axis
     return axes, np.arctan2(major[..., 1], major[..., 0])

@@ -56,6 +56,11 @@ sensitivity:
     - {key: tooth_contact.misalignment.offset, steps: [2.5e-6, 6.25e-6], per: 1.0e-5, unit: m}
     - {key: tooth_contact.misalignment.pinion_axial, steps: [2.5e-6, 6.25e-6], per: 1.0e-5, unit: m}
     - {key: tooth_contact.misalignment.gear_axial, steps: [2.5e-6, 6.25e-6], per: 1.0e-5, unit: m}
+    # not listed: the propeller-shaft joint stiffness propeller_shaft.coupling_stiffness (the
+    # universal-joint spring between the shaft's Craig-Bampton interface and the pinion, eq
+    # 6.42). The ch3 point runs the 14-DOF model (propeller_shaft.coupled: false), where no stage
+    # reads the key: its slope is zero by construction. With the shaft coupled it is -0.04 dB
+    # per +10 % (smoke run, tiny test housing's 1000 Hz line; steps 2 and 5 % agree).
   # chosen: 2 % and 5 %: far above the shaft-bearing iteration's tolerance (1e-11 of the load), and
   # small enough that a resonance within a few per cent of a line stays on one side of it
   steps: [0.02, 0.05]

@@ -29,9 +29,14 @@ TINY = {
         "frf_max_hz": 1000.0,
         "frf_step_hz": 10.0,
     },
-    # coarse contact: 18 roll angles (the dynamics' 8 TE harmonics need 18), a coarse LTCA grid
+    # coarse contact: 18 roll angles (the dynamics' 8 TE harmonics need 18), a coarse LTCA grid,
+    # and a coarse virtual-tooth FE (3 x 5 flank patches, 8/3 mm elements; the production 6 x 10
+    # patches at 4/2 mm were most of the test's time, building the compliance cache)
     "tooth_contact": {"roll_angles": 18},
-    "loaded_contact": {"grid": {"lengthwise": 21, "profile": 11}},
+    "loaded_contact": {
+        "grid": {"lengthwise": 21, "profile": 11},
+        "fe": {"n_arc": 3, "n_face": 5, "mesh_size": 8.0e-3, "flank_mesh_size": 3.0e-3},
+    },
 }
 
 

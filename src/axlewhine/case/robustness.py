@@ -39,6 +39,14 @@ from .system_contact import SystemContact, system_contact
 
 #: TE harmonics reported per sample (orders 1..TE_ORDERS).
 TE_ORDERS = 3
+#: The two TE of a sample, by output-name prefix: the static loaded TE e_L (eq 2.10, which drives
+#: the LTI model on ``dynamics.lti_excitation: loaded_te``) and the unloaded TE eps0.
+TE_KINDS = ("loaded", "unloaded")
+
+
+def te_output(kind: str, order: int) -> str:
+    """Output name of |TE| of ``order`` [m] of the TE ``kind`` (of :data:`TE_KINDS`)."""
+    return f"{kind}_te_order{order}_m"
 
 
 def own_contact(
@@ -69,35 +77,44 @@ def _seat(params: dict, cached: ChainInputs) -> np.ndarray | None:
 
 
 def outputs(system: SystemContact, params: dict, cached: ChainInputs) -> dict[str, float]:
-    """Overall L_WA [dB(A)] and |TE| of orders 1..TE_ORDERS [m] of a sample's loaded contact."""
+    """Overall L_WA [dB(A)] (the chain's LTI, on ``dynamics.lti_excitation`` as every case) and
+    |e_L| and |eps0| of orders 1..TE_ORDERS [m] of a sample's loaded contact."""
     inputs = replace(cached, contact=contact_mesh_table(system, params))
     teeth = params["gear_sets"][params["gear_set"]]["pinion"]["teeth"]
-    te = excitation_from_table(inputs.contact, teeth, N_HARMONICS)[2].te_harmonics
+    ex = excitation_from_table(inputs.contact, teeth, N_HARMONICS)[2]
+    te = dict(zip(TE_KINDS, (ex.loaded_te_harmonics, ex.te_harmonics)))
     return {
         "overall_lwa_dba": float(total_level_db(evaluate(params, inputs).lwa_dba)),
-        **{f"te_order{n}_m": float(abs(te[n - 1])) for n in range(1, TE_ORDERS + 1)},
+        **{te_output(k, n): float(abs(te[k][n - 1])) for k in TE_KINDS for n in range(1, TE_ORDERS + 1)},
     }
 
 
-def baseline(params: dict, method: str, cache_dir: str, cached: ChainInputs) -> np.ndarray:
+def baseline(params: dict, method: str, cache_dir: str, cached: ChainInputs) -> tuple[np.ndarray, np.ndarray]:
     """Fixed-point deflection [m, rad] of the exact baseline's mounting loop at its torque (the
-    samples' loop starts there and their mesh-load fit is centred on it)."""
+    samples' loop starts there and their mesh-load fit is centred on it), and its final
+    unloaded TCA's ray hits (the samples' TCA starts from them)."""
     torque = params["operating"]["torque"]
-    return system_contact(params, method, cache_dir, torque, _seat(params, cached)).fixed_point.misalignment
+    system = system_contact(params, method, cache_dir, torque, _seat(params, cached))
+    return system.fixed_point.misalignment, system.case.tca.ray_hits
 
 
 def sample(
-    params: dict, method: str, cache_dir: str, cached: ChainInputs, load_at: lm.LinearMeshLoad, start: np.ndarray
+    params: dict,
+    method: str,
+    cache_dir: str,
+    cached: ChainInputs,
+    load_at: lm.LinearMeshLoad,
+    start: tuple[np.ndarray, np.ndarray],
 ) -> dict[str, float]:
-    """Outputs of one sample at its torque, on its torque's mesh-load fit ``load_at``, the loop
-    started from the baseline's deflection ``start`` [m, rad]."""
-    system = lm.sample_contact(
-        params, method, cache_dir, params["operating"]["torque"], load_at, _seat(params, cached), start
-    )
+    """Outputs of one sample at its torque, on its torque's mesh-load fit ``load_at``, started
+    from its :func:`baseline` ``start`` (the loop from its deflection [m, rad], the TCA from its
+    ray hits)."""
+    torque = params["operating"]["torque"]
+    system = lm.sample_contact(params, method, cache_dir, torque, load_at, _seat(params, cached), *start)
     return outputs(system, params, cached)
 
 
-def _baseline(params: dict) -> np.ndarray:
+def _baseline(params: dict) -> tuple[np.ndarray, np.ndarray]:
     """:func:`baseline` in a pool worker."""
     return baseline(params, _SHARED["method"], _SHARED["cache_dir"], _SHARED["cached"])
 
@@ -109,18 +126,19 @@ def _secant(job: tuple[dict, np.ndarray, str, str]) -> MeshLoad:
 
 
 def mesh_load_fits(
-    at: list[dict], starts: list[np.ndarray], method: str, cache_dir: str, run: Callable = map
+    at: list[dict], starts: list[tuple[np.ndarray, np.ndarray]], method: str, cache_dir: str, run: Callable = map
 ) -> list[lm.LinearMeshLoad]:
-    """The secant fit of the loop's mesh load at each baseline (params at a torque, its fixed
-    point deflection [m, rad]), its 8 reduced contacts each mapped with ``run``."""
-    centres = [lm.misalignment(p) + m for p, m in zip(at, starts)]
+    """The secant fit of the loop's mesh load at each baseline (params at a torque, its
+    :func:`baseline`: fixed point deflection [m, rad], ray hits), its 8 reduced contacts each
+    mapped with ``run``."""
+    centres = [lm.misalignment(p) + m[0] for p, m in zip(at, starts)]
     jobs = [(p, e, method, cache_dir) for p, c in zip(at, centres) for e in lm.secant_points(c)]
     loads = list(run(_secant, jobs))
     return [lm.fit(c, loads[8 * i : 8 * i + 8]) for i, c in enumerate(centres)]
 
 
-def _sample(job: tuple[dict, lm.LinearMeshLoad, np.ndarray]) -> dict[str, float]:
-    """:func:`sample` of (params, mesh-load fit, start [m, rad]) in a pool worker."""
+def _sample(job: tuple[dict, lm.LinearMeshLoad, tuple[np.ndarray, np.ndarray]]) -> dict[str, float]:
+    """:func:`sample` of (params, mesh-load fit, baseline start) in a pool worker."""
     return sample(job[0], _SHARED["method"], _SHARED["cache_dir"], _SHARED["cached"], *job[1:])
 
 

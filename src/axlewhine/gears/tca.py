@@ -98,6 +98,10 @@ class TcaResult:
         Tooth-pair indices.
     pinion : FlankGrid
         Pinion flank grid (the potential contact cells).
+    ray_hits : ndarray, shape (n + 1, n_pairs, n_l * n_h, 2)
+        Gear-flank params (blade height [m], cutter angle [rad]) of every cell's ray hit at zero
+        gear rotation, the last row at the mean-point roll angle; NaN where the ray missed the
+        gear surface. The ``start`` of the TCA of a nearby geometry.
     """
 
     roll_angle: np.ndarray
@@ -114,13 +118,15 @@ class TcaResult:
     pattern: np.ndarray
     pairs: np.ndarray
     pinion: FlankGrid
+    ray_hits: np.ndarray
 
 
 class _Mesh:
     """Positions, gear-flank ray casts and separations of pinion points (internal)."""
 
-    def __init__(self, blank: HypoidBlank, pinion: PinionGenerator, ease: EaseOff,
-                 mis: Misalignment, gear_side: str, hand: float):
+    def __init__(
+        self, blank: HypoidBlank, pinion: PinionGenerator, ease: EaseOff, mis: Misalignment, gear_side: str, hand: float
+    ):
         self.blank, self.pinion, self.ease, self.mis = blank, pinion, ease, mis
         self.gear = pinion.gear
         self.g0 = blank.gear_axis_point
@@ -157,61 +163,98 @@ class _Mesh:
         cd, h = self.pcone.blank_coordinates(p)
         return self.ease(cd - self.pcone.mean_cone_distance, h)
 
-    def gap(self, p: np.ndarray, n: np.ndarray, phi1: np.ndarray, delta: np.ndarray,
-            inside_only: bool = True):
+    def gap(
+        self,
+        p: np.ndarray,
+        n: np.ndarray,
+        phi1: np.ndarray,
+        delta: np.ndarray,
+        inside_only: bool = True,
+        start: np.ndarray | None = None,
+    ):
         """Separation s (ease-off included) [m], gear arm times ``sense`` [m], validity, params.
 
         p, n: pinion rest points and normals (..., 3); phi1, delta broadcast over the leading axes.
         ``inside_only``: valid only where the ray meets the gear's active flank (else anywhere on
         the generated surface, which the contact refinement's difference stencil may reach).
+        ``start``: the params (..., 2) of the same rays' hits at a nearby gear rotation (NaN
+        where those missed); each ray starts from its hit, and rays that missed are not cast
+        (invalid: they do not reach the gear surface within the Newton steps). None: every ray
+        from the nearest gear-grid point. The params returned are NaN where the ray missed.
         """
         phi2 = self.blank.ratio * phi1 + delta
         q = self.to_gear_rest(self.pinion_fixed(p, phi1, False), phi2, False)
         m = self.to_gear_rest(self.pinion_fixed(n, phi1, True), phi2, True)
-        near = self.tree.query(q.reshape(-1, 3))[1]
-        guess = self.tree_params[near].reshape(q.shape[:-1] + (2,))
-        x, t, ok = self._ray_cast(q, m, guess)
+        if start is None:
+            near = self.tree.query(q.reshape(-1, 3))[1]
+            x, t, ok = self._ray_cast(q, m, self.tree_params[near].reshape(q.shape[:-1] + (2,)))
+        else:
+            cast = np.isfinite(start).all(axis=-1)
+            x, t = np.full(q.shape[:-1] + (2,), np.nan), np.full(q.shape[:-1], np.nan)
+            ok = np.zeros(q.shape[:-1], bool)
+            x[cast], t[cast], ok[cast] = self._ray_cast(q[cast], m[cast], start[cast])
+        x = np.where(ok[..., None], x, np.nan)
         hit = self.gear.points(x)
         lam = self.sense * np.sum(m * np.cross(self.u, hit - self.g0), axis=-1)
         cd, h = self.gcone.blank_coordinates(hit)
         scale = self.blank.depth_scale(cd, self.gcone.mean_cone_distance)
-        inside = ((cd >= self.gear_l[0] - 1e-9) & (cd <= self.gear_l[1] + 1e-9)
-                  & (h >= self.gear_h[0] * scale - 1e-9) & (h <= self.gear_h[1] * scale + 1e-9))
+        inside = (
+            (cd >= self.gear_l[0] - 1e-9)
+            & (cd <= self.gear_l[1] + 1e-9)
+            & (h >= self.gear_h[0] * scale - 1e-9)
+            & (h <= self.gear_h[1] * scale + 1e-9)
+        )
         valid = ok & (lam > 0.0) & (inside if inside_only else True)
         return t + self.ease_off(p), lam, valid, x
 
     def _ray_cast(self, q, m, guess, max_iter: int = 12):
-        """Solve gear(x) = q + t m for (x, t) by Newton with finite-difference tangents."""
-        x = np.array(guess, float)
+        """Solve gear(x) = q + t m for (x, t) by Newton with finite-difference tangents, each
+        ray iterated until its own residual is below 1e-14 m (scaled), at most ``max_iter``."""
+        shape = q.shape[:-1]
+        q, m = q.reshape(-1, 3), m.reshape(-1, 3)
+        x = np.array(guess, float).reshape(-1, 2)
         t = np.sum((self.gear.points(x) - q) * m, axis=-1)
         steps = (1e-7, 1e-6)
+        act = np.arange(len(t))  # rays not yet converged
         for _ in range(max_iter):
-            r = self.gear.points(x)
-            res = r - q - t[..., None] * m
-            if np.max(np.abs(res)) < 1e-14 * self.scale:
+            r = self.gear.points(x[act])
+            res = r - q[act] - t[act, None] * m[act]
+            keep = ~(np.max(np.abs(res), axis=-1) < 1e-14 * self.scale)
+            if not keep.any():
                 break
+            act, r, res, xa = act[keep], r[keep], res[keep], x[act[keep]]
             jac = np.empty(res.shape + (3,))
             for k in range(2):
                 dx = np.zeros(2)
                 dx[k] = steps[k]
-                jac[..., k] = (self.gear.points(x + dx) - r) / steps[k]
-            jac[..., 2] = -m
+                jac[..., k] = (self.gear.points(xa + dx) - r) / steps[k]
+            jac[..., 2] = -m[act]
             step = np.linalg.solve(jac, -res[..., None])[..., 0]
             step = np.where(np.isfinite(step), step, 0.0)
             step[..., 0] = np.clip(step[..., 0], -2e-3, 2e-3)
             step[..., 1] = np.clip(step[..., 1], -0.05, 0.05)
-            x, t = x + step[..., :2], t + step[..., 2]
+            x[act], t[act] = xa + step[..., :2], t[act] + step[..., 2]
         r, n_g = self.gear.surface(x)
         res = r - q - t[..., None] * m
         # distance along the ray to the tangent plane at the hit: removes the in-plane residual
         t = t + np.sum(res * n_g, axis=-1) / np.sum(m * n_g, axis=-1)
-        return x, t, np.max(np.abs(res), axis=-1) < 1e-10 * self.scale
+        ok = np.max(np.abs(res), axis=-1) < 1e-10 * self.scale
+        return x.reshape(shape + (2,)), t.reshape(shape), ok.reshape(shape)
 
 
-def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndarray | None = None,
-                 ease_off: EaseOff = EaseOff(), misalignment: Misalignment = Misalignment(),
-                 pairs: tuple[int, ...] = (-2, -1, 0, 1, 2), n_l: int = 21, n_h: int = 11,
-                 compound: float = MARKING_COMPOUND, hand: float = RIGHT_HAND) -> TcaResult:
+def unloaded_tca(
+    blank: HypoidBlank,
+    side: str = "concave",
+    roll_angles: np.ndarray | None = None,
+    ease_off: EaseOff = EaseOff(),
+    misalignment: Misalignment = Misalignment(),
+    pairs: tuple[int, ...] = (-2, -1, 0, 1, 2),
+    n_l: int = 21,
+    n_h: int = 11,
+    compound: float = MARKING_COMPOUND,
+    hand: float = RIGHT_HAND,
+    start: np.ndarray | None = None,
+) -> TcaResult:
     """Unloaded TCA of the loaded pinion flank ``side`` over the given pinion roll angles.
 
     Parameters
@@ -234,30 +277,42 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
         Marking-compound thickness for the bearing pattern [m], > 0.
     hand : float
         Gear spiral sign at zero offset (see ``gear_generator``).
+    start : ndarray, optional
+        ``ray_hits`` of the TCA of a nearby geometry (the same blank, flank, cells, roll angles
+        and pairs; e.g. a robustness sample's baseline): each cell's ray starts from that hit
+        and the rays that missed there are not cast. None: from the nearest gear-grid point.
     """
     if compound <= 0.0:
         raise ValueError(f"marking compound thickness = {compound} m: expected > 0")
     if roll_angles is None:
         roll_angles = np.linspace(-np.pi, np.pi, 21) / blank.pinion_teeth
-    start = time.perf_counter()
+    t0 = time.perf_counter()
     pgen = pinion_generator(blank, side, hand)
     grid = pinion_flank_grid(blank, side, n_l, n_h, hand)
     mesh = _Mesh(blank, pgen, ease_off, misalignment, pinion_side_to_gear(side), hand)
     phis = np.append(np.asarray(roll_angles, float), 0.0)
     pairs_a = np.asarray(pairs)
     shift = 2.0 * np.pi * pairs_a / blank.pinion_teeth
-    phi_eff = (phis[:, None] + shift[None, :])[..., None]          # (n, P, 1)
+    phi_eff = (phis[:, None] + shift[None, :])[..., None]  # (n, P, 1)
     cells_p = grid.points.reshape(1, 1, -1, 3)
     cells_n = grid.normals.reshape(1, 1, -1, 3)
-    s, lam, ok, _ = mesh.gap(cells_p, cells_n, phi_eff, np.zeros_like(phi_eff))
+    shape = (len(phis), len(pairs_a), n_l * n_h, 2)
+    if start is not None and np.shape(start) != shape:
+        raise ValueError(
+            f"unloaded TCA start of shape {np.shape(start)}: expected {shape} (roll angles + 1, "
+            "pairs, cells, 2) of a TCA on the same cells, roll angles and pairs"
+        )
+    s, lam, ok, hit = mesh.gap(cells_p, cells_n, phi_eff, np.zeros_like(phi_eff), start=start)
     sense = mesh.sense
-    ang = np.where(ok, -s / np.where(ok, lam, 1.0), -np.inf)       # sense x gear turn to touch
-    cell = ang.argmax(axis=2)                                      # best cell of every pair
+    ang = np.where(ok, -s / np.where(ok, lam, 1.0), -np.inf)  # sense x gear turn to touch
+    cell = ang.argmax(axis=2)  # best cell of every pair
     delta = np.take_along_axis(ang, cell[..., None], axis=2)[..., 0]
     live = np.isfinite(delta)
     if not live.any(axis=1).all():
-        raise RuntimeError("unloaded TCA: no pinion cell meets the gear flank at some roll angles;"
-                           " expected the tooth pairs in reach to overlap the gear flank")
+        raise RuntimeError(
+            "unloaded TCA: no pinion cell meets the gear flank at some roll angles;"
+            " expected the tooth pairs in reach to overlap the gear flank"
+        )
     # pairs whose grid estimate is within reach of the best one (refining can raise a pair's
     # estimate by the grid's sampling error only, O(curvature x spacing^2))
     live &= delta >= delta.max(axis=1, keepdims=True) - CANDIDATE_WINDOW
@@ -266,29 +321,31 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     lh = np.stack([grid.cone_distance.ravel()[cell], grid.height.ravel()[cell]], axis=-1)
     params = grid.params.reshape(-1, 2)[cell]
     refine = _Refiner(mesh, pgen, blank, phis[roll_i] + shift[pair_i])
-    lost = np.zeros(len(delta), bool)    # stencil off the generated gear surface
+    lost = np.zeros(len(delta), bool)  # stencil off the generated gear surface
     for _ in range(8):
         lh, params, a, hess, tangents, forgone = refine.step(lh, params, delta)
         lost |= ~np.isfinite(a)
         a = np.where(lost, 0.0, a)
-        delta = delta - a          # in units of sense x gear rotation
+        delta = delta - a  # in units of sense x gear rotation
         if np.max(np.abs(a)) * blank.gear_pitch_radius < CONTACT_TOL * mesh.scale:
             break
     # the pair that touches first holds the gear back (largest gear rotation)
     full = np.full((len(phis), len(pairs_a)), -np.inf)
     full[roll_i, pair_i] = delta
     k_best = full.argmax(axis=1)
-    pick = np.array([np.nonzero((roll_i == i) & (pair_i == k))[0][0]
-                     for i, k in enumerate(k_best)])
+    pick = np.array([np.nonzero((roll_i == i) & (pair_i == k))[0][0] for i, k in enumerate(k_best)])
     if lost[pick].any():
-        raise RuntimeError(f"unloaded TCA contact refinement left the generated gear surface at "
-                           f"roll angles {phis[lost[pick]]} rad; expected the contact and its "
-                           "difference stencil on the gear flank")
+        raise RuntimeError(
+            f"unloaded TCA contact refinement left the generated gear surface at "
+            f"roll angles {phis[lost[pick]]} rad; expected the contact and its "
+            "difference stencil on the gear flank"
+        )
     if np.max(np.abs(a[pick])) * blank.gear_pitch_radius > CONTACT_TOL * mesh.scale:
-        raise RuntimeError(f"unloaded TCA contact refinement did not converge: angular separation "
-                           f"{np.max(np.abs(a[pick])):.3e} rad, expected < {CONTACT_TOL * mesh.scale} m / R_G")
-    delta, lh, params, hess, tangents = (sense * delta[pick], lh[pick], params[pick], hess[pick],
-                                         tangents[pick])
+        raise RuntimeError(
+            f"unloaded TCA contact refinement did not converge: angular separation "
+            f"{np.max(np.abs(a[pick])):.3e} rad, expected < {CONTACT_TOL * mesh.scale} m / R_G"
+        )
+    delta, lh, params, hess, tangents = (sense * delta[pick], lh[pick], params[pick], hess[pick], tangents[pick])
     held = forgone[pick] * blank.gear_pitch_radius > EDGE_GAP
     phi_c = phis + shift[k_best]
     p_rest, n_rest = pgen.surface(params)
@@ -296,20 +353,38 @@ def unloaded_tca(blank: HypoidBlank, side: str = "concave", roll_angles: np.ndar
     point = mesh.pinion_fixed(p_rest - mesh.ease_off(p_rest)[..., None] * n_rest, phi_c, False)
     normal = mesh.pinion_fixed(n_eased, phi_c, True)
     arm = np.sum(normal * np.cross(-blank.gear_axis, point - blank.gear_axis_point), axis=-1)
-    s_fin, _, ok_fin, _ = mesh.gap(cells_p, cells_n, phi_eff,
-                                   np.broadcast_to(delta[:, None, None], phi_eff.shape))
+    # the cells at the contact's gear rotation, each ray from its hit at zero rotation
+    s_fin, _, ok_fin, _ = mesh.gap(
+        cells_p, cells_n, phi_eff, np.broadcast_to(delta[:, None, None], phi_eff.shape), start=hit
+    )
     sep = np.where(ok_fin, s_fin, np.nan).reshape(len(phis), len(pairs_a), n_l, n_h)
     axes, angle = _ellipse(hess * arm[:, None, None], compound, grid)
     te = delta - delta[-1]
     n = len(phis) - 1
-    LOG.info("unloaded TCA: %d roll angles x %d pairs in %.2f s, %d edge contacts", n,
-             len(pairs_a), time.perf_counter() - start, held[:n].any(axis=-1).sum())
+    LOG.info(
+        "unloaded TCA: %d roll angles x %d pairs in %.2f s, %d edge contacts",
+        n,
+        len(pairs_a),
+        time.perf_counter() - t0,
+        held[:n].any(axis=-1).sum(),
+    )
     return TcaResult(
-        roll_angle=phis[:n], transmission_error=te[:n], pair=pairs_a[k_best][:n],
-        contact_point=point[:n], contact_normal=normal[:n], contact_blank=lh[:n],
-        gear_arm=arm[:n], ellipse_axes=axes[:n], ellipse_angle=angle[:n], separation=sep[:n],
-        edge_contact=held[:n], pattern=np.any(sep[:n] <= compound, axis=(0, 1)), pairs=pairs_a,
-        pinion=grid)
+        roll_angle=phis[:n],
+        transmission_error=te[:n],
+        pair=pairs_a[k_best][:n],
+        contact_point=point[:n],
+        contact_normal=normal[:n],
+        contact_blank=lh[:n],
+        gear_arm=arm[:n],
+        ellipse_axes=axes[:n],
+        ellipse_angle=angle[:n],
+        separation=sep[:n],
+        edge_contact=held[:n],
+        pattern=np.any(sep[:n] <= compound, axis=(0, 1)),
+        pairs=pairs_a,
+        pinion=grid,
+        ray_hits=hit,
+    )
 
 
 class _Refiner:
@@ -324,13 +399,10 @@ class _Refiner:
     def __init__(self, mesh: _Mesh, pgen: PinionGenerator, blank: HypoidBlank, phi: np.ndarray):
         self.mesh, self.pgen, self.blank, self.phi = mesh, pgen, blank, phi
         self.a_m = mesh.pcone.mean_cone_distance
-        self.lo = np.array([self.a_m - blank.pinion_face_width / 2,
-                            -GEAR_TIP_REACH * blank.gear_addendum])
-        self.hi = np.array([self.a_m + blank.pinion_face_width / 2,
-                            blank.working_depth - blank.gear_addendum])
+        self.lo = np.array([self.a_m - blank.pinion_face_width / 2, -GEAR_TIP_REACH * blank.gear_addendum])
+        self.hi = np.array([self.a_m + blank.pinion_face_width / 2, blank.working_depth - blank.gear_addendum])
         self.slope = blank.depth_scale_slope(self.a_m)
-        offs = np.array([[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [-1, -1], [1, -1],
-                         [-1, 1]], float)
+        offs = np.array([[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [-1, -1], [1, -1], [-1, 1]], float)
         self.offsets = offs * REFINE_STEPS
 
     def to_box(self, lh: np.ndarray) -> np.ndarray:
@@ -354,19 +426,18 @@ class _Refiner:
         """
         le = self.to_box(lh)
         scale = self.blank.depth_scale(le[:, 0], self.a_m)
-        jac = np.zeros(lh.shape + (2,))                     # d(L, h) / d(L, eta)
+        jac = np.zeros(lh.shape + (2,))  # d(L, h) / d(L, eta)
         jac[:, 0, 0], jac[:, 1, 0], jac[:, 1, 1] = 1.0, le[:, 1] * self.slope, scale
         jt = np.swapaxes(jac, -1, -2)
         gb = (jt @ g[..., None])[..., 0]
         hb = jt @ hess @ jac + (g[:, 1] * self.slope)[:, None, None] * np.array([[0, 1], [1, 0]])
-        held = (((le <= self.lo + EDGE_TOL) & (gb > 0.0))
-                | ((le >= self.hi - EDGE_TOL) & (gb < 0.0)))
+        held = ((le <= self.lo + EDGE_TOL) & (gb > 0.0)) | ((le >= self.hi - EDGE_TOL) & (gb < 0.0))
         free = ~held
         big = np.abs(hb).max(axis=(-1, -2))
         floor = np.maximum(CURVATURE_FLOOR * big, 1e-300)[:, None]
         # gap decrease a step off the edge would give (the edge's hold on the contact) [rad]
         curv = np.maximum(np.diagonal(hb, axis1=-2, axis2=-1), floor)
-        forgone = np.where(held, 0.5 * gb ** 2 / curv, 0.0)
+        forgone = np.where(held, 0.5 * gb**2 / curv, 0.0)
         gb = np.where(free, gb, 0.0)
         hb = hb * free[:, :, None] * free[:, None, :] + held[:, :, None] * np.eye(2) * big[:, None, None]
         w, v = np.linalg.eigh(hb)
@@ -381,23 +452,24 @@ class _Refiner:
         return point, params, angular gap, Hessian, tangents and the edges' hold (see ``move``)."""
         hl, hh = REFINE_STEPS
         for it in range(iterations + 1):
-            pts = lh[:, None, :] + self.offsets[None]                   # (n, 9, 2)
+            pts = lh[:, None, :] + self.offsets[None]  # (n, 9, 2)
             guess = np.broadcast_to(params[:, None, :], pts.shape)
-            prm = newton_blank_points(self.pgen.points, self.mesh.pcone, pts.reshape(-1, 2),
-                                      guess.reshape(-1, 2), tol=1e-12).reshape(pts.shape)
+            prm = newton_blank_points(
+                self.pgen.points, self.mesh.pcone, pts.reshape(-1, 2), guess.reshape(-1, 2), tol=1e-12
+            ).reshape(pts.shape)
             p, n = self.pgen.surface(prm)
-            s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None],
-                                          self.mesh.sense * delta[:, None], inside_only=False)
+            s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None], self.mesh.sense * delta[:, None], inside_only=False)
             a = np.where(ok, s / np.where(ok, lam, 1.0), np.nan)
             params = prm[:, 0]
             g = np.stack([(a[:, 1] - a[:, 2]) / (2 * hl), (a[:, 3] - a[:, 4]) / (2 * hh)], -1)
-            h11 = (a[:, 1] - 2 * a[:, 0] + a[:, 2]) / hl ** 2
-            h22 = (a[:, 3] - 2 * a[:, 0] + a[:, 4]) / hh ** 2
+            h11 = (a[:, 1] - 2 * a[:, 0] + a[:, 2]) / hl**2
+            h22 = (a[:, 3] - 2 * a[:, 0] + a[:, 4]) / hh**2
             h12 = (a[:, 5] + a[:, 6] - a[:, 7] - a[:, 8]) / (4 * hl * hh)
             hess = np.stack([np.stack([h11, h12], -1), np.stack([h12, h22], -1)], -2)
             bad = ~np.isfinite(hess).all(axis=(-1, -2)) | ~np.isfinite(g).all(axis=-1)
-            moved, forgone = self.move(lh, np.where(bad[:, None], 0.0, g),
-                                    np.where(bad[:, None, None], np.eye(2), hess))
+            moved, forgone = self.move(
+                lh, np.where(bad[:, None], 0.0, g), np.where(bad[:, None, None], np.eye(2), hess)
+            )
             if it == iterations:
                 break
             lh = moved
@@ -405,11 +477,10 @@ class _Refiner:
         return lh, params, a[:, 0], hess, tangents, forgone
 
 
-def _eased_normal(mesh: _Mesh, p: np.ndarray, n: np.ndarray, tangents: np.ndarray,
-                  lh: np.ndarray) -> np.ndarray:
+def _eased_normal(mesh: _Mesh, p: np.ndarray, n: np.ndarray, tangents: np.ndarray, lh: np.ndarray) -> np.ndarray:
     """Normal of the eased pinion flank: n minus the surface gradient of the ease-off."""
     cd, h = lh[..., 0] - mesh.pcone.mean_cone_distance, lh[..., 1]
-    grad = np.stack(mesh.ease.gradient(cd, h), axis=-1)                    # d delta / d(L, h)
+    grad = np.stack(mesh.ease.gradient(cd, h), axis=-1)  # d delta / d(L, h)
     metric = np.swapaxes(tangents, -1, -2) @ tangents
     coef = np.linalg.solve(metric, grad[..., None])
     out = n - (tangents @ coef)[..., 0]
@@ -423,5 +494,5 @@ def _ellipse(hess: np.ndarray, compound: float, grid: FlankGrid) -> tuple[np.nda
     with np.errstate(divide="ignore", invalid="ignore"):
         axes = np.where(w > 0, np.sqrt(2.0 * compound / np.where(w > 0, w, 1.0)), np.inf)
     axes = np.minimum(axes, cap)
-    major = v[..., :, 0]                                 # smallest curvature: longest axis
+    major = v[..., :, 0]  # smallest curvature: longest axis
     return axes, np.arctan2(major[..., 1], major[..., 0])

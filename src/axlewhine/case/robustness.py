@@ -49,6 +49,14 @@ def te_output(kind: str, order: int) -> str:
     return f"{kind}_te_order{order}_m"
 
 
+def _seat(params: dict, cached: ChainInputs) -> np.ndarray | None:
+    """Housing static flexibility at the sleeve DOFs (flexible housing, else None)."""
+    if params["system"]["housing"] != "flexible":
+        return None
+    m = cached.modal_inputs
+    return static_flexibility(m["master_shapes"], m["mode_frequencies_hz"], m["master_residual"])
+
+
 def own_contact(
     params: dict, method: str, cache_dir: str, torque: float, cached: ChainInputs, start: np.ndarray | None = None
 ) -> tuple[ChainInputs, SystemContact]:
@@ -56,24 +64,12 @@ def own_contact(
     ``tooth_contact.mounting``; the fixed point started from ``start`` [m, rad]) in place of the
     cached contact table, and that contact: for parameters the contact reads (assembly errors,
     ease-off, preload on the system mounting)."""
-    seat = None
-    if params["system"]["housing"] == "flexible":
-        m = cached.modal_inputs
-        seat = static_flexibility(m["master_shapes"], m["mode_frequencies_hz"], m["master_residual"])
-    system = system_contact(params, method, cache_dir, torque, seat, start)
+    system = system_contact(params, method, cache_dir, torque, _seat(params, cached), start)
     return replace(cached, contact=contact_mesh_table(system, params)), system
 
 
 #: What the forked workers share (set before the pool forks, read in the job functions).
 _SHARED: dict = {}
-
-
-def _seat(params: dict, cached: ChainInputs) -> np.ndarray | None:
-    """Housing static flexibility at the sleeve DOFs (flexible housing, else None)."""
-    if params["system"]["housing"] != "flexible":
-        return None
-    m = cached.modal_inputs
-    return static_flexibility(m["master_shapes"], m["mode_frequencies_hz"], m["master_residual"])
 
 
 def outputs(system: SystemContact, params: dict, cached: ChainInputs) -> dict[str, float]:

@@ -101,11 +101,14 @@ def sample_contact(
     seat_flexibility: np.ndarray | None,
     start: np.ndarray,
     tca_start: np.ndarray | None = None,
+    loaded_start: list[np.ndarray] | None = None,
 ) -> SystemContact:
     """Loaded contact of a sample at ``torque`` [N m] on the system mounting, the loop's mesh
     load taken from ``load_at`` (total misalignment [m, rad] -> :class:`MeshLoad`), started from
     the deflection ``start`` (4,) [m, rad]; ``seat_flexibility`` as in ``system_contact``; the
-    final contact's unloaded TCA started from ``tca_start`` (the baseline's ``ray_hits``)."""
+    final contact's unloaded TCA started from ``tca_start`` (the baseline's ``ray_hits``), its
+    contact solves from ``loaded_start`` (the baseline's loaded cell centres per roll angle,
+    ``axlewhine.gears.ltca.loaded_points``)."""
     lay, b, h = params["layout"], params["bearings"], params["housing"]
     s, sb = params["tooth_contact"]["system"], params["shaft_bearing"]
     offset = params["gear_sets"][params["gear_set"]]["offset"]
@@ -140,4 +143,4 @@ def sample_contact(
         s["max_iterations"],
     )
     case = ltca_case(displaced(params, fixed.misalignment), method, cache_dir, tca_start)
-    return SystemContact(case, case.solve(torque), fixed)
+    return SystemContact(case, case.solve(torque, start=loaded_start), fixed)

@@ -62,10 +62,13 @@ class LtcaCase:
     cells_at: Callable[[float], ContactCells]
     compliance_at: RollAngleCompliance
 
-    def solve(self, torque: float, progress: bool = True) -> list[RollAngleResult]:
-        """Loaded TCA over the mesh cycle at pinion torque ``torque`` [N m]."""
+    def solve(self, torque: float, progress: bool = True,
+              start: list[np.ndarray] | None = None) -> list[RollAngleResult]:
+        """Loaded TCA over the mesh cycle at pinion torque ``torque`` [N m]; each roll angle's
+        contact solve started from the loaded cell centres ``start`` of a nearby geometry
+        (``loaded_tca``) if given."""
         return loaded_tca(self.cells_at, self.roll_angles, self.pinion, self.gear, self.modulus,
-                          float(torque), progress, self.compliance_at)
+                          float(torque), progress, self.compliance_at, start)
 
 
 def ltca_case(params: dict, method: str, cache_dir: str, tca_start: np.ndarray | None = None) -> LtcaCase:

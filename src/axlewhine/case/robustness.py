@@ -20,11 +20,13 @@ from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from contextlib import nullcontext
 from dataclasses import replace
+from typing import NamedTuple
 
 import numpy as np
 
 from axlewhine.acoustics.sound_power import total_level_db
 from axlewhine.bearings.system_mounting import MeshLoad
+from axlewhine.gears.ltca import loaded_points
 from axlewhine.gears.mesh_table import excitation_from_table
 from axlewhine.housing.forced_response import static_flexibility
 
@@ -85,13 +87,25 @@ def outputs(system: SystemContact, params: dict, cached: ChainInputs) -> dict[st
     }
 
 
-def baseline(params: dict, method: str, cache_dir: str, cached: ChainInputs) -> tuple[np.ndarray, np.ndarray]:
-    """Fixed-point deflection [m, rad] of the exact baseline's mounting loop at its torque (the
-    samples' loop starts there and their mesh-load fit is centred on it), and its final
-    unloaded TCA's ray hits (the samples' TCA starts from them)."""
+class Start(NamedTuple):
+    """Where a sample's solves start: its baseline's (:func:`baseline`)."""
+
+    #: Fixed-point deflection of the mounting loop, (4,) [m, rad] (the samples' loop starts
+    #: there and their mesh-load fit is centred on it).
+    deflection: np.ndarray
+    #: The final unloaded TCA's ray hits (the samples' TCA starts from them).
+    ray_hits: np.ndarray
+    #: The loaded cell centres of every roll angle of the final contact, (M_i, 3) [m] (the
+    #: samples' contact solves start from them).
+    loaded: list[np.ndarray]
+
+
+def baseline(params: dict, method: str, cache_dir: str, cached: ChainInputs) -> Start:
+    """The exact baseline's loaded contact on its mounting at its torque, as the :class:`Start`
+    of its samples."""
     torque = params["operating"]["torque"]
     system = system_contact(params, method, cache_dir, torque, _seat(params, cached))
-    return system.fixed_point.misalignment, system.case.tca.ray_hits
+    return Start(system.fixed_point.misalignment, system.case.tca.ray_hits, loaded_points(system.results))
 
 
 def sample(
@@ -100,17 +114,17 @@ def sample(
     cache_dir: str,
     cached: ChainInputs,
     load_at: lm.LinearMeshLoad,
-    start: tuple[np.ndarray, np.ndarray],
+    start: Start,
 ) -> dict[str, float]:
     """Outputs of one sample at its torque, on its torque's mesh-load fit ``load_at``, started
     from its :func:`baseline` ``start`` (the loop from its deflection [m, rad], the TCA from its
-    ray hits)."""
+    ray hits, the contact solves from its loaded cells)."""
     torque = params["operating"]["torque"]
     system = lm.sample_contact(params, method, cache_dir, torque, load_at, _seat(params, cached), *start)
     return outputs(system, params, cached)
 
 
-def _baseline(params: dict) -> tuple[np.ndarray, np.ndarray]:
+def _baseline(params: dict) -> Start:
     """:func:`baseline` in a pool worker."""
     return baseline(params, _SHARED["method"], _SHARED["cache_dir"], _SHARED["cached"])
 
@@ -122,18 +136,17 @@ def _secant(job: tuple[dict, np.ndarray, str, str]) -> MeshLoad:
 
 
 def mesh_load_fits(
-    at: list[dict], starts: list[tuple[np.ndarray, np.ndarray]], method: str, cache_dir: str, run: Callable = map
+    at: list[dict], starts: list[Start], method: str, cache_dir: str, run: Callable = map
 ) -> list[lm.LinearMeshLoad]:
     """The secant fit of the loop's mesh load at each baseline (params at a torque, its
-    :func:`baseline`: fixed point deflection [m, rad], ray hits), its 8 reduced contacts each
-    mapped with ``run``."""
+    :func:`baseline`), its 8 reduced contacts each mapped with ``run``."""
     centres = [lm.misalignment(p) + m[0] for p, m in zip(at, starts)]
     jobs = [(p, e, method, cache_dir) for p, c in zip(at, centres) for e in lm.secant_points(c)]
     loads = list(run(_secant, jobs))
     return [lm.fit(c, loads[8 * i : 8 * i + 8]) for i, c in enumerate(centres)]
 
 
-def _sample(job: tuple[dict, lm.LinearMeshLoad, tuple[np.ndarray, np.ndarray]]) -> dict[str, float]:
+def _sample(job: tuple[dict, lm.LinearMeshLoad, Start]) -> dict[str, float]:
     """:func:`sample` of (params, mesh-load fit, baseline start) in a pool worker."""
     return sample(job[0], _SHARED["method"], _SHARED["cache_dir"], _SHARED["cached"], *job[1:])
 

@@ -14,11 +14,14 @@ torque constraint and g the multipliers of f >= 0. It is solved by a primal acti
 finite number of steps for a symmetric positive definite C. The cells join in batches (all those
 interpenetrating by at least half the worst), and the sub-problems reuse one Cholesky factor of
 the active block, grown as cells join: a heavy-load roll angle with hundreds of loaded cells
-needs a handful of sub-problems instead of one dense bordered solve per loaded cell.
+needs a handful of sub-problems instead of one dense bordered solve per loaded cell. The method
+reads only the columns of C of the cells it loads, so C may be given as a function of those
+columns (evaluated on demand, :class:`axlewhine.gears.ltca.ComplianceColumns`).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -61,10 +64,11 @@ class ContactSolution:
 def solve_contact(
     separation: np.ndarray,
     arm: np.ndarray,
-    compliance: np.ndarray,
+    compliance: np.ndarray | Callable[[np.ndarray], np.ndarray],
     torque: float,
     gap_tol: float = 1.0e-12,
     max_iter: int | None = None,
+    start: np.ndarray | None = None,
 ) -> ContactSolution:
     """Solve the loaded contact problem of one roll angle.
 
@@ -74,8 +78,10 @@ def solve_contact(
         (N,) unloaded separations s_i along the cell normals [m].
     arm : numpy.ndarray
         (N,) arms lambda_i > 0 [m/rad]: rigid normal approach of cell i per radian of pinion rotation.
-    compliance : numpy.ndarray
-        (N, N) symmetric positive definite compliance C [m/N].
+    compliance : numpy.ndarray or callable
+        (N, N) symmetric positive definite compliance C [m/N], or a function of column
+        indices (k,) -> the (N, k) columns C[:, k] of such a matrix (its symmetry is then the
+        function's to keep; each block read is checked finite).
     torque : float
         Pinion torque T > 0 [N m].
     gap_tol : float, optional
@@ -83,6 +89,12 @@ def solve_contact(
         cells [m]; 1e-12 m (1 pm), six orders below the micrometre deflections of tooth contact.
     max_iter : int, optional
         Maximum number of active-set enlargements (default 10 N + 50).
+    start : numpy.ndarray, optional
+        Indices of cells expected to carry load (e.g. a nearby problem's loaded cells): the
+        active set starts there, from the feasible forces T / sum_A lambda on each (the
+        solution is the programme's unique minimum whatever the start; a good start saves the
+        sub-problems and the columns of C of the cells that would join and leave again). None:
+        from the cell that touches first.
 
     Returns
     -------
@@ -98,31 +110,27 @@ def solve_contact(
     """
     s = np.asarray(separation, dtype=float).ravel()
     lam = np.asarray(arm, dtype=float).ravel()
-    c = np.asarray(compliance, dtype=float)
     n = s.size
-    if lam.shape != (n,) or c.shape != (n, n):
-        raise ValueError(
-            f"arm shape {lam.shape}, compliance shape {c.shape}: expected ({n},) and ({n}, {n}) "
-            "to match separation"
-        )
+    if lam.shape != (n,):
+        raise ValueError(f"arm shape {lam.shape}: expected ({n},) to match separation")
     if n == 0:
         raise ValueError("separation is empty: expected at least one potential contact cell")
-    if not np.all(np.isfinite(s)) or not np.all(np.isfinite(c)):
-        raise ValueError("separation or compliance holds non-finite values: expected finite numbers")
+    if not np.all(np.isfinite(s)):
+        raise ValueError("separation holds non-finite values: expected finite numbers")
     if np.any(lam <= 0.0):
         raise ValueError(f"arm min = {lam.min()!r} m/rad: expected positive arms")
     if not np.isfinite(torque) or torque <= 0.0:
         raise ValueError(f"torque = {torque!r} N m: expected a finite positive pinion torque")
-    mag = np.abs(c)
-    if np.any(np.abs(c - c.T) > 1e-12 * mag.max() + 1e-8 * mag.T):  # np.allclose, cheaper
-        raise ValueError("compliance is not symmetric: expected C_ij = C_ji (Maxwell-Betti)")
+    c = _columns(compliance, n)
     max_iter = 10 * n + 50 if max_iter is None else int(max_iter)
 
     first = int(np.argmin(s / lam))
     theta0 = float(s[first] / lam[first])
-    active = np.array([first])
+    active = np.array([first]) if start is None or len(start) == 0 else np.unique(np.asarray(start, int))
+    if active[0] < 0 or active[-1] >= n:
+        raise ValueError(f"start cells {active.min()}..{active.max()}: expected indices of the {n} cells")
     f = np.zeros(n)
-    f[first] = torque / lam[first]
+    f[active] = torque / lam[active].sum()
     factor = _ActiveCholesky(c, active)
 
     previous = np.array([], dtype=int)  # the active set before the last join
@@ -142,7 +150,7 @@ def solve_contact(
             factor = _ActiveCholesky(c, active)
         f[:] = 0.0
         f[active] = z
-        g = s - lam * theta + c[:, active] @ z
+        g = s - lam * theta + c(active) @ z
         g_free = np.where(f > 0.0, np.inf, g)
         worst = int(np.argmin(g_free))
         if g_free[worst] >= -gap_tol:
@@ -181,6 +189,32 @@ def solve_contact(
     )
 
 
+def _columns(compliance, n: int) -> Callable[[np.ndarray], np.ndarray]:
+    """Column reader of ``compliance`` (matrix or column function, see :func:`solve_contact`),
+    each block it returns checked (N, k) and finite; a matrix is checked square and symmetric
+    once."""
+    if callable(compliance):
+        def read(idx: np.ndarray) -> np.ndarray:
+            block = compliance(idx)
+            if block.shape != (n, len(idx)) or not np.all(np.isfinite(block)):
+                raise ValueError(
+                    f"compliance columns of shape {block.shape} (finite: "
+                    f"{bool(np.all(np.isfinite(block)))}): expected finite ({n}, {len(idx)})"
+                )
+            return block
+
+        return read
+    c = np.asarray(compliance, dtype=float)
+    if c.shape != (n, n):
+        raise ValueError(f"compliance shape {c.shape}: expected ({n}, {n}) to match separation")
+    if not np.all(np.isfinite(c)):
+        raise ValueError("compliance holds non-finite values: expected finite numbers")
+    mag = np.abs(c)
+    if np.any(np.abs(c - c.T) > 1e-12 * mag.max() + 1e-8 * mag.T):  # np.allclose, cheaper
+        raise ValueError("compliance is not symmetric: expected C_ij = C_ji (Maxwell-Betti)")
+    return lambda idx: c[:, idx]
+
+
 class _ActiveCholesky:
     """Lower Cholesky factor of C_AA over the active cells, grown by blocks as cells join.
 
@@ -189,15 +223,15 @@ class _ActiveCholesky:
     triangular solve pairs instead of a fresh factorisation of the bordered matrix per change.
     """
 
-    def __init__(self, c: np.ndarray, active: np.ndarray):
+    def __init__(self, c: Callable[[np.ndarray], np.ndarray], active: np.ndarray):
         self.index = np.asarray(active, dtype=int)
-        self.lower = scipy.linalg.cholesky(c[np.ix_(self.index, self.index)], lower=True)
+        self.lower = scipy.linalg.cholesky(c(self.index)[self.index], lower=True)
 
-    def extend(self, c: np.ndarray, join: np.ndarray) -> None:
+    def extend(self, c: Callable[[np.ndarray], np.ndarray], join: np.ndarray) -> None:
         """Add the cells ``join`` (block update: L21 = C_JA L^-T, L22 = chol(C_JJ - L21 L21^T))."""
-        l21 = scipy.linalg.solve_triangular(self.lower, c[np.ix_(self.index, join)],
-                                            lower=True).T
-        l22 = scipy.linalg.cholesky(c[np.ix_(join, join)] - l21 @ l21.T, lower=True)
+        cols = c(join)
+        l21 = scipy.linalg.solve_triangular(self.lower, cols[self.index], lower=True).T
+        l22 = scipy.linalg.cholesky(cols[join] - l21 @ l21.T, lower=True)
         k, m = self.index.size, join.size
         lower = np.zeros((k + m, k + m))
         lower[:k, :k] = self.lower

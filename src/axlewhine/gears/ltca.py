@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.interpolate import RectBivariateSpline
 from scipy.ndimage import binary_erosion, distance_transform_edt
+from scipy.spatial import cKDTree
 from threadpoolctl import threadpool_limits
 from tqdm import tqdm
 
@@ -288,35 +289,83 @@ def cell_compliance(cells: ContactCells, pinion, gear, contact_modulus: float) -
     Returns
     -------
     numpy.ndarray
-        (N, N) symmetric compliance [m/N].
+        (N, N) symmetric compliance [m/N] (every column of :class:`ComplianceColumns`).
     """
-    n = cells.separation.size
-    c = np.zeros((n, n))
-    for model in (pinion, gear):
-        if isinstance(model, SolidCompliance):
-            if cells.tooth is None:
-                raise ValueError("contact cells without tooth offsets (cells.tooth is None): a "
-                                 "solid-sector compliance needs the tooth of every cell")
-            w = model.weights(cells.tooth, cells.positions)
-            c += w @ model.far_field @ w.T
-    for p in np.unique(cells.pair):
-        idx = np.flatnonzero(cells.pair == p)
-        block = halfspace_compliance(
-            np.column_stack([cells.across[idx], cells.face[idx]]),
-            np.column_stack([cells.across[idx], cells.face[idx]]),
-            cells.half_size, contact_modulus,
-        )
+    return ComplianceColumns(cells, pinion, gear, contact_modulus)(np.arange(cells.separation.size))
+
+
+class ComplianceColumns:
+    """Columns of the compliance of one roll angle's contact cells, each evaluated on first use
+    and kept: the contact solve reads only the columns of the cells it loads (about a tenth of
+    the potential cells at rated torque), so the rest is never assembled.
+
+    Column j is C[:, j] of
+
+        C = sum_b W_b F_b W_b^T + blockdiag_pairs(B + sum_v W_v F_v W_v^T),
+
+    with F the far field of a body made symmetric, (F + F^T) / 2 (solid sectors b over all
+    cells, virtual spur teeth v within a pair), and B the half-space term of the cells of one
+    pair, (B_ij + B_ji) / 2: the matrix is symmetric by construction.
+
+    Parameters
+    ----------
+    cells : ContactCells
+    pinion, gear : ToothCompliance or SolidCompliance
+    contact_modulus : float
+        As in :func:`cell_compliance`.
+    """
+
+    def __init__(self, cells: ContactCells, pinion, gear, contact_modulus: float):
+        self.cells, self.contact_modulus = cells, contact_modulus
+        n = cells.separation.size
+        self.solid, self.spur = [], []
         for model, radius in ((pinion, cells.pinion_radius), (gear, cells.gear_radius)):
-            if not isinstance(model, SolidCompliance):
-                w = model.weights(radius[idx], cells.face[idx])
-                block = block + w @ model.far_field @ w.T
-        c[np.ix_(idx, idx)] += block
-    return 0.5 * (c + c.T)
+            far = 0.5 * (model.far_field + model.far_field.T)
+            if isinstance(model, SolidCompliance):
+                if cells.tooth is None:
+                    raise ValueError("contact cells without tooth offsets (cells.tooth is None): a "
+                                     "solid-sector compliance needs the tooth of every cell")
+                self.solid.append((model.weights(cells.tooth, cells.positions), far))
+            else:
+                self.spur.append((model.weights(radius, cells.face), far))
+        self.plane = np.column_stack([cells.across, cells.face])
+        self.members = {int(p): np.flatnonzero(cells.pair == p) for p in np.unique(cells.pair)}
+        self.kept = np.empty((n, n), order="F")  # columns stored contiguously, filled on use
+        self.have = np.zeros(n, bool)
+
+    def __call__(self, columns: np.ndarray) -> np.ndarray:
+        """(N, len(columns)) compliance C[:, columns] [m/N]."""
+        columns = np.asarray(columns, dtype=int)
+        new = np.unique(columns[~self.have[columns]])
+        if new.size:
+            self.kept[:, new] = self._evaluate(new)
+            self.have[new] = True
+        return self.kept[:, columns]
+
+    def _evaluate(self, new: np.ndarray) -> np.ndarray:
+        out = np.zeros((self.cells.separation.size, new.size))
+        for w, far in self.solid:
+            out += w @ (far @ w[new].T)
+        pair = self.cells.pair[new]
+        for p, rows in self.members.items():
+            mine = np.flatnonzero(pair == p)
+            if not mine.size:
+                continue
+            cols = new[mine]
+            a, b = self.plane[rows], self.plane[cols]
+            half = self.cells.half_size
+            block = 0.5 * (halfspace_compliance(a, b, half, self.contact_modulus)
+                           + halfspace_compliance(b, a, half, self.contact_modulus).T)
+            for w, far in self.spur:
+                block = block + w[rows] @ (far @ w[cols].T)
+            out[np.ix_(rows, mine)] += block
+        return out
 
 
 class RollAngleCompliance:
-    """:func:`cell_compliance` of the cells of each roll angle, evaluated on first use and kept:
-    it does not depend on the torque, so a torque sweep assembles it once per roll angle.
+    """:class:`ComplianceColumns` of the cells of each roll angle, made on first use and kept
+    with the columns evaluated so far: they do not depend on the torque, so a torque sweep
+    assembles each column once per roll angle.
 
     Parameters
     ----------
@@ -330,14 +379,14 @@ class RollAngleCompliance:
                  contact_modulus: float):
         self.cells_at, self.pinion, self.gear = cells_at, pinion, gear
         self.contact_modulus = contact_modulus
-        self.kept: dict[float, np.ndarray] = {}
+        self.kept: dict[float, ComplianceColumns] = {}
 
-    def __call__(self, roll_angle: float) -> np.ndarray:
-        """(N, N) compliance of the cells at ``roll_angle`` [rad] [m/N]."""
+    def __call__(self, roll_angle: float) -> ComplianceColumns:
+        """The compliance columns of the cells at ``roll_angle`` [rad] [m/N]."""
         key = float(roll_angle)
         if key not in self.kept:
-            self.kept[key] = cell_compliance(self.cells_at(key), self.pinion, self.gear,
-                                             self.contact_modulus)
+            self.kept[key] = ComplianceColumns(self.cells_at(key), self.pinion, self.gear,
+                                               self.contact_modulus)
         return self.kept[key]
 
 
@@ -387,6 +436,7 @@ def solve_roll_angle(
     torque: float,
     gap_tol: float = 1.0e-12,
     compliance: np.ndarray | None = None,
+    start: np.ndarray | None = None,
 ) -> RollAngleResult:
     """Loaded contact and condensation at one roll angle.
 
@@ -402,9 +452,14 @@ def solve_roll_angle(
         Pinion torque [N m].
     gap_tol : float, optional
         Contact tolerance [m] (see :func:`solve_contact`).
-    compliance : numpy.ndarray, optional
-        :func:`cell_compliance` of the cells [m/N], when already at hand (it does not depend on
-        the torque); evaluated when None.
+    compliance : numpy.ndarray or ComplianceColumns, optional
+        :func:`cell_compliance` of the cells [m/N], or their :class:`ComplianceColumns`, when
+        already at hand (it does not depend on the torque); when None, the columns the solve
+        reads are evaluated.
+    start : numpy.ndarray, optional
+        (M, 3) centres of the cells a nearby problem loaded [m] (:func:`loaded_points`), the
+        contact solve's starting active set (the cells here within a quarter cell of them;
+        the solution does not depend on it).
 
     Returns
     -------
@@ -412,8 +467,9 @@ def solve_roll_angle(
     """
     arms = cells.arms
     if compliance is None:
-        compliance = cell_compliance(cells, pinion, gear, contact_modulus)
-    sol = solve_contact(cells.separation, arms, compliance, torque, gap_tol=gap_tol)
+        compliance = ComplianceColumns(cells, pinion, gear, contact_modulus)
+    sol = solve_contact(cells.separation, arms, compliance, torque, gap_tol=gap_tol,
+                        start=None if start is None else cells_near(cells, start))
     if np.max(arms) * sol.rotation >= cells.reach:
         raise RuntimeError(
             f"loaded approach {np.max(arms) * sol.rotation:.3e} m reaches the separation cut-off "
@@ -433,6 +489,7 @@ def loaded_tca(
     torque: float,
     progress: bool = True,
     compliance_at: Callable[[float], np.ndarray] | None = None,
+    start: list[np.ndarray] | None = None,
 ) -> list[RollAngleResult]:
     """Loaded TCA over a set of roll angles at one torque.
 
@@ -450,25 +507,49 @@ def loaded_tca(
     progress : bool, optional
         Show a tqdm progress bar.
     compliance_at : callable, optional
-        Roll angle [rad] -> :func:`cell_compliance` of ``cells_at`` there [m/N], e.g. kept from
-        an earlier torque; evaluated per roll angle when None.
+        Roll angle [rad] -> :func:`cell_compliance` of ``cells_at`` there [m/N] or its
+        :class:`ComplianceColumns`, e.g. kept from an earlier torque; evaluated per roll angle
+        when None.
+    start : list of numpy.ndarray, optional
+        Per roll angle, the loaded cell centres of a nearby problem [m] (:func:`loaded_points`
+        of its results), where each contact solve starts (see :func:`solve_roll_angle`).
 
     Returns
     -------
     list of RollAngleResult
     """
-    start = time.perf_counter()
+    t0 = time.perf_counter()
     # One BLAS thread: the dense blocks here (a few hundred to a thousand cells) gain little from
     # threads, and on a loaded machine oversubscribed BLAS threads made them up to 70x slower.
+    rolls = np.asarray(roll_angles, float)
+    if start is not None and len(start) != len(rolls):
+        raise ValueError(f"{len(start)} start cell sets for {len(rolls)} roll angles: expected one per roll angle")
     with threadpool_limits(limits=1, user_api="blas"):
         out = [
             solve_roll_angle(phi, cells_at(phi), pinion, gear, contact_modulus, torque,
-                             compliance=None if compliance_at is None else compliance_at(phi))
-            for phi in tqdm(np.asarray(roll_angles, float), desc=f"LTCA {torque:g} N m",
-                            disable=not progress, leave=False)
+                             compliance=None if compliance_at is None else compliance_at(phi),
+                             start=None if start is None else start[i])
+            for i, phi in enumerate(tqdm(rolls, desc=f"LTCA {torque:g} N m", disable=not progress,
+                                         leave=False))
         ]
-    LOG.info("LTCA at %g N m: %d roll angles in %.2f s", torque, len(out), time.perf_counter() - start)
+    LOG.info("LTCA at %g N m: %d roll angles in %.2f s", torque, len(out), time.perf_counter() - t0)
     return out
+
+
+def loaded_points(results: list[RollAngleResult]) -> list[np.ndarray]:
+    """Centres of the loaded cells of each roll angle's result, (M_i, 3) [m]: the ``start`` of
+    the loaded TCA of a nearby geometry (:func:`loaded_tca`)."""
+    return [r.cells.positions[r.solution.loaded] for r in results]
+
+
+def cells_near(cells: ContactCells, points: np.ndarray) -> np.ndarray:
+    """Indices of the cells whose centre lies within a quarter cell (half the smaller half
+    size) of one of ``points`` (M, 3) [m]: the same cells of the same flank grid in a nearby
+    geometry."""
+    if len(points) == 0:
+        return np.zeros(0, int)
+    d, _ = cKDTree(points).query(cells.positions, distance_upper_bound=0.5 * float(np.min(cells.half_size)))
+    return np.flatnonzero(np.isfinite(d))
 
 
 def torque_sweep(

@@ -57,6 +57,10 @@ CURVATURE_FLOOR = 1e-3
 TRUST_RADIUS = 5e-4
 #: A refined point this close to a side of the active flank is on it [m].
 EDGE_TOL = 1e-12
+#: The refinement's Newton steps at one gear rotation stop once no point moves by more than
+#: this in (cone distance, normalized height) [m]: the gap there then differs from its
+#: minimum by about curvature x step^2 ~ 1e-17 rad, far below ``CONTACT_TOL``.
+STEP_TOL = 1e-10
 #: Edge contact: the gap would close by more than this beyond the flank edge [m] (above the
 #: ~1e-11 m numerical waviness along the line contact of conjugate flanks, far below ease-off).
 EDGE_GAP = 1e-10
@@ -404,6 +408,7 @@ class _Refiner:
         self.slope = blank.depth_scale_slope(self.a_m)
         offs = np.array([[0, 0], [1, 0], [-1, 0], [0, 1], [0, -1], [1, 1], [-1, -1], [1, -1], [-1, 1]], float)
         self.offsets = offs * REFINE_STEPS
+        self.stencil: np.ndarray | None = None  # pinion params of the last stencil, (n, 9, 2)
 
     def to_box(self, lh: np.ndarray) -> np.ndarray:
         """(L, h) -> (L, eta) [m]."""
@@ -448,15 +453,18 @@ class _Refiner:
         return self.from_box(np.clip(le + step, self.lo, self.hi)), forgone
 
     def step(self, lh, params, delta, iterations: int = 6):
-        """Newton steps on the angular gap at fixed delta (``sense`` x gear rotation [rad]);
-        return point, params, angular gap, Hessian, tangents and the edges' hold (see ``move``)."""
+        """Newton steps on the angular gap at fixed delta (``sense`` x gear rotation [rad]), at
+        most ``iterations``, fewer once no point moves by ``STEP_TOL``; return point, params,
+        angular gap, Hessian, tangents and the edges' hold (see ``move``). The stencil's pinion
+        params start from the last stencil's (the points move little between steps)."""
         hl, hh = REFINE_STEPS
         for it in range(iterations + 1):
             pts = lh[:, None, :] + self.offsets[None]  # (n, 9, 2)
-            guess = np.broadcast_to(params[:, None, :], pts.shape)
+            guess = np.broadcast_to(params[:, None, :], pts.shape) if self.stencil is None else self.stencil
             prm = newton_blank_points(
                 self.pgen.points, self.mesh.pcone, pts.reshape(-1, 2), guess.reshape(-1, 2), tol=1e-12
             ).reshape(pts.shape)
+            self.stencil = prm
             p, n = self.pgen.surface(prm)
             s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None], self.mesh.sense * delta[:, None], inside_only=False)
             a = np.where(ok, s / np.where(ok, lam, 1.0), np.nan)
@@ -470,7 +478,7 @@ class _Refiner:
             moved, forgone = self.move(
                 lh, np.where(bad[:, None], 0.0, g), np.where(bad[:, None, None], np.eye(2), hess)
             )
-            if it == iterations:
+            if it == iterations or np.max(np.abs(self.to_box(moved) - self.to_box(lh))) <= STEP_TOL:
                 break
             lh = moved
         tangents = np.stack([(p[:, 1] - p[:, 2]) / (2 * hl), (p[:, 3] - p[:, 4]) / (2 * hh)], -1)

@@ -305,7 +305,8 @@ class ComplianceColumns:
 
     with F the far field of a body made symmetric, (F + F^T) / 2 (solid sectors b over all
     cells, virtual spur teeth v within a pair), and B the half-space term of the cells of one
-    pair, (B_ij + B_ji) / 2: the matrix is symmetric by construction.
+    pair, (B_ij + B_ji) / 2: the matrix is symmetric by construction (to round-off: the far
+    field's products are grouped by column).
 
     Parameters
     ----------

@@ -74,9 +74,13 @@ def _cells(n_l, n_h, pairs):
     plane = np.tile(np.column_stack([across.ravel(), face.ravel()]), (pairs, 1))
     return ContactCells(
         positions=np.column_stack([plane, np.repeat(np.arange(pairs) * 1e-2, n_l * n_h)]),
-        normals=np.tile([0.0, 0.0, 1.0], (n, 1)), separation=np.zeros(n),
-        pair=np.repeat(np.arange(pairs), n_l * n_h), pinion_radius=np.arange(n, dtype=float),
-        gear_radius=np.arange(n, dtype=float), face=plane[:, 1], across=plane[:, 0],
+        normals=np.tile([0.0, 0.0, 1.0], (n, 1)),
+        separation=np.zeros(n),
+        pair=np.repeat(np.arange(pairs), n_l * n_h),
+        pinion_radius=np.arange(n, dtype=float),
+        gear_radius=np.arange(n, dtype=float),
+        face=plane[:, 1],
+        across=plane[:, 0],
         half_size=np.array([1e-4, 1.5e-4]),
     )
 

@@ -21,7 +21,7 @@ from .case import contact_roles, substructure_roles
 from .leaves import get
 from .loading import DESIGN_KINDS
 from .rotor import N_HARMONICS
-from .stages import stage_leaves
+from .stages import OWN_OUTPUT_LEAVES, stage_leaves
 
 #: Stages whose results a design study takes from their cached jobs (the loaded contact, the
 #: housing FE and BEM, the propeller shaft's Craig-Bampton model): a parameter they read would
@@ -283,8 +283,9 @@ def _numeric_leaf(params: Mapping, key: str, where: str, what: str) -> float:
 
 def cached_reader(params: Mapping, key: str, stages: tuple[str, ...] = CACHED_STAGES
                   ) -> str | None:
-    """The first of ``stages`` (of :data:`CACHED_STAGES`) the case runs that reads ``key``
-    (None if none)."""
+    """The first of ``stages`` (of :data:`CACHED_STAGES`) the case runs that reads ``key`` for
+    a result the study takes from its job (None if none; the leaves a stage reads for its own
+    outputs only, :data:`axlewhine.case.stages.OWN_OUTPUT_LEAVES`, do not count)."""
     runs = set(CACHED_STAGES) - {"unloaded_tca", "loaded_tca", "mesh_condensation",
                                  "shaft_cb", "housing_cb"}
     tables = set(contact_roles(params).values())
@@ -292,8 +293,9 @@ def cached_reader(params: Mapping, key: str, stages: tuple[str, ...] = CACHED_ST
     runs |= {"loaded_tca", "mesh_condensation"} if "ltca" in tables else set()
     runs |= set(substructure_roles(params)) & {"shaft_cb", "housing_cb"}
     for stage in stages:
+        own = OWN_OUTPUT_LEAVES.get(stage, ())
         if stage in runs and any(key == leaf or key.startswith(leaf + ".")
-                                 for leaf in stage_leaves(stage, params)):
+                                 for leaf in stage_leaves(stage, params) if leaf not in own):
             return stage
     return None
 

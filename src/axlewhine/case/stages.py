@@ -181,6 +181,17 @@ STAGES: dict[str, Callable[[Mapping, str], tuple[str, ...]]] = {
 }
 
 
+#: Leaves a stage reads only for outputs of its own that no later stage takes, by stage: the
+#: shaft_cb job's stand-alone Campbell diagram puts the shaft on its joint spring
+#: (``propeller_shaft.coupling_stiffness``) at ``campbell_speeds_rpm``; the Craig-Bampton model
+#: the coupling takes from it reads neither. The joint of the coupling is the rotor's
+#: (``_rotor``, the dynamics stages, where the shaft is coupled), so a design study may step it
+#: on the cached shaft model.
+OWN_OUTPUT_LEAVES: dict[str, tuple[str, ...]] = {
+    "shaft_cb": ("propeller_shaft.coupling_stiffness", "propeller_shaft.campbell_speeds_rpm"),
+}
+
+
 def stage_leaves(stage: str, params: Mapping, method: str | None = None) -> tuple[str, ...]:
     """Leaf paths ``stage`` reads of a case (``method``: the cutting method of contact stages)."""
     if stage not in STAGES:

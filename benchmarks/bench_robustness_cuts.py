@@ -29,18 +29,17 @@ are recorded (the machine is shared). Writes benchmarks/results/bench_robustness
 
 import argparse
 import os
-import time
 from pathlib import Path
 
 import numpy as np
 from bench_record import write_result
-from bench_robustness_sample import CACHE, case_params
-from bench_robustness_tca import outputs
+from bench_robustness_sample import case_params
+from bench_robustness_tca import run
 
 from axlewhine.case import loaded_contact
 from axlewhine.case import robustness as rb
 from axlewhine.case.evaluate import ChainInputs
-from axlewhine.case.monte_carlo import draw_offsets, offset_params
+from axlewhine.case.monte_carlo import draw_offsets
 from axlewhine.case.sensitivity import with_leaf
 from axlewhine.gears import ltca, tca
 from axlewhine.gears.flank_grid import newton_blank_points
@@ -124,25 +123,9 @@ def cell_counts(system) -> dict:
     }
 
 
-def run(path: str, params: dict, method: str, keys, offsets, cached) -> dict:
-    """Baseline, fit and samples on one code path; outputs and CPU seconds."""
-    use(path)
-    t0 = time.process_time()
-    start = rb.baseline(params, method, CACHE, cached)
-    t_base = time.process_time() - t0
-    (fit,) = rb.mesh_load_fits([params], [start], method, CACHE)
-    t_fit = time.process_time() - t0 - t_base
-    rows = []
-    for o in offsets:
-        p = offset_params(params, keys, o)
-        t1 = time.process_time()
-        # the slow path as before: no start of the contact solves
-        system = rb.lm.sample_contact(
-            p, method, CACHE, p["operating"]["torque"], fit, None, *(start if path == "fast" else start[:2])
-        )
-        cpu = time.process_time() - t1
-        rows.append({**outputs(system, p, cached), **cell_counts(system), "contact_cpu_s": cpu})
-    return {"baseline_cpu_s": t_base, "fit_cpu_s": t_fit, "samples": rows}
+def starts(path: str, start: rb.Start) -> tuple:
+    """The baseline start of the samples: the slow path as before, no start of the contact solves."""
+    return start if path == "fast" else start[:2]
 
 
 def housing_inputs(folder: Path | None) -> ChainInputs | None:
@@ -184,7 +167,7 @@ def main(torques: list[float], samples: int, housing: str | None) -> dict:
     out, agree, cpu = {}, True, {"slow": [], "fast": []}
     for torque in torques:
         p = with_leaf(params, "operating.torque", torque)
-        res = {path: run(path, p, method, keys, offsets, cached) for path in ("slow", "fast")}
+        res = {path: run(path, p, method, keys, offsets, cached, use, starts, cell_counts) for path in ("slow", "fast")}
         diffs = [compare(s, f) for s, f in zip(res["slow"]["samples"], res["fast"]["samples"])]
         agree &= all(d["agree"] for d in diffs)
         for path in cpu:

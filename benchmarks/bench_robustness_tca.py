@@ -103,9 +103,11 @@ def outputs(system, params, cached):
     }
 
 
-def run(path: str, params: dict, method: str, keys, offsets, cached) -> dict:
-    """Baseline, fit and samples on one TCA path; outputs and CPU seconds."""
-    use(path)
+def run(path: str, params: dict, method: str, keys, offsets, cached, switch=None, starts=None, extra=None) -> dict:
+    """Baseline, fit and samples on one code path; outputs and CPU seconds. ``switch(path)``
+    selects the path (default: this benchmark's TCA paths), ``starts(path, start)`` the
+    baseline start the samples get (default: all of it), ``extra(system)`` more outputs."""
+    (switch or use)(path)
     t0 = time.process_time()
     start = rb.baseline(params, method, CACHE, cached)
     t_base = time.process_time() - t0
@@ -115,9 +117,10 @@ def run(path: str, params: dict, method: str, keys, offsets, cached) -> dict:
     for o in offsets:
         p = offset_params(params, keys, o)
         t1 = time.process_time()
-        system = rb.lm.sample_contact(p, method, CACHE, p["operating"]["torque"], fit, None, *start)
+        given = start if starts is None else starts(path, start)
+        system = rb.lm.sample_contact(p, method, CACHE, p["operating"]["torque"], fit, None, *given)
         cpu = time.process_time() - t1
-        rows.append({**outputs(system, p, cached), "contact_cpu_s": cpu})
+        rows.append({**outputs(system, p, cached), **({} if extra is None else extra(system)), "contact_cpu_s": cpu})
     return {"baseline_cpu_s": t_base, "fit_cpu_s": t_fit, "samples": rows}
 
 

@@ -30,12 +30,13 @@ TINY = {
         "frf_step_hz": 10.0,
     },
     # coarse contact: 18 roll angles (the dynamics' 8 TE harmonics need 18), a coarse LTCA grid,
-    # and a coarse virtual-tooth FE (3 x 5 flank patches, 8/3 mm elements; the production 6 x 10
-    # patches at 4/2 mm were most of the test's time, building the compliance cache)
+    # and a coarse virtual-tooth FE (3 x 5 flank patches, 12/5 mm elements; the production 6 x 10
+    # patches at 4/2 mm were most of the test's time, building the compliance cache, and at 8/3 mm
+    # still more than half the job's)
     "tooth_contact": {"roll_angles": 18},
     "loaded_contact": {
         "grid": {"lengthwise": 21, "profile": 11},
-        "fe": {"n_arc": 3, "n_face": 5, "mesh_size": 8.0e-3, "flank_mesh_size": 3.0e-3},
+        "fe": {"n_arc": 3, "n_face": 5, "mesh_size": 1.2e-2, "flank_mesh_size": 5.0e-3},
     },
 }
 
@@ -85,7 +86,9 @@ def test_the_robustness_job_runs_and_its_seeded_samples_reproduce(tmp_path):
     te1 = samples[rl.te_output("unloaded", 1)]
     assert te1.min() > 0.5 * te1.median() and te1.max() < 1.5 * te1.median()
 
-    # the job's first two drawn samples again in this process (no pool): the same outputs
+    # the job's first drawn sample again in this process (no pool): the same outputs (one is
+    # enough for the pool against one process: the baseline and fit it needs are most of the
+    # repeat's cost, each further sample only adds)
     params = json.loads((tmp_path / f"results_test/{STUDY}/baseline/params.json").read_text())
     params.pop("warnings", None)
     keys = [
@@ -98,7 +101,7 @@ def test_the_robustness_job_runs_and_its_seeded_samples_reproduce(tmp_path):
     method, cache = params["tooth_contact"]["method"], str(tmp_path / "results/cache/tooth_compliance")
     start = rl.baseline(params, method, cache, cached)
     (fit,) = rl.mesh_load_fits([params], [start], method, cache)
-    for row in samples.head(2).to_dict("records"):
+    for row in samples.head(1).to_dict("records"):
         again = rl.sample(
             offset_params(params, keys, np.array([row[k] for k in keys])),
             method,

@@ -12,7 +12,7 @@ import yaml
 from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.hertz import contact_modulus
 from axlewhine.gears.ltca import loaded_tca, roll_angle_cells, torque_sweep
-from axlewhine.gears.pinion_flank import EaseOff
+from axlewhine.gears.pinion_flank import EaseOff, Misalignment
 from axlewhine.gears.pitch_cone import mesh_point
 from axlewhine.gears.spur_limit import virtual_pair
 from axlewhine.gears.tca import unloaded_tca
@@ -87,3 +87,76 @@ def test_contact_grows_with_torque(model):
     assert np.all(np.diff(area, axis=0) > 0.0)
     assert np.all(np.diff(pairs, axis=0) >= 0) and pairs[-1].sum() > pairs[0].sum()
     assert np.all(np.diff(k, axis=0) > 0.0)
+
+
+def test_extension_continues_a_quadratic_field_to_the_edge():
+    """Refined cells within one grid cell of the gear-flank edge see the field as if it went on:
+    the one-sided extension (quadratic, then linear) keeps the edge cells of a quadratic field
+    within 2e-3 of its range, ten times closer than the constant (nearest-value) fill."""
+    from scipy.ndimage import binary_erosion, distance_transform_edt
+
+    from axlewhine.gears.ltca import _bilinear_mask, _extend, _refine
+
+    l, h = np.meshgrid(np.linspace(-1, 1, 21), np.linspace(0, 1, 11), indexing="ij")
+    field = 3.0 * (h - 0.6) ** 2 + 0.5 * l**2 + 0.4 * l * h
+    valid = (h <= 0.75) & (l <= 0.55)               # the gear flank ends inside the grid
+    edge = _bilinear_mask(valid, (2, 3)) & ~_bilinear_mask(binary_erosion(valid), (2, 3))
+    exact = _refine(field, (2, 3))[edge]
+    near = distance_transform_edt(~valid, return_distances=False, return_indices=True)
+    err_ext = np.max(np.abs(_refine(_extend(field, valid), (2, 3))[edge] - exact))
+    err_near = np.max(np.abs(_refine(field[tuple(near)], (2, 3))[edge] - exact))
+    scale = np.ptp(field[valid])
+    assert edge.sum() > 20
+    assert _extend(field, valid)[valid] == pytest.approx(field[valid], abs=0.0)
+    assert err_ext <= 2e-3 * scale
+    assert err_near >= 10.0 * err_ext
+
+
+@pytest.fixture(scope="module")
+def end_loaded(model):
+    """Gear set A with its pinion moved 0.4 mm along its axis (Delta H) at 2 kN m: the pattern
+    runs to the edges of the flank."""
+    _, teeth = model
+    vp, vg = virtual_pair(BLANK, SET["pinion"]["spiral_angle"], BLANK.pressure_angle_concave)
+    tca = unloaded_tca(BLANK, roll_angles=ROLLS[:2], ease_off=EaseOff(0.06, 0.8), n_l=41, n_h=17,
+                       misalignment=Misalignment(pinion_axial=4e-4))
+    cells = roll_angle_cells(tca, BLANK.pinion_teeth, vp.pitch_radius, vg.pitch_radius, 220e-6)
+    return cells, loaded_tca(cells, ROLLS[:2], *teeth, E_STAR, 2000.0, progress=False)
+
+
+def test_edge_contact_carries_load_with_torque_balance(end_loaded):
+    _, res = end_loaded
+    area = 4.0 * np.prod(res[0].cells.half_size)
+    loaded_edge = 0
+    for r in res:
+        f, c = r.solution.forces, r.cells
+        assert np.sum(c.arms * f) == pytest.approx(2000.0, rel=1e-6)
+        p_edge = f[c.edge & (f > 0.0)] / area
+        assert np.all(np.isfinite(p_edge)) and np.all(p_edge > 0.0)
+        assert np.all(p_edge < 5e9)                   # Pa: a contact pressure, no singularity
+        loaded_edge += p_edge.size
+    assert loaded_edge > 0
+
+
+def test_unloaded_edge_cells_leave_the_interior_solution_unchanged(model):
+    """Where no edge cell carries load (light load, a roll angle with the contact line inside
+    the flank), the solution is the one of the interior cells alone (the cells before edge
+    contact) to round-off. (Elsewhere the ends of the contact lines reach the flank's edges
+    from the lightest load on: the edge cells carry about 15 % of the load of this set.)"""
+    from dataclasses import fields, replace
+
+    from axlewhine.gears.ltca import solve_roll_angle
+
+    cells, teeth = model
+    c = cells(ROLLS[2])
+    full = solve_roll_angle(ROLLS[2], c, *teeth, E_STAR, 20.0)
+    assert c.edge.any() and not np.any(full.solution.forces[c.edge] > 0.0)
+    keep = ~c.edge
+    sub = replace(c, **{f.name: getattr(c, f.name)[keep] for f in fields(c)
+                        if isinstance(getattr(c, f.name), np.ndarray)
+                        and getattr(c, f.name).shape[:1] == keep.shape})
+    alone = solve_roll_angle(ROLLS[2], sub, *teeth, E_STAR, 20.0)
+    assert alone.single.k_m == pytest.approx(full.single.k_m, rel=1e-9)
+    assert alone.single.e_L == pytest.approx(full.single.e_L, rel=1e-9)
+    assert alone.solution.forces == pytest.approx(full.solution.forces[keep], rel=1e-9,
+                                                  abs=1e-9 * 20.0)

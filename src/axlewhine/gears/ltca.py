@@ -73,6 +73,9 @@ class ContactCells:
         +1 where a pinion rotation about +y closes the gaps (the pinion drives: drive flank),
         -1 where the reverse rotation does (the gear drives the pinion at the same rotation
         direction: coast flank, whose normals face the other way round the axis) [-].
+    edge : numpy.ndarray or None
+        (N,) True for the cells within one TCA grid cell of an edge of the pinion flank or of
+        the gear flank (toe, heel, tip; :func:`hypoid_cells`); None where unknown.
     """
 
     positions: np.ndarray
@@ -88,6 +91,7 @@ class ContactCells:
     reach: float = np.inf
     tooth: np.ndarray | None = None
     sense: float = 1.0
+    edge: np.ndarray | None = None
 
     @property
     def arms(self) -> np.ndarray:
@@ -159,9 +163,15 @@ def hypoid_cells(
     quadratic across the contact line, which a spline reproduces) so that the narrow loaded band
     is resolved; the TCA grid must resolve the separation's curvature (spline undershoot, which
     the refinement clips at zero since the flanks do not interpenetrate at the TCA contact, grows
-    with the grid spacing squared). Cells off the gear flank or within one TCA grid cell of its
-    edge (where the spline stencil leaves the flank), or separated by more than ``reach``, are
-    left out.
+    with the grid spacing squared). Cells reach the edges of the flanks (edge contact): the
+    pinion grid's own edges (toe, heel, tip and the gear-tip reach row), where the interpolating
+    spline is one-sided, and the last TCA cell with four corners on the gear flank where the
+    gear flank ends inside the pinion grid. Off the gear flank the separation is extended by
+    one-sided extrapolation (:func:`_extend`: quadratic for the first two grid lines, then
+    linear), so that the spline of the cells within one TCA cell of an edge (``edge``) does not
+    see the kink of a constant fill; the interior cells keep the spline of the nearest-value
+    fill, so that results with no load on an edge cell are those of the interior-only cells.
+    Cells off the gear flank or separated by more than ``reach`` are left out.
     Every pair's cells are turned to its roll angle phi + 2 pi k / N1. The separations are
     shifted by lambda_i min_j(s_j / lambda_j) so that the first cell touches exactly at the TCA
     contact position (removing the grid's sampling error from eps0), and ``unloaded_te`` is the
@@ -218,11 +228,15 @@ def hypoid_cells(
     for j, k in enumerate(tca.pairs):
         if not valid[j].any():
             continue
-        # Refined cells whose cubic stencil stays on the gear flank: one coarse cell inside it.
-        inside = _bilinear_mask(binary_erosion(valid[j]), refine)
+        # Interior: refined cells at least one coarse cell inside the gear flank and the grid;
+        # edge: the rest of the cells on the gear flank, up to the edges.
+        interior = _bilinear_mask(binary_erosion(valid[j]), refine)
+        on_flank = _bilinear_mask(valid[j], refine)
+        s = np.where(interior, _refine(fill[j], refine),
+                     _refine(_extend(sep[j], valid[j]), refine))
         # No interpenetration at the TCA contact position: clip spline undershoot at zero.
-        s = np.maximum(_refine(fill[j], refine), 0.0)
-        keep = inside & (s <= reach)
+        s = np.maximum(s, 0.0)
+        keep = on_flank & (s <= reach)
         if not keep.any():
             continue
         phi = np.full(keep.sum(), tca.roll_angle[index] + 2.0 * np.pi * k / pinion_teeth)
@@ -231,6 +245,7 @@ def hypoid_cells(
             separation=s[keep], pair=np.full(keep.sum(), j), tooth=np.full(keep.sum(), k),
             pinion_radius=pinion_reference_radius + height[keep],
             gear_radius=gear_reference_radius - height[keep], face=s_l[keep], across=s_h[keep],
+            edge=~interior[keep],
         ))
     if not blocks:
         raise RuntimeError(f"roll angle index {index}: no pinion cell within reach = {reach} m")
@@ -262,6 +277,68 @@ def roll_angle_cells(tca: TcaResult, pinion_teeth: int, pinion_reference_radius:
         return built[float(phi)]
 
     return cells
+
+
+def _extend(values: np.ndarray, valid: np.ndarray, quadratic_layers: int = 2) -> np.ndarray:
+    """A grid field extended off its valid nodes by one-sided extrapolation, layer by layer.
+
+    Each invalid node next to the known ones (4-neighbours) gets the mean over the grid
+    directions with a known neighbour of the extrapolation from the known line of nodes behind
+    it: quadratic, 3 s_1 - 3 s_2 + s_3, where three are known and within the first
+    ``quadratic_layers`` layers (a quadratic field is continued exactly), else linear,
+    2 s_1 - s_2, else constant; the further layers at most linear, so that the round-off of the
+    known values is not amplified (quadratic extrapolation multiplies it by up to 7 per layer).
+    Only the spline support off the gear flank uses these values.
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        (n_l, n_h) field, any values where not ``valid``.
+    valid : numpy.ndarray
+        (n_l, n_h) bool, at least one True.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_l, n_h) field equal to ``values`` on the valid nodes.
+    """
+    out = np.where(valid, values, 0.0).astype(float)
+    known = valid.copy()
+    layer = 0
+    while not known.all():
+        layer += 1
+        total, count = np.zeros_like(out), np.zeros_like(out)
+        for axis in (0, 1):
+            for step in (1, -1):
+                got = [_shifted(known, axis, step * m, False) for m in (1, 2, 3)]
+                val = [_shifted(out, axis, step * m, 0.0) for m in (1, 2, 3)]
+                quad = got[0] & got[1] & got[2] & (layer <= quadratic_layers)
+                lin = got[0] & got[1] & ~quad
+                est = np.where(quad, 3.0 * val[0] - 3.0 * val[1] + val[2],
+                               np.where(lin, 2.0 * val[0] - val[1], val[0]))
+                use = ~known & got[0]
+                total += np.where(use, est, 0.0)
+                count += use
+        front = count > 0
+        if not front.any():
+            raise ValueError("no valid node to extend the field from")
+        out[front] = total[front] / count[front]
+        known = known | front
+    return out
+
+
+def _shifted(a: np.ndarray, axis: int, by: int, fill) -> np.ndarray:
+    """``a`` shifted so that node i holds a[i - by] along ``axis`` (``fill`` off the grid)."""
+    out = np.full_like(a, fill)
+    n = a.shape[axis]
+    if abs(by) >= n:
+        return out
+    src = [slice(None)] * a.ndim
+    dst = [slice(None)] * a.ndim
+    src[axis] = slice(0, n - by) if by > 0 else slice(-by, n)
+    dst[axis] = slice(by, n) if by > 0 else slice(0, n + by)
+    out[tuple(dst)] = a[tuple(src)]
+    return out
 
 
 def _bilinear_mask(valid: np.ndarray, refine: tuple[int, int]) -> np.ndarray:

@@ -197,6 +197,11 @@ loaded_contact:
     flare: 0.5                   # chosen: fillet flare at the root [fraction of the half tooth space]
     n_arc: 4                     # load patches per flank along the profile
     n_face: 8                    # load patches per flank along the face
+    # chosen: the teeth's other flanks are the members' other generated flanks (gear: the other
+    # cutter side; pinion: its conjugate), turned to the pitch-cone thickness at the mean point;
+    # set A's pinion convex flank has no conjugate with the eq 2.2 pitch apexes (limit normal
+    # 24.8 deg) and gets the mirrored concave flank, logged (mirrored: both flanks mirrored)
+    opposite_flank: generated
 
 mesh:
   # Mesh model: pitch_cone (eq 2.1-2.4 with the stiffness and TE below), unloaded_tca (mesh

@@ -16,7 +16,13 @@ import yaml
 from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.gear_flank import gear_flank_grid
 from axlewhine.gears.pinion_flank import E_Y, pinion_flank_grid
-from axlewhine.gears.solid_sector import MIN_QUALITY, SectorLayout, sector_mesh, tooth_boundaries
+from axlewhine.gears.solid_sector import (
+    MIN_QUALITY,
+    SectorLayout,
+    cone_angle,
+    sector_mesh,
+    tooth_boundaries,
+)
 
 CFG = yaml.safe_load((Path(__file__).resolve().parents[2] / "config/config.yaml").read_text())
 BLANK = hypoid_blank(CFG["gear_sets"]["A"])
@@ -40,9 +46,9 @@ def tet_volume(points, tets):
                      x[:, 3] - x[:, 0]) / 6.0
 
 
-def integrated_volume(grid, cone, teeth, layout):
+def integrated_volume(grid, cone, teeth, layout, other=None):
     """Sector volume by trapezoidal integration in (L, h, theta)."""
-    h, loaded, opposite, _ = tooth_boundaries(grid, cone, teeth, layout)
+    h, loaded, opposite, _ = tooth_boundaries(grid, cone, teeth, layout, other)
     L = grid.cone_distance[:, 0]
     s, c = np.sin(cone.angle), np.cos(cone.angle)
     width = np.abs(opposite - loaded)                       # (n_l, rows)
@@ -84,3 +90,51 @@ def test_overlapping_roots_are_refused():
     with pytest.raises(ValueError, match="overlap at the root"):
         sector_mesh(grid, cone, teeth, spin, SectorLayout(rim_depth=0.01, root_depth=8e-3,
                                                           thickness=0.8))
+
+
+def generated_members():
+    """(loaded grid, other generated flank, cone, teeth, spin, layout): gear set A's gear (convex
+    loaded, concave other) and gear set B's pinion (concave loaded, convex other; set A's has no
+    conjugate convex flank with the eq 2.2 apexes)."""
+    blank_b = hypoid_blank(CFG["gear_sets"]["B"])
+    mn_b = blank_b.mean_normal_module
+    return {
+        "gear_A": (gear_flank_grid(BLANK, "convex", 13, 6), gear_flank_grid(BLANK, "concave", 13, 6),
+                   BLANK.gear_cone(), 43, -BLANK.gear_axis,
+                   SectorLayout(rim_depth=2.5 * MN, root_depth=0.25 * MN, thickness=0.39)),
+        "pinion_B": (pinion_flank_grid(blank_b, "concave", 13, 6),
+                     pinion_flank_grid(blank_b, "convex", 13, 6), blank_b.pinion_cone(),
+                     blank_b.pinion_teeth, E_Y,
+                     SectorLayout(rim_depth=2.5 * mn_b, thickness=0.6,
+                                  root_depth=0.15 * blank_b.gear_addendum + 0.25 * mn_b)),
+    }
+
+
+@pytest.mark.parametrize("member", ["gear_A", "pinion_B"])
+def test_generated_opposite_flank(member):
+    """The other flank is the generated one turned rigidly about the axis to the thickness on
+    the pitch cone at the mean cone distance; the mesh fills the tooth it bounds."""
+    grid, other, cone, teeth, spin, layout = generated_members()[member]
+    h, loaded, opposite, sigma = tooth_boundaries(grid, cone, teeth, layout, other)
+    turn = opposite[:, layout.fillet:] - cone_angle(cone, other.points)
+    assert np.ptp(turn) < 1e-12                                   # one rigid turn [rad]
+    pitch_angle = [np.interp(0.0, hh, tt) for hh, tt in zip(h[:, layout.fillet:],
+                                                              opposite[:, layout.fillet:]
+                                                              - loaded[:, layout.fillet:])]
+    mean = np.interp(cone.mean_cone_distance, grid.cone_distance[:, 0], pitch_angle)
+    assert sigma * mean == pytest.approx(layout.thickness * 2.0 * np.pi / teeth, rel=1e-9)
+    # not the mirror image: the generated thickness changes differently along the face
+    mirrored = tooth_boundaries(grid, cone, teeth, layout)[2]
+    assert np.max(np.abs(opposite - mirrored)) > 1e-3 * 2.0 * np.pi / teeth
+    mesh = sector_mesh(grid, cone, teeth, spin, layout, other)
+    assert mesh.min_quality >= MIN_QUALITY
+    vol = tet_volume(mesh.points, mesh.tetra10)
+    assert np.all(vol > 0.0)
+    np.testing.assert_allclose(vol.sum(), integrated_volume(grid, cone, teeth, layout, other),
+                               rtol=5e-3)
+
+
+def test_opposite_flank_on_other_blank_coordinates_is_refused():
+    grid, other, cone, teeth, spin, layout = generated_members()["gear_A"]
+    with pytest.raises(ValueError, match="blank coordinates"):
+        tooth_boundaries(grid, cone, teeth, layout, gear_flank_grid(BLANK, "concave", 13, 7))

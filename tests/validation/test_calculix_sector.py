@@ -1,5 +1,6 @@
 """Solid-sector influence coefficients against an independent FE program: CalculiX (ccx) with
-C3D10 elements on the same sector mesh (gear of set A, coarse layout), mounting clamped.
+C3D10 elements on the same sector mesh (gear of set A, coarse layout, teeth between its
+generated convex and concave flanks), mounting clamped.
 
 Five unit normal loads, each spread over one flank patch (the nodal forces of the project's
 patch loads, applied as *CLOAD), at five flank points (three teeth, root to tip, toe to heel);
@@ -83,7 +84,7 @@ def test_sector_compliance_matches_calculix(tmp_path):
                           root_depth=0.25 * mn, thickness=0.4)
     grid = gear_flank_grid(blank, "convex", 7, 4)
     case = sector_load_cases(grid, blank.gear_cone(), blank.gear_teeth, -blank.gear_axis,
-                             layout, N_ARC, N_FACE, E, NU)
+                             layout, N_ARC, N_FACE, E, NU, gear_flank_grid(blank, "concave", 7, 4))
     n_p = N_ARC * N_FACE
     columns = [t * n_p + i * N_FACE + j for t, i, j in POINTS]
     write_inp(tmp_path / "sector.inp", case, columns)

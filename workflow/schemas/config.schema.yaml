@@ -293,7 +293,7 @@ properties:
       solid:
         type: object
         additionalProperties: false
-        required: [teeth, stations, profile, across, gap, fillet, rim, rim_depth, flare, n_arc, n_face]
+        required: [teeth, stations, profile, across, gap, fillet, rim, rim_depth, flare, n_arc, n_face, opposite_flank]
         description: solid sector of the generated teeth, rim and blank (gears/solid_sector.py)
         properties:
           teeth: {type: integer, minimum: 5, maximum: 15, description: teeth in the sector (odd), unit: "-"}
@@ -307,6 +307,7 @@ properties:
           flare: {type: number, minimum: 0, exclusiveMaximum: 1, description: fillet flare at the root, unit: fraction of the half tooth space}
           n_arc: {type: integer, minimum: 1, maximum: 20, description: load patches per flank along the profile, unit: "-"}
           n_face: {type: integer, minimum: 1, maximum: 40, description: load patches per flank along the face, unit: "-"}
+          opposite_flank: {enum: [generated, mirrored], description: "the teeth's other flanks: the members' other generated flanks (mirrored where the pinion's conjugate does not exist) or the loaded flank mirrored", unit: "-"}
   mesh:
     type: object
     additionalProperties: false

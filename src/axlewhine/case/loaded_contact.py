@@ -90,7 +90,7 @@ def ltca_case(params: dict, method: str, cache_dir: str, tca_start: np.ndarray |
                               flare=so["flare"])
         teeth = hypoid_sectors(blank, case.side, sector, so["stations"], so["profile"],
                                so["n_arc"], so["n_face"], fe["clearance"] * blank.mean_normal_module,
-                               e, nu, cache_dir)
+                               e, nu, cache_dir, so["opposite_flank"])
     else:
         teeth = [tooth_compliance(g.section(), g.flank_radii, fe["n_arc"], fe["n_face"], e, nu,
                                   fe["mesh_size"], fe["flank_mesh_size"], cache_dir=cache_dir)

@@ -48,7 +48,7 @@ from axlewhine.gears.tooth_compliance import _linear_weights, _patch_halfspace, 
 from axlewhine.sources import source_digest
 
 LOG = logging.getLogger(__name__)
-CACHE_VERSION = "solid-compliance-2"
+CACHE_VERSION = "solid-compliance-3"
 #: Modules whose source the cached influence coefficients depend on.
 CODE = (sys.modules[__name__], solid_sector, tooth_compliance, elasticity, hertz)
 
@@ -85,6 +85,9 @@ class SolidCompliance:
         FE displacement DOFs.
     min_quality : float
         Smallest normalised tetrahedron volume of the mesh [-].
+    opposite_flank : str
+        The teeth's opposite flanks: "generated" (the member's other generated flank) or
+        "mirrored" (the loaded flank's mirror image).
     """
 
     apex: np.ndarray
@@ -102,6 +105,7 @@ class SolidCompliance:
     region_energy: np.ndarray
     n_dofs: int
     min_quality: float
+    opposite_flank: str
 
     def cone(self) -> Cone:
         """The member's pitch cone (blank coordinates)."""
@@ -163,12 +167,13 @@ def _patch_grid(grid: FlankGrid, n_arc: int, n_face: int):
 
 def sector_load_cases(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
                       layout: SectorLayout, n_arc: int, n_face: int, youngs_modulus: float,
-                      poisson_ratio: float) -> SectorLoadCases:
+                      poisson_ratio: float, opposite: FlankGrid | None = None
+                      ) -> SectorLoadCases:
     """Mesh, assemble and load the sector: one unit patch load per column (see the module).
 
     Parameters
     ----------
-    grid, cone, teeth, spin, layout
+    grid, cone, teeth, spin, layout, opposite
         As in :func:`axlewhine.gears.solid_sector.sector_mesh`.
     n_arc, n_face : int
         Load patches per flank along the profile and the face.
@@ -178,7 +183,7 @@ def sector_load_cases(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
         nu [-].
     """
     stations, low, high, _, _ = _patch_grid(grid, n_arc, n_face)
-    mesh = sector_mesh(grid, cone, teeth, spin, layout)
+    mesh = sector_mesh(grid, cone, teeth, spin, layout, opposite)
     model = assemble_elasticity(mesh.points, mesh.tetra10, youngs_modulus, poisson_ratio, 7850.0)
     n_p = n_arc * n_face
 
@@ -200,12 +205,15 @@ def sector_load_cases(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
 
 
 def cache_key(grid: FlankGrid, cone: Cone, teeth: int, spin, layout: SectorLayout, n_arc: int,
-              n_face: int, youngs: float, poisson: float) -> str:
+              n_face: int, youngs: float, poisson: float,
+              opposite: FlankGrid | None = None) -> str:
     """SHA-256 hash of every input of :func:`solid_compliance` (the NPZ cache key)."""
     h = hashlib.sha256(CACHE_VERSION.encode())
     for arr in (grid.points, grid.normals, grid.cone_distance, grid.height, cone.apex, cone.axis,
                 spin):
         h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
+    h.update(b"mirrored" if opposite is None else
+             np.ascontiguousarray(opposite.points, dtype=float).tobytes())
     h.update(np.array([cone.angle, cone.apex_radius, teeth, n_arc, n_face, youngs, poisson,
                        *dataclasses.astuple(layout)], dtype=float).tobytes())
     return h.hexdigest()
@@ -213,8 +221,8 @@ def cache_key(grid: FlankGrid, cone: Cone, teeth: int, spin, layout: SectorLayou
 
 def solid_compliance(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
                      layout: SectorLayout, n_arc: int, n_face: int, youngs_modulus: float,
-                     poisson_ratio: float,
-                     cache_dir: str | os.PathLike | None = None) -> SolidCompliance:
+                     poisson_ratio: float, cache_dir: str | os.PathLike | None = None,
+                     opposite: FlankGrid | None = None) -> SolidCompliance:
     """Influence coefficients of the loaded flanks of a solid sector, cached per geometry.
 
     Parameters
@@ -237,6 +245,9 @@ def solid_compliance(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
         nu [-].
     cache_dir : path-like, optional
         Directory of the NPZ cache; no caching when None.
+    opposite : FlankGrid, optional
+        The member's other generated flank at the blank coordinates of ``grid``; None: the
+        loaded flank mirrored (:func:`axlewhine.gears.solid_sector.tooth_boundaries`).
 
     Returns
     -------
@@ -248,7 +259,7 @@ def solid_compliance(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
     def compute() -> dict:
         start = time.perf_counter()
         case = sector_load_cases(grid, cone, teeth, spin, layout, n_arc, n_face, youngs_modulus,
-                                 poisson_ratio)
+                                 poisson_ratio, opposite)
         u = solve_static(case.model.K, case.loads, case.fixed)
         c_fe = case.loads.T @ u
         c_fe = 0.5 * (c_fe + c_fe.T)
@@ -269,16 +280,18 @@ def solid_compliance(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
                     high=high, eta=eta, lengthwise=lengthwise, far_field=far, fe=c_fe,
                     region_energy=energy,
                     n_dofs=np.array(case.model.n_dofs),
-                    min_quality=np.array(case.mesh.min_quality))
+                    min_quality=np.array(case.mesh.min_quality),
+                    opposite_flank=np.array("mirrored" if opposite is None else "generated"))
 
     if cache_dir is None:
         arrays = compute()
     else:
         key = cache_key(grid, cone, teeth, spin, layout, n_arc, n_face, youngs_modulus,
-                        poisson_ratio)
+                        poisson_ratio, opposite)
         arrays = cache.cached(Path(cache_dir) / f"sector_{key[:20]}.npz", key,
                               source_digest(m.__file__ for m in CODE), compute)
-    scalars = {"angle": float, "apex_radius": float, "n_dofs": int, "min_quality": float}
+    scalars = {"angle": float, "apex_radius": float, "n_dofs": int, "min_quality": float,
+               "opposite_flank": str}
     return SolidCompliance(**{k: scalars.get(k, np.asarray)(arrays[k])
                               for k in SolidCompliance.__dataclass_fields__})
 
@@ -310,8 +323,8 @@ def _flank_halfspace(grid: FlankGrid, eta: np.ndarray, lengthwise: np.ndarray,
 
 def hypoid_sectors(blank: HypoidBlank, side: str, layout: SectorLayout, stations: int,
                    profile: int, n_arc: int, n_face: int, clearance: float, youngs_modulus: float,
-                   poisson_ratio: float, cache_dir: str | os.PathLike | None = None
-                   ) -> tuple[SolidCompliance, SolidCompliance]:
+                   poisson_ratio: float, cache_dir: str | os.PathLike | None = None,
+                   opposite_flank: str = "generated") -> tuple[SolidCompliance, SolidCompliance]:
     """Solid-sector influence coefficients of the pinion and gear of a hypoid blank.
 
     The loaded flanks are the pinion flank ``side`` and its mating gear flank, on grids of
@@ -319,7 +332,12 @@ def hypoid_sectors(blank: HypoidBlank, side: str, layout: SectorLayout, stations
     the mate's tip, and the pitch-cone tooth thicknesses compensate the long pinion addendum,
     s_1 = p / 2 + (a_1 - a_2) tan(alpha) of the normal circular pitch p (chosen: the classical
     long-short addendum balance; the source does not give the thicknesses); ``layout``'s
-    root_depth and thickness are set here.
+    root_depth and thickness are set here. With ``opposite_flank`` "generated" the teeth's other
+    flanks are the members' other generated flanks (the gear's other cutter side, the pinion's
+    conjugate of it) on the same grid; where the conjugate pinion flank does not exist (its
+    normal beyond the limit normal: set A's 23 deg convex flank with the eq 2.2 pitch apexes),
+    that member's is the mirrored loaded flank, logged as a warning and recorded in
+    ``SolidCompliance.opposite_flank``.
 
     Parameters
     ----------
@@ -340,19 +358,36 @@ def hypoid_sectors(blank: HypoidBlank, side: str, layout: SectorLayout, stations
         nu [-].
     cache_dir : path-like, optional
         NPZ cache directory.
+    opposite_flank : {"generated", "mirrored"}, optional
+        The teeth's other flanks.
     """
+    if opposite_flank not in ("generated", "mirrored"):
+        raise ValueError(f"opposite_flank = {opposite_flank!r}: expected 'generated' or "
+                         "'mirrored'")
     alpha = blank.pressure_angle_concave if side == "concave" else blank.pressure_angle_convex
     add_g = blank.gear_addendum
     add_p = blank.working_depth - add_g
     share = 0.5 + (add_p - add_g) * np.tan(alpha) / (np.pi * blank.mean_normal_module)
+    other = "convex" if side == "concave" else "concave"
+    gear_side = pinion_side_to_gear(side)
+    opposites = (None, None)
+    if opposite_flank == "generated":
+        try:
+            pinion_other = pinion_flank_grid(blank, other, stations, profile)
+        except ValueError as err:
+            LOG.warning("solid sector: the pinion %s flank is not generated (%s); its teeth get "
+                        "the mirrored %s flank", other, err, side)
+            pinion_other = None
+        opposites = (pinion_other, gear_flank_grid(blank, pinion_side_to_gear(other), stations,
+                                                   profile))
     members = (
         (pinion_flank_grid(blank, side, stations, profile), blank.pinion_cone(),
          blank.pinion_teeth, E_Y, (1.0 - GEAR_TIP_REACH) * add_g + clearance, share),
-        (gear_flank_grid(blank, pinion_side_to_gear(side), stations, profile), blank.gear_cone(),
+        (gear_flank_grid(blank, gear_side, stations, profile), blank.gear_cone(),
          blank.gear_teeth, -blank.gear_axis, clearance, 1.0 - share),
     )
     return tuple(
         solid_compliance(grid, cone, n, spin, dataclasses.replace(
             layout, root_depth=root, thickness=thick), n_arc, n_face, youngs_modulus,
-            poisson_ratio, cache_dir)
-        for grid, cone, n, spin, root, thick in members)
+            poisson_ratio, cache_dir, opp)
+        for (grid, cone, n, spin, root, thick), opp in zip(members, opposites))

@@ -1,12 +1,16 @@
 """Solid sector of a hypoid member built from its generated flank: teeth, fillets, rim and blank.
 
 Each tooth of the sector is bounded by the generated loaded flank (the flank grid, body at rest)
-and its mirror image about the tooth centre line of every lengthwise station (the centre half
-the tooth's angular thickness from the flank at the pitch cone, ``SectorLayout.thickness``), the
-top land at the tip row, toe and heel faces at the first and last stations (surfaces of
-constant cone distance), and below the active flank a fillet that flares the tooth into the
-root land (the flank's tangent extrapolation plus a quadratic flare to a fraction of the half
-tooth space). Below the root cone the rim/blank runs over the whole sector angle down to the
+and the generated opposite flank of the member (its other side, on a grid at the same blank
+coordinates), turned about the member axis so that the tooth's angular thickness on the pitch
+cone at the mean cone distance is ``SectorLayout.thickness`` of the pitch (both generated flanks
+pass through the mean point, so the generation gives their shapes, and with them the thickness's
+change along the face and up the profile, but not the thickness itself, which the cutter's
+point width sets); without an opposite flank (the spur limit, whose flanks are symmetric) the
+loaded flank's mirror image about the tooth centre line of every station. Further the top land
+at the tip row, toe and heel faces at the first and last stations (surfaces of constant cone
+distance), and below the active flanks fillets that flare the tooth into the root land (each
+flank's tangent extrapolation plus a quadratic flare to a fraction of the half tooth space). Below the root cone the rim/blank runs over the whole sector angle down to the
 mounting surface, ``rim_depth`` under the root, which is clamped (the pinion's shaft seats, the
 gear's bolt flange face, taken as rigid); the sector's cuts through the middle of its outer
 tooth spaces, and the toe and heel faces, are free.
@@ -142,8 +146,22 @@ def cone_angle(cone: Cone, points: np.ndarray) -> np.ndarray:
     return np.unwrap(np.arctan2(d @ e2, d @ e1), axis=-1)
 
 
-def tooth_boundaries(grid: FlankGrid, cone: Cone, teeth: int, layout: SectorLayout):
+def tooth_boundaries(grid: FlankGrid, cone: Cone, teeth: int, layout: SectorLayout,
+                     opposite: FlankGrid | None = None):
     """Heights and angles of the tooth rows (root to tip) of tooth 0 at every station.
+
+    Parameters
+    ----------
+    grid : FlankGrid
+        Loaded flank of tooth 0, body at rest.
+    cone : Cone
+        Pitch cone of the member.
+    teeth : int
+        Tooth number N.
+    layout : SectorLayout
+    opposite : FlankGrid, optional
+        The member's other generated flank, at the blank coordinates of ``grid`` (turned to the
+        thickness here); None: the mirror image of the loaded flank.
 
     Returns
     -------
@@ -162,13 +180,25 @@ def tooth_boundaries(grid: FlankGrid, cone: Cone, teeth: int, layout: SectorLayo
     scale = depth / depth[len(depth) // 2]
     h_root = h_grid[:, 0] - layout.root_depth * scale
     theta_pitch = np.array([np.interp(0.0, h, t) for h, t in zip(h_grid, theta)])
-    centre = theta_pitch + sigma * layout.thickness * pitch / 2.0
-    slope = (theta[:, 1] - theta[:, 0]) / (h_grid[:, 1] - h_grid[:, 0])
-    # fillet rows: tangent extrapolation of the flank, flared into the root land
+    if opposite is None:
+        centre = theta_pitch + sigma * layout.thickness * pitch / 2.0
+        theta_opp = 2.0 * centre[:, None] - theta
+    else:
+        theta_opp = _turned_opposite(grid, opposite, cone, theta_pitch,
+                                     sigma * layout.thickness * pitch)
     frac = np.arange(layout.fillet) / layout.fillet
     h_fil = h_root[:, None] + frac[None, :] * (h_grid[:, :1] - h_root[:, None])
-    lin = theta[:, :1] + slope[:, None] * (h_fil - h_grid[:, :1])
-    width_root = 2.0 * sigma * (centre - (theta[:, 0] + slope * (h_root - h_grid[:, 0])))
+
+    def tangent(th):
+        """Fillet rows' tangent extrapolation of a flank and its angle at the root."""
+        slope = (th[:, 1] - th[:, 0]) / (h_grid[:, 1] - h_grid[:, 0])
+        return (th[:, :1] + slope[:, None] * (h_fil - h_grid[:, :1]),
+                th[:, 0] + slope * (h_root - h_grid[:, 0]))
+
+    # fillet rows: tangent extrapolation of each flank, flared into the root land
+    lin, root_loaded = tangent(theta)
+    lin_opp, root_opp = tangent(theta_opp)
+    width_root = sigma * (root_opp - root_loaded)
     half_space = 0.5 * (pitch - width_root)
     if np.any(half_space <= 0.0):
         i = int(np.argmin(half_space))
@@ -176,10 +206,9 @@ def tooth_boundaries(grid: FlankGrid, cone: Cone, teeth: int, layout: SectorLayo
                          "m): the extended flanks of neighbouring teeth overlap at the root; "
                          "expected a tooth space, a smaller root_depth")
     flare = layout.flare * half_space[:, None] * (1.0 - frac[None, :]) ** 2
-    th_fil = lin - sigma * flare
     height = np.concatenate([h_fil, h_grid], axis=1)
-    loaded = np.concatenate([th_fil, theta], axis=1)
-    opposite = 2.0 * centre[:, None] - loaded
+    loaded = np.concatenate([lin - sigma * flare, theta], axis=1)
+    opposite = np.concatenate([lin_opp + sigma * flare, theta_opp], axis=1)
     thick = sigma * (opposite - loaded)
     if np.any(thick[:, -1] <= 0.0):
         i = int(np.argmin(thick[:, -1]))
@@ -189,8 +218,26 @@ def tooth_boundaries(grid: FlankGrid, cone: Cone, teeth: int, layout: SectorLayo
     return height, loaded, opposite, sigma
 
 
+def _turned_opposite(grid: FlankGrid, opposite: FlankGrid, cone: Cone, theta_pitch: np.ndarray,
+                     thickness: float) -> np.ndarray:
+    """Angles of the opposite flank at the grid's nodes, turned to the signed angular thickness
+    ``thickness`` from the loaded flank on the pitch cone at the mean cone distance [rad]."""
+    if opposite.points.shape != grid.points.shape or not (
+            np.allclose(opposite.cone_distance, grid.cone_distance, rtol=0.0, atol=1e-9)
+            and np.allclose(opposite.height, grid.height, rtol=0.0, atol=1e-9)):
+        raise ValueError("opposite flank grid: expected the blank coordinates (cone distance, "
+                         "height) of the loaded flank grid")
+    theta = cone_angle(cone, opposite.points)
+    pitch_opp = np.array([np.interp(0.0, h, t) for h, t in zip(grid.height, theta)])
+    length = grid.cone_distance[:, 0]
+    mean = cone.mean_cone_distance
+    # (any whole turn between the two grids' unwrapped angles goes into the shift)
+    return theta + (np.interp(mean, length, theta_pitch) + thickness
+                    - np.interp(mean, length, pitch_opp))
+
+
 def sector_mesh(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
-                layout: SectorLayout) -> SectorMesh:
+                layout: SectorLayout, opposite: FlankGrid | None = None) -> SectorMesh:
     """Structured quadratic tetrahedral mesh of a sector of ``layout.teeth`` teeth.
 
     Parameters
@@ -204,12 +251,14 @@ def sector_mesh(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
     spin : numpy.ndarray
         (3,) unit axis about which tooth k sits at +2 pi k / N from tooth 0.
     layout : SectorLayout
+    opposite : FlankGrid, optional
+        The member's other generated flank (see :func:`tooth_boundaries`).
 
     Returns
     -------
     SectorMesh
     """
-    height, loaded, opposite, sigma = tooth_boundaries(grid, cone, teeth, layout)
+    height, loaded, opposite, sigma = tooth_boundaries(grid, cone, teeth, layout, opposite)
     n_l, n_rows = height.shape
     L = grid.cone_distance[:, 0]
     pitch = 2.0 * np.pi / teeth

@@ -97,9 +97,9 @@ def test_extension_continues_a_quadratic_field_to_the_edge():
 
     from axlewhine.gears.ltca import _bilinear_mask, _extend, _refine
 
-    l, h = np.meshgrid(np.linspace(-1, 1, 21), np.linspace(0, 1, 11), indexing="ij")
-    field = 3.0 * (h - 0.6) ** 2 + 0.5 * l**2 + 0.4 * l * h
-    valid = (h <= 0.75) & (l <= 0.55)               # the gear flank ends inside the grid
+    face, h = np.meshgrid(np.linspace(-1, 1, 21), np.linspace(0, 1, 11), indexing="ij")
+    field = 3.0 * (h - 0.6) ** 2 + 0.5 * face**2 + 0.4 * face * h
+    valid = (h <= 0.75) & (face <= 0.55)            # the gear flank ends inside the grid
     edge = _bilinear_mask(valid, (2, 3)) & ~_bilinear_mask(binary_erosion(valid), (2, 3))
     exact = _refine(field, (2, 3))[edge]
     near = distance_transform_edt(~valid, return_distances=False, return_indices=True)

@@ -6,6 +6,15 @@ from :mod:`axlewhine.gears.spur_limit`) get the compliance
     C = W_p C_far,p W_p^T + W_g C_far,g W_g^T + B(E*),
 
 with B the half-space compliance of the cells in the tangent plane of their contact (per pair).
+Cells reach the flank edges (:func:`hypoid_cells`), and B stays the half-space one there (chosen):
+a free edge (toe, heel, top land) is softer than the half-space under a load at it (a quarter-space
+under an edge load deflects more), but at the scale of the far field's load patches the FE models
+hold that softness (their toe and heel faces and top land are free, and only the half-space part
+of a patch, B_patch, is taken out of them); only the part within one patch of the edge, at the
+cell scale, is left out. The cells are centred on the refined grid nodes, the outermost on the
+edge, and keep the full cell area, half of an edge cell lying beyond the flank. Both make an edge
+cell somewhat stiff, so the load share of the edge cells is an upper estimate and their pressure
+(force over the full cell area) the mean over the cell, not over its half on the flank.
 The far field is either block-diagonal over tooth pairs (virtual spur teeth: each pair loads its
 own single-tooth FE model, no coupling through the rim) or full (solid sectors,
 :mod:`axlewhine.gears.solid_compliance`: every tooth of the sector loads every other). The contact solve

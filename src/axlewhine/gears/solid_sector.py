@@ -10,10 +10,11 @@ point width sets); without an opposite flank (the spur limit, whose flanks are s
 loaded flank's mirror image about the tooth centre line of every station. Further the top land
 at the tip row, toe and heel faces at the first and last stations (surfaces of constant cone
 distance), and below the active flanks fillets that flare the tooth into the root land (each
-flank's tangent extrapolation plus a quadratic flare to a fraction of the half tooth space). Below the root cone the rim/blank runs over the whole sector angle down to the
-mounting surface, ``rim_depth`` under the root, which is clamped (the pinion's shaft seats, the
-gear's bolt flange face, taken as rigid); the sector's cuts through the middle of its outer
-tooth spaces, and the toe and heel faces, are free.
+flank's tangent extrapolation plus a quadratic flare to a fraction of the half tooth space).
+Below the root cone the rim/blank runs over the whole sector angle down to the mounting surface,
+``rim_depth`` under the root, which is clamped (the pinion's shaft seats, the gear's bolt flange
+face, taken as rigid); the sector's cuts through the middle of its outer tooth spaces, and the
+toe and heel faces, are free.
 
 The mesh is structured: per lengthwise station a section of quadrilaterals in (height, angle)
 coordinates about the member axis (tooth blocks on a rim block sharing the root row), swept

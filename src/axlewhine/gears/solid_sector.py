@@ -28,6 +28,7 @@ neighbouring tooth) is refused with a message naming the station.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from itertools import permutations
 
@@ -103,7 +104,7 @@ class SectorMesh:
     points : numpy.ndarray
         (P, 3) nodes [m], fixed frame, body at rest.
     tetra10 : numpy.ndarray
-        (E, 10) tetrahedra, VTK node order.
+        (E, 10) tetrahedra, VTK node order ((E, 4) vertices for :func:`linear_sector_mesh`).
     flank : dict of int to numpy.ndarray
         Vertex indices of the loaded active flank of each tooth (key: tooth offset k).
     mount : numpy.ndarray
@@ -241,6 +242,19 @@ def sector_mesh(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
                 layout: SectorLayout, opposite: FlankGrid | None = None) -> SectorMesh:
     """Structured quadratic tetrahedral mesh of a sector of ``layout.teeth`` teeth.
 
+    Parameters and result as :func:`linear_sector_mesh`, with 10-node tetrahedra (straight
+    mid-edge nodes; the vertices keep their indices).
+    """
+    linear = linear_sector_mesh(grid, cone, teeth, spin, layout, opposite)
+    points, tetra10 = _quadratic(linear.points, linear.tetra10)
+    return dataclasses.replace(linear, points=points, tetra10=tetra10)
+
+
+def linear_sector_mesh(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
+                       layout: SectorLayout, opposite: FlankGrid | None = None) -> SectorMesh:
+    """Structured linear tetrahedral mesh of a sector of ``layout.teeth`` teeth (``tetra10``
+    holds the 4 vertices of each tetrahedron), checked.
+
     Parameters
     ----------
     grid : FlankGrid
@@ -314,12 +328,11 @@ def sector_mesh(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
     # _kuhn_tets orders its tetrahedra (permutation, station, quad)
     region = np.tile(in_tooth, 6 * (n_l - 1)).astype(int)
     tets, quality = _checked(vertices, tets)
-    points, tetra10 = _quadratic(vertices, tets)
     station = np.arange(n_l)[:, None] * n_sec
     flank = {k: (station + ids[layout.fillet:, loaded_col][None, :]).ravel()
              for k, ids in tooth_nodes.items()}
     mount = (station + rim_ids[0][None, :]).ravel()
-    return SectorMesh(points, tetra10, flank, mount, quality, region)
+    return SectorMesh(vertices, tets, flank, mount, quality, region)
 
 
 def _block_quads(ids: np.ndarray) -> np.ndarray:

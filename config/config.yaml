@@ -167,8 +167,9 @@ loaded_contact:
   poisson_ratio: 0.3
   grid: {lengthwise: 41, profile: 17}   # pinion cells of the TCA feeding the LTCA (21 x 11 is too coarse)
   refine: [2, 3]                 # spline refinement of the TCA separation field (lengthwise, profile)
-  # chosen: 1.3x the largest loaded approach of the sweep (1.72e-4 m, set A at 5 kN m; set B
-  # 1.47e-4 m); cells separated by more than this are left out (checked per roll angle) [m]
+  # chosen: 1.4x the largest loaded approach of the sweep (1.60e-4 m, set A at 5 kN m with edge
+  # contact, 1.63e-4 m with Delta H = 0.2 mm; set B 1.29e-4 m); cells separated by more than
+  # this are left out (checked per roll angle) [m]
   reach: 2.2e-4
   # chosen: pinion torques of the k_m(T) sweep, from 1/16 of the rated 320 N m up to 5 kN m
   # (issue 16: the pinion's rating; the solid model carries it, 3-4 pairs on set A), denser at

@@ -167,8 +167,9 @@ loaded_contact:
   poisson_ratio: 0.3
   grid: {lengthwise: 41, profile: 17}   # pinion cells of the TCA feeding the LTCA (21 x 11 is too coarse)
   refine: [2, 3]                 # spline refinement of the TCA separation field (lengthwise, profile)
-  # chosen: 1.3x the largest loaded approach of the sweep (1.72e-4 m, set A at 5 kN m; set B
-  # 1.47e-4 m); cells separated by more than this are left out (checked per roll angle) [m]
+  # chosen: 1.4x the largest loaded approach of the sweep (1.60e-4 m, set A at 5 kN m with edge
+  # contact, 1.63e-4 m with Delta H = 0.2 mm; set B 1.29e-4 m); cells separated by more than
+  # this are left out (checked per roll angle) [m]
   reach: 2.2e-4
   # chosen: pinion torques of the k_m(T) sweep, from 1/16 of the rated 320 N m up to 5 kN m
   # (issue 16: the pinion's rating; the solid model carries it, 3-4 pairs on set A), denser at
@@ -197,6 +198,11 @@ loaded_contact:
     flare: 0.5                   # chosen: fillet flare at the root [fraction of the half tooth space]
     n_arc: 4                     # load patches per flank along the profile
     n_face: 8                    # load patches per flank along the face
+    # chosen: the teeth's other flanks are the members' other generated flanks (gear: the other
+    # cutter side; pinion: its conjugate), turned to the pitch-cone thickness at the mean point;
+    # set A's pinion convex flank has no conjugate with the eq 2.2 pitch apexes (limit normal
+    # 24.8 deg) and gets the mirrored concave flank, logged (mirrored: both flanks mirrored)
+    opposite_flank: generated
 
 mesh:
   # Mesh model: pitch_cone (eq 2.1-2.4 with the stiffness and TE below), unloaded_tca (mesh

@@ -198,8 +198,13 @@ def test_gyroscopic_modes_pair_with_undamped_modes_at_rest():
     """At zero speed the state-space modes are the undamped modes, one each, rigid one included."""
     r = table_6_1_rotor()
     gyro = gyroscopic_modes(r, speed=0.0).frequencies_hz
-    np.testing.assert_allclose(gyro, undamped_modes(r).frequencies_hz, rtol=1e-7, atol=1e-6)
+    undamped = undamped_modes(r).frequencies_hz
     assert len(gyro) == 14
+    # The rigid mode's frequency is round-off: an eigenvalue known to eps * omega_max^2 gives a
+    # frequency known to sqrt(eps) * f_max (4.5e-5 Hz here), whichever LAPACK computes it.
+    floor = 10.0 * np.sqrt(np.finfo(float).eps) * undamped[-1]
+    assert gyro[0] < floor and undamped[0] < floor
+    np.testing.assert_allclose(gyro[1:], undamped[1:], rtol=1e-7)
 
 
 @pytest.mark.slow

@@ -112,13 +112,18 @@ def test_the_package_lists_name_the_pyproject_families_and_an_all_in_one_image()
 
 
 def test_every_family_has_a_definition_and_a_dockerfile():
+    """Each installs its family's dependencies as pyproject.toml states them, with the pins, then
+    the project alone (before the source copy in the Dockerfile, so a source edit keeps that layer)."""
     for family in FAMILIES:
+        extras = PYPROJECT["project"]["optional-dependencies"].get(family, [])
+        wanted = [*PYPROJECT["project"]["dependencies"], *extras]
         definition = (ROOT / f"containers/{family}.def").read_text()
         dockerfile = (ROOT / f"containers/Dockerfile.{family}").read_text()
         for text in (definition, dockerfile):
-            assert "constraints.txt" in text
-            extra = "" if family == "core" else f"[{family}]"
-            assert f'"/opt/axlewhine{extra}"' in text
+            deps = next(line for line in text.splitlines() if "-c /opt/axlewhine/constraints.txt" in line)
+            assert all(f'"{r}"' in deps for r in wanted), (family, deps)
+            assert "pip install --no-cache-dir --no-deps /opt/axlewhine && pip check" in text
+        assert dockerfile.index(deps) < dockerfile.index("COPY src ") < dockerfile.index("--no-deps")
 
 
 def test_common_smk_names_every_family_image():

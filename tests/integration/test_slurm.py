@@ -1,8 +1,9 @@
 """The test configuration runs through the SLURM profile on a real single-node SLURM cluster
 started on this machine (see slurm_cluster.py); skipped, with the cause, where SLURM cannot
 start here. Its study keeps one case: what is checked is the executor (every job submitted,
-accounted and finished), and the plugin polls 40 s after a job ends, so the run's wall is set by
-the depth of the DAG's cluster jobs (5 deep with one case or three), not by its width."""
+accounted and finished). The plugin polls 40 s after a job ends, which would set the run's wall
+by the depth of the DAG's cluster jobs; Snakemake runs here through snakemake_polling.py, which
+caps the plugin's poll interval at ``--seconds-between-status-checks`` (2 s)."""
 
 import re
 import subprocess
@@ -56,12 +57,14 @@ def test_test_config_runs_through_the_slurm_profile(cluster, tmp_path):
     wd = tmp_path / "wd"
     start = time.monotonic()
     proc = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-s", str(ROOT / "Snakefile"), "-d", str(wd),
+        [sys.executable, str(Path(__file__).with_name("snakemake_polling.py")), "-s", str(ROOT / "Snakefile"),
+         "-d", str(wd),
          "--profile", str(ROOT / "workflow/profiles/slurm"),
          "--configfile", str(ROOT / "config/test/config.yaml"), str(one_case_config(tmp_path / "one_case")),
          # no account (the plugin finds none in sacct), the default partition; first status
-         # check after 5 s instead of 40 s
-         "--slurm-init-seconds-before-status-checks", "5", "--slurm-keep-successful-logs",
+         # check after 2 s instead of 40 s, then every 2 s (snakemake_polling.py)
+         "--slurm-init-seconds-before-status-checks", "2", "--seconds-between-status-checks", "2",
+         "--slurm-keep-successful-logs",
          "--slurm-logdir", str(tmp_path / "slurm_logs")],
         cwd=ROOT, env=cluster.env, capture_output=True, text=True, timeout=900)
     log = proc.stdout + proc.stderr

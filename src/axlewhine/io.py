@@ -4,6 +4,9 @@ Writes are atomic (a temporary file in the target folder, then a rename), so a k
 never leaves a partial file that a rerun would trust; the renamed file gets the mode a plain
 ``open()`` would give it under the process umask. Reads that fail on a missing, truncated or
 malformed file raise :class:`UnreadableFileError` naming the file.
+
+numpy and pandas are imported by the functions that use them, not with the module: a job that
+writes only JSON (the case record) starts without them.
 """
 
 from __future__ import annotations
@@ -16,9 +19,11 @@ import zipfile
 import zlib
 from contextlib import contextmanager
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import numpy as np
-import pandas as pd
+if TYPE_CHECKING:
+    import numpy as np
+    import pandas as pd
 
 
 class UnreadableFileError(OSError):
@@ -41,9 +46,9 @@ class UnreadableFileError(OSError):
 
 
 #: What the readers below turn into UnreadableFileError: numpy's, zipfile's, zlib's, json's
-#: and pandas' errors on a missing, truncated or altered file.
-READ_ERRORS = (OSError, EOFError, ValueError, KeyError, zipfile.BadZipFile, zlib.error,
-               pd.errors.ParserError, pd.errors.EmptyDataError)
+#: and pandas' errors on a missing, truncated or altered file (pandas' ParserError and
+#: EmptyDataError are ValueErrors).
+READ_ERRORS = (OSError, EOFError, ValueError, KeyError, zipfile.BadZipFile, zlib.error)
 
 
 @contextmanager
@@ -97,6 +102,8 @@ def atomic_path(path: str | Path, suffix: str = ""):
 
 
 def _jsonable(obj):
+    import numpy as np
+
     if isinstance(obj, np.ndarray):
         return obj.tolist()
     if isinstance(obj, np.generic):
@@ -124,12 +131,16 @@ def write_csv(path: str | Path, frame: pd.DataFrame) -> None:
 
 def read_csv(path: str | Path) -> pd.DataFrame:
     """Read a CSV table; an unreadable one raises UnreadableFileError."""
+    import pandas as pd
+
     with reading(path):
         return pd.read_csv(path)
 
 
 def write_npz(path: str | Path, **arrays) -> None:
     """Write arrays to a compressed NPZ atomically."""
+    import numpy as np
+
     with atomic_path(path, suffix=".npz") as tmp:
         np.savez_compressed(tmp, **arrays)
 
@@ -137,6 +148,8 @@ def write_npz(path: str | Path, **arrays) -> None:
 def read_npz(path: str | Path) -> dict[str, np.ndarray]:
     """Read all arrays of an NPZ file (each member's CRC checked); an unreadable one raises
     UnreadableFileError."""
+    import numpy as np
+
     with reading(path), np.load(path) as data:
         return {k: data[k] for k in data.files}
 

@@ -102,7 +102,10 @@ def test_all_in_one_image_runs_the_tiny_chain_to_sound_power(built, tmp_path):
     """config/test/config.yaml's tiny run stops at the bearing forces (its study has no sound power),
     so the run adds the tiny sound-power study of test_chain_to_sound_power (ch6 design, a coarse
     housing, three spectrum lines), here its baseline case alone, mounted beside the image's config
-    with its results folder."""
+    with its results folder. The target is the summary table, which needs every stage from the
+    mesh model through the housing FE and the BEM to the sound power, not the figures, the
+    nonlinear dynamics or the housing convergence study (test_chain_to_sound_power runs the whole
+    default target locally)."""
     tiny = tmp_path / "tiny"
     (tiny / "studies").mkdir(parents=True)
     study = yaml.safe_load((ROOT / f"config/studies/{STUDY}.yaml").read_text().replace(*STUDY_ACOUSTICS))
@@ -113,7 +116,8 @@ def test_all_in_one_image_runs_the_tiny_chain_to_sound_power(built, tmp_path):
     (tiny / "sound_power.yaml").write_text(yaml.safe_dump(config))
     out = tmp_path / "results_test"
     out.mkdir()
-    chain = run("all", "snakemake", "--cores", "2", "--configfile", "config/test/config.yaml", "tiny/sound_power.yaml",
+    chain = run("all", "snakemake", "results_test/summary.csv", "--cores", "2",
+                "--configfile", "config/test/config.yaml", "tiny/sound_power.yaml",
                 mounts=(f"{tiny}:/opt/axlewhine/tiny:ro", f"{out}:/opt/axlewhine/results_test"))
     assert chain.returncode == 0, (chain.stdout + chain.stderr)[-4000:]
     for case in study["cases"]:

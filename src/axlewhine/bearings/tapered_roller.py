@@ -30,9 +30,12 @@ Newton) and condensed out of the stiffness, K = K_qq - K_qw K_ww^-1 K_wq.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
+
+if TYPE_CHECKING:  # pandas is imported by cage_sweep alone: the shaft-bearing jobs start without it
+    import pandas as pd
 
 from axlewhine.bearings.energy_newton import minimise_energy
 from axlewhine.bearings.flexible_ring import ring_compliance_matrix
@@ -534,6 +537,8 @@ def cage_sweep(mb: MountedBearing, load: np.ndarray, periods: int = 2,
         One row per cage position: ``period_fraction`` [-], ``cage_angle`` [rad], and the
         columns of :func:`state_row`.
     """
+    import pandas as pd
+
     rows = []
     for k, cage in enumerate(cage_positions(mb.bearing, periods, steps_per_period)):
         q = solve_bearing_equilibrium(mb, load, cage).displacement

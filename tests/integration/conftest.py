@@ -1,29 +1,60 @@
-"""Shared fixtures of the workflow tests: one complete run of the test configuration, and copies
-of it for the tests that change it."""
+"""Shared fixtures of the workflow tests: one complete run of the test configuration per session
+(shared by the pytest-xdist workers), a worker's own copy of it for the tests that read it or
+dry-run an edit on it, and fresh copies for the tests that change it."""
 
+import fcntl
 import shutil
 
 import pytest
 from workflow_runs import ROOT, private_copy, run_test_config
 
 
+def _session_folder(tmp_path_factory):
+    """The folder every worker of this session sees: the session's base temporary folder (under
+    xdist, the parent of each worker's own)."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if base.name.startswith("popen-gw") else base
+
+
 @pytest.fixture(scope="session")
-def tiny_run(tmp_path_factory):
+def tiny_finished(tmp_path_factory):
     """The test configuration run once to completion in a private copy of the workflow and of
-    the package (the jobs import the copy through PYTHONPATH), for every test that reads its
-    results or dry-runs an edit on it; each such test undoes its edits."""
+    the package (the jobs import the copy through PYTHONPATH), by the first worker that asks;
+    the others wait for it (a file lock). Never edited: tests copy it."""
+    shared = _session_folder(tmp_path_factory)
+    wd, done, failed = (shared / f"tiny_finished{end}" for end in ("", ".done", ".failed"))
+    with open(shared / "tiny_finished.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if failed.exists():
+            pytest.fail(f"the session's run of the test configuration failed:\n{failed.read_text()}")
+        if not done.exists():
+            wd.mkdir()
+            private_copy(wd)
+            shutil.copytree(ROOT / "src", wd / "src", ignore=shutil.ignore_patterns("*.egg-info", "__pycache__"))
+            try:
+                run_test_config(wd, "--cores", "2")
+            except AssertionError as err:
+                failed.write_text(str(err))
+                raise
+            done.touch()
+    return wd
+
+
+@pytest.fixture(scope="session")
+def tiny_run(tiny_finished, tmp_path_factory):
+    """This worker's copy of the session's finished run (mtimes kept), for every test that reads
+    its results or dry-runs an edit on it; each such test undoes its edits (tests/conftest.py
+    keeps them on one worker)."""
     wd = tmp_path_factory.mktemp("tiny_run")
-    private_copy(wd)
-    shutil.copytree(ROOT / "src", wd / "src", ignore=shutil.ignore_patterns("*.egg-info", "__pycache__"))
-    run_test_config(wd, "--cores", "2")
+    shutil.copytree(tiny_finished, wd, symlinks=True, dirs_exist_ok=True)
     return wd
 
 
 @pytest.fixture
-def tiny_copy(tiny_run, tmp_path):
+def tiny_copy(tiny_finished, tmp_path):
     """A copy of the session's finished run of the test configuration (its workflow, package,
     results and Snakemake's records, mtimes kept), for a test that breaks, edits or extends it
     instead of running the test configuration again."""
     wd = tmp_path / "wd"
-    shutil.copytree(tiny_run, wd, symlinks=True)
+    shutil.copytree(tiny_finished, wd, symlinks=True)
     return wd

@@ -2,8 +2,10 @@
 # Build the images with podman and no container registry: a Debian bookworm base (debootstrap,
 # imported unless already present), a Python 3.11 base standing in for python:3.11-slim
 # (Dockerfile.python), then the family images from their Dockerfiles (default: core fem bem all),
-# each on the image named in ON: the Dockerfiles stand alone (BASE python:3.11-slim), but stacked
-# here the images share the core's layers and pip installs only what a family adds.
+# each on the dependency stage (--target deps, tagged <image>-deps) of the family named in ON: the
+# Dockerfiles stand alone (BASE python:3.11-slim), but stacked here the images share the core's
+# dependency layers and pip installs only what a family adds; a family's dependency stage holds
+# no project source, so an edit of the source rebuilds only the last layers of each image.
 # The build machine's CA certificates reach pip during the build only: a read-only mount over the
 # base's CA bundle in each family build, so no layer holds them. Every call uses containers/podman.sh.
 # Prints one line per image: "built <image> <seconds> s <size> MB".
@@ -26,7 +28,8 @@ with_bases() {  # family: append it after the images it is built on
   [[ " ${families[*]} " == *" $1 "* ]] || families+=("$1")
 }
 for family in "${requested[@]}"; do with_bases "$family"; done
-image_of() { if [ "$1" = python ]; then echo "$PYTHON_IMAGE"; else echo "localhost/axlewhine-$1"; fi; }
+image_of() { echo "localhost/axlewhine-$1"; }
+deps_of() { if [ "$1" = python ]; then echo "$PYTHON_IMAGE"; else echo "$(image_of "$1")-deps"; fi; }
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -47,17 +50,20 @@ if ! $podman image exists "$DEBIAN_IMAGE"; then
 fi
 report "$DEBIAN_IMAGE" "$start"
 
-build() {  # image, Dockerfile, podman build options...
-  local image=$1 file=$2 begin
-  shift 2
-  begin=$(date +%s)
-  $podman build --quiet --pull=never --network=host --layers -f "$file" -t "$image" \
-    "$@" . >/dev/null
-  report "$image" "$begin"
+build() {  # image, podman build options (the Dockerfile's -f among them)...
+  local image=$1
+  shift
+  $podman build --quiet --pull=never --network=host --layers -t "$image" "$@" . >/dev/null
 }
 
-build "$PYTHON_IMAGE" containers/Dockerfile.python --build-arg "DEBIAN=$DEBIAN_IMAGE"
+start=$(date +%s)
+build "$PYTHON_IMAGE" -f containers/Dockerfile.python --build-arg "DEBIAN=$DEBIAN_IMAGE"
+report "$PYTHON_IMAGE" "$start"
 for family in "${families[@]}"; do
-  build "$(image_of "$family")" "containers/Dockerfile.$family" --build-arg "BASE=$(image_of "${ON[$family]}")" \
-    -v "$CA:/etc/ssl/certs/ca-certificates.crt:ro"
+  start=$(date +%s)
+  options=(-f "containers/Dockerfile.$family" --build-arg "BASE=$(deps_of "${ON[$family]}")"
+           -v "$CA:/etc/ssl/certs/ca-certificates.crt:ro")
+  build "$(deps_of "$family")" "${options[@]}" --target deps
+  build "$(image_of "$family")" "${options[@]}"
+  report "$(image_of "$family")" "$start"
 done

@@ -5,8 +5,9 @@ it, so they cannot drift apart (tests/integration/test_container_families.py che
 files equal what this writes). Run from anywhere: python3 containers/render.py
 
 Each image installs its dependencies first, named from pyproject.toml with the pins of
-constraints.txt, and only then copies the project's source and installs it alone (``--no-deps``):
-an edit of the source rebuilds the last layers only, not the dependency install.
+constraints.txt (the Dockerfile's ``deps`` stage), and only then copies the project's source and
+installs it alone (``--no-deps``): an edit of the source rebuilds the last layers only, not the
+dependency install.
 """
 
 import tomllib
@@ -71,12 +72,13 @@ def dockerfile(name: str, family: dict) -> str:
     """Dockerfile of one family."""
     lines = [f"# Docker image of the {name} family: {family['about']}.", f"# {GENERATED}",
              f"# Build from the project root: docker build -f containers/Dockerfile.{name} -t axlewhine-{name} .",
-             "# containers/build.sh builds it with podman on a Python 3.11 base bootstrapped from Debian (BASE).",
-             "ARG BASE=python:3.11-slim", "FROM ${BASE}"]
+             "# containers/build.sh builds it with podman on a Python 3.11 base bootstrapped from Debian (BASE),",
+             "# and stacks the next family's dependencies on this one's (--target deps), not on its source.",
+             "ARG BASE=python:3.11-slim", "FROM ${BASE} AS deps"]
     apt = apt_line(family)
     if apt:
         lines += ["# the gmsh wheel links against these X11/OpenGL libraries", f"RUN {apt}"]
-    lines += [f"COPY {CONSTRAINTS[0]} {CONSTRAINTS[1]}", f"RUN {deps_line(family)}"]
+    lines += [f"COPY {CONSTRAINTS[0]} {CONSTRAINTS[1]}", f"RUN {deps_line(family)}", "", "FROM deps"]
     lines += [f"COPY {src} {dst}" for src, dst in files(family)]
     lines += [f"RUN {project_line(family)}"]
     if family.get("workflow"):

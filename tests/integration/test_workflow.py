@@ -96,15 +96,22 @@ def rule_threads() -> dict[str, int]:
 
 
 def test_every_job_s_blas_pool_has_its_rule_s_threads(tiny_run):
-    # Snakemake's OMP/OPENBLAS/MKL_NUM_THREADS reach the job; runlog logs the pools it got
+    # Snakemake's OMP/OPENBLAS/MKL_NUM_THREADS reach the job; runlog logs the pools it got: numba's
+    # (sized from OMP_NUM_THREADS) always, OpenBLAS where the job has loaded it (a job that imports
+    # no numpy, such as the case record, has no BLAS pool)
     threads = rule_threads()
     logs = sorted((tiny_run / "results_test").rglob("logs/*.log"))
-    assert len(logs) > 10
+    with_blas = 0
     for log in logs:
         pools = re.search(r"thread pools: (.*)$", log.read_text(), re.M)
         assert pools, f"{log} logs no thread pools"
         rule = max((r for r in threads if log.stem.startswith(r)), key=len)  # band{b} etc. after
-        assert f"openblas {threads[rule]}" in pools[1].split(", "), (log, pools[1])
+        sizes = dict(pool.rsplit(" ", 1) for pool in pools[1].split(", "))
+        assert sizes["numba"] == str(threads[rule]), (log, pools[1])
+        if "openblas" in sizes:
+            assert sizes["openblas"] == str(threads[rule]), (log, pools[1])
+            with_blas += 1
+    assert with_blas > 10
 
 
 def test_editing_one_case_reruns_only_that_case(tiny_run):

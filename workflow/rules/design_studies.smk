@@ -16,7 +16,7 @@ rule design_sensitivity:
     benchmark:
         res("{study}/benchmarks/design_sensitivity.tsv")
     container:
-        CONTAINERS["core"]
+        CONTAINERS["fem"]
     resources:
         mem_mb=3000,
     params:
@@ -68,7 +68,7 @@ rule design_robustness:
     benchmark:
         res("{study}/benchmarks/design_robustness.tsv")
     container:
-        CONTAINERS["core"]
+        CONTAINERS["fem"]
     # the samples run on the job's threads (forked workers of about 2.3 GB each)
     threads: 2
     resources:

@@ -13,6 +13,18 @@ With ``cost`` instead: the cost of one reanalysed housing at the production mesh
 assembly, projection onto a basis of the production size, Ritz), without the baseline's
 eigen-solve; writes bench_housing_reanalysis_cost.json.
 
+Criteria (set before measuring, session 9):
+
+- Ritz on the enriched basis (:func:`axlewhine.fem.reanalysis.enrichment`) against a full
+  eigen-solve of the same morphed mesh: the first N_MODES = 10 frequencies within 0.5 % at
+  +-10 %, both keys, on the tiny test housing (0.035 m, 6 elements per circle, basis to 3 kHz).
+- The enrichment's skin normal displacement that the stored skin basis cannot express (the
+  BEM reuse's error): at most 1 % (area-weighted, of each Ritz mode below the cut-off's own)
+  at +-10 % on the tiny housing, at the study's steps on the default carrier.
+- Morph against remesh at +10 %: the first 10 frequencies of the morphed full eigen-solve within
+  2.73 % (the production mesh's own convergence error, rule housing_convergence, 1.5 x coarser)
+  of the remeshed CAD's, paired in order.
+
 Usage: nice -n 19 .venv/bin/python benchmarks/bench_housing_reanalysis.py [mesh_size_m | cost]
 """
 

@@ -1,18 +1,20 @@
 """The housing parameters of a sensitivity study (wall thickness, rib height): the baseline
-mesh morphed at each step and reanalysed on the baseline's response basis
-(:mod:`axlewhine.case.housing_reanalysis`), so the design-sensitivity job reuses the baseline's
-band ATVs. The baseline basis is recomputed here (one housing eigen-solve; rule housing_modes
-stores only its values at the sleeves and the skin) and checked against the stored one."""
+mesh morphed at each step and reanalysed on the baseline's response basis, enriched with each
+morph's own shapes (:mod:`axlewhine.case.reanalysed_housings`), so the design-sensitivity job
+reuses the baseline's band ATVs. The baseline basis is rule housing_modes' reduced basis
+(memory-mapped, checked against its skin basis): no baseline eigen-solve here."""
 
 import logging
 import time
 
+import numpy as np
+
 from axlewhine import io, runlog
 from axlewhine.case.housing_fe import housing_fe_model
 from axlewhine.case.housing_reanalysis import morph_keys
-from axlewhine.case.reanalysed_housings import aligned_basis, reanalyse
+from axlewhine.case.reanalysed_housings import check_stored_basis, reanalyse, skin_operators
 from axlewhine.housing.geometry import tet_mesh_from_arrays
-from axlewhine.housing.modes import response_basis
+from axlewhine.housing.modes import read_reduced_basis
 
 log = logging.getLogger("design_sensitivity_housing")
 
@@ -24,26 +26,31 @@ def main(params: dict, design: dict, inputs: dict, out: dict) -> None:
     ----------
     params : dict
         Merged parameters of the study's first case (``housing``: material, ``response_cutoff_hz``
-        [Hz], ``modal_damping_ratio``, geometry [m]).
+        [Hz], geometry [m]).
     design : dict
         The study's ``sensitivity`` entry (``parameters``, relative ``steps``).
     inputs : dict
-        ``mesh`` (the baseline housing mesh NPZ) and ``skin_basis`` (its stored skin basis).
+        ``mesh`` (the baseline housing mesh NPZ), ``skin_basis`` (its stored skin basis NPZ) and
+        ``reduced_basis`` (the same basis in the FE's reduced coordinates, NPY).
     out : dict
         ``reanalysis`` (NPZ) and ``summary`` (JSON) paths.
     """
-    h = params["housing"]
     t0 = time.perf_counter()
-    mesh = tet_mesh_from_arrays(io.read_npz(inputs["mesh"]))
-    model = housing_fe_model(mesh, params)
-    basis = response_basis(model, h["response_cutoff_hz"], h["modal_damping_ratio"])
-    T = aligned_basis(model, basis, io.read_npz(inputs["skin_basis"]))
+    model = housing_fe_model(tet_mesh_from_arrays(io.read_npz(inputs["mesh"])), params)
+    stored = io.read_npz(inputs["skin_basis"])
+    T = read_reduced_basis(inputs["reduced_basis"])
+    check_stored_basis(skin_operators(model)[0], T, stored)
+    eigenvalues = (2.0 * np.pi * stored["mode_frequencies_hz"]) ** 2
     t_basis = time.perf_counter() - t0
     log.info(
-        "baseline basis: %d modes + 24 residual shapes, %d DOF, in %.0f s", basis.n_modes, model.K.shape[0], t_basis
+        "baseline basis: %d modes + %d residual shapes, %d DOF, read and checked in %.0f s",
+        eigenvalues.size,
+        T.shape[1] - eigenvalues.size,
+        model.K.shape[0],
+        t_basis,
     )
     keys = morph_keys(design["parameters"])
-    arrays, summary = reanalyse(params, mesh, model, T, keys, design["steps"])
+    arrays, summary = reanalyse(params, model, T, eigenvalues, keys, design["steps"])
     io.write_npz(out["reanalysis"], **arrays)
     io.write_json(
         out["summary"],

@@ -4,8 +4,10 @@ the residual flexibility of the 24 sleeve DOFs), so the FE model is solved once 
 geometry. The Craig-Bampton model of a flexible housing is rule housing_cb.
 
 Outputs: the coupled-housing frequencies to ``cutoff_hz`` (CSV), a JSON summary, a VTU of the
-first mode shapes, the skin basis NPZ (:func:`axlewhine.housing.modes.skin_basis_arrays`) and the
-modal inputs NPZ (:func:`axlewhine.housing.modes.modal_input_arrays`).
+first mode shapes, the skin basis NPZ (:func:`axlewhine.housing.modes.skin_basis_arrays`), the
+modal inputs NPZ (:func:`axlewhine.housing.modes.modal_input_arrays`) and the basis in the FE's
+reduced coordinates (:func:`axlewhine.housing.modes.write_reduced_basis`, the housing
+reanalysis's).
 """
 
 import logging
@@ -23,6 +25,7 @@ from axlewhine.housing.modes import (
     modal_input_arrays,
     response_basis,
     skin_basis_arrays,
+    write_reduced_basis,
     write_vtu,
 )
 
@@ -43,8 +46,8 @@ def main(config: dict, mesh_path: str, out: dict[str, str]) -> None:
     mesh_path : str
         FE mesh NPZ.
     out : dict of str
-        Output paths ``modes``, ``summary``, ``vtu``, ``skin_basis``, ``modal_inputs``
-        (CSV, JSON, VTU, NPZ, NPZ).
+        Output paths ``modes``, ``summary``, ``vtu``, ``skin_basis``, ``modal_inputs``,
+        ``reduced_basis`` (CSV, JSON, VTU, NPZ, NPZ, NPY).
     """
     h = config["housing"]
     t0 = time.perf_counter()
@@ -61,6 +64,7 @@ def main(config: dict, mesh_path: str, out: dict[str, str]) -> None:
              basis.n_modes, h["response_cutoff_hz"], t_basis)
     io.write_npz(out["skin_basis"], **skin_basis_arrays(model, basis))
     io.write_npz(out["modal_inputs"], **modal_input_arrays(model, basis))
+    write_reduced_basis(out["reduced_basis"], basis)
     log.info("housing: %d DOF, %d modes below %.0f Hz", model.K.shape[0],
              modes.frequencies_hz.size, h["cutoff_hz"])
     io.write_csv(out["modes"], pd.DataFrame({"mode": np.arange(1, modes.frequencies_hz.size + 1),

@@ -2,8 +2,12 @@
 they should (and nothing of the seats or the interface); on a mass-spring chain, the Ritz
 reanalysis of the unperturbed structure is the baseline's modes-plus-residual response exactly
 (and the band ATVs carried by its basis map give the same pressure), its eigenvalue derivatives
-are the analytic phi^T (dK - lambda dM) phi, and its eigenvalue error is of second order.
-The housing-scale comparison with full eigen-solves and remeshing: bench_housing_reanalysis."""
+are the analytic phi^T (dK - lambda dM) phi, and its eigenvalue error is of second order, of
+still second on the basis enriched with the perturbation's shapes but a hundredth of the plain
+basis's (none for no perturbation). On the
+tiny test housing the enriched reanalysis is within 0.5 % of full eigen-solves of the morphed
+mesh at +-10 %, on the stored basis (written, read and checked against the skin basis).
+The comparison with remeshing: bench_housing_reanalysis."""
 
 from pathlib import Path
 
@@ -15,10 +19,13 @@ from axlewhine.case.evaluate import ChainInputs
 from axlewhine.case.housing import housing_geometry
 from axlewhine.case.housing_reanalysis import reanalysed_inputs
 from axlewhine.case.loading import load_yaml
-from axlewhine.case.reanalysed_housings import basis_rotation
-from axlewhine.fem.reanalysis import eigenvalue_derivatives, reanalysed_basis, ritz_modes
+from axlewhine.case.housing_fe import housing_fe_model
+from axlewhine.case.reanalysed_housings import check_stored_basis, reanalyse, skin_operators
+from axlewhine.fem.eigen import modes_to_cutoff
+from axlewhine.fem.reanalysis import eigenvalue_derivatives, enrichment, reanalysed_basis, ritz_modes
 from axlewhine.housing.forced_response import basis_coordinates, basis_transfer
 from axlewhine.housing.geometry import mesh_housing
+from axlewhine.housing.modes import read_reduced_basis, response_basis, skin_basis_arrays, write_reduced_basis
 from axlewhine.housing.morph import MORPH_KEYS, morph_field, morphed, volume_ratios
 
 CONFIG = load_yaml(Path(__file__).resolve().parents[2] / "config" / "config.yaml")
@@ -155,13 +162,60 @@ def test_ritz_eigenvalues_are_exact_to_first_order():
     assert errors[1] > 0.0 and 3.0 < errors[0] / errors[1] < 5.0
 
 
-def test_the_recomputed_basis_is_turned_onto_the_stored_one():
-    """Signs and a rotation within a repeated frequency are recovered; other modes are refused."""
-    rng = np.random.default_rng(5)
-    own = np.linalg.qr(rng.normal(size=(60, 5)))[0]
-    c, s = np.cos(0.7), np.sin(0.7)
-    R = np.diag([1.0, -1.0, 1.0, 1.0, -1.0])
-    R[2:4, 2:4] = [[c, -s], [s, c]]  # modes 3 and 4 share a frequency
-    np.testing.assert_allclose(basis_rotation(own, own @ R), R, atol=1e-12)
+def test_the_enrichment_is_of_the_perturbation():
+    """No perturbation, no enrichment vector (the reanalysis stays the baseline's exactly);
+    with one, mass-orthonormal vectors off the basis, and the Ritz eigenvalue error below a
+    hundredth of the plain basis's, still of second order (halving p divides it by 3-5: the
+    vectors hold the truncated modes' first-order share only statically)."""
+    cutoff = 600.0
+    lam, phi, T = chain_basis(cutoff)
+    n = lam.size
+    K0, M0 = chain()
+    solve = scipy.linalg.cho_factor(K0)
+
+    def apply(b):
+        return scipy.linalg.cho_solve(solve, b)
+
+    assert enrichment(apply, T, n, lam, LOADED, M0, 0.0 * K0, 0.0 * M0).shape == (len(K0), 0)
+    errors = {}
+    for p in (0.2, 0.1):
+        K, M = chain(p=p)
+        E = enrichment(apply, T, n, lam, LOADED, M0, K - K0, M - M0)
+        assert E.shape[1] > 0
+        np.testing.assert_allclose(E.T @ M0 @ E, np.eye(E.shape[1]), atol=1e-10)
+        assert np.abs(T.T @ M0 @ E).max() <= 1e-10 * np.abs(T).max()
+        full = scipy.linalg.eigh(K, M, eigvals_only=True)[:n]
+        plain = ritz_modes(T, K, M)[0][:n]
+        enriched = ritz_modes(np.hstack([T, E]), K, M)[0][:n]
+        errors[p] = np.abs(enriched / full - 1).max()
+        assert errors[p] < 1e-2 * np.abs(plain / full - 1).max()
+    assert 3.0 < errors[0.2] / errors[0.1] < 5.0
+
+
+@pytest.fixture(scope="module")
+def tiny_basis(mesh):
+    """The tiny housing's FE model and its response basis to 3 kHz."""
+    model = housing_fe_model(mesh, CONFIG)
+    return model, response_basis(model, 3000.0, 0.02)
+
+
+@pytest.mark.slow
+def test_the_stored_basis_reanalysis_is_within_half_a_percent(tiny_basis, tmp_path):
+    """Criterion (session 8, kept): the first ten reanalysed frequencies within 0.5 % of a full
+    eigen-solve of the same morphed mesh at +-10 %, both keys; the stored reduced basis is
+    read back and checked against the skin basis (a mismatched one is refused)."""
+    model, basis = tiny_basis
+    write_reduced_basis(tmp_path / "basis.npy", basis)
+    T = read_reduced_basis(tmp_path / "basis.npy")
+    stored = skin_basis_arrays(model, basis)
+    P = skin_operators(model)[0]
+    check_stored_basis(P, T, stored)
     with pytest.raises(ValueError, match="cannot reuse the band ATVs"):
-        basis_rotation(own, own @ R + 1e-3 * rng.normal(size=own.shape))
+        check_stored_basis(P, T, stored | {"shapes": stored["shapes"] * (1.0 + 1e-9)})
+    params = {**CONFIG, "housing": {**CONFIG["housing"], "response_cutoff_hz": 3000.0}}
+    arrays, summary = reanalyse(params, model, T, basis.modes.omega_squared, MORPH_KEYS, [0.1])
+    for e, row in enumerate(summary):
+        moved = housing_fe_model(morphed(model.mesh, morph_field(model.mesh, G, row["key"]), row["factor"] - 1), CONFIG)
+        full = modes_to_cutoff(moved.K, moved.M, n_modes=10).frequencies_hz
+        error = np.abs(arrays[f"frequencies_hz_{e}"][:10] / full - 1).max()
+        assert error <= 5e-3, (row["key"], row["factor"], error)

@@ -69,9 +69,13 @@ def housing_design(wildcards):
 
 
 def reanalysis_inputs(wildcards):
-    """The baseline mesh and the stored skin basis of the first case's housing."""
+    """The baseline mesh and the stored skin and reduced bases of the first case's housing."""
     stem = res(f"housing/{PLAN.first(wildcards.study).housing_key}")
-    return {"mesh": f"{stem}/mesh.npz", "skin_basis": f"{stem}/skin_basis.npz"}
+    return {
+        "mesh": f"{stem}/mesh.npz",
+        "skin_basis": f"{stem}/skin_basis.npz",
+        "reduced_basis": f"{stem}/reduced_basis.npy",
+    }
 
 
 def design_inputs(wildcards):

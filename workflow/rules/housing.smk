@@ -35,6 +35,9 @@ rule housing_modes:
         vtu=res("housing/{housing}/modes.vtu"),
         skin_basis=res("housing/{housing}/skin_basis.npz"),
         modal_inputs=res("housing/{housing}/modal_inputs.npz"),
+        # the basis in the FE's reduced coordinates (uncompressed, memory-mapped): the
+        # housing reanalysis's only (rule design_housing_reanalysis)
+        reduced_basis=res("housing/{housing}/reduced_basis.npy"),
     log:
         res("housing/{housing}/logs/housing_modes.log"),
     benchmark:

@@ -16,6 +16,7 @@ import meshio
 import numpy as np
 import scipy.sparse as sp
 
+from axlewhine import io
 from axlewhine.fem.craig_bampton import CraigBamptonModel, craig_bampton
 from axlewhine.fem.eigen import Modes, modes_to_cutoff, spd_solver
 from axlewhine.fem.elasticity import assemble_elasticity
@@ -149,6 +150,12 @@ class ResponseBasis:
                 "mode_frequencies_hz": self.modes.frequencies_hz,
                 "damping_ratio": np.array(float(self.transfer.damping_ratio[0]))}
 
+    @property
+    def vectors(self) -> np.ndarray:
+        """The basis in the reduced coordinates q, (n_q, n_modes + 24): modes [kg^-1/2], then
+        residual shapes [m/N, m/(N m)]."""
+        return np.hstack([self.modes.shapes, self.transfer.residual])
+
     def at(self, operator: sp.spmatrix) -> np.ndarray:
         """A linear output of every basis vector, shape (n_out, n_modes + 24): modes, then
         residual shapes; ``operator`` maps the reduced coordinates to the outputs (n_out, n_q)."""
@@ -187,6 +194,20 @@ def skin_basis_arrays(model: HousingModel, basis: ResponseBasis) -> dict[str, np
     shapes = basis.at(model.point_operator(nodes))             # (3 n_s, n_b), point by point
     return {"points": skin.points, "triangles": skin.triangles,
             "shapes": shapes.reshape(len(nodes), 3, -1).transpose(2, 0, 1), **basis.scalars()}
+
+
+def write_reduced_basis(path: str | Path, basis: ResponseBasis) -> None:
+    """Write :attr:`ResponseBasis.vectors` (the reduced coordinates of the mesh's
+    :func:`housing_model`) as an uncompressed float64 ``.npy``, atomically: ~310 MB on the
+    carrier, read memory-mapped by :func:`read_reduced_basis`."""
+    with io.atomic_path(path, suffix=".npy") as tmp:
+        np.save(tmp, basis.vectors)
+
+
+def read_reduced_basis(path: str | Path) -> np.ndarray:
+    """The basis of :func:`write_reduced_basis`, memory-mapped read-only, (n_q, n_b)."""
+    with io.reading(path):
+        return np.load(path, mmap_mode="r")
 
 
 def modal_input_arrays(model: HousingModel, basis: ResponseBasis) -> dict[str, np.ndarray]:

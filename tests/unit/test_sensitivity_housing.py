@@ -17,9 +17,9 @@ import scipy.linalg
 
 from axlewhine.case.evaluate import ChainInputs
 from axlewhine.case.housing import housing_geometry
+from axlewhine.case.housing_fe import housing_fe_model
 from axlewhine.case.housing_reanalysis import reanalysed_inputs
 from axlewhine.case.loading import load_yaml
-from axlewhine.case.housing_fe import housing_fe_model
 from axlewhine.case.reanalysed_housings import check_stored_basis, reanalyse, skin_operators
 from axlewhine.fem.eigen import modes_to_cutoff
 from axlewhine.fem.reanalysis import eigenvalue_derivatives, enrichment, reanalysed_basis, ritz_modes

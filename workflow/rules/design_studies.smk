@@ -30,7 +30,8 @@ rule design_sensitivity:
 
 
 # the housing parameters of a sensitivity study: the baseline mesh morphed at each step and
-# reanalysed on the baseline's response basis (one baseline eigen-solve, no remesh, no new BEM)
+# reanalysed on the baseline's response basis as rule housing_modes stored it, enriched with each
+# step's own shapes (one factorisation of the baseline, no eigen-solve, no remesh, no new BEM)
 rule design_housing_reanalysis:
     input:
         unpack(reanalysis_inputs),

@@ -25,7 +25,6 @@ import scipy.sparse as sp
 from axlewhine.acoustics.contributions import vertex_areas
 from axlewhine.fem.eigen import spd_solver
 from axlewhine.fem.reanalysis import enrichment, output_fit, reanalysed_basis
-from axlewhine.fem.tet_mesh import TetMesh
 from axlewhine.housing.modes import HousingModel
 from axlewhine.housing.morph import morph_field, morphed, volume_ratios
 from axlewhine.housing.skin import fe_skin

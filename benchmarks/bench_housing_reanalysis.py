@@ -6,10 +6,12 @@ the reanalysis as the workflow runs it (:func:`axlewhine.case.reanalysed_housing
 the baseline basis enriched with the step's own shapes) and of the plain Ritz on the baseline
 basis, against a full eigen-solve of the same morphed mesh; the elasticities d ln f / d ln x by
 central differences; the skin fit's error of the BEM reuse; the smallest element volume ratio.
-Then the CAD remeshed at x (1 + h_max) against the morph at h_max (the remeshing noise a morph
-avoids; paired in order), and the remeshed baseline at x (1 + 1e-6) against the baseline (the
+Then the CAD remeshed at x (1 - h_max) against the morph at -h_max (the remeshing noise a morph
+avoids; paired in order; -h_max, as the CAD thickens the bowl outwards, which at +10 % moves the
+nose's start past the first pinion seat), and the remeshed baseline at x (1 + 1e-6) against the baseline (the
 noise alone). Writes benchmarks/results/bench_housing_reanalysis.json (after every key, so a
-partial run keeps its numbers).
+partial run keeps its numbers; keys given on the command line, in that order, are merged into a
+record of the same mesh size).
 
 With ``job <results>/<study>`` instead: the workflow's design_housing_reanalysis job on the
 default carrier (its benchmark TSV and summary JSON: wall time, memory, per step the time, the
@@ -24,11 +26,13 @@ Criteria (set before measuring, session 9):
 - The enrichment's skin normal displacement that the stored skin basis cannot express (the
   BEM reuse's error): at most 1 % (area-weighted, of each Ritz mode below the cut-off's own)
   at +-10 % on the tiny housing, at the study's steps on the default carrier.
-- Morph against remesh at +10 %: the first 10 frequencies of the morphed full eigen-solve within
+- Morph against remesh at -10 % (first set at +10 %, which the CAD refuses for the wall, before
+  any number was seen): the first 10 frequencies of the morphed full eigen-solve within
   2.73 % (the production mesh's own convergence error, rule housing_convergence, 1.5 x coarser)
   of the remeshed CAD's, paired in order.
 
-Usage: nice -n 19 .venv/bin/python benchmarks/bench_housing_reanalysis.py [mesh_size_m | job results/ch8_sensitivity]
+Usage: nice -n 19 .venv/bin/python benchmarks/bench_housing_reanalysis.py [mesh_size_m [key ...]]
+       nice -n 19 .venv/bin/python benchmarks/bench_housing_reanalysis.py job results/ch8_sensitivity
 """
 
 from __future__ import annotations
@@ -42,7 +46,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import yaml
-from bench_record import write_result
+from bench_record import RESULTS, write_result
 
 from axlewhine.case.housing import housing_geometry
 from axlewhine.case.housing_fe import housing_fe_model
@@ -75,7 +79,7 @@ def with_key(key: str, factor: float) -> dict:
     return config
 
 
-def main(mesh_size: float) -> dict:
+def main(mesh_size: float, keys=MORPH_KEYS) -> dict:
     g = housing_geometry(CONFIG)
     mesh = mesh_housing(g, mesh_size, elements_per_circle=6)
     model = housing_fe_model(mesh, CONFIG)
@@ -91,8 +95,11 @@ def main(mesh_size: float) -> dict:
         "load_average_start": os.getloadavg(),
         "keys": {},
     }
+    record = RESULTS / "bench_housing_reanalysis.json"
+    if record.exists() and json.loads(record.read_text()).get("mesh_size_m") == mesh_size:
+        out["keys"] = json.loads(record.read_text())["keys"]
     params = {**CONFIG, "housing": {**CONFIG["housing"], "response_cutoff_hz": CUTOFF_HZ}}
-    for key in MORPH_KEYS:
+    for key in keys:
         u = morph_field(mesh, g, key)
         arrays, summary = reanalyse(params, model, T, basis.modes.omega_squared, (key,), STEPS)
         found = {}
@@ -123,7 +130,7 @@ def main(mesh_size: float) -> dict:
             }
             out["keys"][key] = rows
             write_result("bench_housing_reanalysis", out, echo=False)
-        h = max(STEPS)
+        h = -max(STEPS)
         changed = with_key(key, 1 + h)
         f_remesh = frequencies(
             housing_fe_model(mesh_housing(housing_geometry(changed), mesh_size, elements_per_circle=6), changed)
@@ -167,4 +174,4 @@ if __name__ == "__main__":
     if len(sys.argv) > 2 and sys.argv[1] == "job":
         job(sys.argv[2])
     else:
-        main(float(sys.argv[1]) if len(sys.argv) > 1 else 0.035)
+        main(float(sys.argv[1]) if len(sys.argv) > 1 else 0.035, tuple(sys.argv[2:]) or MORPH_KEYS)

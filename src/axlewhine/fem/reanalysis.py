@@ -58,7 +58,11 @@ def _scaling(K_r: np.ndarray) -> np.ndarray:
 def ritz_modes(T: np.ndarray, K, M) -> tuple[np.ndarray, np.ndarray]:
     """Eigenpairs of (T^T K T, T^T M T): eigenvalues lambda [rad^2/s^2], ascending, and the
     coordinates C in the basis, mass-normalised (C^T M_r C = I) [kg^-1/2]."""
-    K_r, M_r = project(T, K), project(T, M)
+    return _reduced_modes(project(T, K), project(T, M))
+
+
+def _reduced_modes(K_r: np.ndarray, M_r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`ritz_modes` of the projected matrices."""
     d = _scaling(K_r)
     lam, C = sla.eigh(d[:, None] * K_r * d, d[:, None] * M_r * d)
     return lam, d[:, None] * C
@@ -72,14 +76,18 @@ def eigenvalue_derivatives(shapes: np.ndarray, eigenvalues: np.ndarray, dK, dM) 
     return np.einsum("ik,ik->k", phi, dK @ phi) - eigenvalues * np.einsum("ik,ik->k", phi, dM @ phi)
 
 
-def _off_basis(T: np.ndarray, V: np.ndarray, M) -> np.ndarray:
-    """V minus its M-orthogonal projection onto span(T) (twice, for round-off)."""
+def _off_basis(T: np.ndarray, M):
+    """The map V -> V minus its M-orthogonal projection onto span(T) (twice, for round-off)."""
     G = project(T, M)
     d = 1.0 / np.sqrt(np.diag(G))
     factor = sla.cho_factor(d[:, None] * G * d)
-    for _ in range(2):
-        V = V - T @ (d[:, None] * sla.cho_solve(factor, d[:, None] * (T.T @ (M @ V))))
-    return V
+
+    def off(V):
+        for _ in range(2):
+            V = V - T @ (d[:, None] * sla.cho_solve(factor, d[:, None] * (T.T @ (M @ V))))
+        return V
+
+    return off
 
 
 def mass_orthonormal_complement(T: np.ndarray, V: np.ndarray, M, scale: np.ndarray) -> np.ndarray:
@@ -89,7 +97,8 @@ def mass_orthonormal_complement(T: np.ndarray, V: np.ndarray, M, scale: np.ndarr
     vector's M-norm) is dropped, then the directions of the rest whose Gram eigenvalue is below
     :data:`DEPENDENCE` of the largest (near-dependent); n_e = 0 when nothing is left.
     """
-    V = _off_basis(T, np.asarray(V, dtype=float), M)
+    off = _off_basis(T, M)
+    V = off(np.asarray(V, dtype=float))
     norms = np.sqrt(np.maximum(np.einsum("ik,ik->k", V, M @ V), 0.0))
     kept = norms > DROP * np.asarray(scale)
     V = V[:, kept] / norms[kept]
@@ -97,7 +106,7 @@ def mass_orthonormal_complement(T: np.ndarray, V: np.ndarray, M, scale: np.ndarr
         return V
     s, W = np.linalg.eigh(project(V, M))
     keep = s > DEPENDENCE * s.max()
-    E = _off_basis(T, V @ (W[:, keep] / np.sqrt(s[keep])), M)
+    E = off(V @ (W[:, keep] / np.sqrt(s[keep])))
     return E @ np.linalg.inv(np.linalg.cholesky(project(E, M))).T
 
 
@@ -192,12 +201,12 @@ def reanalysed_basis(
         (n_b, n_T) coordinates of each Ritz basis vector in the baseline basis, for the outputs
         computed once per baseline vector; the identity when omitted (T is the baseline's).
     """
-    lam, C = ritz_modes(T, K, M)
+    K_r = project(T, K)
+    lam, C = _reduced_modes(K_r, project(T, M))
     omega_c2 = (2.0 * np.pi * cutoff_hz) ** 2
     keep = lam <= omega_c2
     P = T[np.asarray(loaded)].T  # (n_T, n_in): generalised force of a unit load
     Ck = C[:, keep]
-    K_r = project(T, K)
     d = _scaling(K_r)
     static = d[:, None] * sla.solve(d[:, None] * K_r * d, d[:, None] * P, assume_a="pos")
     coordinates = np.hstack([Ck, static - Ck @ ((Ck.T @ P) / lam[keep, None])])

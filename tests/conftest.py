@@ -9,7 +9,8 @@ import pytest
 
 #: Work units that take minutes, longest first: the container build and its runs, the whole
 #: chain to sound power, the shared run of the test configuration and the tests reading it, the
-#: robustness job, the kill-and-resume test, SLURM, the workflow as a module, the killed job.
+#: robustness job, the kill-and-resume test, SLURM, the housing reanalysis against full eigen-solves,
+#: the workflow as a module, the killed job.
 LONGEST = (
     "tests/integration/test_containers.py",
     "tiny_run",
@@ -17,6 +18,7 @@ LONGEST = (
     "tests/integration/test_robustness_job.py",
     "tests/integration/test_faults.py::test_killed_twice_then_resumed_redoes_no_finished_job",
     "tests/integration/test_slurm.py",
+    "tests/unit/test_sensitivity_housing.py",
     "tests/integration/test_module.py",
     "tests/integration/test_workflow.py",
     "tests/integration/test_faults.py::test_second_instance_refuses_and_the_first_finishes",

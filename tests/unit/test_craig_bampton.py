@@ -75,8 +75,7 @@ def test_sparse_path_matches_full_lanczos():
     cb = craig_bampton(M, K, b, cutoff_hz=cutoff)
     assert cb.n_modes > 24  # forced the adaptive Lanczos request to grow past its first guess
     f_red = freqs_dense(cb.M, cb.K)
-    band = f_full[f_full <= cutoff / 1.5]
-    assert band.size >= 30
+    band = f_full[:30]  # by construction (cutoff / 1.5 can round one ulp below f_full[29])
     rel = np.abs(f_red[:band.size] - band) / band
     assert rel.max() < 5e-3
 

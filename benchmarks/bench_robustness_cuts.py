@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 from bench_record import write_result
 from bench_robustness_sample import case_params
-from bench_robustness_tca import run
+from bench_robustness_tca import compare, run
 
 from axlewhine.case import loaded_contact
 from axlewhine.case import robustness as rb
@@ -94,13 +94,8 @@ def slow_step(self, lh, params, delta, iterations: int = 6):
         s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None], self.mesh.sense * delta[:, None], inside_only=False)
         a = np.where(ok, s / np.where(ok, lam, 1.0), np.nan)
         params = prm[:, 0]
-        g = np.stack([(a[:, 1] - a[:, 2]) / (2 * hl), (a[:, 3] - a[:, 4]) / (2 * hh)], -1)
-        h11 = (a[:, 1] - 2 * a[:, 0] + a[:, 2]) / hl**2
-        h22 = (a[:, 3] - 2 * a[:, 0] + a[:, 4]) / hh**2
-        h12 = (a[:, 5] + a[:, 6] - a[:, 7] - a[:, 8]) / (4 * hl * hh)
-        hess = np.stack([np.stack([h11, h12], -1), np.stack([h12, h22], -1)], -2)
-        bad = ~np.isfinite(hess).all(axis=(-1, -2)) | ~np.isfinite(g).all(axis=-1)
-        moved, forgone = self.move(lh, np.where(bad[:, None], 0.0, g), np.where(bad[:, None, None], np.eye(2), hess))
+        g, hess = tca.stencil_derivatives(a)
+        moved, forgone = self.move(lh, g, hess)
         if it == iterations:
             break
         lh = moved
@@ -138,25 +133,8 @@ def housing_inputs(folder: Path | None) -> ChainInputs | None:
     return ChainInputs(modal_inputs=read_npz(folder / "modal_inputs.npz"), bands=[read_npz(b) for b in bands])
 
 
-def compare(s: dict, f: dict) -> dict:
-    """Differences of a sample's fast outputs from its slow ones, and the criterion."""
-    d = {
-        "e_L_relative": float(np.max(np.abs(np.subtract(f["e_L_m"], s["e_L_m"]) / s["e_L_m"]))),
-        "eps0_relative": float(np.max(np.abs(np.subtract(f["eps0_m"], s["eps0_m"]) / s["eps0_m"]))),
-        "valid_cells_equal": f["valid_cells"] == s["valid_cells"],
-        "potential_cells_equal": f["potential"] == s["potential"],
-        "loaded_cells_equal": f["loaded"] == s["loaded"],
-        "lwa_db": None if s["lwa_dba"] is None else abs(f["lwa_dba"] - s["lwa_dba"]),
-    }
-    d["agree"] = bool(
-        d["e_L_relative"] <= 1e-3
-        and d["eps0_relative"] <= 1e-3
-        and d["valid_cells_equal"]
-        and d["potential_cells_equal"]
-        and d["loaded_cells_equal"]
-        and (d["lwa_db"] is None or d["lwa_db"] <= 0.01)
-    )
-    return d
+#: the counts that must be equal: valid TCA separations, LTCA potential and loaded cells
+EQUAL = ("valid_cells", "potential", "loaded")
 
 
 def main(torques: list[float], samples: int, housing: str | None) -> dict:
@@ -168,7 +146,7 @@ def main(torques: list[float], samples: int, housing: str | None) -> dict:
     for torque in torques:
         p = with_leaf(params, "operating.torque", torque)
         res = {path: run(path, p, method, keys, offsets, cached, use, starts, cell_counts) for path in ("slow", "fast")}
-        diffs = [compare(s, f) for s, f in zip(res["slow"]["samples"], res["fast"]["samples"])]
+        diffs = [compare(s, f, EQUAL) for s, f in zip(res["slow"]["samples"], res["fast"]["samples"])]
         agree &= all(d["agree"] for d in diffs)
         for path in cpu:
             cpu[path] += [r["contact_cpu_s"] for r in res[path]["samples"]]

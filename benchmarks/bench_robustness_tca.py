@@ -137,6 +137,24 @@ def housing_inputs(root: Path | None, params: dict) -> tuple[dict, ChainInputs |
     return params, ChainInputs(modal_inputs=read_npz(modal), bands=[read_npz(b) for b in bands])
 
 
+def compare(s: dict, f: dict, equal: tuple[str, ...] = ("valid_cells",)) -> dict:
+    """Differences of a sample's fast outputs ``f`` from its slow ones ``s``, and the criterion:
+    |e_L|, |eps0| within 0.1 %, the ``equal`` counts equal, L_WA within 0.01 dB."""
+    d = {
+        "e_L_relative": float(np.max(np.abs(np.subtract(f["e_L_m"], s["e_L_m"]) / s["e_L_m"]))),
+        "eps0_relative": float(np.max(np.abs(np.subtract(f["eps0_m"], s["eps0_m"]) / s["eps0_m"]))),
+        **{f"{key}_equal": f[key] == s[key] for key in equal},
+        "lwa_db": None if s["lwa_dba"] is None else abs(f["lwa_dba"] - s["lwa_dba"]),
+    }
+    d["agree"] = bool(
+        d["e_L_relative"] <= 1e-3
+        and d["eps0_relative"] <= 1e-3
+        and all(d[f"{key}_equal"] for key in equal)
+        and (d["lwa_db"] is None or d["lwa_db"] <= 0.01)
+    )
+    return d
+
+
 def main(torques: list[float], samples: int, housing: str | None) -> dict:
     params, method, spec = case_params()
     params, cached = housing_inputs(Path(housing) if housing else None, params)
@@ -146,22 +164,8 @@ def main(torques: list[float], samples: int, housing: str | None) -> dict:
     for torque in torques:
         p = with_leaf(params, "operating.torque", torque)
         res = {path: run(path, p, method, keys, offsets, cached) for path in ("slow", "fast")}
-        diffs = []
-        for s, f in zip(res["slow"]["samples"], res["fast"]["samples"]):
-            d = {
-                "e_L_relative": float(np.max(np.abs(np.subtract(f["e_L_m"], s["e_L_m"]) / s["e_L_m"]))),
-                "eps0_relative": float(np.max(np.abs(np.subtract(f["eps0_m"], s["eps0_m"]) / s["eps0_m"]))),
-                "valid_cells_equal": f["valid_cells"] == s["valid_cells"],
-                "lwa_db": None if s["lwa_dba"] is None else abs(f["lwa_dba"] - s["lwa_dba"]),
-            }
-            d["agree"] = bool(
-                d["e_L_relative"] <= 1e-3
-                and d["eps0_relative"] <= 1e-3
-                and d["valid_cells_equal"]
-                and (d["lwa_db"] is None or d["lwa_db"] <= 0.01)
-            )
-            agree &= d["agree"]
-            diffs.append(d)
+        diffs = [compare(s, f) for s, f in zip(res["slow"]["samples"], res["fast"]["samples"])]
+        agree &= all(d["agree"] for d in diffs)
         for path in cpu:
             cpu[path] += [r["contact_cpu_s"] for r in res[path]["samples"]]
         out[f"{torque:g}"] = {**res, "differences": diffs}

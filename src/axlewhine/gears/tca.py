@@ -427,8 +427,11 @@ class _Refiner:
         g, hess: gradient [rad/m] and Hessian [rad/m^2] of the angular gap in (L, h). Curvatures
         are floored at ``CURVATURE_FLOOR`` of the largest: along an unresolved (or concave)
         direction the step is a bounded descent, so a line contact (no gradient along its
-        valley) stays put while a weak crowning still pulls the point to the gap minimum.
+        valley) stays put while a weak crowning still pulls the point to the gap minimum. A point
+        whose stencil left the flank (non-finite g or hess) takes no step.
         """
+        bad = ~np.isfinite(hess).all(axis=(-1, -2)) | ~np.isfinite(g).all(axis=-1)
+        g, hess = np.where(bad[:, None], 0.0, g), np.where(bad[:, None, None], np.eye(2), hess)
         le = self.to_box(lh)
         scale = self.blank.depth_scale(le[:, 0], self.a_m)
         jac = np.zeros(lh.shape + (2,))  # d(L, h) / d(L, eta)
@@ -469,20 +472,26 @@ class _Refiner:
             s, lam, ok, _ = self.mesh.gap(p, n, self.phi[:, None], self.mesh.sense * delta[:, None], inside_only=False)
             a = np.where(ok, s / np.where(ok, lam, 1.0), np.nan)
             params = prm[:, 0]
-            g = np.stack([(a[:, 1] - a[:, 2]) / (2 * hl), (a[:, 3] - a[:, 4]) / (2 * hh)], -1)
-            h11 = (a[:, 1] - 2 * a[:, 0] + a[:, 2]) / hl**2
-            h22 = (a[:, 3] - 2 * a[:, 0] + a[:, 4]) / hh**2
-            h12 = (a[:, 5] + a[:, 6] - a[:, 7] - a[:, 8]) / (4 * hl * hh)
-            hess = np.stack([np.stack([h11, h12], -1), np.stack([h12, h22], -1)], -2)
-            bad = ~np.isfinite(hess).all(axis=(-1, -2)) | ~np.isfinite(g).all(axis=-1)
-            moved, forgone = self.move(
-                lh, np.where(bad[:, None], 0.0, g), np.where(bad[:, None, None], np.eye(2), hess)
-            )
+            g, hess = stencil_derivatives(a)
+            moved, forgone = self.move(lh, g, hess)
             if it == iterations or np.max(np.abs(self.to_box(moved) - self.to_box(lh))) <= STEP_TOL:
                 break
             lh = moved
         tangents = np.stack([(p[:, 1] - p[:, 2]) / (2 * hl), (p[:, 3] - p[:, 4]) / (2 * hh)], -1)
         return lh, params, a[:, 0], hess, tangents, forgone
+
+
+def stencil_derivatives(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Gradient and Hessian of the angular gap [rad] from its values ``a`` (n, 9) at the refiner's
+    stencil (centre, +-L, +-h, the four diagonals; steps ``REFINE_STEPS`` [m]), by central
+    differences (non-finite where a stencil point left the flank)."""
+    hl, hh = REFINE_STEPS
+    g = np.stack([(a[:, 1] - a[:, 2]) / (2 * hl), (a[:, 3] - a[:, 4]) / (2 * hh)], -1)
+    h11 = (a[:, 1] - 2 * a[:, 0] + a[:, 2]) / hl**2
+    h22 = (a[:, 3] - 2 * a[:, 0] + a[:, 4]) / hh**2
+    h12 = (a[:, 5] + a[:, 6] - a[:, 7] - a[:, 8]) / (4 * hl * hh)
+    hess = np.stack([np.stack([h11, h12], -1), np.stack([h12, h22], -1)], -2)
+    return g, hess
 
 
 def _eased_normal(mesh: _Mesh, p: np.ndarray, n: np.ndarray, tangents: np.ndarray, lh: np.ndarray) -> np.ndarray:

@@ -1,8 +1,10 @@
 """Loaded TCA of one case over one mesh cycle at each torque of ``loaded_contact.sweep_torques``.
 
 Writes one row per torque: mean mesh stiffness, its first harmonic, loaded TE peak-to-peak,
-tooth pairs in contact (min, mean, max over the cycle), mean contact area and the solve time
-(the influence matrices come from the shared cache); and the loaded pattern at every torque:
+tooth pairs in contact (min, mean, max over the cycle), mean contact area, the compliance
+split over the cycle (``split_<share>``: contact, each body's teeth and rim/blank, of the mesh
+compliance; :func:`axlewhine.gears.ltca.cycle_split`) and the solve time (the influence matrices
+come from the shared cache); and the loaded pattern at every torque:
 the largest contact pressure of each cell over the mesh cycle (figure, one panel per torque),
 and the cells of every roll angle on the pinion at rest with one pressure field per torque (VTU).
 """
@@ -17,6 +19,7 @@ from axlewhine import io, runlog
 from axlewhine.case.loaded_contact import ltca_case, rest_cells
 from axlewhine.gears.excitation import harmonics_from_samples
 from axlewhine.gears.flank_vtu import write_point_vtu
+from axlewhine.gears.ltca import cycle_split
 from axlewhine.plots.tca import sweep_patterns
 
 log = logging.getLogger("ltca_torque_sweep")
@@ -37,6 +40,7 @@ def main(params: dict, method: str, csv_path: str, cache_dir: str, pattern_path:
         k = np.array([r.single.k_m for r in res])
         k_mean, k_h = harmonics_from_samples(k, 1)
         pairs = np.array([r.loaded_pairs for r in res])
+        split = cycle_split(res, case.pinion, case.gear, case.modulus, case.compliance_at)
         rows.append({
             "torque_N_m": float(torque), "mean_mesh_stiffness_N_per_m": k_mean,
             "mesh_stiffness_order1_N_per_m": float(np.abs(k_h[0])),
@@ -44,10 +48,11 @@ def main(params: dict, method: str, csv_path: str, cache_dir: str, pattern_path:
             "pairs_min": int(pairs.min()), "pairs_mean": float(pairs.mean()),
             "pairs_max": int(pairs.max()),
             "contact_area_mean_m2": float(np.mean([r.contact_area for r in res])),
+            **{f"split_{k}": v for k, v in split.items() if k != "work_N_m"},
             "roll_angles": len(res), "wall_time_s": wall,
         })
-        log.info("%g N m: k_m %.3e N/m, pairs %d-%d, %.1f s", torque, k_mean, pairs.min(),
-                 pairs.max(), wall)
+        log.info("%g N m: k_m %.3e N/m, pairs %d-%d, contact share %.3f, %.1f s", torque, k_mean,
+                 pairs.min(), pairs.max(), split["contact"], wall)
     io.write_csv(csv_path, pd.DataFrame(rows))
     sweep_patterns(cells["cone_distance"], cells["height"], pressures, pattern_path)
     write_point_vtu(pattern_vtu, cells["rest_position"],

@@ -1,5 +1,5 @@
 """Mesh-formulation figures of one study (ch2): DMF per mesh model, multi-harmonic DMF,
-k_m vs torque, multi-point stiffness and per-pair DMF."""
+multi-point stiffness and per-pair DMF."""
 
 import logging
 
@@ -16,7 +16,7 @@ RATED_TORQUE = 320.0
 
 
 def main(cases: dict[str, dict], lti: list[str], tables: list[str], nonlinear: list[str],
-         sweep: str, pinion_teeth: int, out: dict[str, str]) -> None:
+         pinion_teeth: int, out: dict[str, str]) -> None:
     """``cases`` maps case -> {model, points, torque}; the path lists follow its order."""
     names = list(cases)
     load = {c: "light" if v["torque"] < RATED_TORQUE else "heavy" for c, v in cases.items()}
@@ -28,7 +28,6 @@ def main(cases: dict[str, dict], lti: list[str], tables: list[str], nonlinear: l
     plots.multi_harmonic_dmf(frames, {c: f"{cases[c]['model']}, {cases[c]['torque']:g} N m"
                                       for c in single if cases[c]["model"] == "ltca"},
                              out["multi_harmonic_dmf"])
-    plots.stiffness_torque(pd.read_csv(sweep), out["stiffness_torque"])
     plots.multi_point({lv: read_mesh_table(tables[i]) for lv, i in sorted(multi.items(), reverse=True)},
                       {lv: io.read_npz(nonlinear[i]) for lv, i in multi.items()}, pinion_teeth,
                       out["multi_point"])
@@ -38,5 +37,5 @@ def main(cases: dict[str, dict], lti: list[str], tables: list[str], nonlinear: l
 if __name__ == "__main__":
     runlog.configure(snakemake.log[0])  # noqa: F821
     sm = snakemake  # noqa: F821
-    main(sm.params.cases, sm.input.lti, sm.input.tables, sm.input.nonlinear, sm.input.sweep,
+    main(sm.params.cases, sm.input.lti, sm.input.tables, sm.input.nonlinear,
          sm.params.pinion_teeth, figure_paths(sm.output))

@@ -6,7 +6,7 @@ description: >
   pitch cone its TE) from the loaded TCA at the same torque (mesh.excitation: ltca), so the
   comparison differs only in the mesh point and line of action (fixed vs moving with the roll
   angle and the load). The k_m(T) sweep runs on the ltca_light case.
-figures: [dynamics, mesh]
+figures: [dynamics, mesh, torque_sweep]
 common:
   gear_set: A
   tooth_contact: {method: face_milled}

@@ -3,8 +3,9 @@ description: >
   shaft-bearing supports): the bearings grounded on a rigid housing, and the bearings on the
   Craig-Bampton model of the parametric housing (eq 7.14). Linear time-invariant response to the
   TE harmonics over mesh frequencies to 2 kHz, modes, dynamic mesh and bearing forces; TE and mesh stiffness over one mesh cycle; the
-  housing's own modes.
-figures: [dynamics, mesh_cycle, housing, acoustics]
+  housing's own modes; mesh stiffness, pairs in contact and the compliance split vs torque (the
+  loaded TCA sweep of the rigid-housing case).
+figures: [dynamics, mesh_cycle, torque_sweep, housing, acoustics]
 common:
   gear_set: B
   mesh: {model: ltca}

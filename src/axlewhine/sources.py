@@ -30,6 +30,7 @@ def source_digest(paths: Iterable[str | Path]) -> str:
     return h.hexdigest()
 
 
+@functools.cache
 def _module_file(module: str) -> Path | None:
     """Source file of a dotted ``axlewhine`` module, or None if there is none."""
     rel = PACKAGE_DIR.joinpath(*module.split(".")[1:])
@@ -44,8 +45,11 @@ def _module_name(path: Path) -> str:
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
-def _imported(path: Path) -> set[str]:
-    """Dotted ``axlewhine`` modules named by the imports of one file (resolved if relative)."""
+@functools.cache
+def _imported(path: Path) -> frozenset[str]:
+    """Dotted ``axlewhine`` modules named by the imports of one file (resolved if relative);
+    each file parsed once per process (the workflow digests some 40 scripts that share most of
+    their modules)."""
     tree = ast.parse(path.read_text(), filename=str(path))
     here = _module_name(path).split(".") if path.is_relative_to(PACKAGE_DIR) else []
     package = here if path.name == "__init__.py" else here[:-1]
@@ -63,7 +67,7 @@ def _imported(path: Path) -> set[str]:
                 continue
             out.add(module)
             out |= {f"{module}.{a.name}" for a in node.names}   # `from pkg import module`
-    return out
+    return frozenset(out)
 
 
 @functools.cache

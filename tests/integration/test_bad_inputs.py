@@ -108,6 +108,8 @@ CASES = {
     "map_not_a_line": ({"acoustics": {"maps": {"frequencies_hz": [1010.0]}}}, ("acoustics",),
                        ["acoustics.maps.frequencies_hz = 1010"]),
     "mesh_figures_without_ltca": ({}, ("mesh",), ["mesh figures", "mesh.model 'ltca'"]),
+    "sweep_figures_without_ltca": ({}, ("torque_sweep",),
+                                   ["torque-sweep figures", "mesh.model 'ltca'"]),
     # impossible inputs
     "pinion_teeth_doubled": ({"gear_sets": {"A": {"pinion": {"teeth": 20}}}}, (),
                              ["gear_sets.A.pinion.teeth = 20", "gear_sets.A.gear.teeth = 43",

@@ -14,9 +14,11 @@ import yaml
 from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.hertz import contact_modulus, line_contact
 from axlewhine.gears.ltca import (
+    SPLIT_SHARES,
     ContactCells,
     cell_compliance,
     compliance_split,
+    cycle_split,
     roll_angle_cells,
     solve_roll_angle,
     torque_sweep,
@@ -91,6 +93,15 @@ def test_mean_stiffness_against_virtual_spur_and_iso(model, sweep, tmp_path_fact
     assert np.all((ratio_spur > 0.6) & (ratio_spur < 1.0)), ratio_spur
     assert np.all((ratio_iso > 0.2) & (ratio_iso < 1.0)), ratio_iso
     assert np.all(np.diff(ratio_iso) > 0.0)
+    # a virtual spur tooth is one FE body: its whole share is the teeth share, no rim/blank share
+    r = spur_sweep[350.0][1]
+    split = compliance_split(r.cells, r.solution.forces, *spur, E_STAR)
+    assert np.isnan(split["pinion_rim_blank"]) and np.isnan(split["gear_rim_blank"])
+    shares = [split[k] for k in ("contact", "pinion_teeth", "gear_teeth")]
+    assert all(v > 0.0 for v in shares)
+    assert sum(shares) == pytest.approx(1.0, abs=1e-12)
+    assert split["work_N_m"] == pytest.approx(r.solution.forces @ cell_compliance(
+        r.cells, *spur, E_STAR) @ r.solution.forces, rel=1e-12)
 
 
 @pytest.mark.slow
@@ -146,11 +157,18 @@ def test_region_energies_sum_to_the_fe_compliance_and_split_the_work(model, swee
                                    atol=1e-9 * np.abs(body.fe).max())
     r = sweep[350.0][1]
     split = compliance_split(r.cells, r.solution.forces, *teeth, E_STAR)
-    shares = [v for k, v in split.items() if k != "work_N_m"]
+    shares = [split[k] for k in SPLIT_SHARES]
     assert all(v > 0.0 for v in shares)
     assert sum(shares) == pytest.approx(1.0, abs=1e-12)
     assert split["work_N_m"] == pytest.approx(r.solution.forces @ cell_compliance(
         r.cells, *teeth, E_STAR) @ r.solution.forces, rel=1e-12)
+    # over the cycle: a work-weighted mean of the roll angles' shares, so between their extremes
+    per_angle = [compliance_split(q.cells, q.solution.forces, *teeth, E_STAR) for q in sweep[350.0]]
+    cycle = cycle_split(sweep[350.0], *teeth, E_STAR)
+    assert sum(cycle[k] for k in SPLIT_SHARES) == pytest.approx(1.0, abs=1e-12)
+    for k in SPLIT_SHARES:
+        values = [s[k] for s in per_angle]
+        assert min(values) - 1e-12 <= cycle[k] <= max(values) + 1e-12
 
 
 @pytest.mark.slow

@@ -160,7 +160,6 @@ rule mesh_figures:
         lti=case_files(res("{study}/{case}/dynamics/lti_response.csv")),
         tables=case_files(res("{study}/{case}/mesh/mesh_table.csv")),
         nonlinear=case_files(res("{study}/{case}/dynamics/nonlinear_response.npz")),
-        sweep=torque_sweep_input,
     output:
         **figure_outputs("mesh"),
     log:
@@ -175,6 +174,23 @@ rule mesh_figures:
         pinion_teeth=lambda w: PLAN.pinion_teeth(w.study),
     script:
         "../../scripts/mesh_figures.py"
+
+
+rule torque_sweep_figures:
+    input:
+        sweep=torque_sweep_input,
+    output:
+        **figure_outputs("torque_sweep"),
+    log:
+        res("{study}/logs/torque_sweep_figures.log"),
+    benchmark:
+        res("{study}/benchmarks/torque_sweep_figures.tsv")
+    container:
+        CONTAINERS["core"]
+    params:
+        code=code("torque_sweep_figures"),
+    script:
+        "../../scripts/torque_sweep_figures.py"
 
 
 rule mesh_cycle_figures:

@@ -69,8 +69,14 @@ class Study:
     common: dict = field(default_factory=dict)
 
 
-class UniqueKeyLoader(yaml.SafeLoader):
-    """A safe YAML loader that refuses a mapping repeating a key (plain YAML keeps the last)."""
+class UniqueKeyLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """A safe YAML loader that refuses a mapping repeating a key (plain YAML keeps the last);
+    on libyaml's parser where PyYAML has it (about ten times faster than the pure-Python one:
+    the workflow reads every study file whenever it starts)."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self.name = getattr(stream, "name", "<yaml>")  # the file, for messages (libyaml has none)
 
     def construct_mapping(self, node, deep=False):
         """The mapping of ``node``; a repeated key raises :class:`ConfigError` naming it."""

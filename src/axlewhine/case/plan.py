@@ -103,8 +103,9 @@ class Plan:
         for study in plan.acoustic_studies():
             for housing in plan.study_housings(study):
                 plan.acoustic_bands(study, housing)
-        for study in (s for s, st in studies.items() if "mesh" in st.figures):
-            plan.torque_sweep_case(study)
+        for study, st in studies.items():
+            for family in {"mesh", "torque_sweep"} & set(st.figures):
+                plan.torque_sweep_case(study, family)
         return plan
 
     @property
@@ -236,9 +237,11 @@ class Plan:
                        "torque": c.params["operating"]["torque"]}
                 for name, c in self.cases[study].items()}
 
-    def torque_sweep_case(self, study: str) -> Case:
-        """The study's first loaded-TCA case, whose k_m(T) sweep the mesh figures show."""
+    def torque_sweep_case(self, study: str, family: str = "torque_sweep") -> Case:
+        """The study's first loaded-TCA case, whose k_m(T) sweep the torque-sweep figures show
+        (the ``family`` asking for it, for the message when there is none)."""
         for case in self.cases[study].values():
             if case.params["mesh"]["model"] == "ltca":
                 return case
-        raise ConfigError(f"study '{study}': the mesh figures need a case with mesh.model 'ltca'")
+        raise ConfigError(f"study '{study}': the {family.replace('_', '-')} figures need a case "
+                          "with mesh.model 'ltca'")

@@ -477,40 +477,79 @@ class RollAngleCompliance:
         return self.kept[key]
 
 
-def compliance_split(cells, forces: np.ndarray, pinion: SolidCompliance,
-                     gear: SolidCompliance,
-                     contact_modulus: float) -> dict[str, float]:
+#: Shares of :func:`compliance_split`, in the order the figures stack them.
+SPLIT_SHARES = ("contact", "pinion_teeth", "pinion_rim_blank", "gear_teeth", "gear_rim_blank")
+
+
+def compliance_split(cells, forces: np.ndarray, pinion, gear, contact_modulus: float,
+                     compliance: ComplianceColumns | None = None) -> dict[str, float]:
     """Shares of the elastic work f^T C f of a contact solution by where it is stored.
 
-    The contact share is the half-space near field of the cells less the patch-scale local
-    part the FE already holds (B_patch, removed from the far field); the teeth and rim/blank
-    shares of each body are the strain energies of its FE solution under the patch forces
-    W^T f. The clamped mounting stores nothing: it belongs to K_SB, not to the mesh.
+    f^T C f is the mesh's compliance along the line of action times the square of its load
+    (F delta = F^2 / k), so the shares are those of the mesh compliance. The teeth and rim/blank
+    shares of a solid sector are the strain energies of its FE solution under the patch forces
+    W^T f (teeth: bending, shear and the tooth's own foundation above the root cone; rim and
+    blank: below the root, to the clamped mounting); a virtual spur tooth is one FE body, so its
+    whole share (its rim segment included) is the teeth share and the rim/blank share is NaN.
+    The contact share is the rest: the half-space near field of the cells less the patch-scale
+    local part the FE already holds (B_patch, removed from the far field). The clamped mounting
+    stores nothing: it belongs to K_SB, not to the mesh.
 
     Parameters
     ----------
     cells : ContactCells
     forces : numpy.ndarray
         (N,) cell forces [N].
-    pinion, gear : SolidCompliance
+    pinion, gear : SolidCompliance or ToothCompliance
     contact_modulus : float
         E* [Pa].
+    compliance : ComplianceColumns, optional
+        The cells' compliance columns as the solve kept them (only the loaded cells' are read).
 
     Returns
     -------
     dict of str to float
-        Shares [-] (contact, pinion_teeth, pinion_rim_blank, gear_teeth, gear_rim_blank, summing
-        to 1) and the total work f^T C f [N m].
+        The :data:`SPLIT_SHARES` [-] (the finite ones summing to 1) and the total work
+        ``work_N_m`` = f^T C f [N m].
     """
-    total = float(forces @ cell_compliance(cells, pinion, gear, contact_modulus) @ forces)
+    loaded = np.flatnonzero(forces > 0.0)
+    f = forces[loaded]
+    columns = (ComplianceColumns(cells, pinion, gear, contact_modulus) if compliance is None
+               else compliance)
+    total = float(f @ columns(loaded)[loaded] @ f)
     out = {}
     for name, body in (("pinion", pinion), ("gear", gear)):
-        p = body.weights(cells.tooth, cells.positions).T @ forces
-        out[f"{name}_rim_blank"] = float(p @ body.region_energy[0] @ p) / total
-        out[f"{name}_teeth"] = float(p @ body.region_energy[1] @ p) / total
+        if isinstance(body, SolidCompliance):
+            p = body.weights(cells.tooth[loaded], cells.positions[loaded]).T @ f
+            out[f"{name}_teeth"] = float(p @ body.region_energy[1] @ p) / total
+            out[f"{name}_rim_blank"] = float(p @ body.region_energy[0] @ p) / total
+            continue
+        radius = cells.pinion_radius if name == "pinion" else cells.gear_radius
+        w = body.weights(radius[loaded], cells.face[loaded])
+        fe = 0.5 * (body.fe + body.fe.T)
+        work = 0.0
+        for pair in np.unique(cells.pair[loaded]):
+            mine = cells.pair[loaded] == pair
+            p = w[mine].T @ f[mine]
+            work += float(p @ fe @ p)
+        out[f"{name}_teeth"], out[f"{name}_rim_blank"] = work / total, float("nan")
     # the rest: f^T B f - sum P^T B_patch P (total = f^T B f + sum P^T (C_FE - B_patch) P)
-    out["contact"] = 1.0 - sum(out.values())
+    out["contact"] = 1.0 - sum(v for v in out.values() if np.isfinite(v))
+    out = {k: out[k] for k in SPLIT_SHARES}
     out["work_N_m"] = total
+    return out
+
+
+def cycle_split(results: list[RollAngleResult], pinion, gear, contact_modulus: float,
+                compliance_at: RollAngleCompliance | None = None) -> dict[str, float]:
+    """:func:`compliance_split` over a mesh cycle: each share of the summed work of every roll
+    angle (the cycle's mean compliance split) [-], and the mean work ``work_N_m`` [N m]."""
+    splits = [compliance_split(r.cells, r.solution.forces, pinion, gear, contact_modulus,
+                               None if compliance_at is None else compliance_at(r.roll_angle))
+              for r in results]
+    work = np.array([s["work_N_m"] for s in splits])
+    out = {k: float(np.array([s[k] for s in splits]) @ work / work.sum()) for k in SPLIT_SHARES}
+    out["work_N_m"] = float(work.mean())
     return out
 
 

@@ -1,5 +1,6 @@
-"""Figures of the mesh formulations (ch2): DMF per mesh model, multi-harmonic DMF, k_m vs torque,
-multi-point stiffness and per-pair DMF. One function per figure, PNG + PDF + CSV.
+"""Figures of the mesh formulations (ch2): DMF per mesh model, multi-harmonic DMF, k_m vs torque
+and where the mesh compliance is stored, multi-point stiffness and per-pair DMF. One function per
+figure, PNG + PDF + CSV.
 """
 
 from __future__ import annotations
@@ -7,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from ..gears.ltca import SPLIT_SHARES
 from ..gears.mesh_table import SINGLE_POINT, MeshTable
 from .style import figure, save
 
@@ -96,6 +98,29 @@ def stiffness_torque(sweep: pd.DataFrame, path: str) -> None:
     ax.set_xlim(left=0)
     ax.legend(fontsize=7)
     save(fig, path, sweep)
+
+
+def compliance_split(sweep: pd.DataFrame, path: str) -> None:
+    """Shares of the mesh compliance (contact, each body's teeth and rim/blank; the
+    ``split_<share>`` columns of the loaded TCA sweep) vs pinion torque, stacked to 1; a share
+    the compliance model does not separate (NaN: a virtual spur tooth's rim) is left out."""
+    shares = [s for s in SPLIT_SHARES if sweep[f"split_{s}"].notna().all()]
+    fig, axes = figure(1, 1, width=4.5, height=3.2)
+    ax = axes[0, 0]
+    t = sweep["torque_N_m"].to_numpy()
+    bottom = np.zeros(len(t))
+    ticks = np.arange(len(t))
+    for i, share in enumerate(shares):
+        v = sweep[f"split_{share}"].to_numpy()
+        ax.bar(ticks, v, bottom=bottom, color=f"C{i}", width=0.8,
+               label=share.replace("_", " ").replace("rim blank", "rim/blank"))
+        bottom += v
+    ax.set_xticks(ticks, [f"{x:g}" for x in t], rotation=45)
+    ax.set_xlabel("pinion torque [N m]")
+    ax.set_ylabel("share of the mesh compliance [-]")
+    ax.set_ylim(0.0, 1.0)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    save(fig, path, sweep[["torque_N_m", *(f"split_{s}" for s in shares)]])
 
 
 def _pair_curves(table: MeshTable, pinion_teeth: int) -> pd.DataFrame:

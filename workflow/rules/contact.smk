@@ -70,7 +70,9 @@ rule loaded_tca:
         res("{study}/{case}/benchmarks/loaded_tca_{method}.tsv")
     container:
         CONTAINERS["fem"]
-    threads: 2
+    # one thread: the 31 jobs of the full reproduction kept 0.77 cores busy on average with two
+    # (their benchmark records' mean load), so two threads only kept a core idle
+    threads: 1
     resources:
         mem_mb=4000,
     params:
@@ -134,7 +136,8 @@ rule ltca_torque_sweep:
         res("{study}/{case}/benchmarks/ltca_torque_sweep_{method}.tsv")
     container:
         CONTAINERS["fem"]
-    threads: 2
+    # one thread, as loaded_tca (mean load 0.86 cores with two)
+    threads: 1
     resources:
         mem_mb=4000,
     params:

@@ -157,7 +157,8 @@ rule housing_convergence:
         res("housing/{housing}/benchmarks/housing_convergence.tsv")
     container:
         CONTAINERS["fem"]
-    threads: 2
+    # one thread: mean load 0.64 cores with two in the full reproduction
+    threads: 1
     resources:
         mem_mb=6000,
     params:

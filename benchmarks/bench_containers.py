@@ -1,8 +1,9 @@
 """Build time and size of every image, and the wall time the container tests add to CI.
 
-Runs containers/build.sh (with --cold: first empties the project's image store, as on a new
-machine), then the container tests (tests/integration/test_containers.py,
-which reuse the images just built), and writes benchmarks/results/bench_containers.json. With
+Runs containers/build.sh (with --cold: into an empty image store of its own, as on a new machine,
+removed afterwards; the project's store is left as it is), then the container tests
+(tests/integration/test_containers.py, which reuse the images just built), and writes
+benchmarks/results/bench_containers.json. With
 --source-edit, a rebuild after an edit of the package source follows (a comment appended to
 src/axlewhine/__init__.py for the rebuild, then removed): the cost of the layers after the
 dependency stage.
@@ -10,11 +11,13 @@ Run as root from the project root: .venv/bin/python benchmarks/bench_containers.
 """
 
 import argparse
+import contextlib
+import os
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
-import tomllib
 from pathlib import Path
 
 from bench_record import write_result
@@ -22,12 +25,18 @@ from bench_record import write_result
 ROOT = Path(__file__).resolve().parents[1]
 
 
+@contextlib.contextmanager
 def empty_store():
-    """Remove every image and layer of the project's image store."""
-    store = tomllib.loads((ROOT / "containers/podman/storage.conf").read_text())["storage"]
-    subprocess.run([str(ROOT / "containers/podman.sh"), "system", "reset", "--force"], check=True,
-                   capture_output=True)
-    shutil.rmtree(store["graphroot"], ignore_errors=True)
+    """An empty image store of its own for every containers/podman.sh call inside the block
+    (AXLEWHINE_IMAGE_STORE), removed with its images at the end."""
+    folder = tempfile.mkdtemp(prefix="axlewhine-store-", dir="/var/tmp")
+    os.environ["AXLEWHINE_IMAGE_STORE"] = folder
+    try:
+        yield folder
+    finally:
+        subprocess.run([str(ROOT / "containers/podman.sh"), "system", "reset", "--force"], capture_output=True)
+        del os.environ["AXLEWHINE_IMAGE_STORE"]
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 def timed(command: list[str]) -> tuple[float, str]:
@@ -67,18 +76,16 @@ def main():
     parser.add_argument("--cold", action="store_true", help="start from an empty image store")
     parser.add_argument("--source-edit", action="store_true", help="then time a rebuild after a source edit")
     args = parser.parse_args()
-    cold = args.cold
-    if cold:
-        empty_store()
-    build_s, report = timed([str(ROOT / "containers/build.sh")])
-    images = images_of(report)
-    tests_s, tests = timed([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
-                            "tests/integration/test_containers.py"])
-    result = {"cold": cold, "build_s": round(build_s, 1), "images": images,
-              "tests_after_build_s": round(tests_s, 1), "tests": tests.strip().splitlines()[-1],
-              "ci_time_added_s": round(build_s + tests_s, 1)}
-    if args.source_edit:
-        result["after_source_edit"] = rebuild_after_source_edit()
+    with empty_store() if args.cold else contextlib.nullcontext():
+        build_s, report = timed([str(ROOT / "containers/build.sh")])
+        images = images_of(report)
+        tests_s, tests = timed([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider",
+                                "tests/integration/test_containers.py"])
+        result = {"cold": args.cold, "build_s": round(build_s, 1), "images": images,
+                  "tests_after_build_s": round(tests_s, 1), "tests": tests.strip().splitlines()[-1],
+                  "ci_time_added_s": round(build_s + tests_s, 1), "load_average": os.getloadavg()}
+        if args.source_edit:
+            result["after_source_edit"] = rebuild_after_source_edit()
     write_result("bench_containers", result)
 
 

@@ -3,21 +3,30 @@
 The families are the optional-dependency groups of pyproject.toml (core = the base dependencies,
 "fem" and "bem" add to it); each has an Apptainer definition and a Dockerfile in containers/, both
 generated from its one entry in containers/families.toml (containers/render.py). A
-rule's script, with every project module it reaches (imports inside functions included), may import
-only the packages of its family, so a job runs inside its image with `--sdm apptainer`.
+rule's script may import only the packages of its family, so a job runs inside its image with
+`--sdm apptainer`. Checked twice: statically, the script with every project module it reaches by
+absolute imports (those inside functions included, relative ones not followed), against the
+families' direct requirements; and at run time, every job of the session's run of the test
+configuration (its import audit, workflow_runs.audit_env): each third-party module the job
+imported must come from a distribution its family's image installs (the requirements with theirs).
 """
 
 import ast
 import importlib.util
+import json
+import os
 import re
+import subprocess
 import sys
 import tomllib
-from importlib.metadata import packages_distributions
+from importlib.metadata import PackageNotFoundError, distribution, packages_distributions
 from pathlib import Path
 
 import pytest
 from packaging.requirements import Requirement
+from packaging.utils import canonicalize_name
 from packaging.version import Version
+from workflow_runs import AUDIT, audit_env, audited_imports
 
 ROOT = Path(__file__).resolve().parents[2]
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())
@@ -93,6 +102,42 @@ def reached_imports(script: Path) -> set[str]:
     return names
 
 
+def installed_closure(requirements: list[Requirement]) -> set[str]:
+    """Canonical names of the distributions the requirements install with every distribution
+    they require in turn (their markers evaluated here, with the extras asked for), as pip
+    resolves them in an image: the requirements' names and those of the installed dependencies."""
+    found, seen, todo = set(), set(), list(requirements)
+    while todo:
+        req = todo.pop()
+        key = (canonicalize_name(req.name), frozenset(req.extras))
+        if key in seen:
+            continue
+        seen.add(key)
+        found.add(key[0])
+        try:
+            requires = distribution(req.name).requires or []
+        except PackageNotFoundError:  # not installed here (a marker excluded it): nothing below it
+            continue
+        for line in requires:
+            dep = Requirement(line)
+            if dep.marker is None or any(dep.marker.evaluate({"extra": e}) for e in (req.extras or {""})):
+                todo.append(dep)
+    return found
+
+
+def foreign_imports(modules: set[str], family: str) -> set[str]:
+    """The modules of ``modules`` (top-level names) from an installed distribution that the
+    family's image does not install (the project itself and the standard library never are)."""
+    allowed = installed_closure(FAMILIES[family]) | {"axlewhine"}
+    return {m for m in modules if m in DISTRIBUTIONS
+            and not {canonicalize_name(d) for d in DISTRIBUTIONS[m]} & allowed}
+
+
+def rules_run(wd: Path) -> set[str]:
+    """Rules of the jobs of a finished run, from Snakemake's records of their outputs."""
+    return {json.loads(p.read_text())["rule"] for p in (wd / ".snakemake/metadata").iterdir()}
+
+
 FAMILIES = family_requirements()
 RENDER_SPEC = importlib.util.spec_from_file_location("render", ROOT / "containers/render.py")
 RENDER = importlib.util.module_from_spec(RENDER_SPEC)
@@ -160,3 +205,34 @@ def test_the_checker_sees_a_lazy_import(tmp_path):
     names = reached_imports(script)
     assert {"bempp_cl", "gmsh"} <= names
     assert sys.version_info[:2] == (3, 11)
+
+
+def test_every_job_of_the_tiny_run_imports_only_its_family(tiny_run):
+    """What the jobs of the session's run of the test configuration imported, as they ran (lazy
+    imports that never run are not counted; optional ones that do are)."""
+    family_of = {rule: family for rule, family, _ in rules()}
+    imported = audited_imports(tiny_run / AUDIT)
+    ran = rules_run(tiny_run) & set(family_of)
+    assert ran and ran <= set(imported), f"script rules of the run with no import record: {sorted(ran - set(imported))}"
+    assert set(imported) <= ran
+    wrong = {rule: sorted(foreign_imports(modules, family_of[rule])) for rule, modules in imported.items()}
+    wrong = {rule: modules for rule, modules in wrong.items() if modules}
+    assert not wrong, f"jobs importing what their family's image lacks: {wrong}"
+
+
+def test_the_import_audit_records_what_a_job_ran_and_the_check_flags_another_family(tmp_path):
+    """A job-like process (``snakemake.rule`` in __main__) importing gmsh in a function it calls
+    is recorded with gmsh, which a core job may not import and a fem job may; a function never
+    called leaves its import out, and a process that is no job writes nothing."""
+    audit = tmp_path / "audit"
+    job = ("import types\nsnakemake = types.SimpleNamespace(rule='probe')\n"
+           "def used():\n    import gmsh\ndef unused():\n    import bempp_cl.api\nused()\n")
+    env = {**os.environ, **audit_env(audit)}
+    for code in (job, "import gmsh\n"):
+        done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+    (modules,) = audited_imports(audit).values()
+    assert list(audited_imports(audit)) == ["probe"] and len(list(audit.iterdir())) == 1
+    assert "gmsh" in modules and "bempp_cl" not in modules
+    assert foreign_imports(modules, "core") == {"gmsh"}
+    assert foreign_imports(modules, "fem") == foreign_imports(modules, "bem") == set()

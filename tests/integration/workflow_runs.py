@@ -1,5 +1,7 @@
-"""Helpers of the workflow tests: a private copy of the workflow, the job counts of a dry run."""
+"""Helpers of the workflow tests: a private copy of the workflow, the job counts of a dry run, a
+run of the test configuration, and the modules each of its jobs imported (an import audit)."""
 
+import json
 import os
 import shutil
 import subprocess
@@ -7,6 +9,10 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+#: The folder whose sitecustomize.py records a script job's imports (AXLEWHINE_IMPORT_AUDIT).
+IMPORT_AUDIT = Path(__file__).resolve().parent / "import_audit"
+#: The audit folder inside the shared run of the test configuration (conftest.tiny_finished).
+AUDIT = ".import_audit"
 
 
 def private_copy(dest: Path) -> Path:
@@ -25,10 +31,30 @@ def job_counts(out: str) -> dict[str, int]:
             if len(line.split()) == 2 and line.split()[1].isdigit()}
 
 
-def run_test_config(wd: Path, *args: str, configs=()) -> str:
+def audit_env(folder: Path) -> dict[str, str]:
+    """Environment additions under which every Snakemake script job writes the top-level modules
+    it imported to ``folder`` at its exit (import_audit/sitecustomize.py; read by :func:`audited_imports`)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    return {"AXLEWHINE_IMPORT_AUDIT": str(folder), "PYTHONPATH": str(IMPORT_AUDIT)}
+
+
+def audited_imports(folder: Path) -> dict[str, set[str]]:
+    """Rule -> top-level modules its jobs imported (all its jobs together), from an audit folder."""
+    found: dict[str, set[str]] = {}
+    for path in folder.glob("*.json"):
+        record = json.loads(path.read_text())
+        found.setdefault(record["rule"], set()).update(record["modules"])
+    return found
+
+
+def run_test_config(wd: Path, *args: str, configs=(), audit: Path | None = None) -> str:
     """Snakemake in the private copy ``wd`` (its Snakefile, its package copy wd/src) on the test
-    configuration and the extra config files ``configs``; its output (asserting success)."""
+    configuration and the extra config files ``configs``, with the import audit into the folder
+    ``audit`` if given; its output (asserting success)."""
     env = {**os.environ, "PYTHONPATH": str(wd / "src")}
+    if audit is not None:
+        extra = audit_env(audit)
+        env.update(extra, PYTHONPATH=os.pathsep.join((env["PYTHONPATH"], extra["PYTHONPATH"])))
     files = [str(ROOT / "config/test/config.yaml"), *map(str, configs)]
     proc = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(wd / "Snakefile"), "-d",
                            str(wd), "--configfile", *files, *args], capture_output=True,

@@ -6,14 +6,7 @@ import fcntl
 import shutil
 
 import pytest
-from workflow_runs import AUDIT, ROOT, private_copy, run_test_config
-
-
-def _session_folder(tmp_path_factory):
-    """The folder every worker of this session sees: the session's base temporary folder (under
-    xdist, the parent of each worker's own)."""
-    base = tmp_path_factory.getbasetemp()
-    return base.parent if base.name.startswith("popen-gw") else base
+from workflow_runs import AUDIT, ROOT, private_copy, run_test_config, session_folder
 
 
 @pytest.fixture(scope="session")
@@ -22,7 +15,7 @@ def tiny_finished(tmp_path_factory):
     the package (the jobs import the copy through PYTHONPATH), by the first worker that asks;
     the others wait for it (a file lock). Each job's imports are recorded in its folder AUDIT
     (workflow_runs.audit_env). Never edited: tests copy it."""
-    shared = _session_folder(tmp_path_factory)
+    shared = session_folder(tmp_path_factory)
     wd, done, failed = (shared / f"tiny_finished{end}" for end in ("", ".done", ".failed"))
     with open(shared / "tiny_finished.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)

@@ -9,13 +9,15 @@ few minutes; the physics of each stage is checked by its own tests.
 """
 
 import json
+import os
 import subprocess
 import sys
 
 import numpy as np
 import pandas as pd
 import yaml
-from workflow_runs import ROOT, job_counts, private_copy
+from test_container_families import foreign_job_imports
+from workflow_runs import AUDIT, ROOT, audit_env, job_counts, private_copy
 
 from axlewhine.case.evaluate import ChainInputs, evaluate
 from axlewhine.case.housing import housing_geometry
@@ -77,8 +79,10 @@ def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):
     cfg.write_text(yaml.safe_dump(tiny))
     base = [sys.executable, "-m", "snakemake", "-s", str(tmp_path / "Snakefile"), "-d", str(tmp_path),
             "--configfile", str(cfg)]
-    run = subprocess.run([*base, "--cores", "2"], capture_output=True, text=True, cwd=tmp_path, timeout=1500)
+    run = subprocess.run([*base, "--cores", "2"], capture_output=True, text=True, cwd=tmp_path, timeout=1500,
+                         env={**os.environ, **audit_env(tmp_path / AUDIT)})
     assert run.returncode == 0, (run.stdout + run.stderr)[-4000:]
+    assert not foreign_job_imports(tmp_path, tmp_path / AUDIT)  # each job imported only its image's packages
 
     cases = ("baseline", "case1", "case2")
     for case in cases:

@@ -207,17 +207,23 @@ def test_the_checker_sees_a_lazy_import(tmp_path):
     assert sys.version_info[:2] == (3, 11)
 
 
-def test_every_job_of_the_tiny_run_imports_only_its_family(tiny_run):
-    """What the jobs of the session's run of the test configuration imported, as they ran (lazy
-    imports that never run are not counted; optional ones that do are)."""
+def foreign_job_imports(wd: Path, audit: Path) -> dict[str, list[str]]:
+    """Rule -> the modules its jobs in the finished run ``wd`` imported, as they ran (import audit
+    folder ``audit``), that its family's image does not install; every script job of the run
+    must have left a record (lazy imports that never ran are not counted; optional ones that did are)."""
     family_of = {rule: family for rule, family, _ in rules()}
-    imported = audited_imports(tiny_run / AUDIT)
-    ran = rules_run(tiny_run) & set(family_of)
+    imported = audited_imports(audit)
+    ran = rules_run(wd) & set(family_of)
     assert ran and ran <= set(imported), f"script rules of the run with no import record: {sorted(ran - set(imported))}"
-    assert set(imported) <= ran
+    assert set(imported) <= ran, sorted(set(imported) - ran)
     wrong = {rule: sorted(foreign_imports(modules, family_of[rule])) for rule, modules in imported.items()}
-    wrong = {rule: modules for rule, modules in wrong.items() if modules}
-    assert not wrong, f"jobs importing what their family's image lacks: {wrong}"
+    return {rule: modules for rule, modules in wrong.items() if modules}
+
+
+def test_every_job_of_the_tiny_run_imports_only_its_family(tiny_run):
+    """The session's run of the test configuration (test_chain_to_sound_power checks its own run,
+    which adds the housing FE, the BEM and the sound power, the same way)."""
+    assert not foreign_job_imports(tiny_run, tiny_run / AUDIT)
 
 
 def test_the_import_audit_records_what_a_job_ran_and_the_check_flags_another_family(tmp_path):

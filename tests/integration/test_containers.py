@@ -1,39 +1,24 @@
 """The images built and run: containers/build.sh builds the family images and the all-in-one image
-with podman from a debootstrapped Debian base, then each family runs its own tests inside its image
-with the network off, and the all-in-one image runs the tiny chain to sound power, writing to a
-mounted folder checked here. Skips, saying why, where podman, debootstrap or root is missing.
+with podman from a debootstrapped Debian base (once per session, in the background from its start
+under xdist: container_build.py), then each family runs its own tests inside its image with the
+network off, and the all-in-one image runs the tiny chain to sound power, writing to a mounted
+folder checked here. Skips, saying why, where podman, debootstrap or root is missing.
 """
 
 import json
-import os
-import shutil
 import subprocess
 import tomllib
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from container_build import PODMAN, ROOT, finished, why_not
 from test_chain_to_sound_power import STUDY, STUDY_ACOUSTICS, TINY
+from workflow_runs import session_folder
 
-ROOT = Path(__file__).resolve().parents[2]
-PODMAN = str(ROOT / "containers/podman.sh")
 FAMILIES = tomllib.loads((ROOT / "containers/families.toml").read_text())
 PYTHON_BASE = "localhost/axlewhine-python:3.11"
-
-
-def why_not() -> str | None:
-    """Why the images cannot be built here, or None when they can."""
-    for tool in ("podman", "debootstrap", "runc"):
-        if shutil.which(tool) is None:
-            return f"{tool} is not installed (.ci/run installs podman, buildah, debootstrap, runc with apt-get)"
-    if os.geteuid() != 0:
-        return "the build needs root (debootstrap, and the image store of containers/podman/storage.conf)"
-    info = subprocess.run([PODMAN, "info"], capture_output=True, text=True)
-    if info.returncode:
-        return f"podman cannot run here: {info.stderr.strip()[-300:]}"
-    return None
 
 
 REASON = why_not()
@@ -55,11 +40,12 @@ def run(family: str, *command: str, mounts: tuple[str, ...] = (), image_name: st
 
 
 @pytest.fixture(scope="module")
-def built():
-    """Build every image (layers already in the store are reused); returns build.sh's report lines."""
-    build = subprocess.run([str(ROOT / "containers/build.sh")], capture_output=True, text=True, timeout=2400)
-    assert build.returncode == 0, (build.stdout + build.stderr)[-4000:]
-    return [line for line in build.stdout.splitlines() if line.startswith("built ")]
+def built(tmp_path_factory):
+    """Every image built (layers already in the store are reused): the session's build, waited
+    for; returns build.sh's report lines."""
+    status, output = finished(session_folder(tmp_path_factory))
+    assert status == 0, output[-4000:]
+    return [line for line in output.splitlines() if line.startswith("built ")]
 
 
 def test_build_reports_every_image(built):

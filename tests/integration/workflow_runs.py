@@ -15,6 +15,13 @@ IMPORT_AUDIT = Path(__file__).resolve().parent / "import_audit"
 AUDIT = ".import_audit"
 
 
+def session_folder(tmp_path_factory) -> Path:
+    """The folder every worker of this session sees: the session's base temporary folder (under
+    xdist, the parent of each worker's own)."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if base.name.startswith("popen-gw") else base
+
+
 def private_copy(dest: Path) -> Path:
     """Copy the workflow sources to ``dest`` so a test can edit its study files; the Snakefile path."""
     for item in ("Snakefile", "workflow", "profiles", "config", "scripts"):
@@ -31,11 +38,14 @@ def job_counts(out: str) -> dict[str, int]:
             if len(line.split()) == 2 and line.split()[1].isdigit()}
 
 
-def audit_env(folder: Path) -> dict[str, str]:
+def audit_env(folder: Path, pythonpath: str | None = None) -> dict[str, str]:
     """Environment additions under which every Snakemake script job writes the top-level modules
-    it imported to ``folder`` at its exit (import_audit/sitecustomize.py; read by :func:`audited_imports`)."""
+    it imported to ``folder`` at its exit (import_audit/sitecustomize.py; read by
+    :func:`audited_imports`): the audit's folder after ``pythonpath`` (default: this process's)."""
     folder.mkdir(parents=True, exist_ok=True)
-    return {"AXLEWHINE_IMPORT_AUDIT": str(folder), "PYTHONPATH": str(IMPORT_AUDIT)}
+    path = os.environ.get("PYTHONPATH", "") if pythonpath is None else pythonpath
+    return {"AXLEWHINE_IMPORT_AUDIT": str(folder),
+            "PYTHONPATH": os.pathsep.join(filter(None, (path, str(IMPORT_AUDIT))))}
 
 
 def audited_imports(folder: Path) -> dict[str, set[str]]:
@@ -53,8 +63,7 @@ def run_test_config(wd: Path, *args: str, configs=(), audit: Path | None = None)
     ``audit`` if given; its output (asserting success)."""
     env = {**os.environ, "PYTHONPATH": str(wd / "src")}
     if audit is not None:
-        extra = audit_env(audit)
-        env.update(extra, PYTHONPATH=os.pathsep.join((env["PYTHONPATH"], extra["PYTHONPATH"])))
+        env.update(audit_env(audit, env["PYTHONPATH"]))
     files = [str(ROOT / "config/test/config.yaml"), *map(str, configs)]
     proc = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(wd / "Snakefile"), "-d",
                            str(wd), "--configfile", *files, *args], capture_output=True,

@@ -34,7 +34,8 @@ def empty_store():
     try:
         yield folder
     finally:
-        subprocess.run([str(ROOT / "containers/podman.sh"), "system", "reset", "--force"], capture_output=True)
+        # its images, then its folder (not `podman system reset`, which also removes the machine's networks)
+        subprocess.run([str(ROOT / "containers/podman.sh"), "rmi", "--all", "--force"], capture_output=True)
         del os.environ["AXLEWHINE_IMAGE_STORE"]
         shutil.rmtree(folder, ignore_errors=True)
 

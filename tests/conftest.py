@@ -61,7 +61,7 @@ def _container_build():
 
 def _selects(config, target: Path) -> bool:
     """Whether the session's arguments name ``target`` or a folder holding it, no test filtered out."""
-    if config.option.keyword or config.option.markexpr:
+    if config.option.keyword or config.option.markexpr or config.option.collectonly:
         return False
     paths = [(config.invocation_params.dir / arg.split("::")[0]).resolve() for arg in config.args]
     return any(path == target or path in target.parents for path in paths)

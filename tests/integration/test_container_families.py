@@ -125,12 +125,27 @@ def installed_closure(requirements: list[Requirement]) -> set[str]:
     return found
 
 
-def foreign_imports(modules: set[str], family: str) -> set[str]:
-    """The modules of ``modules`` (top-level names) from an installed distribution that the
-    family's image does not install (the project itself and the standard library never are)."""
+def foreign_imports(modules: dict[str, set[str | None]], family: str) -> set[str]:
+    """The modules (top-level name -> the modules that first imported it) from an installed
+    distribution that the family's image does not install (never the project itself or the
+    standard library) and that the job reached: imported by the project, its script, the
+    standard library or a module it reached so. An optional import that a package of the image
+    makes only where the module is installed (pandas importing pyarrow, which imports
+    cloudpickle) is left out, as that package does without it in the image."""
     allowed = installed_closure(FAMILIES[family]) | {"axlewhine"}
-    return {m for m in modules if m in DISTRIBUTIONS
-            and not {canonicalize_name(d) for d in DISTRIBUTIONS[m]} & allowed}
+
+    def installed(module):
+        return module in DISTRIBUTIONS and bool({canonicalize_name(d) for d in DISTRIBUTIONS[module]} & allowed)
+
+    foreign = {m for m in modules if m in DISTRIBUTIONS and not installed(m)}
+    reached: set[str] = set()
+    while True:
+        more = {m for m in foreign - reached
+                if any(i in reached or i not in foreign and not (installed(i) and i != "axlewhine")
+                       for i in modules[m])}
+        if not more:
+            return reached
+        reached |= more
 
 
 def rules_run(wd: Path) -> set[str]:
@@ -229,7 +244,8 @@ def test_every_job_of_the_tiny_run_imports_only_its_family(tiny_run):
 def test_the_import_audit_records_what_a_job_ran_and_the_check_flags_another_family(tmp_path):
     """A job-like process (``snakemake.rule`` in __main__) importing gmsh in a function it calls
     is recorded with gmsh, which a core job may not import and a fem job may; a function never
-    called leaves its import out, and a process that is no job writes nothing."""
+    called leaves its import out; an optional import by an allowed package is not the job's;
+    a process that is no job writes nothing."""
     audit = tmp_path / "audit"
     job = ("import types\nsnakemake = types.SimpleNamespace(rule='probe')\n"
            "def used():\n    import gmsh\ndef unused():\n    import bempp_cl.api\nused()\n")
@@ -239,6 +255,10 @@ def test_the_import_audit_records_what_a_job_ran_and_the_check_flags_another_fam
         assert done.returncode == 0, done.stderr
     (modules,) = audited_imports(audit).values()
     assert list(audited_imports(audit)) == ["probe"] and len(list(audit.iterdir())) == 1
-    assert "gmsh" in modules and "bempp_cl" not in modules
+    assert modules["gmsh"] == {"__main__"} and "bempp_cl" not in modules
     assert foreign_imports(modules, "core") == {"gmsh"}
     assert foreign_imports(modules, "fem") == foreign_imports(modules, "bem") == set()
+    assert foreign_imports({"gmsh": {"numpy"}}, "core") == set()  # numpy's (were it to import gmsh)
+    assert foreign_imports({"gmsh": {"numpy", "axlewhine"}}, "core") == {"gmsh"}
+    assert foreign_imports({"skfem": {"__main__"}, "gmsh": {"skfem"}}, "core") == {"skfem", "gmsh"}
+    assert foreign_imports({"skfem": {"numpy"}, "gmsh": {"skfem"}}, "core") == set()

@@ -48,12 +48,15 @@ def audit_env(folder: Path, pythonpath: str | None = None) -> dict[str, str]:
             "PYTHONPATH": os.pathsep.join(filter(None, (path, str(IMPORT_AUDIT))))}
 
 
-def audited_imports(folder: Path) -> dict[str, set[str]]:
-    """Rule -> top-level modules its jobs imported (all its jobs together), from an audit folder."""
-    found: dict[str, set[str]] = {}
+def audited_imports(folder: Path) -> dict[str, dict[str, set[str | None]]]:
+    """Rule -> each top-level module its jobs imported -> the top-level modules whose imports
+    first loaded it in those jobs (``__main__``: the script; None: unknown), from an audit folder."""
+    found: dict[str, dict[str, set[str | None]]] = {}
     for path in folder.glob("*.json"):
         record = json.loads(path.read_text())
-        found.setdefault(record["rule"], set()).update(record["modules"])
+        modules = found.setdefault(record["rule"], {})
+        for module, importer in record["modules"].items():
+            modules.setdefault(module, set()).add(importer)
     return found
 
 

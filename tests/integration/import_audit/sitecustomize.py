@@ -23,12 +23,25 @@ class _Importers:
 
     def find_spec(self, name, path=None, target=None):
         if path is None and name not in self.importer:
-            frame = sys._getframe(1)
-            while frame is not None and frame.f_globals.get("__name__", "").split(".")[0] in _MACHINERY:
-                frame = frame.f_back
-            caller = frame.f_globals.get("__name__") if frame is not None else None
-            self.importer[name] = caller.split(".")[0] if caller else None
+            try:
+                self.importer[name] = _importer()
+            except Exception:  # the audit never breaks an import
+                self.importer[name] = None
         return None
+
+
+def _importer() -> str | None:
+    """Top-level name of the module of the first frame outside the import machinery (None where
+    it has no name: code run by exec with other globals, as Snakemake runs a Snakefile)."""
+    frame = sys._getframe(2)
+    while frame is not None:
+        caller = frame.f_globals.get("__name__")
+        if not isinstance(caller, str):
+            return None
+        if caller.split(".")[0] not in _MACHINERY:
+            return caller.split(".")[0]
+        frame = frame.f_back
+    return None
 
 
 def _top_level(names) -> set[str]:

@@ -1,5 +1,7 @@
-"""Helpers of the workflow tests: a private copy of the workflow, the job counts of a dry run."""
+"""Helpers of the workflow tests: a private copy of the workflow, the job counts of a dry run, a
+run of the test configuration, and the modules each of its jobs imported (an import audit)."""
 
+import json
 import os
 import shutil
 import subprocess
@@ -7,6 +9,17 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+#: The folder whose sitecustomize.py records a script job's imports (AXLEWHINE_IMPORT_AUDIT).
+IMPORT_AUDIT = Path(__file__).resolve().parent / "import_audit"
+#: The audit folder inside the shared run of the test configuration (conftest.tiny_finished).
+AUDIT = ".import_audit"
+
+
+def session_folder(tmp_path_factory) -> Path:
+    """The folder every worker of this session sees: the session's base temporary folder (under
+    xdist, the parent of each worker's own)."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if base.name.startswith("popen-gw") else base
 
 
 def private_copy(dest: Path) -> Path:
@@ -25,10 +38,35 @@ def job_counts(out: str) -> dict[str, int]:
             if len(line.split()) == 2 and line.split()[1].isdigit()}
 
 
-def run_test_config(wd: Path, *args: str, configs=()) -> str:
+def audit_env(folder: Path, pythonpath: str | None = None) -> dict[str, str]:
+    """Environment additions under which every Snakemake script job writes the top-level modules
+    it imported to ``folder`` at its exit (import_audit/sitecustomize.py; read by
+    :func:`audited_imports`): the audit's folder after ``pythonpath`` (default: this process's)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    path = os.environ.get("PYTHONPATH", "") if pythonpath is None else pythonpath
+    return {"AXLEWHINE_IMPORT_AUDIT": str(folder),
+            "PYTHONPATH": os.pathsep.join(filter(None, (path, str(IMPORT_AUDIT))))}
+
+
+def audited_imports(folder: Path) -> dict[str, dict[str, set[str | None]]]:
+    """Rule -> each top-level module its jobs imported -> the top-level modules whose imports
+    first loaded it in those jobs (``__main__``: the script; None: unknown), from an audit folder."""
+    found: dict[str, dict[str, set[str | None]]] = {}
+    for path in folder.glob("*.json"):
+        record = json.loads(path.read_text())
+        modules = found.setdefault(record["rule"], {})
+        for module, importer in record["modules"].items():
+            modules.setdefault(module, set()).add(importer)
+    return found
+
+
+def run_test_config(wd: Path, *args: str, configs=(), audit: Path | None = None) -> str:
     """Snakemake in the private copy ``wd`` (its Snakefile, its package copy wd/src) on the test
-    configuration and the extra config files ``configs``; its output (asserting success)."""
+    configuration and the extra config files ``configs``, with the import audit into the folder
+    ``audit`` if given; its output (asserting success)."""
     env = {**os.environ, "PYTHONPATH": str(wd / "src")}
+    if audit is not None:
+        env.update(audit_env(audit, env["PYTHONPATH"]))
     files = [str(ROOT / "config/test/config.yaml"), *map(str, configs)]
     proc = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(wd / "Snakefile"), "-d",
                            str(wd), "--configfile", *files, *args], capture_output=True,

@@ -27,14 +27,12 @@ and of loaded cells at every roll angle, the overall L_WA within 0.01 dB. CPU se
 are recorded (the machine is shared). Writes benchmarks/results/bench_robustness_cuts.json.
 """
 
-import argparse
 import os
 from pathlib import Path
 
 import numpy as np
-from bench_record import write_result
 from bench_robustness_sample import case_params
-from bench_robustness_tca import compare, run
+from bench_robustness_tca import command_line, compare, run
 
 from axlewhine.case import loaded_contact
 from axlewhine.case import robustness as rb
@@ -171,9 +169,4 @@ def main(torques: list[float], samples: int, housing: str | None) -> dict:
 
 
 if __name__ == "__main__":
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--torques", type=float, nargs="+", default=[160.0, 320.0])
-    ap.add_argument("--samples", type=int, default=4)
-    ap.add_argument("--housing", default=None)
-    a = ap.parse_args()
-    write_result("bench_robustness_cuts", main(a.torques, a.samples, a.housing))
+    command_line("bench_robustness_cuts", __doc__, main)

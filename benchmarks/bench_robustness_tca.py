@@ -192,10 +192,16 @@ def main(torques: list[float], samples: int, housing: str | None) -> dict:
     }
 
 
-if __name__ == "__main__":
-    ap = argparse.ArgumentParser(description=__doc__)
+def command_line(name: str, description: str, bench) -> None:
+    """Run a robustness benchmark ``bench(torques, samples, housing)`` from the command line and
+    write its result as ``name`` (both robustness benchmarks take the same arguments)."""
+    ap = argparse.ArgumentParser(description=description)
     ap.add_argument("--torques", type=float, nargs="+", default=[160.0, 320.0])
     ap.add_argument("--samples", type=int, default=4)
     ap.add_argument("--housing", default=None)
     a = ap.parse_args()
-    write_result("bench_robustness_tca", main(a.torques, a.samples, a.housing))
+    write_result(name, bench(a.torques, a.samples, a.housing))
+
+
+if __name__ == "__main__":
+    command_line("bench_robustness_tca", __doc__, main)

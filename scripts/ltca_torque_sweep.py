@@ -19,7 +19,7 @@ from axlewhine import io, runlog
 from axlewhine.case.loaded_contact import ltca_case, rest_cells
 from axlewhine.gears.excitation import harmonics_from_samples
 from axlewhine.gears.flank_vtu import write_point_vtu
-from axlewhine.gears.ltca import cycle_split
+from axlewhine.gears.ltca import SPLIT_SHARES, cycle_split
 from axlewhine.plots.tca import sweep_patterns
 
 log = logging.getLogger("ltca_torque_sweep")
@@ -48,7 +48,7 @@ def main(params: dict, method: str, csv_path: str, cache_dir: str, pattern_path:
             "pairs_min": int(pairs.min()), "pairs_mean": float(pairs.mean()),
             "pairs_max": int(pairs.max()),
             "contact_area_mean_m2": float(np.mean([r.contact_area for r in res])),
-            **{f"split_{k}": v for k, v in split.items() if k != "work_N_m"},
+            **{f"split_{k}": split[k] for k in SPLIT_SHARES},
             "roll_angles": len(res), "wall_time_s": wall,
         })
         log.info("%g N m: k_m %.3e N/m, pairs %d-%d, contact share %.3f, %.1f s", torque, k_mean,

@@ -518,13 +518,13 @@ def compliance_split(cells, forces: np.ndarray, pinion, gear, contact_modulus: f
                else compliance)
     total = float(f @ columns(loaded)[loaded] @ f)
     out = {}
-    for name, body in (("pinion", pinion), ("gear", gear)):
+    for name, body, radius in (("pinion", pinion, cells.pinion_radius),
+                               ("gear", gear, cells.gear_radius)):
         if isinstance(body, SolidCompliance):
             p = body.weights(cells.tooth[loaded], cells.positions[loaded]).T @ f
             out[f"{name}_teeth"] = float(p @ body.region_energy[1] @ p) / total
             out[f"{name}_rim_blank"] = float(p @ body.region_energy[0] @ p) / total
             continue
-        radius = cells.pinion_radius if name == "pinion" else cells.gear_radius
         w = body.weights(radius[loaded], cells.face[loaded])
         fe = 0.5 * (body.fe + body.fe.T)
         work = 0.0

@@ -19,7 +19,12 @@ rule acoustic_transfer:
     priority: 2
     container:
         CONTAINERS["bem"]
-    threads: 2
+    # one thread: the 15 bands of the full reproduction kept 1.1 cores busy on average with two
+    # (0.7-1.6 per band, no trend with the skin's size; their benchmark records' mean load): the
+    # second core was mostly idle while it kept another job waiting. Memory stays within 8 GB
+    # beside any other one-thread job (largest band 3.4 GB, loaded_tca 2.5 GB); the FE jobs
+    # of 3.7-5.6 GB keep two threads and so run alone
+    threads: 1
     resources:
         mem_mb=lambda w: PLAN.band_memory_mb(w.study, w.housing, int(w.band)),
     params:

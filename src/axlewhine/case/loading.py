@@ -18,7 +18,6 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import jsonschema
 import yaml
 
 from .figures import FIGURE_FAMILIES
@@ -153,6 +152,8 @@ def validate(params: dict, schema: dict, where: str = "config") -> None:
     JSON Schema cannot state finiteness: a NaN compares false with every bound, so it passes
     ``minimum`` and ``maximum`` alike; the leaves are walked here instead.
     """
+    import jsonschema  # here, not at module level: the jobs import this module but never validate
+
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(params), key=lambda e: list(e.absolute_path))
     lines = [f"  key '{key}' = {value}: expected a finite number"

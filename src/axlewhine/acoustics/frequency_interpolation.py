@@ -15,7 +15,6 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 
 def propagation_delay(frequencies_hz: np.ndarray, points: np.ndarray, centre: np.ndarray,
@@ -90,6 +89,9 @@ def interpolate_adaptively(
     leave_one_out : numpy.ndarray
         (n,) leave-one-out relative error of each interior node; NaN elsewhere.
     """
+    # here, not at module level: the sound power jobs import this module for the delay only
+    from scipy.interpolate import CubicSpline
+
     x = np.asarray(x, dtype=float)
     n = x.size
     if n > 1 and not np.all(np.diff(x) > 0):

@@ -10,9 +10,10 @@ import logging
 import pandas as pd
 
 from axlewhine import io, runlog
+from axlewhine.case.design_outputs import TE_ORDERS, te_output
 from axlewhine.case.design_study import Robustness, Tolerance
 from axlewhine.case.evaluate import ChainInputs
-from axlewhine.case.robustness import TE_ORDERS, monte_carlo, te_output
+from axlewhine.case.robustness import monte_carlo
 from axlewhine.plots.design import percentile_bands
 
 log = logging.getLogger("design_robustness")

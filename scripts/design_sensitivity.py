@@ -11,8 +11,10 @@ import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
-from axlewhine.case.evaluate import OUTPUTS, ChainInputs, evaluate
-from axlewhine.case.housing_reanalysis import changed_morph, morph_keys, reanalysed_inputs
+from axlewhine.case.design_outputs import OUTPUTS
+from axlewhine.case.design_study import morph_keys
+from axlewhine.case.evaluate import ChainInputs, evaluate
+from axlewhine.case.housing_reanalysis import changed_morph, reanalysed_inputs
 from axlewhine.case.leaves import select
 from axlewhine.case.robustness import own_contact
 from axlewhine.case.sensitivity import sensitivity_table

@@ -10,8 +10,8 @@ import time
 import numpy as np
 
 from axlewhine import io, runlog
+from axlewhine.case.design_study import morph_keys
 from axlewhine.case.housing_fe import housing_fe_model
-from axlewhine.case.housing_reanalysis import morph_keys
 from axlewhine.case.reanalysed_housings import check_stored_basis, reanalyse, skin_operators
 from axlewhine.housing.geometry import tet_mesh_from_arrays
 from axlewhine.housing.modes import read_reduced_basis

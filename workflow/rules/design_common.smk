@@ -1,9 +1,8 @@
 # Inputs, parameters and targets of the design-study rules (workflow/rules/design_studies.smk).
 import dataclasses
 
-from axlewhine.case.evaluate import OUTPUTS
-from axlewhine.case.housing_reanalysis import morph_keys
-from axlewhine.case.robustness import TE_ORDERS, te_output
+from axlewhine.case.design_outputs import OUTPUTS, TE_ORDERS, te_output
+from axlewhine.case.design_study import morph_keys
 
 #: Outputs of the robustness study's percentile figures (the loaded TE e_L's harmonics).
 ROBUSTNESS_OUTPUTS = (

@@ -15,12 +15,12 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
+from axlewhine.gears.excitation import N_HARMONICS
 from axlewhine.housing.morph import MORPH_KEYS
 
 from .case import contact_roles, substructure_roles
 from .leaves import get
 from .loading import DESIGN_KINDS
-from .rotor import N_HARMONICS
 from .stages import OWN_OUTPUT_LEAVES, stage_leaves
 
 #: Stages whose results a design study takes from their cached jobs (the loaded contact, the
@@ -250,6 +250,11 @@ def parse_robustness(data, where: str) -> Robustness:
     return Robustness(ints["samples"], ints["seed"],
                       tuple(_number(t, where, "robustness.torques", positive=True)
                             for t in torques), pct, ints["bootstrap"], parsed)
+
+
+def morph_keys(parameters) -> tuple[str, ...]:
+    """The sensitivity parameters that are housing morphs, in order."""
+    return tuple(k for k in parameters if k in MORPH_KEYS)
 
 
 def parse_design(data: Mapping, where: str) -> dict:

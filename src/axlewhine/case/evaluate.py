@@ -27,11 +27,6 @@ from .lti import lti_arrays, lti_sweep
 from .shaft_bearing import shaft_bearing_arrays
 from .sound_power import sound_power
 
-#: Outputs of one evaluation (:meth:`ChainResult.outputs`); ``level`` marks the ones in dB.
-OUTPUTS = {"overall_lwa_dba": "level", "lwa_peak1_dba": "level", "lwa_peak2_dba": "level",
-           "lwa_peak3_dba": "level", "peak_dte_m": "amplitude",
-           **{f"bearing{k}_peak_force_N": "amplitude" for k in range(1, 5)}}
-
 
 @dataclass(frozen=True)
 class ChainInputs:
@@ -84,9 +79,10 @@ class ChainResult:
         return np.argsort(self.lwa_dba)[::-1][:n]
 
     def outputs(self, peak_lines: np.ndarray) -> dict[str, float]:
-        """The design outputs (:data:`OUTPUTS`): overall L_WA [dB(A)], L_WA at the given three
-        peak lines (fixed lines, those of the baseline) [dB(A)], peak |DTE| over orders and
-        mesh frequencies [m] and each bearing's peak |force| (x, y, z) [N]."""
+        """The design outputs (:data:`~axlewhine.case.design_outputs.OUTPUTS`): overall L_WA
+        [dB(A)], L_WA at the given three peak lines (fixed lines, those of the baseline)
+        [dB(A)], peak |DTE| over orders and mesh frequencies [m] and each bearing's peak |force|
+        (x, y, z) [N]."""
         force = np.linalg.norm(np.abs(self.bearing_forces[..., :3]), axis=-1)   # (o, f, 4)
         out = {"overall_lwa_dba": float(total_level_db(self.lwa_dba)),
                **{f"lwa_peak{i + 1}_dba": float(self.lwa_dba[j])

@@ -20,15 +20,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from axlewhine.housing.morph import MORPH_KEYS
-
 from .evaluate import ChainInputs
 from .leaves import get
-
-
-def morph_keys(parameters) -> tuple[str, ...]:
-    """The sensitivity parameters that are housing morphs, in order."""
-    return tuple(k for k in parameters if k in MORPH_KEYS)
 
 
 def entries(keys: tuple[str, ...], steps) -> list[tuple[str, float]]:

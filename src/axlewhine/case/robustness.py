@@ -26,29 +26,19 @@ import numpy as np
 
 from axlewhine.acoustics.sound_power import total_level_db
 from axlewhine.bearings.system_mounting import MeshLoad
+from axlewhine.gears.excitation import N_HARMONICS
 from axlewhine.gears.ltca import loaded_points
 from axlewhine.gears.mesh_table import excitation_from_table
 from axlewhine.housing.forced_response import static_flexibility
 
 from . import linear_mounting as lm
 from .contact_table import contact_mesh_table
+from .design_outputs import TE_KINDS, TE_ORDERS, te_output
 from .design_study import Robustness
 from .evaluate import ChainInputs, evaluate
 from .monte_carlo import draw_offsets, offset_params, percentiles_with_error
-from .rotor import N_HARMONICS
 from .sensitivity import with_leaf
 from .system_contact import SystemContact, system_contact
-
-#: TE harmonics reported per sample (orders 1..TE_ORDERS).
-TE_ORDERS = 3
-#: The two TE of a sample, by output-name prefix: the static loaded TE e_L (eq 2.10, which drives
-#: the LTI model on ``dynamics.lti_excitation: loaded_te``) and the unloaded TE eps0.
-TE_KINDS = ("loaded", "unloaded")
-
-
-def te_output(kind: str, order: int) -> str:
-    """Output name of |TE| of ``order`` [m] of the TE ``kind`` (of :data:`TE_KINDS`)."""
-    return f"{kind}_te_order{order}_m"
 
 
 def _seat(params: dict, cached: ChainInputs) -> np.ndarray | None:

@@ -18,14 +18,13 @@ from ..dynamics.lumped import Body, GearedRotor, build_rotor, diagonal_support, 
 from ..dynamics.substructures import attach
 from ..fem.craig_bampton import CraigBamptonModel
 from ..frames import GEAR_AXES, BodyMesh, mesh_vector, to_body_frames
-from ..gears.excitation import MeshExcitation
+from ..gears.excitation import N_HARMONICS, MeshExcitation
 from ..gears.mesh_table import MeshTable, excitation_from_table, pitch_cone_table
 from ..gears.pitch_cone import PitchConeMesh, pitch_cone_mesh
 from .case import SUBSTRUCTURE_ROLES, needs_roles, substructure_roles
 from .checks import flexible_housing_needs_two_port
 
-#: Mesh harmonics carried from the mesh table into the dynamics.
-N_HARMONICS = 8
+
 def gear_set(params: dict) -> dict:
     """Blank data of the case's gear set."""
     return params["gear_sets"][params["gear_set"]]

@@ -12,6 +12,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+#: Mesh harmonics carried from the mesh table into the dynamics (the case layer's rotor and the
+#: robustness samples take this many orders of k_m and the TE).
+N_HARMONICS = 8
+
 
 @dataclass(frozen=True)
 class MeshExcitation:

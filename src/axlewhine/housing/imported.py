@@ -18,8 +18,6 @@ from pathlib import Path
 
 import gmsh
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
 
 from axlewhine.fem.tet_mesh import TetMesh
 from axlewhine.housing.geometry import SEAT_NAMES, HousingGeometry, _bbox_faces, gmsh_session, mesh_current_solid
@@ -272,6 +270,10 @@ def _check_closed(points: np.ndarray, triangles: np.ndarray, where: str) -> None
 
 def outer_skin(points: np.ndarray, faces: np.ndarray, where: str) -> np.ndarray:
     """The boundary faces of the outer surface (the component with the largest box), checked closed."""
+    # scipy here, not at module level: the workflow's parse imports this module (case.housing)
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+
     tri = faces[:, :3]
     n_f = len(tri)
     adjacency = sp.csr_matrix((np.ones(3 * n_f), (np.repeat(np.arange(n_f), 3), tri.ravel())),

@@ -9,13 +9,15 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import gmsh
 import numpy as np
-import scipy.sparse as sp
-from scipy.spatial import cKDTree
 
 from axlewhine.housing.geometry import HousingGeometry, gmsh_session
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
 
 
 @dataclass(frozen=True, eq=False)
@@ -212,6 +214,10 @@ def surface_interpolation(
     scipy.sparse.csr_matrix, shape (n_target, n_source)
         Rows sum to one.
     """
+    # scipy here, not at module level: the workflow's parse imports this module (case.housing)
+    import scipy.sparse as sp
+    from scipy.spatial import cKDTree
+
     src = np.asarray(source_points, float)
     tri = np.asarray(source_triangles, np.int64)
     tgt = np.asarray(target_points, float)

@@ -9,10 +9,17 @@ the entry is recomputed and rewritten. A missing entry is an ordinary miss.
 
 The workflow keeps every cache under ``results/cache/``; ``rm -rf results/cache`` empties them
 all (they are recomputed on demand).
+
+Jobs running at once that need the same entry (loaded-contact jobs of one gear set sharing a
+tooth sector) take it in turn: an exclusive lock on ``<entry>.lock`` is held while the entry is
+checked and, on a miss, computed, so the second job waits and reads what the first wrote
+instead of computing it again.
 """
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import hashlib
 import json
 import logging
@@ -81,13 +88,27 @@ def cached(path: str | Path, key: str, code: str,
     dict of str to numpy.ndarray
     """
     path = Path(path)
-    if path.exists():
-        problem, arrays = _problem(path, key, code)
-        if problem is None:
-            return arrays
-        LOG.warning("cache entry %s: %s; recomputing it", path, problem)
-    arrays = compute()
-    manifest = {"key": key, "code": code, "content": content_digest(arrays)}
-    with atomic_path(path, suffix=".npz") as tmp:
-        np.savez(tmp, **arrays, **{MANIFEST: np.array(json.dumps(manifest))})
-    return arrays
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with _locked(path.with_name(path.name + ".lock")):
+        if path.exists():
+            problem, arrays = _problem(path, key, code)
+            if problem is None:
+                return arrays
+            LOG.warning("cache entry %s: %s; recomputing it", path, problem)
+        arrays = compute()
+        manifest = {"key": key, "code": code, "content": content_digest(arrays)}
+        with atomic_path(path, suffix=".npz") as tmp:
+            np.savez(tmp, **arrays, **{MANIFEST: np.array(json.dumps(manifest))})
+        return arrays
+
+
+@contextlib.contextmanager
+def _locked(lock: Path):
+    """Hold an exclusive lock on the file ``lock`` (created if missing) for the block; another
+    process asking for it waits until the block ends (or its process does)."""
+    with open(lock, "a") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)

@@ -1,7 +1,10 @@
 """cache: an entry is used only when it reads, its key and code digest match and its arrays hash
-to the recorded digest; otherwise a warning names the file and it is recomputed in place."""
+to the recorded digest; otherwise a warning names the file and it is recomputed in place; jobs
+asking for one entry at once compute it once."""
 
 import logging
+import multiprocessing
+import time
 
 import numpy as np
 import pytest
@@ -84,3 +87,32 @@ def test_digests():
     assert cache.content_digest(a) != cache.content_digest({"x": np.arange(3.0).reshape(3, 1)})
     assert cache.content_digest(a) != cache.content_digest({"y": np.arange(3.0)})
     assert source_digest([cache.__file__]) != source_digest([__file__])
+
+
+def _slow_entry(folder: str, started) -> None:
+    """Read the entry of ``folder``, computing it slowly (1 s) and counting each computation
+    in ``computed.txt``; ``started`` is set once this process asks for the entry."""
+    def compute():
+        with open(f"{folder}/computed.txt", "a") as f:
+            f.write("1\n")
+        time.sleep(1.0)
+        return {"k": np.arange(4.0)}
+    started.set()
+    np.testing.assert_array_equal(cache.cached(f"{folder}/e.npz", KEY, "c1", compute)["k"], np.arange(4.0))
+
+
+def test_concurrent_jobs_compute_a_shared_entry_once(tmp_path):
+    """Two processes asking for one missing entry: the second waits on the first's lock and
+    reads its entry (one computation, both get the arrays)."""
+    ctx = multiprocessing.get_context("fork")
+    first_started = ctx.Event()
+    first = ctx.Process(target=_slow_entry, args=(str(tmp_path), first_started))
+    first.start()
+    assert first_started.wait(10)
+    time.sleep(0.2)   # the first holds the lock and computes for 1 s
+    second = ctx.Process(target=_slow_entry, args=(str(tmp_path), ctx.Event()))
+    second.start()
+    for p in (first, second):
+        p.join(30)
+        assert p.exitcode == 0
+    assert (tmp_path / "computed.txt").read_text() == "1\n"

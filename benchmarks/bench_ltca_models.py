@@ -5,12 +5,27 @@ mirrored``, the sector before the generated opposite flank).
 
 Per set and model, the baseline loaded-contact settings at 100, 350, 700 and 2000 N m of pinion
 torque, 21 roll angles over one mesh cycle: mean k_m [N/m], loaded TE peak-to-peak [m], pairs in
-contact (mean, max), and the solid / virtual-spur and generated / mirrored ratios of k_m.
-Influence matrices come from results/cache/tooth_compliance when present (else they are built
-first and the setup time shows it). Writes benchmarks/results/bench_ltca_models.json.
+contact (mean, max), and (with both models run) the solid / virtual-spur and generated /
+mirrored ratios of k_m. The influence matrices are built into a fresh cache per set and model:
+their build time (the setup less a second setup from the cache) and the peak RSS so far are
+recorded. Gear sets and models from the command line (default all; e.g. ``A B solid`` for the
+solid sectors alone, to compare two versions of the code); writes
+benchmarks/results/bench_ltca_models[_<set>..][_<model>..].json (no suffix for all).
+
+Expected of the gmsh sector (curved mid-side nodes, the mounting's mid-side nodes clamped too,
+the Kuhn split in its best frame) against the structured one it replaced (straight mid-edge
+nodes, only the mounting's vertices clamped), stated before the first run: mean k_m within 3 %
+at every torque (the curved edges change the cells by their sagitta, ~1 % of a lengthwise
+edge, ~0.1 % of the volume; the clamped mid-side nodes stiffen only the rim/blank near the
+mounting; the changed split is of the order of the discretisation error), loaded TE
+peak-to-peak within 5 % (a difference of two roll angles' approaches), the most pairs in
+contact the same.
 """
 
 import copy
+import resource
+import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -21,18 +36,24 @@ from axlewhine.case.loaded_contact import ltca_case
 from axlewhine.case.loading import load_yaml
 
 ROOT = Path(__file__).resolve().parents[1]
-CACHE = ROOT / "results/cache/tooth_compliance"
 TORQUES = (100.0, 350.0, 700.0, 2000.0)
 #: model name -> (loaded_contact.compliance, loaded_contact.solid.opposite_flank)
 MODELS = {"solid": ("solid", "generated"), "solid_mirrored": ("solid", "mirrored"),
           "virtual_spur": ("virtual_spur", "generated")}
+RATIOS = {"solid_over_virtual_spur": ("solid", "virtual_spur"),
+          "generated_over_mirrored": ("solid", "solid_mirrored")}
 
 
-def sweep(params: dict) -> dict:
-    """The loaded contact of ``params`` at every torque of TORQUES."""
+def sweep(params: dict, cache: str) -> dict:
+    """The loaded contact of ``params`` at every torque of TORQUES (influence matrices built
+    into ``cache``, then timed again from it)."""
     start = time.perf_counter()
-    case = ltca_case(params, params["tooth_contact"]["method"], str(CACHE))
-    out = {"setup_s": time.perf_counter() - start}
+    case = ltca_case(params, params["tooth_contact"]["method"], cache)
+    setup = time.perf_counter() - start
+    start = time.perf_counter()
+    case = ltca_case(params, params["tooth_contact"]["method"], cache)
+    out = {"setup_s": setup, "influence_matrices_s": setup - (time.perf_counter() - start),
+           "peak_rss_GB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e6}
     for torque in TORQUES:
         start = time.perf_counter()
         res = case.solve(torque, progress=False)
@@ -48,28 +69,35 @@ def sweep(params: dict) -> dict:
     return out
 
 
-def main():
+def main(sets: list[str], models: list[str]):
+    """Run the gear ``sets`` with the compliance ``models``; JSON named after them."""
     base = load_yaml(ROOT / "config/config.yaml")
+    tags = () if (sets, models) == (["A", "B"], list(MODELS)) else (*sets, *models)
     result = {"torques_N_m": list(TORQUES), "sets": {}}
-    for gear_set in ("A", "B"):
+    for gear_set in sets:
         per_model = {}
-        for model, (compliance, opposite) in MODELS.items():
+        for model in models:
+            compliance, opposite = MODELS[model]
             params = copy.deepcopy(base)
             params["gear_set"] = gear_set
             params["loaded_contact"]["compliance"] = compliance
             params["loaded_contact"]["solid"]["opposite_flank"] = opposite
-            per_model[model] = sweep(params)
+            with tempfile.TemporaryDirectory() as cache:
+                per_model[model] = sweep(params, cache)
             print(gear_set, model, "done", flush=True)
-        for name, (a, b) in {"solid_over_virtual_spur": ("solid", "virtual_spur"),
-                             "generated_over_mirrored": ("solid", "solid_mirrored")}.items():
-            per_model[f"k_m_ratio_{name}"] = {
-                f"{t:g}": per_model[a][f"{t:g}"]["mean_mesh_stiffness_N_per_m"]
-                / per_model[b][f"{t:g}"]["mean_mesh_stiffness_N_per_m"]
-                for t in TORQUES
-            }
+        for name, (a, b) in RATIOS.items():
+            if a in per_model and b in per_model:
+                per_model[f"k_m_ratio_{name}"] = {
+                    f"{t:g}": per_model[a][f"{t:g}"]["mean_mesh_stiffness_N_per_m"]
+                    / per_model[b][f"{t:g}"]["mean_mesh_stiffness_N_per_m"]
+                    for t in TORQUES
+                }
         result["sets"][gear_set] = per_model
-    write_result("bench_ltca_models", result)
+        write_result("bench_ltca_models" + "".join(f"_{x}" for x in tags), result)
 
 
 if __name__ == "__main__":
-    main()
+    # arguments: gear sets and models to run (default A B and every model)
+    args = sys.argv[1:]
+    main([a for a in args if a in ("A", "B")] or ["A", "B"],
+         [a for a in args if a in MODELS] or list(MODELS))

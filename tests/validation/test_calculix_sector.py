@@ -1,6 +1,7 @@
 """Solid-sector influence coefficients against an independent FE program: CalculiX (ccx) with
-C3D10 elements on the same sector mesh (gear of set A, coarse layout, teeth between its
-generated convex and concave flanks), mounting clamped.
+C3D10 elements on the same sector mesh (the gmsh mesh, curved quadratic tetrahedra, which C3D10
+maps isoparametrically; gear of set A, coarse layout, teeth between its generated convex and
+concave flanks), mounting clamped (its every node).
 
 Five unit normal loads, each spread over one flank patch (the nodal forces of the project's
 patch loads, applied as *CLOAD), at five flank points (three teeth, root to tip, toe to heel);

@@ -61,3 +61,13 @@ def tet10_mesh_from_gmsh() -> TetMesh:
         nodes, _ = gmsh.model.mesh.getNodesForPhysicalGroup(dim, tag)
         groups[name] = np.unique(index[nodes.astype(np.int64)])
     return TetMesh(points=points, tetra10=tetra10, groups=groups)
+
+
+def compact(mesh: TetMesh) -> TetMesh:
+    """The mesh without the points no tetrahedron uses (e.g. a geometry's control points),
+    renumbered; the groups keep only used points."""
+    used = np.unique(mesh.tetra10)
+    index = np.full(len(mesh.points), -1, dtype=np.int64)
+    index[used] = np.arange(used.size)
+    groups = {name: index[ids[index[ids] >= 0]] for name, ids in mesh.groups.items()}
+    return TetMesh(points=mesh.points[used], tetra10=index[mesh.tetra10], groups=groups)

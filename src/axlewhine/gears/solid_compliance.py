@@ -36,9 +36,9 @@ from pathlib import Path
 import numpy as np
 
 from axlewhine import cache
-from axlewhine.fem import elasticity
+from axlewhine.fem import elasticity, tet_mesh
 from axlewhine.fem.elasticity import assemble_elasticity, solve_static
-from axlewhine.gears import hertz, solid_sector, tooth_compliance
+from axlewhine.gears import hertz, sector_gmsh, solid_sector, tooth_compliance
 from axlewhine.gears.blank import Cone, HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid
 from axlewhine.gears.gear_flank import gear_flank_grid
@@ -48,9 +48,10 @@ from axlewhine.gears.tooth_compliance import _linear_weights, _patch_halfspace, 
 from axlewhine.sources import source_digest
 
 LOG = logging.getLogger(__name__)
-CACHE_VERSION = "solid-compliance-3"
+CACHE_VERSION = "solid-compliance-4"
 #: Modules whose source the cached influence coefficients depend on.
-CODE = (sys.modules[__name__], solid_sector, tooth_compliance, elasticity, hertz)
+CODE = (sys.modules[__name__], solid_sector, sector_gmsh, tet_mesh, tooth_compliance, elasticity,
+        hertz)
 
 
 @dataclass(frozen=True)
@@ -84,7 +85,7 @@ class SolidCompliance:
     n_dofs : int
         FE displacement DOFs.
     min_quality : float
-        Smallest normalised tetrahedron volume of the mesh [-].
+        Smallest inscribed-to-circumscribed radius ratio (gamma) of the mesh's tetrahedra [-].
     opposite_flank : str
         The teeth's opposite flanks: "generated" (the member's other generated flank) or
         "mirrored" (the loaded flank's mirror image).
@@ -271,9 +272,9 @@ def solid_compliance(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
             far[t * n_p:(t + 1) * n_p, t * n_p:(t + 1) * n_p] -= b_patch
         energy = np.array([_region_energy(case, u, r, youngs_modulus, poisson_ratio)
                            for r in (0, 1)])
-        LOG.info("solid sector: %d DOFs, %d load cases, min quality %.3f, %.1f s",
+        LOG.info("solid sector: %d DOFs, %d load cases, min gamma %.3f, min SICN %.3f, %.1f s",
                  case.model.n_dofs, case.loads.shape[1], case.mesh.min_quality,
-                 time.perf_counter() - start)
+                 case.mesh.min_sicn, time.perf_counter() - start)
         return dict(apex=cone.apex, axis=cone.axis, angle=np.array(cone.angle),
                     apex_radius=np.array(cone.apex_radius),
                     offsets=np.array(sorted(case.mesh.flank)), stations=stations, low=low,

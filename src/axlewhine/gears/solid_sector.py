@@ -16,31 +16,28 @@ Below the root cone the rim/blank runs over the whole sector angle down to the m
 face, taken as rigid); the sector's cuts through the middle of its outer tooth spaces, and the
 toe and heel faces, are free.
 
-The mesh is structured: per lengthwise station a section of quadrilaterals in (height, angle)
-coordinates about the member axis (tooth blocks on a rim block sharing the root row), swept
-between stations into hexahedra, each split into six tetrahedra of the Kuhn pattern (conforming
-across the block interfaces), with straight mid-edge nodes (10-node tetrahedra, VTK order).
-Mesh quality is checked: every tetrahedron must have the orientation of its reference
-(no inverted element) and a normalised volume 6 sqrt(2) V / l_rms^3 above ``MIN_QUALITY``
-(no sliver); a flank grid whose teeth cross (a pointed tooth, or flanks that overlap the
-neighbouring tooth) is refused with a message naming the station.
+The mesh is gmsh's (:mod:`axlewhine.gears.sector_gmsh`): per lengthwise station a section of
+quadrilateral cells in (height, angle) coordinates about the member axis (tooth blocks on a rim
+block sharing the root row, :func:`sector_grid`), its nodes the source points of a geometry of
+one volume per cell between stations, bounded by circle arcs about the axis across the
+sections, the cubic splines through the flank, fillet and face grid lines, and the Coons faces
+between them; each cell split into six tetrahedra (Kuhn), conforming, quadratic (10 nodes, VTK
+order) with the mid-side nodes on the curved geometry. Mesh quality is checked by gmsh's
+measures (no inverted curved element, no sliver: :data:`~axlewhine.gears.sector_gmsh.MIN_SICN`,
+:data:`~axlewhine.gears.sector_gmsh.MIN_GAMMA`), a failure naming the station and tooth; a
+flank grid whose teeth cross (a pointed tooth, or flanks that overlap the neighbouring tooth)
+is refused with a message naming the station.
 """
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
-from itertools import permutations
 
 import numpy as np
 
 from axlewhine.gears.blank import Cone
 from axlewhine.gears.flank_grid import FlankGrid
-
-#: Smallest normalised tetrahedron volume accepted (1 for the regular tetrahedron) [-].
-MIN_QUALITY = 0.01
-#: VTK order of the six edges of a 10-node tetrahedron.
-TET_EDGES = np.array([[0, 1], [1, 2], [0, 2], [0, 3], [1, 3], [2, 3]])
+from axlewhine.gears.sector_gmsh import sector_gmsh
 
 
 @dataclass(frozen=True)
@@ -104,15 +101,20 @@ class SectorMesh:
     points : numpy.ndarray
         (P, 3) nodes [m], fixed frame, body at rest.
     tetra10 : numpy.ndarray
-        (E, 10) tetrahedra, VTK node order ((E, 4) vertices for :func:`linear_sector_mesh`).
+        (E, 10) tetrahedra, VTK node order.
     flank : dict of int to numpy.ndarray
-        Vertex indices of the loaded active flank of each tooth (key: tooth offset k).
+        Node indices (vertices and mid-side nodes) of the loaded active flank of each tooth
+        (key: tooth offset k).
     mount : numpy.ndarray
-        Vertex indices of the clamped mounting surface.
+        Node indices of the clamped mounting surface.
     min_quality : float
-        Smallest normalised tetrahedron volume [-].
+        Smallest inscribed-to-circumscribed radius ratio (gmsh's gamma, 1 for the regular
+        tetrahedron) [-].
     region : numpy.ndarray
-        (E,) region of each tetrahedron: 0 rim and blank (below the root cone), 1 teeth.
+        (E,) region of each tetrahedron (:func:`region_of_depth`): 0 rim and blank (below the
+        root cone), 1 teeth.
+    min_sicn : float
+        Smallest minimal signed inverse condition number of the curved elements [-].
     """
 
     points: np.ndarray
@@ -121,6 +123,7 @@ class SectorMesh:
     mount: np.ndarray
     min_quality: float
     region: np.ndarray
+    min_sicn: float
 
 
 def _basis(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -238,40 +241,50 @@ def _turned_opposite(grid: FlankGrid, opposite: FlankGrid, cone: Cone, theta_pit
                     - np.interp(mean, length, pitch_opp))
 
 
-def sector_mesh(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
-                layout: SectorLayout, opposite: FlankGrid | None = None) -> SectorMesh:
-    """Structured quadratic tetrahedral mesh of a sector of ``layout.teeth`` teeth.
+@dataclass(frozen=True, eq=False)
+class SectorGrid:
+    """The structured vertex layout of a sector: the source points of its gmsh geometry.
 
-    Parameters and result as :func:`linear_sector_mesh`, with 10-node tetrahedra (straight
-    mid-edge nodes; the vertices keep their indices).
-    """
-    linear = linear_sector_mesh(grid, cone, teeth, spin, layout, opposite)
-    points, tetra10 = _quadratic(linear.points, linear.tetra10)
-    return dataclasses.replace(linear, points=points, tetra10=tetra10)
-
-
-def linear_sector_mesh(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
-                       layout: SectorLayout, opposite: FlankGrid | None = None) -> SectorMesh:
-    """Structured linear tetrahedral mesh of a sector of ``layout.teeth`` teeth (``tetra10``
-    holds the 4 vertices of each tetrahedron), checked.
-
-    Parameters
+    Attributes
     ----------
-    grid : FlankGrid
-        Loaded flank of tooth 0 (n_l stations x n_h rows), body at rest.
-    cone : Cone
-        Pitch cone of the member (blank coordinates).
-    teeth : int
-        Tooth number N of the member.
-    spin : numpy.ndarray
-        (3,) unit axis about which tooth k sits at +2 pi k / N from tooth 0.
-    layout : SectorLayout
-    opposite : FlankGrid, optional
-        The member's other generated flank (see :func:`tooth_boundaries`).
+    points : numpy.ndarray
+        (n_l, n_sec, 3) section nodes of every station [m].
+    blocks : list of numpy.ndarray
+        (rows, columns) section node ids of each block (the rim, then tooth by tooth; rows up,
+        columns in ascending angle about the member axis); blocks share their common nodes.
+    tooth_block : list of int or None
+        Tooth offset k of each block (None: the rim).
+    flank : dict of int to numpy.ndarray
+        (rows,) section node ids of the loaded active flank of each tooth, root to tip.
+    mount : numpy.ndarray
+        Section node ids of the mounting row (rim row 0).
+    root : numpy.ndarray
+        (n_l,) root height of every station [m] (the root cone).
+    cone_distance : numpy.ndarray
+        (n_l,) cone distances of the stations [m].
+    fillet : int
+        Cell layers of the fillet: tooth block rows 0 .. fillet (root to the active flank).
+    """
 
-    Returns
-    -------
-    SectorMesh
+    points: np.ndarray
+    blocks: list
+    tooth_block: list
+    flank: dict
+    mount: np.ndarray
+    root: np.ndarray
+    cone_distance: np.ndarray
+    fillet: int
+
+
+def sector_grid(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
+                layout: SectorLayout, opposite: FlankGrid | None = None) -> SectorGrid:
+    """Section nodes of the sector at every flank grid station (rim block, tooth blocks).
+
+    Per station a section in (height, angle) about the member axis: the rim from the
+    mounting (``rim_depth`` below the root) up to the root over the whole sector angle, its
+    columns the teeth's root nodes and ``gap`` cells across each tooth space (half spaces at
+    the sector's cuts), and on it each tooth's rows (fillet, then the flank grid's rows) of
+    ``across`` cells between its flanks. Parameters as :func:`sector_mesh`.
     """
     height, loaded, opposite, sigma = tooth_boundaries(grid, cone, teeth, layout, opposite)
     n_l, n_rows = height.shape
@@ -308,94 +321,55 @@ def linear_sector_mesh(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray
     sec_h = [np.repeat(rim_h, n_cols, axis=1)]
     sec_t = [np.tile(cols, (1, nr + 1))]
     n_sec = (nr + 1) * n_cols
-    tooth_nodes = {}
+    rim_ids = np.arange(n_sec).reshape(nr + 1, n_cols)
+    blocks, tooth_block, flank = [rim_ids], [None], {}
     for k in offsets:
         ids = np.empty((n_rows, na + 1), int)
-        ids[0] = nr * n_cols + tooth_cols[int(k)] + np.arange(na + 1)
+        ids[0] = rim_ids[nr, tooth_cols[int(k)] + np.arange(na + 1)]
         ids[1:] = n_sec + np.arange((n_rows - 1) * (na + 1)).reshape(n_rows - 1, na + 1)
         n_sec += (n_rows - 1) * (na + 1)
-        tooth_nodes[int(k)] = ids
+        blocks.append(ids)
+        tooth_block.append(int(k))
+        flank[int(k)] = ids[layout.fillet:, loaded_col]
         sec_h.append(np.repeat(height[:, 1:], na + 1, axis=1))
         sec_t.append((tooth_th[:, 1:, :] + turn * k * pitch).reshape(n_l, -1))
     sec_h, sec_t = np.concatenate(sec_h, axis=1), np.concatenate(sec_t, axis=1)
-    vertices = cone_points(cone, np.repeat(L[:, None], n_sec, axis=1), sec_h, sec_t).reshape(-1, 3)
-    # section quads (a, a + 1) x (row, row + 1) as corner ids [00, 10, 01, 11]
-    rim_ids = np.arange((nr + 1) * n_cols).reshape(nr + 1, n_cols)
-    quads = [_block_quads(rim_ids)] + [_block_quads(ids) for ids in tooth_nodes.values()]
-    in_tooth = np.concatenate([np.full(len(q), i > 0) for i, q in enumerate(quads)])
-    quads = np.concatenate(quads)
-    tets = _kuhn_tets(quads, n_l, n_sec)
-    # _kuhn_tets orders its tetrahedra (permutation, station, quad)
-    region = np.tile(in_tooth, 6 * (n_l - 1)).astype(int)
-    tets, quality = _checked(vertices, tets)
-    station = np.arange(n_l)[:, None] * n_sec
-    flank = {k: (station + ids[layout.fillet:, loaded_col][None, :]).ravel()
-             for k, ids in tooth_nodes.items()}
-    mount = (station + rim_ids[0][None, :]).ravel()
-    return SectorMesh(vertices, tets, flank, mount, quality, region)
+    points = cone_points(cone, np.repeat(L[:, None], n_sec, axis=1), sec_h, sec_t)
+    return SectorGrid(points, blocks, tooth_block, flank, rim_ids[0], h_root, L, layout.fillet)
 
 
-def _block_quads(ids: np.ndarray) -> np.ndarray:
-    """Quads of a structured (rows, columns) node block: corners [00, 10, 01, 11]."""
-    return np.stack([ids[:-1, :-1], ids[:-1, 1:], ids[1:, :-1], ids[1:, 1:]], -1).reshape(-1, 4)
+def region_of_depth(depth: np.ndarray) -> np.ndarray:
+    """Region of a tetrahedron from its centroid's depth below the root cone [m] (negative
+    above it): 1 the teeth (above the root cone), 0 the rim and blank (below it)."""
+    return np.where(np.asarray(depth) < 0.0, 1, 0)
 
 
-def _kuhn_tets(quads: np.ndarray, n_l: int, n_sec: int) -> np.ndarray:
-    """Six Kuhn tetrahedra per hexahedron between consecutive stations (conforming)."""
-    station = np.arange(n_l - 1)[:, None, None] * n_sec
-    # hexahedron corner (du, dv, dw) -> node id
-    hexa = np.concatenate([station + quads[None], station + n_sec + quads[None]], axis=-1)
-    hexa = hexa.reshape(-1, 8)
-    tets = []
-    for perm in permutations(range(3)):
-        corner = np.zeros(3, int)
-        path = [0]
-        for axis in perm:
-            corner[axis] = 1
-            path.append(corner[0] + 2 * corner[1] + 4 * corner[2])
-        t = hexa[:, path]
-        if _parity(perm) < 0:
-            t = t[:, [0, 2, 1, 3]]
-        tets.append(t)
-    return np.concatenate(tets)
+def sector_mesh(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
+                layout: SectorLayout, opposite: FlankGrid | None = None) -> SectorMesh:
+    """gmsh quadratic tetrahedral mesh of a sector of ``layout.teeth`` teeth, checked.
 
+    Parameters
+    ----------
+    grid : FlankGrid
+        Loaded flank of tooth 0 (n_l stations x n_h rows), body at rest.
+    cone : Cone
+        Pitch cone of the member (blank coordinates).
+    teeth : int
+        Tooth number N of the member.
+    spin : numpy.ndarray
+        (3,) unit axis about which tooth k sits at +2 pi k / N from tooth 0.
+    layout : SectorLayout
+    opposite : FlankGrid, optional
+        The member's other generated flank (see :func:`tooth_boundaries`).
 
-def _parity(perm) -> int:
-    p, sign = list(perm), 1
-    for i in range(len(p)):
-        while p[i] != i:
-            j = p[i]
-            p[i], p[j] = p[j], p[i]
-            sign = -sign
-    return sign
-
-
-def _checked(vertices: np.ndarray, tets: np.ndarray) -> tuple[np.ndarray, float]:
-    """Tetrahedra with one orientation (else inverted elements) and no slivers."""
-    x = vertices[tets]
-    vol = np.einsum("ij,ij->i", np.cross(x[:, 1] - x[:, 0], x[:, 2] - x[:, 0]),
-                    x[:, 3] - x[:, 0]) / 6.0
-    sign = np.sign(np.median(vol))
-    if np.any(sign * vol <= 0.0):
-        bad = int(np.sum(sign * vol <= 0.0))
-        raise ValueError(f"solid sector: {bad} inverted tetrahedra (the flank grid folds the "
-                         "section); expected a flank grid with monotone heights and angles")
-    if sign < 0:
-        tets = tets[:, [0, 2, 1, 3]]
-    edges = np.linalg.norm(x[:, TET_EDGES[:, 1]] - x[:, TET_EDGES[:, 0]], axis=-1)
-    quality = 6.0 * np.sqrt(2.0) * np.abs(vol) / np.sqrt(np.mean(edges**2, axis=1)) ** 3
-    q = float(quality.min())
-    if q < MIN_QUALITY:
-        raise ValueError(f"solid sector: sliver tetrahedra (normalised volume {q:.3g} < "
-                         f"{MIN_QUALITY}); expected a layout with cells of similar sides")
-    return tets, q
-
-
-def _quadratic(vertices: np.ndarray, tets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """10-node tetrahedra with straight mid-edge nodes; vertices keep their indices."""
-    pairs = np.sort(tets[:, TET_EDGES].reshape(-1, 2), axis=1)
-    uniq, inverse = np.unique(pairs, axis=0, return_inverse=True)
-    mids = 0.5 * (vertices[uniq[:, 0]] + vertices[uniq[:, 1]])
-    points = np.concatenate([vertices, mids])
-    tetra10 = np.concatenate([tets, len(vertices) + inverse.reshape(-1, 6)], axis=1)
-    return points, tetra10
+    Returns
+    -------
+    SectorMesh
+    """
+    source = sector_grid(grid, cone, teeth, spin, layout, opposite)
+    tet, quality = sector_gmsh(source, cone)
+    length, height = cone.blank_coordinates(np.mean(tet.points[tet.tetra10[:, :4]], axis=1))
+    depth = np.interp(length, source.cone_distance, source.root) - height
+    flank = {k: tet.groups[f"flank {k}"] for k in source.flank}
+    return SectorMesh(tet.points, tet.tetra10, flank, tet.groups["mount"], quality["gamma"],
+                      region_of_depth(depth), quality["minSICN"])

@@ -4,8 +4,8 @@ A sector of five prism teeth through the same builder and influence coefficients
 members (:mod:`axlewhine.gears.solid_sector`, :func:`axlewhine.gears.solid_compliance.
 sector_load_cases`): the loaded flank is a radial plane of a pitch cylinder of radius 10 m (a
 near-rectangular rack tooth, 6 mm active depth, half the 12 mm pitch thick, 4 mm face), so the
-geometry is exact at every level up to the chord of the 10 m arcs (sagitta below 2e-7 of a
-cell). Level r refines every direction by r: r cells along the face, 2 r along the profile, 2 r
+geometry is exact at every level (the gmsh sector's arcs about the axis are exact). Level r
+refines every direction by r: r cells along the face, 2 r along the profile, 2 r
 across a tooth and a space, r fillet and r rim layers; the two load patches (root and tip half
 of the flank, full face) end on element faces at every level, so the load is the same.
 
@@ -30,7 +30,11 @@ from axlewhine.gears.solid_sector import SectorLayout, cone_points
 E, NU = 2.06e11, 0.3
 RADIUS, PITCH, DEPTH, FACE = 10.0, 12e-3, 6e-3, 4e-3
 TEETH = int(round(2.0 * np.pi * RADIUS / PITCH))
-CONE = Cone(apex=np.zeros(3), axis=E_Y, angle=0.0, mean_cone_distance=0.0, apex_radius=RADIUS)
+# the axis 10 m off the origin along -x, tooth 0 (angle 0: +x) at the origin: the curved
+# elements' inverse map (scikit-fem's Newton iteration to an absolute 1e-12) needs coordinates
+# of the order of the sector, not of its 10 m radius
+CONE = Cone(apex=np.array([-RADIUS, 0.0, 0.0]), axis=E_Y, angle=0.0, mean_cone_distance=0.0,
+            apex_radius=RADIUS)
 
 
 def prism_flank(stations: int, profile: int) -> FlankGrid:
@@ -40,7 +44,8 @@ def prism_flank(stations: int, profile: int) -> FlankGrid:
     cd, ht = np.meshgrid(length, height, indexing="ij")
     points = cone_points(CONE, cd, ht, np.zeros_like(cd))
     # out of the tooth: towards smaller angles (-e_theta)
-    radial = points - (points @ E_Y)[..., None] * E_Y
+    d = points - CONE.apex
+    radial = d - (d @ E_Y)[..., None] * E_Y
     normals = -np.cross(E_Y, radial / np.linalg.norm(radial, axis=-1, keepdims=True))
     return FlankGrid(points=points, normals=normals, cone_distance=cd, height=ht,
                      params=np.stack([ht, cd], axis=-1), member="pinion", side="convex")

@@ -6,22 +6,16 @@ import fcntl
 import shutil
 
 import pytest
-from workflow_runs import ROOT, private_copy, run_test_config
-
-
-def _session_folder(tmp_path_factory):
-    """The folder every worker of this session sees: the session's base temporary folder (under
-    xdist, the parent of each worker's own)."""
-    base = tmp_path_factory.getbasetemp()
-    return base.parent if base.name.startswith("popen-gw") else base
+from workflow_runs import AUDIT, ROOT, private_copy, run_test_config, session_folder
 
 
 @pytest.fixture(scope="session")
 def tiny_finished(tmp_path_factory):
     """The test configuration run once to completion in a private copy of the workflow and of
     the package (the jobs import the copy through PYTHONPATH), by the first worker that asks;
-    the others wait for it (a file lock). Never edited: tests copy it."""
-    shared = _session_folder(tmp_path_factory)
+    the others wait for it (a file lock). Each job's imports are recorded in its folder AUDIT
+    (workflow_runs.audit_env). Never edited: tests copy it."""
+    shared = session_folder(tmp_path_factory)
     wd, done, failed = (shared / f"tiny_finished{end}" for end in ("", ".done", ".failed"))
     with open(shared / "tiny_finished.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
@@ -32,7 +26,7 @@ def tiny_finished(tmp_path_factory):
             private_copy(wd)
             shutil.copytree(ROOT / "src", wd / "src", ignore=shutil.ignore_patterns("*.egg-info", "__pycache__"))
             try:
-                run_test_config(wd, "--cores", "2")
+                run_test_config(wd, "--cores", "2", audit=wd / AUDIT)
             except AssertionError as err:
                 failed.write_text(str(err))
                 raise

@@ -71,6 +71,15 @@ class LtcaCase:
                           float(torque), progress, self.compliance_at, start)
 
 
+def sector_layout(solid: dict, blank: HypoidBlank, pairs: tuple[int, ...]) -> SectorLayout:
+    """The solid sectors' layout from ``loaded_contact.solid`` (``solid``): enough teeth for
+    the tooth pairs ``pairs`` of the TCA, the rim depth in normal modules of the blank."""
+    return SectorLayout(teeth=max(solid["teeth"], 2 * max(abs(k) for k in pairs) + 1),
+                        across=solid["across"], gap=solid["gap"], fillet=solid["fillet"],
+                        rim=solid["rim"], rim_depth=solid["rim_depth"] * blank.mean_normal_module,
+                        flare=solid["flare"])
+
+
 def ltca_case(params: dict, method: str, cache_dir: str, tca_start: np.ndarray | None = None) -> LtcaCase:
     """Unloaded TCA, tooth compliance (from or into ``cache_dir``) and contact cells of a case,
     for the gear cutting ``method`` (``face_milled`` or ``face_hobbed``); the TCA's ray casts
@@ -87,11 +96,8 @@ def ltca_case(params: dict, method: str, cache_dir: str, tca_start: np.ndarray |
     e, nu = lc["youngs_modulus"], lc["poisson_ratio"]
     if lc["compliance"] == "solid":
         so = lc["solid"]
-        sector = SectorLayout(teeth=max(so["teeth"], 2 * max(abs(k) for k in case.pairs) + 1),
-                              across=so["across"], gap=so["gap"], fillet=so["fillet"],
-                              rim=so["rim"], rim_depth=so["rim_depth"] * blank.mean_normal_module,
-                              flare=so["flare"])
-        teeth = hypoid_sectors(blank, case.side, sector, so["stations"], so["profile"],
+        teeth = hypoid_sectors(blank, case.side, sector_layout(so, blank, case.pairs),
+                               so["stations"], so["profile"],
                                so["n_arc"], so["n_face"], fe["clearance"] * blank.mean_normal_module,
                                e, nu, cache_dir, so["opposite_flank"])
     else:

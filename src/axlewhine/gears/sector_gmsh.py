@@ -186,6 +186,17 @@ def best_frame(xyz: np.ndarray, cells: np.ndarray) -> np.ndarray:
     return frames[int(np.argmax(worst))]
 
 
+def split_gamma(source: SectorGrid) -> tuple[np.ndarray, list]:
+    """Smallest gamma of the six linear tetrahedra of every cell in the split that
+    :func:`sector_gmsh` meshes (the frame of :func:`best_frame`), and each cell's (station
+    interval, block): the vertex quality of the mesh from the layout alone (gmsh's gamma of a
+    quadratic tetrahedron is that of its vertices) [-]."""
+    xyz = source.points.reshape(-1, 3)
+    cells, owner = cell_corners(source)
+    cells = _in_frame(cells, best_frame(xyz, cells))
+    return gamma(xyz[cells[:, KUHN]]).min(axis=1), owner
+
+
 def _where(source: SectorGrid, station: int, block: int) -> str:
     """A cell's station interval and tooth (or the rim), for messages."""
     k = source.tooth_block[block]

@@ -43,12 +43,18 @@ from axlewhine.gears.blank import Cone, HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid
 from axlewhine.gears.gear_flank import gear_flank_grid
 from axlewhine.gears.pinion_flank import E_Y, GEAR_TIP_REACH, pinion_flank_grid, pinion_side_to_gear
-from axlewhine.gears.solid_sector import SectorLayout, SectorMesh, sector_mesh
+from axlewhine.gears.solid_sector import (
+    REFINE,
+    SectorLayout,
+    SectorMesh,
+    graded_stations,
+    sector_mesh,
+)
 from axlewhine.gears.tooth_compliance import _linear_weights, _patch_halfspace, patch_loads
 from axlewhine.sources import source_digest
 
 LOG = logging.getLogger(__name__)
-CACHE_VERSION = "solid-compliance-4"
+CACHE_VERSION = "solid-compliance-5"
 #: Modules whose source the cached influence coefficients depend on.
 CODE = (sys.modules[__name__], solid_sector, sector_gmsh, tet_mesh, tooth_compliance, elasticity,
         hertz)
@@ -110,7 +116,7 @@ class SolidCompliance:
 
     def cone(self) -> Cone:
         """The member's pitch cone (blank coordinates)."""
-        return Cone(self.apex, self.axis, float(self.angle), float(np.mean(self.stations)),
+        return Cone(self.apex, self.axis, float(self.angle), 0.5 * float(self.stations[0] + self.stations[-1]),
                     float(self.apex_radius))
 
     def weights(self, offset: np.ndarray, points: np.ndarray) -> np.ndarray:
@@ -312,7 +318,9 @@ def _region_energy(case: SectorLoadCases, u: np.ndarray, region: int, youngs_mod
 def _flank_halfspace(grid: FlankGrid, eta: np.ndarray, lengthwise: np.ndarray,
                      modulus: float) -> np.ndarray:
     """Half-space compliance of the patches in their flank's arc-length coordinates."""
-    mid = grid.points.shape[0] // 2
+    length = grid.cone_distance[:, 0]
+    off = np.abs(length - 0.5 * (length[0] + length[-1]))
+    mid = int(np.flatnonzero(off <= off.min() + 1e-9 * (length[-1] - length[0]))[-1])
     prof = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(grid.points[mid], axis=0),
                                                            axis=1))])
     row = grid.points[:, grid.points.shape[1] // 2]
@@ -362,6 +370,24 @@ def hypoid_sectors(blank: HypoidBlank, side: str, layout: SectorLayout, stations
     opposite_flank : {"generated", "mirrored"}, optional
         The teeth's other flanks.
     """
+    return tuple(
+        solid_compliance(*member[:5], n_arc, n_face, youngs_modulus, poisson_ratio, cache_dir,
+                         member[5])
+        for member in hypoid_members(blank, side, layout, stations, profile, clearance,
+                                     opposite_flank))
+
+
+def hypoid_members(blank: HypoidBlank, side: str, layout: SectorLayout, stations: int,
+                   profile: int, clearance: float, opposite_flank: str = "generated",
+                   refine: int = REFINE) -> tuple:
+    """The sector inputs of the pinion and the gear of :func:`hypoid_sectors` (parameters as
+    there): per member (loaded flank grid, pitch cone, tooth number, spin axis, its layout,
+    opposite flank grid or None), the arguments of
+    :func:`axlewhine.gears.solid_sector.sector_mesh`. The flanks are generated on
+    ``refine (stations - 1) + 1`` stations and the sector takes every ``refine``-th, and
+    between them the stations halving an interval whose cells would be slivers
+    (:func:`axlewhine.gears.solid_sector.graded_stations`; ``refine`` = 1: the ``stations``
+    alone)."""
     if opposite_flank not in ("generated", "mirrored"):
         raise ValueError(f"opposite_flank = {opposite_flank!r}: expected 'generated' or "
                          "'mirrored'")
@@ -371,24 +397,26 @@ def hypoid_sectors(blank: HypoidBlank, side: str, layout: SectorLayout, stations
     share = 0.5 + (add_p - add_g) * np.tan(alpha) / (np.pi * blank.mean_normal_module)
     other = "convex" if side == "concave" else "concave"
     gear_side = pinion_side_to_gear(side)
+    fine = refine * (stations - 1) + 1
     opposites = (None, None)
     if opposite_flank == "generated":
         try:
-            pinion_other = pinion_flank_grid(blank, other, stations, profile)
+            pinion_other = pinion_flank_grid(blank, other, fine, profile)
         except ValueError as err:
             LOG.warning("solid sector: the pinion %s flank is not generated (%s); its teeth get "
                         "the mirrored %s flank", other, err, side)
             pinion_other = None
-        opposites = (pinion_other, gear_flank_grid(blank, pinion_side_to_gear(other), stations,
+        opposites = (pinion_other, gear_flank_grid(blank, pinion_side_to_gear(other), fine,
                                                    profile))
     members = (
-        (pinion_flank_grid(blank, side, stations, profile), blank.pinion_cone(),
+        (pinion_flank_grid(blank, side, fine, profile), blank.pinion_cone(),
          blank.pinion_teeth, E_Y, (1.0 - GEAR_TIP_REACH) * add_g + clearance, share),
-        (gear_flank_grid(blank, gear_side, stations, profile), blank.gear_cone(),
+        (gear_flank_grid(blank, gear_side, fine, profile), blank.gear_cone(),
          blank.gear_teeth, -blank.gear_axis, clearance, 1.0 - share),
     )
-    return tuple(
-        solid_compliance(grid, cone, n, spin, dataclasses.replace(
-            layout, root_depth=root, thickness=thick), n_arc, n_face, youngs_modulus,
-            poisson_ratio, cache_dir, opp)
-        for (grid, cone, n, spin, root, thick), opp in zip(members, opposites))
+    out = []
+    for (grid, cone, n, spin, root, thick), opp in zip(members, opposites):
+        member_layout = dataclasses.replace(layout, root_depth=root, thickness=thick)
+        graded, graded_opp = graded_stations(grid, cone, n, spin, member_layout, opp, refine)
+        out.append((graded, cone, n, spin, member_layout, graded_opp))
+    return tuple(out)

@@ -31,13 +31,17 @@ is refused with a message naming the station.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from axlewhine.gears.blank import Cone
 from axlewhine.gears.flank_grid import FlankGrid
-from axlewhine.gears.sector_gmsh import sector_gmsh
+from axlewhine.gears.sector_gmsh import MIN_GAMMA, sector_gmsh, split_gamma
+
+#: Stations of a fine flank grid per station step of a graded sector's (the halvings a
+#: station interval can take, :func:`graded_stations`).
+REFINE = 2
 
 
 @dataclass(frozen=True)
@@ -182,7 +186,7 @@ def tooth_boundaries(grid: FlankGrid, cone: Cone, teeth: int, layout: SectorLayo
     e_theta = np.cross(cone.axis, e_r / np.linalg.norm(e_r, axis=-1, keepdims=True))
     sigma = -float(np.sign(np.mean(np.sum(grid.normals * e_theta, axis=-1))))
     depth = h_grid[:, -1] - h_grid[:, 0]
-    scale = depth / depth[len(depth) // 2]
+    scale = depth / np.interp(cone.mean_cone_distance, grid.cone_distance[:, 0], depth)
     h_root = h_grid[:, 0] - layout.root_depth * scale
     theta_pitch = np.array([np.interp(0.0, h, t) for h, t in zip(h_grid, theta)])
     if opposite is None:
@@ -336,6 +340,57 @@ def sector_grid(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
     sec_h, sec_t = np.concatenate(sec_h, axis=1), np.concatenate(sec_t, axis=1)
     points = cone_points(cone, np.repeat(L[:, None], n_sec, axis=1), sec_h, sec_t)
     return SectorGrid(points, blocks, tooth_block, flank, rim_ids[0], h_root, L, layout.fillet)
+
+
+def station_subset(grid: FlankGrid, keep: np.ndarray) -> FlankGrid:
+    """The flank grid at its stations ``keep`` (index or mask)."""
+    return replace(grid, points=grid.points[keep], normals=grid.normals[keep],
+                   cone_distance=grid.cone_distance[keep], height=grid.height[keep],
+                   params=grid.params[keep])
+
+
+def graded_stations(fine: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
+                    layout: SectorLayout, opposite: FlankGrid | None = None,
+                    step: int = REFINE) -> tuple[FlankGrid, FlankGrid | None]:
+    """The sector's flank grids: every ``step``-th station of the fine grids, and the fine
+    stations halving each station interval whose cells' Kuhn split has a sliver (linear gamma
+    below :data:`~axlewhine.gears.sector_gmsh.MIN_GAMMA`, :func:`~axlewhine.gears.sector_gmsh.
+    split_gamma`), again until no interval has one or the fine grid has no station left
+    inside it (the mesh's check then names it). Deterministic: the same fine grids give the
+    same stations.
+
+    Parameters
+    ----------
+    fine : FlankGrid
+        Loaded flank of tooth 0 on ``step`` (n_l - 1) + 1 stations (every generated point of
+        the graded grid is one of its points).
+    cone, teeth, spin, layout
+        As in :func:`sector_mesh`.
+    opposite : FlankGrid, optional
+        The other flank at the blank coordinates of ``fine``.
+    step : int
+        Fine stations per station step of the coarse grid.
+
+    Returns
+    -------
+    tuple
+        (loaded flank grid, opposite flank grid or None) on the graded stations.
+    """
+    n = fine.points.shape[0]
+    if step < 1 or (n - 1) % step:
+        raise ValueError(f"{n} fine stations: expected step ({step}) x intervals + 1")
+    keep = np.zeros(n, bool)
+    keep[::step] = True
+    while True:
+        grids = (station_subset(fine, keep),
+                 None if opposite is None else station_subset(opposite, keep))
+        q, owner = split_gamma(sector_grid(*grids[:1], cone, teeth, spin, layout, grids[1]))
+        ids = np.flatnonzero(keep)
+        bad = np.unique([owner[c][0] for c in np.flatnonzero(q < MIN_GAMMA)]).astype(int)
+        wide = bad[ids[bad + 1] - ids[bad] > 1]
+        if not wide.size:
+            return grids
+        keep[(ids[wide] + ids[wide + 1]) // 2] = True
 
 
 def region_of_depth(depth: np.ndarray) -> np.ndarray:

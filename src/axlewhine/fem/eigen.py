@@ -90,6 +90,13 @@ def count_modes_below(K: sp.spmatrix, M: sp.spmatrix, cutoff_hz: float) -> int |
 PARDISO_MIN_DOFS = 50000
 
 
+def superlu_spd(A: sp.spmatrix) -> spla.SuperLU:
+    """SuperLU factorization of a sparse symmetric positive definite matrix in its symmetric
+    mode (minimum degree ordering of A^T + A, diagonal pivots)."""
+    return spla.splu(sp.csc_matrix(A), permc_spec="MMD_AT_PLUS_A",
+                     options={"SymmetricMode": True})
+
+
 def spd_solver(A: sp.spmatrix):
     """Factorize a sparse symmetric positive definite matrix once; return ``solve(b)``.
 
@@ -120,9 +127,7 @@ def spd_solver(A: sp.spmatrix):
             return x.reshape(np.shape(b))
         backend = "PARDISO"
     else:
-        lu = spla.splu(sp.csc_matrix(A), permc_spec="MMD_AT_PLUS_A",
-                       options={"SymmetricMode": True})
-        solve = lu.solve
+        solve = superlu_spd(A).solve
         backend = "SuperLU"
     log.info("%s factorization of %d DOFs in %.1f s", backend, A.shape[0],
              time.perf_counter() - t0)

@@ -2,9 +2,10 @@
 
 The sector (:mod:`axlewhine.gears.solid_sector`) is assembled once by
 :mod:`axlewhine.fem.elasticity`, its mounting clamped, and factorised once
-(:func:`axlewhine.fem.eigen.superlu_spd`, SuperLU in its symmetric mode: on a 5-tooth sector
-of 84 000 free DOFs and 160 load cases 12.5 s factorization and 6.0 s solves on one thread,
-against 55 s with SuperLU's default column ordering and 15 + 10 s with PARDISO); a unit normal force
+(:func:`axlewhine.fem.eigen.superlu_spd`, SuperLU in its symmetric mode: on set A's 5-tooth
+pinion sector, 83 700 free DOFs, 95 M factor entries against 126 M with SuperLU's default
+column ordering, factorization 10.7-14.1 s against 15.2-17.8 s on one thread at load 3-3.6,
+the 160 load cases' solves alike, 6-11 s; PARDISO: 15 + 10 s); a unit normal force
 spread uniformly over each patch of a (profile x face) grid on the loaded active flank of every
 tooth of the sector gives one right-hand side, all solved against the one factorisation. The
 work-conjugate FE compliance C_FE[k, j] = f_k^T K^-1 f_j is the pressure-weighted mean normal

@@ -1,7 +1,11 @@
 """Influence coefficients of a solid tooth sector: every flank patch of every tooth on every other.
 
 The sector (:mod:`axlewhine.gears.solid_sector`) is assembled once by
-:mod:`axlewhine.fem.elasticity`, its mounting clamped, and factorised once; a unit normal force
+:mod:`axlewhine.fem.elasticity`, its mounting clamped, and factorised once
+(:func:`axlewhine.fem.eigen.superlu_spd`, SuperLU in its symmetric mode: on set A's 5-tooth
+pinion sector, 83 700 free DOFs, 95 M factor entries against 126 M with SuperLU's default
+column ordering, factorization 10.7-14.1 s against 15.2-17.8 s on one thread at load 3-3.6,
+the 160 load cases' solves alike, 6-11 s; PARDISO: 15 + 10 s); a unit normal force
 spread uniformly over each patch of a (profile x face) grid on the loaded active flank of every
 tooth of the sector gives one right-hand side, all solved against the one factorisation. The
 work-conjugate FE compliance C_FE[k, j] = f_k^T K^-1 f_j is the pressure-weighted mean normal
@@ -36,21 +40,28 @@ from pathlib import Path
 import numpy as np
 
 from axlewhine import cache
-from axlewhine.fem import elasticity
-from axlewhine.fem.elasticity import assemble_elasticity, solve_static
-from axlewhine.gears import hertz, solid_sector, tooth_compliance
+from axlewhine.fem import eigen, elasticity, tet_mesh
+from axlewhine.fem.elasticity import assemble_elasticity, expand, free_dofs
+from axlewhine.gears import hertz, sector_gmsh, solid_sector, tooth_compliance
 from axlewhine.gears.blank import Cone, HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid
 from axlewhine.gears.gear_flank import gear_flank_grid
 from axlewhine.gears.pinion_flank import E_Y, GEAR_TIP_REACH, pinion_flank_grid, pinion_side_to_gear
-from axlewhine.gears.solid_sector import SectorLayout, SectorMesh, sector_mesh
+from axlewhine.gears.solid_sector import (
+    REFINE,
+    SectorLayout,
+    SectorMesh,
+    graded_stations,
+    sector_mesh,
+)
 from axlewhine.gears.tooth_compliance import _linear_weights, _patch_halfspace, patch_loads
 from axlewhine.sources import source_digest
 
 LOG = logging.getLogger(__name__)
-CACHE_VERSION = "solid-compliance-3"
+CACHE_VERSION = "solid-compliance-5"
 #: Modules whose source the cached influence coefficients depend on.
-CODE = (sys.modules[__name__], solid_sector, tooth_compliance, elasticity, hertz)
+CODE = (sys.modules[__name__], solid_sector, sector_gmsh, tet_mesh, tooth_compliance, elasticity,
+        eigen, hertz)
 
 
 @dataclass(frozen=True)
@@ -84,7 +95,7 @@ class SolidCompliance:
     n_dofs : int
         FE displacement DOFs.
     min_quality : float
-        Smallest normalised tetrahedron volume of the mesh [-].
+        Smallest inscribed-to-circumscribed radius ratio (gamma) of the mesh's tetrahedra [-].
     opposite_flank : str
         The teeth's opposite flanks: "generated" (the member's other generated flank) or
         "mirrored" (the loaded flank's mirror image).
@@ -109,7 +120,7 @@ class SolidCompliance:
 
     def cone(self) -> Cone:
         """The member's pitch cone (blank coordinates)."""
-        return Cone(self.apex, self.axis, float(self.angle), float(np.mean(self.stations)),
+        return Cone(self.apex, self.axis, float(self.angle), 0.5 * float(self.stations[0] + self.stations[-1]),
                     float(self.apex_radius))
 
     def weights(self, offset: np.ndarray, points: np.ndarray) -> np.ndarray:
@@ -260,7 +271,9 @@ def solid_compliance(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
         start = time.perf_counter()
         case = sector_load_cases(grid, cone, teeth, spin, layout, n_arc, n_face, youngs_modulus,
                                  poisson_ratio, opposite)
-        u = solve_static(case.model.K, case.loads, case.fixed)
+        free = free_dofs(case.model.n_dofs, case.fixed)
+        u = expand(eigen.superlu_spd(case.model.K[free][:, free]).solve(case.loads[free]), free,
+                   case.model.n_dofs)
         c_fe = case.loads.T @ u
         c_fe = 0.5 * (c_fe + c_fe.T)
         stations, low, high, eta, lengthwise = _patch_grid(grid, n_arc, n_face)
@@ -271,9 +284,9 @@ def solid_compliance(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
             far[t * n_p:(t + 1) * n_p, t * n_p:(t + 1) * n_p] -= b_patch
         energy = np.array([_region_energy(case, u, r, youngs_modulus, poisson_ratio)
                            for r in (0, 1)])
-        LOG.info("solid sector: %d DOFs, %d load cases, min quality %.3f, %.1f s",
+        LOG.info("solid sector: %d DOFs, %d load cases, min gamma %.3f, min SICN %.3f, %.1f s",
                  case.model.n_dofs, case.loads.shape[1], case.mesh.min_quality,
-                 time.perf_counter() - start)
+                 case.mesh.min_sicn, time.perf_counter() - start)
         return dict(apex=cone.apex, axis=cone.axis, angle=np.array(cone.angle),
                     apex_radius=np.array(cone.apex_radius),
                     offsets=np.array(sorted(case.mesh.flank)), stations=stations, low=low,
@@ -311,7 +324,9 @@ def _region_energy(case: SectorLoadCases, u: np.ndarray, region: int, youngs_mod
 def _flank_halfspace(grid: FlankGrid, eta: np.ndarray, lengthwise: np.ndarray,
                      modulus: float) -> np.ndarray:
     """Half-space compliance of the patches in their flank's arc-length coordinates."""
-    mid = grid.points.shape[0] // 2
+    length = grid.cone_distance[:, 0]
+    off = np.abs(length - 0.5 * (length[0] + length[-1]))
+    mid = int(np.flatnonzero(off <= off.min() + 1e-9 * (length[-1] - length[0]))[-1])
     prof = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(grid.points[mid], axis=0),
                                                            axis=1))])
     row = grid.points[:, grid.points.shape[1] // 2]
@@ -361,6 +376,24 @@ def hypoid_sectors(blank: HypoidBlank, side: str, layout: SectorLayout, stations
     opposite_flank : {"generated", "mirrored"}, optional
         The teeth's other flanks.
     """
+    return tuple(
+        solid_compliance(*member[:5], n_arc, n_face, youngs_modulus, poisson_ratio, cache_dir,
+                         member[5])
+        for member in hypoid_members(blank, side, layout, stations, profile, clearance,
+                                     opposite_flank))
+
+
+def hypoid_members(blank: HypoidBlank, side: str, layout: SectorLayout, stations: int,
+                   profile: int, clearance: float, opposite_flank: str = "generated",
+                   refine: int = REFINE) -> tuple:
+    """The sector inputs of the pinion and the gear of :func:`hypoid_sectors` (parameters as
+    there): per member (loaded flank grid, pitch cone, tooth number, spin axis, its layout,
+    opposite flank grid or None), the arguments of
+    :func:`axlewhine.gears.solid_sector.sector_mesh`. The flanks are generated on
+    ``refine (stations - 1) + 1`` stations and the sector takes every ``refine``-th, and
+    between them the stations halving an interval whose cells would be slivers
+    (:func:`axlewhine.gears.solid_sector.graded_stations`; ``refine`` = 1: the ``stations``
+    alone)."""
     if opposite_flank not in ("generated", "mirrored"):
         raise ValueError(f"opposite_flank = {opposite_flank!r}: expected 'generated' or "
                          "'mirrored'")
@@ -370,24 +403,26 @@ def hypoid_sectors(blank: HypoidBlank, side: str, layout: SectorLayout, stations
     share = 0.5 + (add_p - add_g) * np.tan(alpha) / (np.pi * blank.mean_normal_module)
     other = "convex" if side == "concave" else "concave"
     gear_side = pinion_side_to_gear(side)
+    fine = refine * (stations - 1) + 1
     opposites = (None, None)
     if opposite_flank == "generated":
         try:
-            pinion_other = pinion_flank_grid(blank, other, stations, profile)
+            pinion_other = pinion_flank_grid(blank, other, fine, profile)
         except ValueError as err:
             LOG.warning("solid sector: the pinion %s flank is not generated (%s); its teeth get "
                         "the mirrored %s flank", other, err, side)
             pinion_other = None
-        opposites = (pinion_other, gear_flank_grid(blank, pinion_side_to_gear(other), stations,
+        opposites = (pinion_other, gear_flank_grid(blank, pinion_side_to_gear(other), fine,
                                                    profile))
     members = (
-        (pinion_flank_grid(blank, side, stations, profile), blank.pinion_cone(),
+        (pinion_flank_grid(blank, side, fine, profile), blank.pinion_cone(),
          blank.pinion_teeth, E_Y, (1.0 - GEAR_TIP_REACH) * add_g + clearance, share),
-        (gear_flank_grid(blank, gear_side, stations, profile), blank.gear_cone(),
+        (gear_flank_grid(blank, gear_side, fine, profile), blank.gear_cone(),
          blank.gear_teeth, -blank.gear_axis, clearance, 1.0 - share),
     )
-    return tuple(
-        solid_compliance(grid, cone, n, spin, dataclasses.replace(
-            layout, root_depth=root, thickness=thick), n_arc, n_face, youngs_modulus,
-            poisson_ratio, cache_dir, opp)
-        for (grid, cone, n, spin, root, thick), opp in zip(members, opposites))
+    out = []
+    for (grid, cone, n, spin, root, thick), opp in zip(members, opposites):
+        member_layout = dataclasses.replace(layout, root_depth=root, thickness=thick)
+        graded, graded_opp = graded_stations(grid, cone, n, spin, member_layout, opp, refine)
+        out.append((graded, cone, n, spin, member_layout, graded_opp))
+    return tuple(out)

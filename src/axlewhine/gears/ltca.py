@@ -298,7 +298,9 @@ def _extend(values: np.ndarray, valid: np.ndarray, quadratic_layers: int = 2) ->
     ``quadratic_layers`` layers (a quadratic field is continued exactly), else linear,
     2 s_1 - s_2, else constant; the further layers at most linear, so that the round-off of the
     known values is not amplified (quadratic extrapolation multiplies it by up to 7 per layer).
-    Only the spline support off the gear flank uses these values.
+    Only the spline support off the gear flank uses these values. Each layer gathers the lines
+    behind its front nodes only (a grid padded by three nodes of unknowns), so a layer costs in
+    its front's size, not the grid's; the sums run over the directions in a fixed order.
 
     Parameters
     ----------
@@ -312,43 +314,44 @@ def _extend(values: np.ndarray, valid: np.ndarray, quadratic_layers: int = 2) ->
     numpy.ndarray
         (n_l, n_h) field equal to ``values`` on the valid nodes.
     """
-    out = np.where(valid, values, 0.0).astype(float)
-    known = valid.copy()
+    n_l, n_h = values.shape
+    stride = n_h + 2 * _PAD
+    known = np.zeros((n_l + 2 * _PAD, stride), dtype=bool)
+    known[_PAD:-_PAD, _PAD:-_PAD] = valid
+    out = np.zeros(known.shape)
+    out[_PAD:-_PAD, _PAD:-_PAD] = np.where(valid, values, 0.0)
+    known, out = known.ravel(), out.ravel()
+    # the nodes behind a node along each direction (axis 0 +-, axis 1 +-), 1..3 nodes back
+    back = np.array([[by * m * stride for m in (1, 2, 3)] for by in (1, -1)]
+                    + [[by * m for m in (1, 2, 3)] for by in (1, -1)])
+    todo = np.flatnonzero(~known.reshape(known.shape[0] // stride, stride)[
+        _PAD:-_PAD, _PAD:-_PAD].ravel())
+    todo = (todo // n_h + _PAD) * stride + todo % n_h + _PAD
     layer = 0
-    while not known.all():
+    while todo.size:
         layer += 1
-        total, count = np.zeros_like(out), np.zeros_like(out)
-        for axis in (0, 1):
-            for step in (1, -1):
-                got = [_shifted(known, axis, step * m, False) for m in (1, 2, 3)]
-                val = [_shifted(out, axis, step * m, 0.0) for m in (1, 2, 3)]
-                quad = got[0] & got[1] & got[2] & (layer <= quadratic_layers)
-                lin = got[0] & got[1] & ~quad
-                est = np.where(quad, 3.0 * val[0] - 3.0 * val[1] + val[2],
-                               np.where(lin, 2.0 * val[0] - val[1], val[0]))
-                use = ~known & got[0]
-                total += np.where(use, est, 0.0)
-                count += use
-        front = count > 0
-        if not front.any():
+        behind = todo[:, None, None] - back[None]          # (n_todo, 4, 3)
+        got = known[behind]
+        is_front = got[:, :, 0].any(axis=1)
+        if not is_front.any():
             raise ValueError("no valid node to extend the field from")
-        out[front] = total[front] / count[front]
-        known = known | front
-    return out
+        front, got, val = todo[is_front], got[is_front], out[behind[is_front]]
+        quad = got[:, :, 0] & got[:, :, 1] & got[:, :, 2] & (layer <= quadratic_layers)
+        lin = got[:, :, 0] & got[:, :, 1] & ~quad
+        est = np.where(quad, 3.0 * val[:, :, 0] - 3.0 * val[:, :, 1] + val[:, :, 2],
+                       np.where(lin, 2.0 * val[:, :, 0] - val[:, :, 1], val[:, :, 0]))
+        use = got[:, :, 0]
+        total = np.zeros(front.size)
+        for d in range(4):
+            total += np.where(use[:, d], est[:, d], 0.0)
+        out[front] = total / use.sum(axis=1)
+        known[front] = True
+        todo = todo[~is_front]
+    return out.reshape(-1, stride)[_PAD:-_PAD, _PAD:-_PAD].copy()
 
 
-def _shifted(a: np.ndarray, axis: int, by: int, fill) -> np.ndarray:
-    """``a`` shifted so that node i holds a[i - by] along ``axis`` (``fill`` off the grid)."""
-    out = np.full_like(a, fill)
-    n = a.shape[axis]
-    if abs(by) >= n:
-        return out
-    src = [slice(None)] * a.ndim
-    dst = [slice(None)] * a.ndim
-    src[axis] = slice(0, n - by) if by > 0 else slice(-by, n)
-    dst[axis] = slice(by, n) if by > 0 else slice(0, n + by)
-    out[tuple(dst)] = a[tuple(src)]
-    return out
+#: Unknown nodes padding the grid of :func:`_extend` (its lines reach three nodes back).
+_PAD = 3
 
 
 def _bilinear_mask(valid: np.ndarray, refine: tuple[int, int]) -> np.ndarray:

@@ -40,11 +40,17 @@ CYCLE = 2 * np.pi / BLANK.pinion_teeth
 ROLLS = np.array([-0.2, 0.0, 0.25, -0.2 + 1.0]) * CYCLE  # the last one is the first plus a cycle
 
 
+LAYOUT = SectorLayout(across=2, gap=2, fillet=1, rim=2, rim_depth=2.5 * MN)
+
+
 @pytest.fixture(scope="module")
-def model(tmp_path_factory):
-    layout = SectorLayout(across=2, gap=2, fillet=1, rim=2, rim_depth=2.5 * MN)
-    teeth = hypoid_sectors(BLANK, "concave", layout, 9, 4, 3, 4, 0.25 * MN, E, NU,
-                           tmp_path_factory.mktemp("sector_cache"))
+def sector_cache(tmp_path_factory):
+    return tmp_path_factory.mktemp("sector_cache")
+
+
+@pytest.fixture(scope="module")
+def model(sector_cache):
+    teeth = hypoid_sectors(BLANK, "concave", LAYOUT, 9, 4, 3, 4, 0.25 * MN, E, NU, sector_cache)
     vp, vg = virtual_pair(BLANK, SET["pinion"]["spiral_angle"], BLANK.pressure_angle_concave)
     tca = unloaded_tca(BLANK, roll_angles=ROLLS, ease_off=EaseOff(0.06, 0.8), n_l=41, n_h=17)
     cells = roll_angle_cells(tca, BLANK.pinion_teeth, vp.pitch_radius, vg.pitch_radius, 120e-6)
@@ -201,3 +207,30 @@ def test_hertz_line_contact_through_the_solid_path(model):
     slope, intercept = np.polyfit(x[on] ** 2, p[on] ** 2, 1)
     assert np.sqrt(intercept) == pytest.approx(hz.peak_pressure, rel=0.02)
     assert np.sqrt(-intercept / slope) == pytest.approx(hz.half_width, rel=0.02)
+
+
+def test_solid_teeth_are_built_once_per_geometry(model, sector_cache, monkeypatch):
+    """loaded_contact.solid_teeth: the same members as hypoid_sectors (array for array), one
+    build per geometry (a second call does not rebuild), a changed blank rebuilds, and the
+    shared members cannot be written."""
+    from axlewhine.case import loaded_contact
+
+    args = (BLANK, "concave", LAYOUT, 9, 4, 3, 4, 0.25 * MN, E, NU, sector_cache)
+    loaded_contact.solid_teeth.cache_clear()
+    try:
+        first = loaded_contact.solid_teeth(*args)
+        for mine, theirs in zip(first, model[1]):
+            for f in dataclasses.fields(mine):
+                a, b = getattr(mine, f.name), getattr(theirs, f.name)
+                assert np.array_equal(a, b) if isinstance(a, np.ndarray) else a == b
+        builds = []
+        monkeypatch.setattr(loaded_contact, "hypoid_sectors", lambda *a: builds.append(a) or first)
+        assert loaded_contact.solid_teeth(*args) is first
+        assert builds == []
+        other = dataclasses.replace(BLANK, offset=1.01 * BLANK.offset)
+        loaded_contact.solid_teeth(other, *args[1:])
+        assert len(builds) == 1 and builds[0][0] == other
+        with pytest.raises(ValueError, match="read-only"):
+            first[0].far_field[0, 0] = 0.0
+    finally:
+        loaded_contact.solid_teeth.cache_clear()

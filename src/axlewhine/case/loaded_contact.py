@@ -3,8 +3,9 @@
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -71,6 +72,21 @@ class LtcaCase:
                           float(torque), progress, self.compliance_at, start)
 
 
+@functools.lru_cache(maxsize=4)
+def solid_teeth(*args) -> tuple[SolidCompliance, SolidCompliance]:
+    """:func:`~axlewhine.gears.solid_compliance.hypoid_sectors` of ``args``, once per geometry
+    in a process: a Monte-Carlo's samples and a sensitivity's contact steps keep the blank and
+    the sector, so they share its flank grids, its cached influence coefficients (one read of
+    the cache files) and the one warning that the pinion's other flank is not generated. The
+    members are shared: their arrays are read-only."""
+    teeth = hypoid_sectors(*args)
+    for member in teeth:
+        for f in fields(member):
+            if isinstance(value := getattr(member, f.name), np.ndarray):
+                value.setflags(write=False)
+    return teeth
+
+
 def ltca_case(params: dict, method: str, cache_dir: str, tca_start: np.ndarray | None = None) -> LtcaCase:
     """Unloaded TCA, tooth compliance (from or into ``cache_dir``) and contact cells of a case,
     for the gear cutting ``method`` (``face_milled`` or ``face_hobbed``); the TCA's ray casts
@@ -91,9 +107,9 @@ def ltca_case(params: dict, method: str, cache_dir: str, tca_start: np.ndarray |
                               across=so["across"], gap=so["gap"], fillet=so["fillet"],
                               rim=so["rim"], rim_depth=so["rim_depth"] * blank.mean_normal_module,
                               flare=so["flare"])
-        teeth = hypoid_sectors(blank, case.side, sector, so["stations"], so["profile"],
-                               so["n_arc"], so["n_face"], fe["clearance"] * blank.mean_normal_module,
-                               e, nu, cache_dir, so["opposite_flank"])
+        teeth = solid_teeth(blank, case.side, sector, so["stations"], so["profile"],
+                            so["n_arc"], so["n_face"], fe["clearance"] * blank.mean_normal_module,
+                            e, nu, cache_dir, so["opposite_flank"])
     else:
         teeth = [tooth_compliance(g.section(), g.flank_radii, fe["n_arc"], fe["n_face"], e, nu,
                                   fe["mesh_size"], fe["flank_mesh_size"], cache_dir=cache_dir)

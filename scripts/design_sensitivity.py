@@ -5,17 +5,19 @@ cached contact table, housing modal inputs and band ATVs; a housing parameter's 
 their housing from rule design_housing_reanalysis (:mod:`axlewhine.case.housing_reanalysis`)."""
 
 import logging
+import multiprocessing
 import time
+from concurrent.futures import ProcessPoolExecutor
+from contextlib import nullcontext
 
 import numpy as np
 import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.case.evaluate import OUTPUTS, ChainInputs, evaluate
-from axlewhine.case.housing_reanalysis import changed_morph, morph_keys, reanalysed_inputs
-from axlewhine.case.leaves import select
-from axlewhine.case.robustness import own_contact
+from axlewhine.case.housing_reanalysis import morph_keys
 from axlewhine.case.sensitivity import sensitivity_table
+from axlewhine.case.sensitivity_steps import outputs, share
 from axlewhine.case.stages import stage_leaves
 from axlewhine.gears.mesh_table import read_mesh_table
 from axlewhine.plots.design import tornado
@@ -40,7 +42,7 @@ def contact_leaves(params: dict) -> tuple[str, ...]:
 
 
 def main(params: dict, design: dict, inputs: dict, out: dict, method: str = "",
-         cache_dir: str = "") -> None:
+         cache_dir: str = "", workers: int = 1) -> None:
     """Write the ranked sensitivity table (CSV), a JSON summary and a tornado figure per output.
 
     Parameters
@@ -58,6 +60,8 @@ def main(params: dict, design: dict, inputs: dict, out: dict, method: str = "",
         Gear cutting method and tooth-compliance cache folder, for the evaluations that step a
         contact parameter: they solve their own loaded contact
         (:func:`axlewhine.case.robustness.own_contact`), both steps alike.
+    workers : int
+        Processes the evaluations run on (the job's threads; the table does not depend on it).
     """
     cached = chain_inputs(inputs)
     t0 = time.perf_counter()
@@ -65,29 +69,24 @@ def main(params: dict, design: dict, inputs: dict, out: dict, method: str = "",
     peaks = base.peak_lines(3)
     t_eval = time.perf_counter() - t0
     log.info("baseline evaluation in %.2f s: %s", t_eval, base.outputs(peaks))
-    count = [1]
-
     leaves = contact_leaves(params)
-    contact = select(params, leaves)
     housing_keys = morph_keys(design["parameters"])
-    housings = io.read_npz(inputs["housing_reanalysis"]) if housing_keys else {}
-
-    def outputs(p):
-        count[0] += 1
-        inputs = cached
-        if select(p, leaves) != contact:
-            inputs, _ = own_contact(p, method, cache_dir, p["operating"]["torque"], cached)
-        if (morph := changed_morph(params, p, housing_keys)) is not None:
-            inputs = reanalysed_inputs(inputs, housings, *morph)
-        return evaluate(p, inputs).outputs(peaks)
-
+    share(params, cached, leaves, housing_keys,
+          io.read_npz(inputs["housing_reanalysis"]) if housing_keys else {}, peaks, method,
+          cache_dir)
+    pool = (nullcontext() if workers <= 1 else
+            ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("fork")))
     n = len(design["parameters"])
-    rows = sensitivity_table(
-        outputs, params, tuple(design["parameters"]), tuple(design["steps"]), OUTPUTS,
-        design["relative_tolerance"], design["absolute_tolerance"],
-        progress=lambda i, key: log.info("parameter %d/%d: %s (%.0f s)", i + 1, n, key,
-                                         time.perf_counter() - t0),
-        absolute_steps=design.get("absolute"))
+    with pool:
+        rows = sensitivity_table(
+            outputs, params, tuple(design["parameters"]), tuple(design["steps"]), OUTPUTS,
+            design["relative_tolerance"], design["absolute_tolerance"],
+            progress=lambda i, key: log.info("parameter %d/%d: %s (%.0f s)", i + 1, n, key,
+                                             time.perf_counter() - t0),
+            absolute_steps=design.get("absolute"), run=map if workers <= 1 else pool.map)
+    own_steps = design.get("absolute") or {}
+    evaluations = 1 + sum(2 * len(own_steps.get(k, {}).get("steps", design["steps"]))
+                          for k in design["parameters"])
     table = pd.DataFrame(rows).sort_values(["output", "rank"]).reset_index(drop=True)
     io.write_csv(out["table"], table)
     for name in OUTPUTS:
@@ -97,12 +96,12 @@ def main(params: dict, design: dict, inputs: dict, out: dict, method: str = "",
     io.write_json(out["summary"], {
         "baseline": base.outputs(peaks),
         "peak_line_frequencies_hz": base.frequency_hz[peaks],
-        "steps": design["steps"], "evaluations": count[0], "elapsed_s": elapsed,
-        "seconds_per_evaluation": elapsed / count[0],
+        "steps": design["steps"], "evaluations": evaluations, "elapsed_s": elapsed,
+        "seconds_per_evaluation": elapsed / evaluations,
         "steps_disagree": disagree.to_dict("records"),
         "top_overall_lwa": table[table["output"] == "overall_lwa_dba"].head(5)[
             ["parameter", "slope", "per", "steps_agree"]].to_dict("records")})
-    log.info("%d evaluations in %.0f s; %d of %d slopes with disagreeing steps", count[0],
+    log.info("%d evaluations in %.0f s; %d of %d slopes with disagreeing steps", evaluations,
              elapsed, len(disagree), len(table))
     if not np.isfinite(table["slope"]).all():
         raise ValueError("a sensitivity is not finite: an output vanished at a step")
@@ -113,4 +112,4 @@ if __name__ == "__main__":
     sm = snakemake  # noqa: F821
     main(sm.params.case, sm.params.design, dict(sm.input.items()),
          {k: v for k, v in sm.output.items() if k not in ("pdf", "csv")}, sm.params.method,
-         sm.params.cache_dir)
+         sm.params.cache_dir, sm.threads)

@@ -18,7 +18,7 @@ from axlewhine.case.design_study import (
 )
 from axlewhine.case.loading import load_yaml
 from axlewhine.case.monte_carlo import draw_offsets, offset_params, percentiles_with_error
-from axlewhine.case.sensitivity import normalised_slope, parameter_sensitivity
+from axlewhine.case.sensitivity import normalised_slope, parameter_sensitivity, sensitivity_table
 from axlewhine.dynamics.forced import dynamic_stiffness, te_response
 
 ROOT = Path(__file__).parents[2]
@@ -202,3 +202,34 @@ def test_the_design_studies_of_the_run_load_and_check(tmp_path):
     config["run"]["studies"] = ["ch8_sensitivity"]
     with pytest.raises(DesignError, match="'system.gear.mas': not a key"):
         Plan.load(config, tmp_path, SCHEMA)
+
+
+def test_sensitivity_table_is_the_same_for_any_mapper_of_its_steps():
+    """sensitivity_table maps its outputs over every step of the study in one call (a process
+    pool's map in the job): a mapper that evaluates the sets in reverse and returns them in
+    order gives the rows of the serial map, relative and absolute steps alike; the mapper sees
+    2 sets per step and parameter."""
+    params = {"a": {"x": 2.0, "y": 0.0}}
+
+    def outputs(p):
+        x, y = p["a"]["x"], p["a"]["y"]
+        return {"level": 10.0 * np.log10(x**3 * (1.0 + y) ** 2), "amp": x**0.5 * np.exp(y)}
+
+    seen = []
+
+    def reverse_map(f, sets):
+        seen.append(len(sets))
+        return reversed([f(s) for s in reversed(sets)])
+
+    kinds = {"level": "level", "amp": "amplitude"}
+    args = (outputs, params, ("a.x", "a.y"), (0.01, 0.02), kinds, 1e-2, 1e-3)
+    absolute = {"a.y": {"steps": [0.01, 0.02], "per": 0.1, "unit": "-"}}
+    serial = sensitivity_table(*args, absolute_steps=absolute)
+    assert sensitivity_table(*args, absolute_steps=absolute, run=reverse_map) == serial
+    assert seen == [8]
+    by = {(r["parameter"], r["output"]): r for r in serial}
+    # d ln(x^0.5) / d ln x = 0.5; dL/d ln x = 30 / ln 10 dB, per +10 %: x ln 1.1
+    assert by["a.x", "amp"]["slope"] == pytest.approx(0.5, rel=1e-12)
+    assert by["a.x", "level"]["slope"] == pytest.approx(30.0 / np.log(10.0) * np.log(1.1), rel=1e-12)
+    # d ln(e^y) / dy = 1 per unit: 0.1 per 0.1
+    assert by["a.y", "amp"]["slope"] == pytest.approx(0.1, rel=1e-9)

@@ -17,6 +17,7 @@ rule design_sensitivity:
         res("{study}/benchmarks/design_sensitivity.tsv")
     container:
         CONTAINERS["fem"]
+    threads: 2
     resources:
         mem_mb=3000,
     params:

@@ -81,6 +81,30 @@ def agree(a: float, b: float, relative: float, absolute: float) -> bool:
     return abs(a - b) <= relative * max(abs(a), abs(b)) + absolute
 
 
+def perturbed(params: Mapping, key: str, steps: tuple[float, ...],
+              per: float | None = None) -> list[dict]:
+    """The parameter sets of the central differences of ``key``: per step h, x (1 - h) and
+    x (1 + h) (relative steps), or x - h and x + h with ``per`` (absolute steps), in order."""
+    x = float(get(params, key))
+    if per is None and x == 0.0:
+        raise ValueError(f"sensitivity parameter '{key}' = 0: relative steps need a non-zero value")
+    if per is None:
+        return [scaled(params, key, f) for h in steps for f in (1.0 - h, 1.0 + h)]
+    return [with_leaf(params, key, v) for h in steps for v in (x - h, x + h)]
+
+
+def _slopes(values: list[Mapping[str, float]], steps: tuple[float, ...],
+            kinds: Mapping[str, str], per: float | None) -> dict[str, list[float]]:
+    """Slopes of each output at each step from the outputs at :func:`perturbed`'s sets."""
+    out = {name: [] for name in kinds}
+    for i, h in enumerate(steps):
+        lo, hi = values[2 * i], values[2 * i + 1]
+        for name, kind in kinds.items():
+            out[name].append(normalised_slope(lo[name], hi[name], h, kind) if per is None
+                             else absolute_slope(lo[name], hi[name], h, per, kind))
+    return out
+
+
 def parameter_sensitivity(outputs: Callable[[dict], Mapping[str, float]], params: Mapping,
                           key: str, steps: tuple[float, ...], kinds: Mapping[str, str],
                           per: float | None = None) -> dict[str, list[float]]:
@@ -106,26 +130,15 @@ def parameter_sensitivity(outputs: Callable[[dict], Mapping[str, float]], params
     dict
         Output name -> slope at each step, in the order of ``steps``.
     """
-    x = float(get(params, key))
-    if per is None and x == 0.0:
-        raise ValueError(f"sensitivity parameter '{key}' = 0: relative steps need a non-zero value")
-    out = {name: [] for name in kinds}
-    for h in steps:
-        if per is None:
-            lo, hi = outputs(scaled(params, key, 1.0 - h)), outputs(scaled(params, key, 1.0 + h))
-        else:
-            lo, hi = outputs(with_leaf(params, key, x - h)), outputs(with_leaf(params, key, x + h))
-        for name, kind in kinds.items():
-            out[name].append(normalised_slope(lo[name], hi[name], h, kind) if per is None
-                             else absolute_slope(lo[name], hi[name], h, per, kind))
-    return out
+    return _slopes([outputs(p) for p in perturbed(params, key, steps, per)], steps, kinds, per)
 
 
 def sensitivity_table(outputs: Callable[[dict], Mapping[str, float]], params: Mapping,
                       parameters: tuple[str, ...], steps: tuple[float, float],
                       kinds: Mapping[str, str], relative: float, absolute: float,
                       progress: Callable[[int, str], None] | None = None,
-                      absolute_steps: Mapping[str, Mapping] | None = None) -> list[dict]:
+                      absolute_steps: Mapping[str, Mapping] | None = None,
+                      run: Callable = map) -> list[dict]:
     """One row per parameter and output: the slopes at both steps and whether they agree.
 
     Parameters
@@ -137,10 +150,13 @@ def sensitivity_table(outputs: Callable[[dict], Mapping[str, float]], params: Ma
     relative, absolute : float
         Agreement tolerances of the two steps (:func:`agree`).
     progress : callable, optional
-        Called with (index, key) before each parameter.
+        Called with (index, key) before each parameter's outputs are read.
     absolute_steps : Mapping, optional
         Key -> ``steps`` (two absolute steps), ``per`` and ``unit``, for the parameters stepped
         by absolute amounts (zero baselines); the others take the relative ``steps``.
+    run : callable, optional
+        ``run(outputs, sets)`` maps ``outputs`` over every parameter set of the study, in
+        order (``map``; a process pool's ``map`` evaluates them side by side, the same rows).
 
     Returns
     -------
@@ -150,15 +166,19 @@ def sensitivity_table(outputs: Callable[[dict], Mapping[str, float]], params: Ma
         given per: ``+10 %`` or the absolute reference change and unit), ``rank`` (by |slope|
         within the output, 1 = most influential).
     """
-    rows = []
     absolute_steps = absolute_steps or {}
-    for i, key in enumerate(parameters):
-        if progress is not None:
-            progress(i, key)
+    plan = []
+    for key in parameters:
         own = absolute_steps.get(key)
         h = steps if own is None else tuple(own["steps"])
-        slopes = parameter_sensitivity(outputs, params, key, h, kinds,
-                                       None if own is None else float(own["per"]))
+        plan.append((key, own, h, None if own is None else float(own["per"])))
+    values = iter(run(outputs, [p for key, _, h, per in plan
+                                for p in perturbed(params, key, h, per)]))
+    rows = []
+    for i, (key, own, h, per_value) in enumerate(plan):
+        if progress is not None:
+            progress(i, key)
+        slopes = _slopes([next(values) for _ in range(2 * len(h))], h, kinds, per_value)
         small = int(min(range(len(h)), key=lambda j: h[j]))
         per = "+10 %" if own is None else f"{own['per']:g} {own['unit']}"
         for name, kind in kinds.items():

@@ -298,9 +298,9 @@ def _extend(values: np.ndarray, valid: np.ndarray, quadratic_layers: int = 2) ->
     ``quadratic_layers`` layers (a quadratic field is continued exactly), else linear,
     2 s_1 - s_2, else constant; the further layers at most linear, so that the round-off of the
     known values is not amplified (quadratic extrapolation multiplies it by up to 7 per layer).
-    Only the spline support off the gear flank uses these values. Each layer gathers the lines
-    behind its front nodes only (a grid padded by three nodes of unknowns), so a layer costs in
-    its front's size, not the grid's; the sums run over the directions in a fixed order.
+    Only the spline support off the gear flank uses these values. The layers run in a compiled
+    loop (numba, loaded on first use); the sums run over the directions in a fixed order
+    (axis 0 forwards, backwards, axis 1 forwards, backwards), without fused arithmetic.
 
     Parameters
     ----------
@@ -314,44 +314,77 @@ def _extend(values: np.ndarray, valid: np.ndarray, quadratic_layers: int = 2) ->
     numpy.ndarray
         (n_l, n_h) field equal to ``values`` on the valid nodes.
     """
-    n_l, n_h = values.shape
-    stride = n_h + 2 * _PAD
-    known = np.zeros((n_l + 2 * _PAD, stride), dtype=bool)
-    known[_PAD:-_PAD, _PAD:-_PAD] = valid
-    out = np.zeros(known.shape)
-    out[_PAD:-_PAD, _PAD:-_PAD] = np.where(valid, values, 0.0)
-    known, out = known.ravel(), out.ravel()
-    # the nodes behind a node along each direction (axis 0 +-, axis 1 +-), 1..3 nodes back
-    back = np.array([[by * m * stride for m in (1, 2, 3)] for by in (1, -1)]
-                    + [[by * m for m in (1, 2, 3)] for by in (1, -1)])
-    todo = np.flatnonzero(~known.reshape(known.shape[0] // stride, stride)[
-        _PAD:-_PAD, _PAD:-_PAD].ravel())
-    todo = (todo // n_h + _PAD) * stride + todo % n_h + _PAD
-    layer = 0
-    while todo.size:
-        layer += 1
-        behind = todo[:, None, None] - back[None]          # (n_todo, 4, 3)
-        got = known[behind]
-        is_front = got[:, :, 0].any(axis=1)
-        if not is_front.any():
-            raise ValueError("no valid node to extend the field from")
-        front, got, val = todo[is_front], got[is_front], out[behind[is_front]]
-        quad = got[:, :, 0] & got[:, :, 1] & got[:, :, 2] & (layer <= quadratic_layers)
-        lin = got[:, :, 0] & got[:, :, 1] & ~quad
-        est = np.where(quad, 3.0 * val[:, :, 0] - 3.0 * val[:, :, 1] + val[:, :, 2],
-                       np.where(lin, 2.0 * val[:, :, 0] - val[:, :, 1], val[:, :, 0]))
-        use = got[:, :, 0]
-        total = np.zeros(front.size)
-        for d in range(4):
-            total += np.where(use[:, d], est[:, d], 0.0)
-        out[front] = total / use.sum(axis=1)
-        known[front] = True
-        todo = todo[~is_front]
-    return out.reshape(-1, stride)[_PAD:-_PAD, _PAD:-_PAD].copy()
+    out = np.where(valid, values, 0.0).astype(float)
+    if not _extension_kernel()(out, np.array(valid, dtype=bool), int(quadratic_layers)):
+        raise ValueError("no valid node to extend the field from")
+    return out
 
 
-#: Unknown nodes padding the grid of :func:`_extend` (its lines reach three nodes back).
-_PAD = 3
+_KERNEL: list = []
+
+
+def _extension_kernel():
+    """The compiled layer loop of :func:`_extend`: fills ``out`` (n_l, n_h) in place off the
+    nodes ``known`` (updated in place) and returns False if some node cannot be reached."""
+    if _KERNEL:
+        return _KERNEL[0]
+    import numba
+
+    @numba.njit(cache=True, inline="always")
+    def _known_value(out, known, i, j):
+        if 0 <= i < out.shape[0] and 0 <= j < out.shape[1] and known[i, j]:
+            return True, out[i, j]
+        return False, 0.0
+
+    @numba.njit(cache=True)
+    def extend_layers(out, known, quadratic_layers):
+        n_l, n_h = out.shape
+        new = np.zeros((n_l, n_h))
+        front = np.zeros((n_l, n_h), dtype=np.bool_)
+        steps = ((1, 0), (-1, 0), (0, 1), (0, -1))
+        left = n_l * n_h - known.sum()
+        layer = 0
+        while left > 0:
+            layer += 1
+            grew = False
+            for i in range(n_l):
+                for j in range(n_h):
+                    if known[i, j]:
+                        continue
+                    total = 0.0
+                    count = 0
+                    for d in range(4):
+                        di, dj = steps[d]
+                        g0, v0 = _known_value(out, known, i - di, j - dj)
+                        if not g0:
+                            continue
+                        g1, v1 = _known_value(out, known, i - 2 * di, j - 2 * dj)
+                        g2, v2 = _known_value(out, known, i - 3 * di, j - 3 * dj)
+                        if g1 and g2 and layer <= quadratic_layers:
+                            est = 3.0 * v0 - 3.0 * v1 + v2
+                        elif g1:
+                            est = 2.0 * v0 - v1
+                        else:
+                            est = v0
+                        total += est
+                        count += 1
+                    if count > 0:
+                        new[i, j] = total / count
+                        front[i, j] = True
+                        grew = True
+            if not grew:
+                return False
+            for i in range(n_l):
+                for j in range(n_h):
+                    if front[i, j]:
+                        out[i, j] = new[i, j]
+                        known[i, j] = True
+                        front[i, j] = False
+                        left -= 1
+        return True
+
+    _KERNEL.append(extend_layers)
+    return extend_layers
 
 
 def _bilinear_mask(valid: np.ndarray, refine: tuple[int, int]) -> np.ndarray:

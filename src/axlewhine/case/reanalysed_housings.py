@@ -24,7 +24,7 @@ import scipy.sparse as sp
 
 from axlewhine.acoustics.contributions import vertex_areas
 from axlewhine.fem.eigen import spd_solver
-from axlewhine.fem.reanalysis import enrichment, output_fit, reanalysed_basis
+from axlewhine.fem.reanalysis import enrichment, off_basis, output_fit, reanalysed_basis
 from axlewhine.housing.modes import HousingModel
 from axlewhine.housing.morph import morph_field, morphed, volume_ratios
 from axlewhine.housing.skin import fe_skin
@@ -87,7 +87,8 @@ def reanalyse(
     params: dict, model: HousingModel, T: np.ndarray, eigenvalues: np.ndarray, keys: tuple[str, ...], steps
 ) -> tuple[dict, list[dict]]:
     """The reanalysed basis of every (key, factor) of :func:`entries`, each on the baseline
-    basis enriched with its own perturbation's shapes (one factorisation of the baseline K).
+    basis enriched with its own perturbation's shapes (one factorisation of the baseline K, one
+    projection off the baseline basis).
 
     Parameters
     ----------
@@ -124,6 +125,7 @@ def reanalyse(
     _, N, areas = skin_operators(model)
     N_T = N @ T
     solve = spd_solver(model.K)
+    off = off_basis(T, model.M)
     fields = {k: morph_field(mesh, g, k) for k in keys}
     todo = entries(keys, steps)
     arrays = {"keys": np.array([k for k, _ in todo]), "factors": np.array([f for _, f in todo])}
@@ -138,7 +140,7 @@ def reanalyse(
                 f"(volume ratio {quality:.3f}); expected smaller steps"
             )
         m = housing_fe_model(moved, params)
-        E = enrichment(solve, T, n_modes, eigenvalues, masters, model.M, m.K - model.K, m.M - model.M)
+        E = enrichment(solve, T, n_modes, eigenvalues, masters, model.M, m.K - model.K, m.M - model.M, off)
         N_E = N @ E
         A, left = output_fit(N_T, N_E, areas)
         r = reanalysed_basis(np.hstack([T, E]), masters, m.K, m.M, cutoff, np.hstack([np.eye(T.shape[1]), A]))

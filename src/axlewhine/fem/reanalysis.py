@@ -79,8 +79,9 @@ def eigenvalue_derivatives(shapes: np.ndarray, eigenvalues: np.ndarray, dK, dM) 
             - eigenvalues * np.einsum("ik,ik->k", phi, times(dM, phi)))
 
 
-def _off_basis(T: np.ndarray, M):
-    """The map V -> V minus its M-orthogonal projection onto span(T) (twice, for round-off)."""
+def off_basis(T: np.ndarray, M):
+    """The map V -> V minus its M-orthogonal projection onto span(T) (twice, for round-off);
+    one map of the baseline (T, M0) serves every perturbation's :func:`enrichment`."""
     G = project(T, M)
     d = 1.0 / np.sqrt(np.diag(G))
     factor = sla.cho_factor(d[:, None] * G * d)
@@ -93,14 +94,16 @@ def _off_basis(T: np.ndarray, M):
     return off
 
 
-def mass_orthonormal_complement(T: np.ndarray, V: np.ndarray, M, scale: np.ndarray) -> np.ndarray:
+def mass_orthonormal_complement(T: np.ndarray, V: np.ndarray, M, scale: np.ndarray,
+                                off=None) -> np.ndarray:
     """An M-orthonormal basis of the part of span(V) off span(T), (n, n_e) [kg^-1/2].
 
     A column of V whose M-norm off span(T) is below :data:`DROP` x ``scale`` (its generating
     vector's M-norm) is dropped, then the directions of the rest whose Gram eigenvalue is below
-    :data:`DEPENDENCE` of the largest (near-dependent); n_e = 0 when nothing is left.
+    :data:`DEPENDENCE` of the largest (near-dependent); n_e = 0 when nothing is left. ``off``:
+    :func:`off_basis` of (T, M), made here if not given.
     """
-    off = _off_basis(T, M)
+    off = off_basis(T, M) if off is None else off
     V = off(np.asarray(V, dtype=float))
     norms = np.sqrt(np.maximum(np.einsum("ik,ik->k", V, times(M, V)), 0.0))
     kept = norms > DROP * np.asarray(scale)
@@ -120,7 +123,8 @@ def static_shapes(T: np.ndarray, n_modes: int, eigenvalues: np.ndarray, loaded: 
     return T[:, n_modes:] + phi @ (phi[np.asarray(loaded)].T / np.asarray(eigenvalues)[:, None])
 
 
-def enrichment(solve, T: np.ndarray, n_modes: int, eigenvalues: np.ndarray, loaded: np.ndarray, M0, dK, dM):
+def enrichment(solve, T: np.ndarray, n_modes: int, eigenvalues: np.ndarray, loaded: np.ndarray, M0, dK, dM,
+               off=None):
     """The combined-approximations vectors of a perturbation (dK, dM) of (K0, M0), off the
     basis and M0-orthonormal, (n, n_e) [kg^-1/2].
 
@@ -137,6 +141,9 @@ def enrichment(solve, T: np.ndarray, n_modes: int, eigenvalues: np.ndarray, load
         DOFs the loads act on, (n_in,).
     M0, dK, dM : matrices (n, n)
         Baseline mass [kg] and the perturbation of stiffness [N/m] and mass [kg].
+    off : callable, optional
+        :func:`off_basis` of (T, M0), shared by the perturbations of one baseline; made here if
+        not given.
     """
     phi = T[:, :n_modes]
     lam = np.asarray(eigenvalues, dtype=float)
@@ -146,7 +153,7 @@ def enrichment(solve, T: np.ndarray, n_modes: int, eigenvalues: np.ndarray, load
         return np.zeros((T.shape[0], 0))
     V = np.asarray(solve(rhs)).reshape(rhs.shape)
     scale = np.r_[np.ones(n_modes), np.sqrt(np.einsum("ik,ik->k", static, times(M0, static)))]
-    return mass_orthonormal_complement(T, V, M0, scale)
+    return mass_orthonormal_complement(T, V, M0, scale, off)
 
 
 def output_fit(base: np.ndarray, extra: np.ndarray, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

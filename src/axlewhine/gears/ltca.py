@@ -298,7 +298,9 @@ def _extend(values: np.ndarray, valid: np.ndarray, quadratic_layers: int = 2) ->
     ``quadratic_layers`` layers (a quadratic field is continued exactly), else linear,
     2 s_1 - s_2, else constant; the further layers at most linear, so that the round-off of the
     known values is not amplified (quadratic extrapolation multiplies it by up to 7 per layer).
-    Only the spline support off the gear flank uses these values.
+    Only the spline support off the gear flank uses these values. The layers run in a compiled
+    loop (numba, loaded on first use); the sums run over the directions in a fixed order
+    (axis 0 forwards, backwards, axis 1 forwards, backwards), without fused arithmetic.
 
     Parameters
     ----------
@@ -313,41 +315,10 @@ def _extend(values: np.ndarray, valid: np.ndarray, quadratic_layers: int = 2) ->
         (n_l, n_h) field equal to ``values`` on the valid nodes.
     """
     out = np.where(valid, values, 0.0).astype(float)
-    known = valid.copy()
-    layer = 0
-    while not known.all():
-        layer += 1
-        total, count = np.zeros_like(out), np.zeros_like(out)
-        for axis in (0, 1):
-            for step in (1, -1):
-                got = [_shifted(known, axis, step * m, False) for m in (1, 2, 3)]
-                val = [_shifted(out, axis, step * m, 0.0) for m in (1, 2, 3)]
-                quad = got[0] & got[1] & got[2] & (layer <= quadratic_layers)
-                lin = got[0] & got[1] & ~quad
-                est = np.where(quad, 3.0 * val[0] - 3.0 * val[1] + val[2],
-                               np.where(lin, 2.0 * val[0] - val[1], val[0]))
-                use = ~known & got[0]
-                total += np.where(use, est, 0.0)
-                count += use
-        front = count > 0
-        if not front.any():
-            raise ValueError("no valid node to extend the field from")
-        out[front] = total[front] / count[front]
-        known = known | front
-    return out
+    from .extension_layers import extend_layers  # numba: loaded by the jobs that extend only
 
-
-def _shifted(a: np.ndarray, axis: int, by: int, fill) -> np.ndarray:
-    """``a`` shifted so that node i holds a[i - by] along ``axis`` (``fill`` off the grid)."""
-    out = np.full_like(a, fill)
-    n = a.shape[axis]
-    if abs(by) >= n:
-        return out
-    src = [slice(None)] * a.ndim
-    dst = [slice(None)] * a.ndim
-    src[axis] = slice(0, n - by) if by > 0 else slice(-by, n)
-    dst[axis] = slice(by, n) if by > 0 else slice(0, n + by)
-    out[tuple(dst)] = a[tuple(src)]
+    if not extend_layers(out, np.array(valid, dtype=bool), int(quadratic_layers)):
+        raise ValueError("no valid node to extend the field from")
     return out
 
 

@@ -19,12 +19,10 @@ rule acoustic_transfer:
     priority: 2
     container:
         CONTAINERS["bem"]
-    # one thread: the 15 bands of the full reproduction kept 1.1 cores busy on average with two
-    # (0.7-1.6 per band, no trend with the skin's size; their benchmark records' mean load): the
-    # second core was mostly idle while it kept another job waiting. Memory stays within 8 GB
-    # beside any other one-thread job (largest band 3.4 GB, loaded_tca 2.5 GB); the FE jobs
-    # of 3.7-5.6 GB keep two threads and so run alone
-    threads: 1
+    # two threads: on one (session 11's full reproduction) the 15 bands took 2.2 times the wall
+    # time (1117 s against 517 s) and 1.5 times the CPU (853 s against 564 s) of two threads,
+    # though with two their mean load had been only 1.1 cores
+    threads: 2
     resources:
         mem_mb=lambda w: PLAN.band_memory_mb(w.study, w.housing, int(w.band)),
     params:

@@ -108,7 +108,7 @@ def test_loaded_contact_inputs_read_exactly_their_declared_leaves(plan, monkeypa
     import axlewhine.case.loaded_contact as loaded_contact
 
     monkeypatch.setattr(loaded_contact, "tooth_compliance", lambda *args, **kwargs: None)
-    monkeypatch.setattr(loaded_contact, "hypoid_sectors", lambda *args, **kwargs: (None, None))
+    monkeypatch.setattr(loaded_contact, "solid_teeth", lambda *args, **kwargs: (None, None))
     case = plan.case("ch2_tooth_contact", "a_face_milled")
     params = RecordingDict(case.stage("loaded_tca"))
     inputs = loaded_contact.ltca_case(params, case.method, "unused")

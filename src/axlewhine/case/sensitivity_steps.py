@@ -33,7 +33,7 @@ def share(params: dict, cached: ChainInputs, leaves: tuple[str, ...], housing_ke
 
 
 def outputs(p: dict) -> dict[str, float]:
-    """The outputs (:data:`axlewhine.case.evaluate.OUTPUTS`) of the step's case ``p``."""
+    """The outputs (:data:`axlewhine.case.design_outputs.OUTPUTS`) of the step's case ``p``."""
     sh = _SHARED
     inputs = sh["cached"]
     if select(p, sh["leaves"]) != sh["contact"]:

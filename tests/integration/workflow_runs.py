@@ -6,6 +6,8 @@ import os
 import shutil
 import subprocess
 import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -13,6 +15,8 @@ ROOT = Path(__file__).resolve().parents[2]
 IMPORT_AUDIT = Path(__file__).resolve().parent / "import_audit"
 #: The audit folder inside the shared run of the test configuration (conftest.tiny_finished).
 AUDIT = ".import_audit"
+#: Where :func:`run_test_config` writes the largest thread count of its Snakemake process.
+PEAK_THREADS = ".snakemake/peak_threads"
 
 
 def session_folder(tmp_path_factory) -> Path:
@@ -68,8 +72,28 @@ def run_test_config(wd: Path, *args: str, configs=(), audit: Path | None = None)
     if audit is not None:
         env.update(audit_env(audit, env["PYTHONPATH"]))
     files = [str(ROOT / "config/test/config.yaml"), *map(str, configs)]
-    proc = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(wd / "Snakefile"), "-d",
-                           str(wd), "--configfile", *files, *args], capture_output=True,
-                          text=True, cwd=wd, env=env, timeout=1200)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    return proc.stdout + proc.stderr
+    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "-s", str(wd / "Snakefile"), "-d",
+                             str(wd), "--configfile", *files, *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, cwd=wd, env=env)
+    with ThreadPoolExecutor(1) as pool:
+        peak = pool.submit(peak_threads, proc.pid)
+        out, err = proc.communicate(timeout=1200)
+    (wd / PEAK_THREADS).parent.mkdir(exist_ok=True)
+    (wd / PEAK_THREADS).write_text(str(peak.result()))
+    assert proc.returncode == 0, out[-3000:] + err[-3000:]
+    return out + err
+
+
+def peak_threads(pid: int, every: float = 0.05) -> int:
+    """The largest thread count of process ``pid`` until it ends, sampled every ``every`` [s]
+    (0 where /proc is missing)."""
+    peak = 0
+    while True:
+        try:
+            status = Path(f"/proc/{pid}/status").read_text()
+        except (FileNotFoundError, ProcessLookupError):
+            return peak
+        if "State:\tZ" in status:            # ended, not yet reaped
+            return peak
+        peak = max(peak, int(status.split("Threads:")[1].split()[0]))
+        time.sleep(every)

@@ -1,7 +1,7 @@
 """The package's layers: a module imports only its own layer and those below, no cycles.
 
-0 frames, FE primitives, file I/O, job logging and threads; 1 components (gears, bearings, shafts, housing, acoustics);
-2 dynamics and the figures; 3 the case (the only layer reading config dicts). The imports are
+0 frames, FE primitives, file I/O, job logging and threads, the scheduler's wake-ups;
+1 components (gears, bearings, shafts, housing, acoustics); 2 dynamics and the figures; 3 the case (the only layer reading config dicts). The imports are
 read from the source (including those inside functions), so a test-time import cannot hide one.
 """
 
@@ -13,6 +13,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[2] / "src" / "axlewhine"
 #: Top-level module or sub-package -> layer.
 LAYERS = {"frames": 0, "fem": 0, "io": 0, "runlog": 0, "jobthreads": 0, "cache": 0, "sources": 0,
+          "scheduler_wakeups": 0,
           "gears": 1, "bearings": 1, "shafts": 1, "housing": 1, "acoustics": 1,
           "dynamics": 2, "plots": 2, "verify": 2, "findings": 2,
           "case": 3}

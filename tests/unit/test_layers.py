@@ -1,8 +1,9 @@
 """The package's layers: a module imports only its own layer and those below, no cycles.
 
 0 frames, FE primitives, file I/O, job logging and threads, the scheduler's wake-ups;
-1 components (gears, bearings, shafts, housing, acoustics); 2 dynamics and the figures; 3 the case (the only layer reading config dicts). The imports are
-read from the source (including those inside functions), so a test-time import cannot hide one.
+1 components (gears, bearings, shafts, housing, acoustics); 2 dynamics and the figures; 3 the case
+(the only layer reading config dicts). The imports are read from the source (including those
+inside functions), so a test-time import cannot hide one.
 """
 
 import ast

@@ -19,10 +19,12 @@ rule acoustic_transfer:
     priority: 2
     container:
         CONTAINERS["bem"]
-    # two threads: on one (session 11's full reproduction) the 15 bands took 2.2 times the wall
-    # time (1117 s against 517 s) and 1.5 times the CPU (853 s against 564 s) of two threads,
-    # though with two their mean load had been only 1.1 cores
-    threads: 2
+    # one thread: the largest band (ch7_housing band0) alone on a core took 163 s of wall and
+    # CPU, on two 107 s of wall and 176 s of CPU (1.65 cores), so two would hold 214 core-s
+    # for 163 s of work. (Session 11's full reproduction had one-thread bands 2.2 times slower
+    # than two-thread ones: that run's Snakemake process took 40 % of a core, see
+    # axlewhine.scheduler_wakeups, and its benchmark records miss a job's last CPU sample.)
+    threads: 1
     resources:
         mem_mb=lambda w: PLAN.band_memory_mb(w.study, w.housing, int(w.band)),
     params:

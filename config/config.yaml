@@ -9,6 +9,9 @@ run:
             ch6_shaft_stiffness, ch6_design, ch7_housing, map_gear_set_a, ch8_sensitivity, ch8_robustness]
   # Folder of every result of the run (config/test/config.yaml gives the tiny run its own).
   results: results
+  # chosen: memory the jobs running at once on this machine may declare together [MB] (an 8 GB
+  # machine; the largest job, the housing reanalysis, peaks at 6.0 GB); not used on a cluster.
+  local_memory_mb: 8000
 
 # Gear set driving the system (key of gear_sets).
 gear_set: A

@@ -37,3 +37,20 @@ def test_slurm_profile_keeps_its_settings_beside_the_workflow_profile():
     # no cores from the workflow profile: they would cap the cluster jobs' threads
     assert args == {"cores": None, "jobs": 50, "executor": "slurm", "rerun_incomplete": True,
                     "show_failed_logs": True, "latency_wait": 60}
+
+
+def dry_run_memory(*args):
+    """The mem_mb a dry run of the test configuration gives a shaft_cb job declaring 20 GB."""
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "-n", "-F", "--cores", "2",
+                           "--configfile", "config/test/config.yaml",
+                           "--set-resources", "shaft_cb:mem_mb=20000", *args],
+                          cwd=ROOT, capture_output=True, text=True, check=True, timeout=120)
+    job = proc.stdout[proc.stdout.index("rule shaft_cb:"):]
+    return int(job.split("mem_mb=")[1].split(",")[0])
+
+
+def test_local_jobs_hold_at_most_the_configured_memory_together():
+    """run.local_memory_mb (8000) is the run's mem_mb on this machine: a job declaring more is
+    scaled down to it (and so runs alone); Snakemake's --resources mem_mb overrides it."""
+    assert dry_run_memory() == 8000
+    assert dry_run_memory("--resources", "mem_mb=30000") == 20000

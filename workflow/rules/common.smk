@@ -26,6 +26,11 @@ CASES = PLAN.cases
 #: Folder of every output, log and benchmark (key run.results, relative to the working
 #: directory); the tooth-compliance cache stays in results/cache, shared by every folder.
 RESULTS = config["run"].get("results", "results")
+# On this machine (not on a cluster, where each job has its own node's memory) the jobs running
+# at once hold at most run.local_memory_mb together, by their declared mem_mb; Snakemake's
+# --resources mem_mb on the command line overrides it. A job declaring more runs alone.
+if workflow.local_exec and "mem_mb" not in workflow.global_resources:
+    workflow.register_resource("mem_mb", config["run"].get("local_memory_mb", 8000))
 
 
 def res(path):

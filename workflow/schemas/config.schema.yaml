@@ -127,6 +127,11 @@ properties:
         pattern: "^[A-Za-z0-9_][A-Za-z0-9_.-]*(/[A-Za-z0-9_][A-Za-z0-9_.-]*)*$"
         description: "folder of every output, log and benchmark, relative to the working directory (default results); the test configuration writes to its own. The tooth-compliance cache stays in results/cache, shared by every folder"
         unit: "-"
+      local_memory_mb:
+        type: integer
+        minimum: 1000
+        description: "memory the jobs running at once on this machine may declare together (their resources mem_mb; a job declaring more runs alone); Snakemake's --resources mem_mb overrides it; not applied on a cluster"
+        unit: MB
       study_dir:
         type: string
         minLength: 1

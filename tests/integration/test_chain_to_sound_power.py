@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 import yaml
 from test_container_families import foreign_job_imports
-from workflow_runs import AUDIT, ROOT, audit_env, job_counts, private_copy
+from workflow_runs import AUDIT, ROOT, audit_env, job_counts, private_copy, rule_threads
 
 from axlewhine.case.evaluate import ChainInputs, evaluate
 from axlewhine.case.housing import housing_geometry
@@ -101,10 +101,12 @@ def test_tiny_chain_to_sound_power_and_a_case_edit_reruns_no_bem(tmp_path):
     # every case has a rigid housing: the housing's Craig-Bampton model is never built
     assert not list(tmp_path.glob("results/housing/*/cb.npz"))
     in_process_chain_matches(tmp_path, "baseline")
-    # each job's pools have its rule's threads: two for the housing modes and the BEM (numba
-    # too), one for sound power (whose numba the BEM import starts later)
-    for rule, pools in (("housing_modes", ["openblas 2"]), ("acoustic_transfer", ["openblas 2", "numba 2"]),
-                        ("sound_power", ["openblas 1", "numba 1"])):
+    # each job's pools have its rule's threads: the housing modes' OpenBLAS, the BEM's and sound
+    # power's OpenBLAS and numba (which sound power's BEM import starts later)
+    threads = rule_threads()
+    for rule, pools in (("housing_modes", ["openblas"]), ("acoustic_transfer", ["openblas", "numba"]),
+                        ("sound_power", ["openblas", "numba"])):
+        pools = [f"{pool} {threads[rule]}" for pool in pools]
         logs = list((tmp_path / "results").rglob(f"logs/{rule}*.log"))
         assert logs, rule
         for log in logs:

@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from workflow_runs import job_counts, run_test_config
+from workflow_runs import job_counts, rule_threads, run_test_config
 
 from axlewhine.case.loading import load_study
 
@@ -83,16 +83,6 @@ def test_test_config_runs_end_to_end(tiny_run):
     assert (scorecard[scorecard["study"] == "ch2"]["verdict"] == "no evidence").all()
     # nothing is left to do: a second run is a no-op
     assert "Nothing to be done" in run_test_config(wd, "-n")
-
-
-def rule_threads() -> dict[str, int]:
-    """Rule -> its ``threads:`` (1 where it gives none), read from the rule files."""
-    threads = {}
-    for smk in (ROOT / "workflow/rules").glob("*.smk"):
-        for block in re.split(r"^rule ", smk.read_text(), flags=re.M)[1:]:
-            found = re.search(r"^    threads: (\d+)$", block, re.M)
-            threads[block.split(":", 1)[0]] = int(found[1]) if found else 1
-    return threads
 
 
 def test_every_job_s_blas_pool_has_its_rule_s_threads(tiny_run):

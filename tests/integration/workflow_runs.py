@@ -3,6 +3,7 @@ run of the test configuration, and the modules each of its jobs imported (an imp
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -97,3 +98,13 @@ def peak_threads(pid: int, every: float = 0.05) -> int:
             return peak
         peak = max(peak, int(status.split("Threads:")[1].split()[0]))
         time.sleep(every)
+
+
+def rule_threads() -> dict[str, int]:
+    """Rule -> its ``threads:`` (1 where it gives none), read from the rule files."""
+    threads = {}
+    for smk in (ROOT / "workflow/rules").glob("*.smk"):
+        for block in re.split(r"^rule ", smk.read_text(), flags=re.M)[1:]:
+            found = re.search(r"^    threads: (\d+)$", block, re.M)
+            threads[block.split(":", 1)[0]] = int(found[1]) if found else 1
+    return threads

@@ -45,9 +45,11 @@ rule design_housing_reanalysis:
         res("{study}/benchmarks/design_housing_reanalysis.tsv")
     container:
         CONTAINERS["fem"]
-    threads: 2
+    # one thread: 421 s of wall and 387 s of CPU on one (beside another job), peak 6.0 GB; on
+    # two, 472 s in session 11's full reproduction, which held 944 core-s
+    threads: 1
     resources:
-        mem_mb=8000,
+        mem_mb=6500,
     params:
         # the housing FE's keys only, so that a change elsewhere keeps the cached job
         case=lambda w: PLAN.first(w.study).stage("housing_modes"),
@@ -71,10 +73,12 @@ rule design_robustness:
         res("{study}/benchmarks/design_robustness.tsv")
     container:
         CONTAINERS["fem"]
-    # the samples run on the job's threads (forked workers of about 2.3 GB each)
-    threads: 2
+    # one thread: on one the job took 350 s of wall and 317 s of CPU (idle machine), on two
+    # (forked workers of about 2.3 GB each) 261 s in session 11's full reproduction, which held
+    # 522 core-s; either number of threads gives the same samples
+    threads: 1
     resources:
-        mem_mb=7000,
+        mem_mb=2500,
     params:
         case=lambda w: PLAN.first(w.study).stage("design_robustness"),
         design=design_entry("robustness"),

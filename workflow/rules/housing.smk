@@ -67,7 +67,9 @@ rule housing_cb:
     priority: 2
     container:
         CONTAINERS["fem"]
-    threads: 2
+    # one thread: the larger housing's model took 104 s of wall and 103 s of CPU on one, 81 s
+    # and 118 s on two (idle machine), so two held 162 core-s for it; peak 5.2 GB
+    threads: 1
     resources:
         mem_mb=6000,
     params:

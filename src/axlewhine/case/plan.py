@@ -34,11 +34,11 @@ SKIN_VERTICES_AT_REFERENCE = 1305.0
 REFERENCE_ELEMENT_SIZE = 0.04
 #: Memory of a BEM band job beyond its dense matrices [MB] (Python, bempp-cl, numba).
 BEM_BASE_MEMORY_MB = 1000.0
-#: Dense complex (16-byte) n x n matrices a band job is given memory for: the largest band of
-#: the full reproduction (ch3_integrated band 5, about 10,200 skin vertices, 1.67 GB a matrix)
-#: peaked at 3.5 GB (/usr/bin/time, session 12), 1.7 matrices beyond a 0.6 GB base, as the
-#: fused assembly writes the Burton-Miller sum in place and its LU overwrites it; three keep a
-#: margin for a cluster's memory limit (four, before, declared 7.7 GB for that band).
+#: Dense complex (16-byte) n x n matrices of the estimated skin a band job is given memory for
+#: (the assembly holds three operators, Burton-Miller's sum and its LU written over them). The
+#: largest band of the full reproduction (ch3_integrated band 5) peaked at 3.5 GB
+#: (/usr/bin/time, session 12) where four gave 7.7 GB, which kept every other job off the
+#: run's 8 GB; three give 6.0 GB, still 1.7 times the measurement for a cluster's memory limit.
 BEM_DENSE_MATRICES = 3
 
 #: Workflow parts that build the case's housing (its FE model, forced response or BEM skin).

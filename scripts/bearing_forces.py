@@ -3,7 +3,6 @@
 import logging
 
 import numpy as np
-import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.bearings.bearing_forces import BODIES, lti_bearing_forces
@@ -32,9 +31,9 @@ def main(lti_path: str, shaft_bearing_path: str, npz_path: str, csv_path: str) -
     for k in range(4):
         for j, name in enumerate(DIRECTIONS):
             cols[f"bearing{k + 1}_{name}_N"] = np.abs(forces[0, :, k, j])
-    frame = pd.DataFrame(cols)
-    io.write_csv(csv_path, frame)
-    log.info("peak first-order bearing forces [N]:\n%s", frame.drop(columns="mesh_frequency_hz").max())
+    io.write_csv(csv_path, cols)
+    log.info("peak first-order bearing forces [N]: %s",
+             ", ".join(f"{name} {np.max(col):.4g}" for name, col in cols.items() if name != "mesh_frequency_hz"))
 
 
 if __name__ == "__main__":

@@ -4,7 +4,6 @@ import logging
 import time
 
 import numpy as np
-import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.case import rotor as case_rotor
@@ -44,7 +43,7 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
             for j, comp in enumerate(SUPPORT_COMPONENTS):
                 cols[f"{body}_{comp}_order{n}"] = np.abs(forces[:, j])
     cols["dmf_total_rms_N"] = rms_of_harmonics(stacked(results, orders, "dmf"))
-    io.write_csv(csv_path, pd.DataFrame(cols))
+    io.write_csv(csv_path, cols)
 
 
 if __name__ == "__main__":

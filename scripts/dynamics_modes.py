@@ -3,7 +3,6 @@
 import logging
 
 import numpy as np
-import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.case import rotor as case_rotor
@@ -36,8 +35,7 @@ def main(params: dict, table_path: str, output: str,
         row.update({f"shape_{label}": shapes[j, i] for j, label in enumerate(LABELS)})
         row.update({f"energy_{g}": e for g, e in strain_energy_split(rotor, modes.shapes[:, i]).items()})
         rows.append(row)
-    frame = pd.DataFrame(rows)
-    io.write_csv(output, frame)
+    io.write_csv(output, {name: [row[name] for row in rows] for name in rows[0]})
     log.info("modes [Hz]: %s", np.round(modes.frequencies_hz, 1))
 
 

@@ -3,7 +3,6 @@
 import logging
 
 import numpy as np
-import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.case import lines
@@ -58,8 +57,8 @@ def main(params: dict, table_path: str, npz_path: str, csv_path: str,
     cols = {"frequency_hz": freq, "dmf_N": dmf, "dte_m": dte}
     for j, comp in enumerate(SUPPORT_COMPONENTS):
         cols[f"pinion_{comp}"], cols[f"gear_{comp}"] = sp[:, j], sg[:, j]
-    frame = pd.DataFrame(cols)
-    io.write_csv(csv_path, frame[frame.frequency_hz <= params["dynamics"]["spectrum_max_hz"] + 1e-9])
+    keep = freq <= params["dynamics"]["spectrum_max_hz"] + 1e-9
+    io.write_csv(csv_path, {name: col[keep] for name, col in cols.items()})
     contact_loss = float(np.mean(np.abs(resp.dte - excitation.te(
         excitation.pinion_teeth * rotor.spin_speed * t)) < backlash))
     log.info("mean DMF %.1f N, fraction of time out of contact %.4f", resp.dmf.mean(), contact_loss)

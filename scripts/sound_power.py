@@ -13,7 +13,6 @@ import logging
 
 import meshio
 import numpy as np
-import pandas as pd
 
 from axlewhine import io, runlog
 from axlewhine.acoustics.sound_power import power_level_db, pressure_level_db, speed_overall_db
@@ -66,19 +65,17 @@ def main(band_paths: list[str], response_path: str, skin_basis_path: str, out: d
             ac["sound_speed"],
         )
     )
-    table = pd.DataFrame(
-        {
-            "frequency_hz": result["frequency_hz"],
-            "order": resp["orders"],
-            "lw_db": result["lw_db"],
-            "lwa_dba": result["lwa_dba"],
-            "lw_velocity_bound_db": bound,
-        }
-    )
+    table = {
+        "frequency_hz": np.asarray(result["frequency_hz"], dtype=float),
+        "order": resp["orders"],
+        "lw_db": result["lw_db"],
+        "lwa_dba": result["lwa_dba"],
+        "lw_velocity_bound_db": bound,
+    }
     for col in ("lw_intensity_db", "lw_far_field_db"):
-        table[col] = np.nan
+        table[col] = np.full(len(table["frequency_hz"]), np.nan)
         for m in result["maps"]:
-            table.loc[np.isclose(table["frequency_hz"], m["frequency_hz"]), col] = m[col]
+            table[col][np.isclose(table["frequency_hz"], m["frequency_hz"])] = m[col]
     io.write_csv(out["csv"], table)
     mesh_hz, overall = speed_overall_db(resp["mesh_frequency_hz"], result["lwa_dba"])
     loudest = int(np.argmax(overall))

@@ -19,7 +19,7 @@ import zipfile
 import zlib
 from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Mapping, Sequence
 
 if TYPE_CHECKING:
     import numpy as np
@@ -123,10 +123,74 @@ def read_json(path: str | Path) -> dict:
         return json.loads(Path(path).read_text())
 
 
-def write_csv(path: str | Path, frame: pd.DataFrame) -> None:
-    """Write a table as CSV atomically, full float precision."""
-    with atomic_path(path) as tmp:
-        frame.to_csv(tmp, index=False, float_format="%.10g")
+#: Format of a float in the CSV tables (full double precision, as pandas' ``float_format``).
+FLOAT_FORMAT = "%.10g"
+
+
+def write_csv(path: str | Path, table: pd.DataFrame | Mapping[str, Sequence]) -> None:
+    """Write a table as CSV atomically, full float precision: a DataFrame, or its columns by
+    name (equal lengths; numbers, strings and bools, NaN and None as empty fields), which are
+    written without pandas in the same format as the DataFrame's."""
+    if hasattr(table, "to_csv"):
+        with atomic_path(path) as tmp:
+            table.to_csv(tmp, index=False, float_format=FLOAT_FORMAT)
+        return
+    import csv
+
+    names = list(table)
+    columns = [_csv_fields(table[name]) for name in names]
+    lengths = {name: len(col) for name, col in zip(names, columns)}
+    if len(set(lengths.values())) > 1:
+        raise ValueError(f"{path}: columns of different lengths {lengths}")
+    with atomic_path(path) as tmp, open(tmp, "w", newline="") as f:
+        writer = csv.writer(f, lineterminator="\n")
+        writer.writerow(names)
+        writer.writerows(zip(*columns))
+
+
+def _csv_fields(column: Sequence) -> list[str]:
+    """The fields of one column as pandas writes them with :data:`FLOAT_FORMAT`."""
+    import numpy as np
+
+    values = np.asarray(column)
+    if values.dtype.kind == "f":
+        return ["" if v != v else FLOAT_FORMAT % v for v in values.tolist()]
+    if values.dtype.kind in "biu":
+        return [str(v) for v in values.tolist()]
+    fields = []                                  # strings, or mixed (object) columns
+    for v in values.tolist():
+        if isinstance(v, str):
+            fields.append(v)
+        elif v is None or v != v:
+            fields.append("")
+        else:
+            fields.extend(_csv_fields([v]))
+    return fields
+
+
+def read_columns(path: str | Path) -> dict[str, np.ndarray]:
+    """Read a CSV table as columns by name without pandas: a column whose fields are all numbers
+    (or empty: NaN) as a float array, any other as a str array; an unreadable or ragged file
+    raises UnreadableFileError."""
+    import csv
+
+    import numpy as np
+
+    with reading(path):
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+        if not rows:
+            raise ValueError("no header")
+        names, body = rows[0], rows[1:]
+        if any(len(row) != len(names) for row in body):
+            raise ValueError(f"rows of other lengths than the header's {len(names)} fields")
+        columns = {}
+        for name, fields in zip(names, zip(*body) if body else [()] * len(names)):
+            try:
+                columns[name] = np.array([float(x) if x else np.nan for x in fields], dtype=float)
+            except ValueError:
+                columns[name] = np.array(fields, dtype=str)
+        return columns
 
 
 def read_csv(path: str | Path) -> pd.DataFrame:

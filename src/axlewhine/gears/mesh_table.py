@@ -10,13 +10,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
-import pandas as pd
 
 from .. import io
 from ..frames import BodyMesh, mesh_vector
 from .excitation import MeshExcitation, MultiPointMesh, harmonics_from_samples
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 #: Pair index of single-point rows.
 SINGLE_POINT = -1
@@ -186,36 +189,43 @@ def multi_point_mesh(table: MeshTable, pinion_teeth: int) -> MultiPointMesh:
 VECTOR_COLUMNS = {"r_pinion": "Rp", "l_pinion": "Lp", "r_gear": "Rg", "l_gear": "Lg"}
 
 
-def mesh_table_frame(table: MeshTable) -> pd.DataFrame:
-    """The mesh table as a DataFrame with the documented column names."""
+def mesh_table_columns(table: MeshTable) -> dict[str, np.ndarray]:
+    """The mesh table's columns by their documented names."""
     cols = {"roll_angle": table.roll_angle, "pair": table.pair}
     for field, prefix in VECTOR_COLUMNS.items():
         v = getattr(table, field)
         for i, axis in enumerate("xyz"):
             cols[f"{prefix}_{axis}"] = v[:, i]
     cols.update(k_m=table.k_m, eps0=table.eps0, e_L=table.e_L)
-    return pd.DataFrame(cols)
+    return cols
 
 
-def mesh_table_from_frame(frame: pd.DataFrame) -> MeshTable:
-    """Mesh table from a DataFrame; a missing column is an error naming it."""
+def mesh_table_frame(table: MeshTable) -> pd.DataFrame:
+    """The mesh table as a DataFrame with the documented column names."""
+    import pandas as pd
+
+    return pd.DataFrame(mesh_table_columns(table))
+
+
+def mesh_table_from_frame(frame: pd.DataFrame | Mapping[str, np.ndarray]) -> MeshTable:
+    """Mesh table from a DataFrame or its columns by name; a missing column is an error naming it."""
     need = ["roll_angle", "pair", "k_m", "eps0", "e_L"] + [
         f"{p}_{a}" for p in VECTOR_COLUMNS.values() for a in "xyz"]
-    missing = [c for c in need if c not in frame.columns]
+    missing = [c for c in need if c not in frame]
     if missing:
         raise ValueError(f"mesh table lacks columns {missing}")
-    vec = {f: frame[[f"{p}_{a}" for a in "xyz"]].to_numpy(float) for f, p in VECTOR_COLUMNS.items()}
-    return MeshTable(frame["roll_angle"].to_numpy(float), frame["pair"].to_numpy(int), **vec,
-                     k_m=frame["k_m"].to_numpy(float), eps0=frame["eps0"].to_numpy(float),
-                     e_L=frame["e_L"].to_numpy(float))
+    col = {c: np.asarray(frame[c], dtype=float) for c in need}
+    vec = {f: np.column_stack([col[f"{p}_{a}"] for a in "xyz"]) for f, p in VECTOR_COLUMNS.items()}
+    return MeshTable(col["roll_angle"], col["pair"].astype(int), **vec, k_m=col["k_m"],
+                     eps0=col["eps0"], e_L=col["e_L"])
 
 
 def write_mesh_table(path: str | Path, table: MeshTable) -> None:
     """Write the condensed mesh table as CSV."""
-    io.write_csv(path, mesh_table_frame(table))
+    io.write_csv(path, mesh_table_columns(table))
 
 
 def read_mesh_table(path: str | Path) -> MeshTable:
     """Read the condensed mesh table CSV; an unreadable one raises io.UnreadableFileError."""
     with io.reading(path):
-        return mesh_table_from_frame(io.read_csv(path))
+        return mesh_table_from_frame(io.read_columns(path))

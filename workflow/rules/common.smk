@@ -5,7 +5,7 @@ import os
 
 from axlewhine.case.figures import CASE_FIGURES, STUDY_FIGURES
 from axlewhine.case.housing import housing_files
-from axlewhine.case.plan import Plan
+from axlewhine.case.plan import Plan, housing_fe_memory_mb
 from axlewhine.sources import code_digest
 
 #: The workflow's own folder (a module's, when deployed as a Snakemake module).

@@ -45,9 +45,11 @@ rule housing_modes:
     priority: 2
     container:
         CONTAINERS["fem"]
-    threads: 2
+    # one thread: the larger housing took 176 s of wall and 172 s of CPU on one (idle machine),
+    # 141 s on two in session 11's full reproduction, which held 282 core-s
+    threads: 1
     resources:
-        mem_mb=8000,
+        mem_mb=lambda w, input: housing_fe_memory_mb(input.size_mb),
     params:
         config=housing_stage("housing_modes"),
         code=code("housing_modes"),

@@ -41,6 +41,22 @@ BEM_BASE_MEMORY_MB = 1000.0
 #: run's 8 GB; three give 6.0 GB, still 1.7 times the measurement for a cluster's memory limit.
 BEM_DENSE_MATRICES = 3
 
+#: Peak memory of a housing's eigen-solution (rule housing_modes) against its mesh file: the
+#: parametric carrier's 278,460 DOFs (mesh.npz of 2.96 MB as Snakemake's ``input.size_mb``
+#: counts, in MiB) took 4540 MB on one thread (/usr/bin/time, session 12). A sparse factor of
+#: a 3-D mesh grows as DOFs^(4/3).
+HOUSING_FE_MEMORY_REFERENCE = (2.96, 4540.0)
+#: Margin on the scaled peak, for a cluster's memory limit.
+HOUSING_FE_MEMORY_MARGIN = 1.25
+
+
+def housing_fe_memory_mb(mesh_mb: float) -> int:
+    """Memory to give a housing eigen-solution job [MB] from the size of its mesh file [MB], at
+    least 1000."""
+    size, peak = HOUSING_FE_MEMORY_REFERENCE
+    return max(1000, int(HOUSING_FE_MEMORY_MARGIN * peak * (mesh_mb / size) ** (4.0 / 3.0)))
+
+
 #: Workflow parts that build the case's housing (its FE model, forced response or BEM skin).
 HOUSING_PARTS = frozenset({"housing", "acoustics", "housing_fe", "operating_map"})
 #: Figure families whose studies build the housing's modes and response basis (housing_modes).

@@ -1,7 +1,9 @@
 # Design studies (config/studies/<study>.yaml with a `sensitivity:` or `robustness:` entry):
 # one job per study perturbs the study's first case in-process (axlewhine.case.evaluate) on
 # the cached results of its expensive stages (contact table, housing modal inputs, band ATVs);
-# the functions are in design_common.smk.
+# the functions are in design_common.smk. The three are among the run's longest jobs and need
+# only a housing's modes (and a few bands, a contact table): priority 1 starts them as soon as
+# those are made, beside the short jobs, rather than last.
 
 
 rule design_sensitivity:
@@ -15,6 +17,7 @@ rule design_sensitivity:
         res("{study}/logs/design_sensitivity.log"),
     benchmark:
         res("{study}/benchmarks/design_sensitivity.tsv")
+    priority: 1
     container:
         CONTAINERS["fem"]
     threads: 2
@@ -43,6 +46,7 @@ rule design_housing_reanalysis:
         res("{study}/logs/design_housing_reanalysis.log"),
     benchmark:
         res("{study}/benchmarks/design_housing_reanalysis.tsv")
+    priority: 1
     container:
         CONTAINERS["fem"]
     # one thread: 421 s of wall and 387 s of CPU on one (beside another job), peak 6.0 GB; on
@@ -71,6 +75,7 @@ rule design_robustness:
         res("{study}/logs/design_robustness.log"),
     benchmark:
         res("{study}/benchmarks/design_robustness.tsv")
+    priority: 1
     container:
         CONTAINERS["fem"]
     # one thread: on one the job took 350 s of wall and 317 s of CPU (idle machine), on two

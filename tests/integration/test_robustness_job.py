@@ -1,7 +1,8 @@
 """The robustness job end to end on a tiny configuration: snakemake builds the coarse housing's
 modal inputs and band ATVs, then the design_robustness job draws its seeded samples, solves each
 one's loaded contact on the system mounting (its loop on the linearised mesh load) on two
-workers and writes the percentile tables; the same draws in one process give the same samples."""
+workers (the rule's one thread set to two) and writes the percentile tables; the same draws in
+one process give the same samples."""
 
 import json
 
@@ -64,6 +65,9 @@ def test_the_robustness_job_runs_and_its_seeded_samples_reproduce(tmp_path):
         "2",
         f"{out}/robustness_percentiles.csv",
         f"results_test/{STUDY}/baseline/params.json",
+        # the rule has one thread; two here run the samples on the job's pool of two workers
+        "--set-threads",
+        "design_robustness=2",
         configs=[cfg],
     )
 

@@ -193,8 +193,31 @@ loaded_contact:
     across: 4                    # cells across a tooth
     gap: 4                       # cells across a tooth space
     fillet: 2                    # cell layers from the root to the active flank
-    rim: 3                       # cell layers of the rim/blank
-    rim_depth: 2.5               # chosen: rim/blank below the root to the clamped mounting [normal modules]
+    rim: 3                       # cell layers of the rim
+    # chosen: the rim region under the teeth [normal modules]: ISO 6336-3's rim thickness s_R >=
+    # 1.2 h_t (rim factor Y_B = 1, the tooth root stress unaffected by the rim) with h_t = 1.95
+    # m_n (working depth 1.7 + clearance 0.25): 2.34, rounded up; below it the web/blank
+    rim_depth: 2.5
+    web: 3                       # cell layers of the web/blank (rim bottom to the mounting)
+    # chosen: the ring gear's back face (a plane normal to its axis, "machined square with the
+    # bore", W. Crosher, Gear Solutions "Tooth Tips" on bevel gear blanks) bolted to the
+    # differential case flange and clamped over the back face under the teeth (a web-less ring
+    # gear, its bolts in tapped holes under the teeth, the preloaded joint closed: the case is
+    # rigid here, K_SB carries it on its bearings); the smallest web below the rim 1.5 m_n, so
+    # the metal under the root is >= 4 m_n (2 whole depths; Crosher: at least one whole depth,
+    # more for highly stressed gears, and a tapped hole's bottom >= h_t / 3 below the root: an
+    # M12 hole's 18 mm engagement + 4 mm on set A's 6.5 mm module is 3.4 m_n) [normal modules]
+    gear_web_depth: 1.5
+    # chosen: the pinion (integral with its shaft) clamped at the rim's bottom, 2.5 m_n under
+    # the root (r = 20-37 mm on sets A and B, inside the 37.5 mm radius of the pinion head's
+    # beam element in shaft_bearing.pinion_shaft): K_SB's beam carries the head's bending, shear
+    # and torsion as plane sections, the rigid clamp leaves the sector only the teeth's and
+    # rim's deformation relative to that core, so nothing is counted twice; 0 = no web
+    # (a web to a core cylinder: pinion_web_depth > 0) [normal modules]
+    pinion_web_depth: 0.0
+    # chosen: the sector's cut faces tied cyclically (the body continued past them; measured
+    # against free cuts on set A's gear, see solid_compliance) or free
+    cuts: cyclic
     flare: 0.5                   # chosen: fillet flare at the root [fraction of the half tooth space]
     n_arc: 4                     # load patches per flank along the profile
     n_face: 8                    # load patches per flank along the face

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from axlewhine.case.loaded_contact import sector_layout
+from axlewhine.case.loaded_contact import sector_layout, web_depths
 from axlewhine.case.loading import load_yaml
 from axlewhine.case.plan import Plan
 from axlewhine.case.tooth_contact import tca_case
@@ -64,7 +64,7 @@ def members(params: dict, method: str, refine: int = REFINE):
     return hypoid_members(tc.blank, tc.side, sector_layout(so, tc.blank, tc.pairs),
                           so["stations"], so["profile"],
                           lc["fe"]["clearance"] * tc.blank.mean_normal_module,
-                          so["opposite_flank"], refine)
+                          so["opposite_flank"], refine, web_depths(so, tc.blank))
 
 
 @pytest.fixture(scope="module")

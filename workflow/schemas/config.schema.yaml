@@ -293,7 +293,7 @@ properties:
       solid:
         type: object
         additionalProperties: false
-        required: [teeth, stations, profile, across, gap, fillet, rim, rim_depth, flare, n_arc, n_face, opposite_flank]
+        required: [teeth, stations, profile, across, gap, fillet, rim, rim_depth, web, gear_web_depth, pinion_web_depth, cuts, flare, n_arc, n_face, opposite_flank]
         description: solid sector of the generated teeth, rim and blank (gears/solid_sector.py)
         properties:
           teeth: {type: integer, minimum: 5, maximum: 15, description: teeth in the sector (odd), unit: "-"}
@@ -302,8 +302,12 @@ properties:
           across: {type: integer, minimum: 2, maximum: 20, description: cells across a tooth (even), unit: "-"}
           gap: {type: integer, minimum: 2, maximum: 20, description: cells across a tooth space (even), unit: "-"}
           fillet: {type: integer, minimum: 1, maximum: 10, description: cell layers from the root to the active flank, unit: "-"}
-          rim: {type: integer, minimum: 1, maximum: 20, description: cell layers of the rim and blank, unit: "-"}
-          rim_depth: {type: number, exclusiveMinimum: 0, maximum: 20, description: rim and blank depth below the root to the clamped mounting, unit: normal modules}
+          rim: {type: integer, minimum: 1, maximum: 20, description: cell layers of the rim, unit: "-"}
+          rim_depth: {type: number, exclusiveMinimum: 0, maximum: 20, description: "rim depth below the root (the rim region; the mounting when there is no web)", unit: normal modules}
+          web: {type: integer, minimum: 0, maximum: 20, description: cell layers of the web/blank from the rim to the mounting (0 = no web), unit: "-"}
+          gear_web_depth: {type: number, minimum: 0, maximum: 20, description: "smallest web depth below the rim to the ring gear's back face, clamped on the case flange (0 = no web)", unit: normal modules}
+          pinion_web_depth: {type: number, minimum: 0, maximum: 20, description: "smallest web depth below the rim to the pinion's clamped core cylinder (0 = no web: the rim's bottom clamped)", unit: normal modules}
+          cuts: {enum: [cyclic, free], description: "the sector's cut faces: tied by the sector's rotation or free", unit: "-"}
           flare: {type: number, minimum: 0, exclusiveMaximum: 1, description: fillet flare at the root, unit: fraction of the half tooth space}
           n_arc: {type: integer, minimum: 1, maximum: 20, description: load patches per flank along the profile, unit: "-"}
           n_face: {type: integer, minimum: 1, maximum: 40, description: load patches per flank along the face, unit: "-"}

@@ -78,7 +78,13 @@ def sector_layout(solid: dict, blank: HypoidBlank, pairs: tuple[int, ...]) -> Se
     return SectorLayout(teeth=max(solid["teeth"], 2 * max(abs(k) for k in pairs) + 1),
                         across=solid["across"], gap=solid["gap"], fillet=solid["fillet"],
                         rim=solid["rim"], rim_depth=solid["rim_depth"] * blank.mean_normal_module,
-                        flare=solid["flare"])
+                        flare=solid["flare"], web=solid["web"], cyclic=solid["cuts"] == "cyclic")
+
+
+def web_depths(solid: dict, blank: HypoidBlank) -> tuple[float, float]:
+    """(pinion, gear) smallest web depths below the rim [m] from ``loaded_contact.solid``."""
+    return tuple(solid[f"{body}_web_depth"] * blank.mean_normal_module
+                 for body in ("pinion", "gear"))
 
 
 @functools.lru_cache(maxsize=4)
@@ -115,7 +121,7 @@ def ltca_case(params: dict, method: str, cache_dir: str, tca_start: np.ndarray |
         teeth = solid_teeth(blank, case.side, sector_layout(so, blank, case.pairs),
                             so["stations"], so["profile"],
                             so["n_arc"], so["n_face"], fe["clearance"] * blank.mean_normal_module,
-                            e, nu, cache_dir, so["opposite_flank"])
+                            e, nu, cache_dir, so["opposite_flank"], web_depths(so, blank))
     else:
         teeth = [tooth_compliance(g.section(), g.flank_radii, fe["n_arc"], fe["n_face"], e, nu,
                                   fe["mesh_size"], fe["flank_mesh_size"], cache_dir=cache_dir)

@@ -58,10 +58,19 @@ from axlewhine.gears.tooth_compliance import _linear_weights, _patch_halfspace, 
 from axlewhine.sources import source_digest
 
 LOG = logging.getLogger(__name__)
-CACHE_VERSION = "solid-compliance-5"
+CACHE_VERSION = "solid-compliance-6"
+#: Regions of :attr:`SolidCompliance.region_energy` (:func:`axlewhine.gears.solid_sector.
+#: region_of_depth`): rim, teeth, web/blank.
+REGIONS = (0, 1, 2)
 #: Modules whose source the cached influence coefficients depend on.
 CODE = (sys.modules[__name__], solid_sector, sector_gmsh, tet_mesh, tooth_compliance, elasticity,
         eigen, hertz)
+
+
+#: Normal angle of the mounting surface (:class:`~axlewhine.gears.solid_sector.SectorLayout`)
+#: of the pinion and the gear: the pinion's core cylinder about its axis, the ring gear's back
+#: face (a plane normal to its axis, machined square with the bore) on the case flange.
+MOUNT_NORMAL = (0.5 * np.pi, 0.0)
 
 
 @dataclass(frozen=True)
@@ -159,12 +168,14 @@ class SolidCompliance:
 
 @dataclass(frozen=True, eq=False)
 class SectorLoadCases:
-    """The FE problem of a sector: mesh, model, clamped DOFs and the patch load cases."""
+    """The FE problem of a sector: mesh, model, clamped DOFs, the patch load cases and the
+    sector's rotation (3, 3) carrying its first cut face onto its second."""
 
     mesh: SectorMesh
     model: elasticity.ElasticModel
     fixed: np.ndarray
     loads: np.ndarray
+    turn: np.ndarray
 
 
 def _patch_grid(grid: FlankGrid, n_arc: int, n_face: int):
@@ -212,7 +223,8 @@ def sector_load_cases(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
     if empty.size:
         raise RuntimeError(f"solid sector: load patches {empty.tolist()} cover no flank facet; "
                            "expected at least one flank cell per patch (more stations/rows)")
-    return SectorLoadCases(mesh, model, model.point_dofs[mesh.mount].ravel(), loads)
+    turn = solid_sector.rotation(cone.axis, layout.teeth * 2.0 * np.pi / teeth)
+    return SectorLoadCases(mesh, model, model.point_dofs[mesh.mount].ravel(), loads, turn)
 
 
 def cache_key(grid: FlankGrid, cone: Cone, teeth: int, spin, layout: SectorLayout, n_arc: int,
@@ -271,9 +283,7 @@ def solid_compliance(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
         start = time.perf_counter()
         case = sector_load_cases(grid, cone, teeth, spin, layout, n_arc, n_face, youngs_modulus,
                                  poisson_ratio, opposite)
-        free = free_dofs(case.model.n_dofs, case.fixed)
-        u = expand(eigen.superlu_spd(case.model.K[free][:, free]).solve(case.loads[free]), free,
-                   case.model.n_dofs)
+        u = _solve(case, layout.cyclic)
         c_fe = case.loads.T @ u
         c_fe = 0.5 * (c_fe + c_fe.T)
         stations, low, high, eta, lengthwise = _patch_grid(grid, n_arc, n_face)
@@ -283,7 +293,7 @@ def solid_compliance(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
         for t in range(layout.teeth):
             far[t * n_p:(t + 1) * n_p, t * n_p:(t + 1) * n_p] -= b_patch
         energy = np.array([_region_energy(case, u, r, youngs_modulus, poisson_ratio)
-                           for r in (0, 1)])
+                           for r in REGIONS])
         LOG.info("solid sector: %d DOFs, %d load cases, min gamma %.3f, min SICN %.3f, %.1f s",
                  case.model.n_dofs, case.loads.shape[1], case.mesh.min_quality,
                  case.mesh.min_sicn, time.perf_counter() - start)
@@ -307,6 +317,51 @@ def solid_compliance(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
                "opposite_flank": str}
     return SolidCompliance(**{k: scalars.get(k, np.asarray)(arrays[k])
                               for k in SolidCompliance.__dataclass_fields__})
+
+
+def cyclic_map(model: elasticity.ElasticModel, pairs: np.ndarray, rotation: np.ndarray,
+               fixed: np.ndarray):
+    """The sparse map T of the reduced DOFs q to all DOFs u = T q that ties each second node of
+    ``pairs`` to its first, u_second = R u_first (R = ``rotation``), and the reduced indices
+    of the ``fixed`` DOFs; pairs whose second node is fixed drop out (their first is fixed as
+    well, else refused: the clamp is not periodic)."""
+    import scipy.sparse as sp
+
+    if not len(pairs):
+        raise ValueError("cyclic sector: no node of one cut face turns onto the other")
+    n = model.n_dofs
+    fixed_set = np.zeros(n, bool)
+    fixed_set[fixed] = True
+    first, second = model.point_dofs[pairs[:, 0]], model.point_dofs[pairs[:, 1]]
+    held = fixed_set[second].all(axis=1)
+    if np.any(held != fixed_set[first].all(axis=1)):
+        raise ValueError("cyclic sector: the clamped mounting differs between the cut faces")
+    first, second = first[~held], second[~held]
+    slave = np.zeros(n, bool)
+    slave[second.ravel()] = True
+    index = np.cumsum(~slave) - 1                                 # reduced index of a kept DOF
+    kept = np.flatnonzero(~slave)
+    rows = [kept, np.repeat(second, 3, axis=1).ravel()]
+    cols = [index[kept], index[np.tile(first, (1, 3))].ravel()]
+    vals = [np.ones(kept.size), np.tile(rotation.ravel(), len(second))]
+    T = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                      shape=(n, kept.size))
+    return T, index[fixed[~slave[fixed]]]
+
+
+def _solve(case: SectorLoadCases, cyclic: bool) -> np.ndarray:
+    """Displacements (all DOFs, one column per load case) of the clamped sector, its cut
+    faces free or tied cyclically (:func:`cyclic_map`), from one factorisation [m/N]."""
+    n = case.model.n_dofs
+    if not cyclic:
+        free = free_dofs(n, case.fixed)
+        return expand(eigen.superlu_spd(case.model.K[free][:, free]).solve(case.loads[free]),
+                      free, n)
+    T, fixed = cyclic_map(case.model, case.mesh.cuts, case.turn, case.fixed)
+    free = free_dofs(T.shape[1], fixed)
+    Tf = T[:, free].tocsc()
+    q = eigen.superlu_spd((Tf.T @ case.model.K @ Tf).tocsc()).solve(Tf.T @ case.loads)
+    return Tf @ q
 
 
 def _region_energy(case: SectorLoadCases, u: np.ndarray, region: int, youngs_modulus: float,
@@ -339,7 +394,9 @@ def _flank_halfspace(grid: FlankGrid, eta: np.ndarray, lengthwise: np.ndarray,
 def hypoid_sectors(blank: HypoidBlank, side: str, layout: SectorLayout, stations: int,
                    profile: int, n_arc: int, n_face: int, clearance: float, youngs_modulus: float,
                    poisson_ratio: float, cache_dir: str | os.PathLike | None = None,
-                   opposite_flank: str = "generated") -> tuple[SolidCompliance, SolidCompliance]:
+                   opposite_flank: str = "generated",
+                   web_depth: tuple[float, float] = (0.0, 0.0)
+                   ) -> tuple[SolidCompliance, SolidCompliance]:
     """Solid-sector influence coefficients of the pinion and gear of a hypoid blank.
 
     The loaded flanks are the pinion flank ``side`` and its mating gear flank, on grids of
@@ -375,17 +432,20 @@ def hypoid_sectors(blank: HypoidBlank, side: str, layout: SectorLayout, stations
         NPZ cache directory.
     opposite_flank : {"generated", "mirrored"}, optional
         The teeth's other flanks.
+    web_depth : tuple of float, optional
+        (pinion, gear) smallest web depth below the rim to the mounting [m]
+        (:func:`hypoid_members`).
     """
     return tuple(
         solid_compliance(*member[:5], n_arc, n_face, youngs_modulus, poisson_ratio, cache_dir,
                          member[5])
         for member in hypoid_members(blank, side, layout, stations, profile, clearance,
-                                     opposite_flank))
+                                     opposite_flank, web_depth=web_depth))
 
 
 def hypoid_members(blank: HypoidBlank, side: str, layout: SectorLayout, stations: int,
                    profile: int, clearance: float, opposite_flank: str = "generated",
-                   refine: int = REFINE) -> tuple:
+                   refine: int = REFINE, web_depth: tuple[float, float] = (0.0, 0.0)) -> tuple:
     """The sector inputs of the pinion and the gear of :func:`hypoid_sectors` (parameters as
     there): per member (loaded flank grid, pitch cone, tooth number, spin axis, its layout,
     opposite flank grid or None), the arguments of
@@ -393,7 +453,10 @@ def hypoid_members(blank: HypoidBlank, side: str, layout: SectorLayout, stations
     ``refine (stations - 1) + 1`` stations and the sector takes every ``refine``-th, and
     between them the stations halving an interval whose cells would be slivers
     (:func:`axlewhine.gears.solid_sector.graded_stations`; ``refine`` = 1: the ``stations``
-    alone)."""
+    alone). ``web_depth`` (pinion, gear) [m]: the web's smallest depth below the rim down to
+    the member's mounting surface (:data:`MOUNT_NORMAL`, placed by
+    :func:`axlewhine.gears.solid_sector.mount_offset` on the fine stations); 0, or
+    ``layout.web`` = 0: no web, the rim's bottom clamped."""
     if opposite_flank not in ("generated", "mirrored"):
         raise ValueError(f"opposite_flank = {opposite_flank!r}: expected 'generated' or "
                          "'mirrored'")
@@ -421,8 +484,17 @@ def hypoid_members(blank: HypoidBlank, side: str, layout: SectorLayout, stations
          blank.gear_teeth, -blank.gear_axis, clearance, 1.0 - share),
     )
     out = []
-    for (grid, cone, n, spin, root, thick), opp in zip(members, opposites):
+    for (grid, cone, n, spin, root, thick), opp, web, normal in zip(members, opposites,
+                                                                    web_depth, MOUNT_NORMAL):
         member_layout = dataclasses.replace(layout, root_depth=root, thickness=thick)
+        if web > 0.0 and layout.web > 0:
+            height = solid_sector.tooth_boundaries(grid, cone, n, member_layout, opp)[0]
+            offset = solid_sector.mount_offset(cone, grid.cone_distance[:, 0],
+                                               height[:, 0] - layout.rim_depth, normal, web)
+            member_layout = dataclasses.replace(member_layout, mount_normal=normal,
+                                                mount_offset=offset)
+        else:
+            member_layout = dataclasses.replace(member_layout, web=0)
         graded, graded_opp = graded_stations(grid, cone, n, spin, member_layout, opp, refine)
         out.append((graded, cone, n, spin, member_layout, graded_opp))
     return tuple(out)

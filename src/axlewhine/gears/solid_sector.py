@@ -66,6 +66,19 @@ class SectorLayout:
     thickness : float
         Tooth thickness on the pitch cone as a share of the circular pitch [-] (the mate has
         the rest: no backlash).
+    web : int
+        Cell layers of the web/blank from the rim's bottom (``rim_depth`` below the root) down
+        to the mounting surface; 0: no web, the rim's bottom is the clamped mounting.
+    mount_normal, mount_offset : float
+        The mounting surface of a web (``web`` > 0): the points whose axial and radial
+        coordinates about the member axis (from the pitch-cone apex, :func:`mount_heights`)
+        satisfy cos(beta) axial + sin(beta) radial = c, with beta = ``mount_normal`` [rad]
+        (0: a plane normal to the axis, the ring gear's back face on its case flange; pi/2: a
+        cylinder about the axis, a pinion's core) and c = ``mount_offset`` [m].
+    cyclic : bool
+        The sector's two cut faces (through the middle of its outer tooth spaces) tied by the
+        sector's rotation (u on one = R u on the other: the body continued periodically past
+        the cuts); False: free cuts.
     """
 
     teeth: int = 5
@@ -77,6 +90,10 @@ class SectorLayout:
     root_depth: float = 0.001
     flare: float = 0.5
     thickness: float = 0.5
+    web: int = 0
+    mount_normal: float = 0.0
+    mount_offset: float = 0.0
+    cyclic: bool = False
 
     def __post_init__(self) -> None:
         if self.teeth < 5 or self.teeth % 2 == 0:
@@ -87,6 +104,8 @@ class SectorLayout:
         for name in ("fillet", "rim"):
             if getattr(self, name) < 1:
                 raise ValueError(f"{name} = {getattr(self, name)}: expected >= 1")
+        if self.web < 0:
+            raise ValueError(f"web = {self.web}: expected >= 0")
         for name in ("rim_depth", "root_depth"):
             if not getattr(self, name) > 0.0:
                 raise ValueError(f"{name} = {getattr(self, name)} m: expected > 0")
@@ -115,10 +134,13 @@ class SectorMesh:
         Smallest inscribed-to-circumscribed radius ratio (gmsh's gamma, 1 for the regular
         tetrahedron) [-].
     region : numpy.ndarray
-        (E,) region of each tetrahedron (:func:`region_of_depth`): 0 rim and blank (below the
-        root cone), 1 teeth.
+        (E,) region of each tetrahedron (:func:`region_of_depth`): 0 rim (below the root cone
+        to ``rim_depth``), 1 teeth, 2 web/blank (below the rim to the mounting).
     min_sicn : float
         Smallest minimal signed inverse condition number of the curved elements [-].
+    cuts : numpy.ndarray
+        (M, 2) node pairs of the two cut faces (:func:`cut_pairs`): the second node is the
+        first turned by the sector angle ``layout.teeth`` 2 pi / N about the member axis.
     """
 
     points: np.ndarray
@@ -128,6 +150,7 @@ class SectorMesh:
     min_quality: float
     region: np.ndarray
     min_sicn: float
+    cuts: np.ndarray
 
 
 def _basis(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -322,6 +345,19 @@ def sector_grid(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
     # section nodes: rim rows 0..nr (row nr = root level), then each tooth's rows above root
     h_root = height[:, 0]
     rim_h = h_root[:, None] - layout.rim_depth * (1.0 - np.arange(nr + 1) / nr)
+    if layout.web:
+        # the web's rows from the mounting surface up to the rim's bottom row
+        h_rim = rim_h[:, 0]
+        h_mount = mount_heights(cone, L, layout)
+        if np.any(h_mount >= h_rim):
+            i = int(np.argmax(h_mount - h_rim))
+            raise ValueError(f"flank grid station {i} (cone distance {L[i]:.4f} m): the "
+                             "mounting surface lies above the rim's bottom; expected a web "
+                             "below the rim (mount_offset)")
+        web_h = h_mount[:, None] + (h_rim - h_mount)[:, None] * (np.arange(layout.web)
+                                                                 / layout.web)
+        rim_h = np.concatenate([web_h, rim_h], axis=1)
+        nr += layout.web
     sec_h = [np.repeat(rim_h, n_cols, axis=1)]
     sec_t = [np.tile(cols, (1, nr + 1))]
     n_sec = (nr + 1) * n_cols
@@ -340,6 +376,38 @@ def sector_grid(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
     sec_h, sec_t = np.concatenate(sec_h, axis=1), np.concatenate(sec_t, axis=1)
     points = cone_points(cone, np.repeat(L[:, None], n_sec, axis=1), sec_h, sec_t)
     return SectorGrid(points, blocks, tooth_block, flank, rim_ids[0], h_root, L, layout.fillet)
+
+
+def mount_heights(cone: Cone, cone_distance: np.ndarray, layout: SectorLayout) -> np.ndarray:
+    """Heights h [m] at cone distances L [m] (on the pitch-cone normal) where the mounting
+    surface cos(beta) axial + sin(beta) radial = c of ``layout`` lies (axial = L cos(delta) -
+    h sin(delta), radial = R_0 + L sin(delta) + h cos(delta) about the member axis from the
+    apex, :func:`cone_points`)."""
+    beta, delta = layout.mount_normal, cone.angle
+    across = np.sin(beta - delta)
+    if abs(across) < 1e-6:
+        raise ValueError(f"mount_normal = {beta:.4f} rad: the mounting surface contains the "
+                         "pitch-cone normal; expected it across the body")
+    L = np.asarray(cone_distance, dtype=float)
+    along = np.cos(beta) * L * np.cos(delta) + np.sin(beta) * (cone.apex_radius
+                                                                + L * np.sin(delta))
+    return (layout.mount_offset - along) / across
+
+
+def mount_offset(cone: Cone, cone_distance: np.ndarray, rim_bottom: np.ndarray,
+                 mount_normal: float, web_depth: float) -> float:
+    """The offset c [m] of the mounting surface of normal angle ``mount_normal`` [rad]
+    (:class:`SectorLayout`) for which the web's smallest depth below the rim's bottom
+    heights ``rim_bottom`` (at ``cone_distance``) is ``web_depth`` [m] (along the pitch-cone
+    normal): the surface touches the depth ``web_depth`` under the rim at one station and lies
+    deeper at the others."""
+    if not web_depth > 0.0:
+        raise ValueError(f"web_depth = {web_depth} m: expected > 0")
+    probe = SectorLayout(mount_normal=mount_normal, mount_offset=0.0)
+    # h_mount(c) = h_mount(0) + c / s (s = sin(beta - delta)), so depth(L) = depth0(L) - c / s
+    across = np.sin(mount_normal - cone.angle)
+    depth0 = np.asarray(rim_bottom) - mount_heights(cone, cone_distance, probe)
+    return float(across * (np.min(depth0) - web_depth))
 
 
 def station_subset(grid: FlankGrid, keep: np.ndarray) -> FlankGrid:
@@ -393,10 +461,40 @@ def graded_stations(fine: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
         keep[(ids[wide] + ids[wide + 1]) // 2] = True
 
 
-def region_of_depth(depth: np.ndarray) -> np.ndarray:
+def region_of_depth(depth: np.ndarray, rim_depth: float = np.inf) -> np.ndarray:
     """Region of a tetrahedron from its centroid's depth below the root cone [m] (negative
-    above it): 1 the teeth (above the root cone), 0 the rim and blank (below it)."""
-    return np.where(np.asarray(depth) < 0.0, 1, 0)
+    above it): 1 the teeth (above the root cone), 0 the rim (below it, down to ``rim_depth``
+    [m]), 2 the web/blank (below the rim, to the mounting)."""
+    depth = np.asarray(depth)
+    return np.where(depth < 0.0, 1, np.where(depth < rim_depth, 0, 2))
+
+
+def rotation(axis: np.ndarray, angle: float) -> np.ndarray:
+    """(3, 3) right-handed rotation by ``angle`` [rad] about the unit ``axis`` (Rodrigues)."""
+    a = np.asarray(axis, dtype=float)
+    k = np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * k @ k
+
+
+def cut_pairs(points: np.ndarray, cone: Cone, turn: float) -> np.ndarray:
+    """(M, 2) node pairs (first cut face, second) of a sector spanning ``turn`` [rad] about the
+    cone axis: the nodes that the sector's rotation by ``turn`` about the axis through the apex
+    carries onto nodes (only the first cut face's: every other node lands outside the sector)."""
+    from scipy.spatial import cKDTree
+
+    d = points - cone.apex
+    turned = cone.apex + d @ rotation(cone.axis, turn).T
+    # (gmsh's curve and surface points of the two faces agree to about 1e-8 of the size)
+    tol = 1e-6 * float(np.ptp(points, axis=0).max())
+    dist, near = cKDTree(points).query(turned, distance_upper_bound=tol)
+    # (a half-turn sector also carries its second face onto the first: keep the first face,
+    # the side of negative angle from the sector's middle)
+    mid = np.mean(d, axis=0)
+    e1 = mid - (mid @ cone.axis) * cone.axis
+    e1 /= np.linalg.norm(e1)
+    side = d @ np.cross(cone.axis, e1)
+    first = np.flatnonzero(np.isfinite(dist) & (side < 0.0))
+    return np.stack([first, near[first]], axis=1)
 
 
 def sector_mesh(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
@@ -426,5 +524,6 @@ def sector_mesh(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
     length, height = cone.blank_coordinates(np.mean(tet.points[tet.tetra10[:, :4]], axis=1))
     depth = np.interp(length, source.cone_distance, source.root) - height
     flank = {k: tet.groups[f"flank {k}"] for k in source.flank}
+    cuts = cut_pairs(tet.points, cone, layout.teeth * 2.0 * np.pi / teeth)
     return SectorMesh(tet.points, tet.tetra10, flank, tet.groups["mount"], quality["gamma"],
-                      region_of_depth(depth), quality["minSICN"])
+                      region_of_depth(depth, layout.rim_depth), quality["minSICN"], cuts)

@@ -1,12 +1,14 @@
 """Mesh stiffness, loaded TE and pairs in contact of gear sets A and B with both tooth-compliance
 models (issue 16's comparison: ``loaded_contact.compliance: solid | virtual_spur``), the solid
 sectors also with their teeth's other flanks mirrored (``loaded_contact.solid.opposite_flank:
-mirrored``, the sector before the generated opposite flank).
+mirrored``, the sector before the generated opposite flank) and the sector before its web
+(``solid_rim_clamp``: clamped at the rim's bottom, free cut faces).
 
 Per set and model, the baseline loaded-contact settings at 100, 350, 700 and 2000 N m of pinion
 torque, 21 roll angles over one mesh cycle: mean k_m [N/m], loaded TE peak-to-peak [m], pairs in
-contact (mean, max), and (with both models run) the solid / virtual-spur and generated /
-mirrored ratios of k_m. The influence matrices are built into a fresh cache per set and model:
+contact (mean, max), the compliance split over the cycle (contact, each body's teeth, rim and
+web/blank), and (with both models run) the solid / virtual-spur, generated / mirrored and web /
+rim-clamp ratios of k_m. The influence matrices are built into a fresh cache per set and model:
 their build time (the setup less a second setup from the cache) and the peak RSS so far are
 recorded. Gear sets and models from the command line (default all; e.g. ``A B solid`` for the
 solid sectors alone, to compare two versions of the code); writes
@@ -34,14 +36,19 @@ from bench_record import write_result
 
 from axlewhine.case.loaded_contact import ltca_case
 from axlewhine.case.loading import load_yaml
+from axlewhine.gears.ltca import SPLIT_SHARES, cycle_split
 
 ROOT = Path(__file__).resolve().parents[1]
 TORQUES = (100.0, 350.0, 700.0, 2000.0)
-#: model name -> (loaded_contact.compliance, loaded_contact.solid.opposite_flank)
-MODELS = {"solid": ("solid", "generated"), "solid_mirrored": ("solid", "mirrored"),
-          "virtual_spur": ("virtual_spur", "generated")}
+#: model name -> (loaded_contact.compliance, changed loaded_contact.solid keys)
+MODELS = {"solid": ("solid", {}), "solid_mirrored": ("solid", {"opposite_flank": "mirrored"}),
+          "virtual_spur": ("virtual_spur", {}),
+          # the sector before the web (session 11): clamped at the rim's bottom, free cuts
+          "solid_rim_clamp": ("solid", {"gear_web_depth": 0.0, "pinion_web_depth": 0.0,
+                                        "cuts": "free"})}
 RATIOS = {"solid_over_virtual_spur": ("solid", "virtual_spur"),
-          "generated_over_mirrored": ("solid", "solid_mirrored")}
+          "generated_over_mirrored": ("solid", "solid_mirrored"),
+          "web_over_rim_clamp": ("solid", "solid_rim_clamp")}
 
 
 def sweep(params: dict, cache: str) -> dict:
@@ -57,14 +64,17 @@ def sweep(params: dict, cache: str) -> dict:
     for torque in TORQUES:
         start = time.perf_counter()
         res = case.solve(torque, progress=False)
+        elapsed = time.perf_counter() - start
         e_l = np.array([r.single.e_L for r in res])
         pairs = np.array([r.loaded_pairs for r in res])
+        split = cycle_split(res, case.pinion, case.gear, case.modulus, case.compliance_at)
         out[f"{torque:g}"] = {
+            "compliance_split": {k: split[k] for k in SPLIT_SHARES},
             "mean_mesh_stiffness_N_per_m": float(np.mean([r.single.k_m for r in res])),
             "loaded_te_peak_to_peak_m": float(np.ptp(e_l)),
             "pairs_mean": float(pairs.mean()),
             "pairs_max": int(pairs.max()),
-            "ltca_s": time.perf_counter() - start,
+            "ltca_s": elapsed,
         }
     return out
 
@@ -77,11 +87,11 @@ def main(sets: list[str], models: list[str]):
     for gear_set in sets:
         per_model = {}
         for model in models:
-            compliance, opposite = MODELS[model]
+            compliance, solid = MODELS[model]
             params = copy.deepcopy(base)
             params["gear_set"] = gear_set
             params["loaded_contact"]["compliance"] = compliance
-            params["loaded_contact"]["solid"]["opposite_flank"] = opposite
+            params["loaded_contact"]["solid"].update(solid)
             with tempfile.TemporaryDirectory() as cache:
                 per_model[model] = sweep(params, cache)
             print(gear_set, model, "done", flush=True)

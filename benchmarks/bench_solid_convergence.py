@@ -1,14 +1,16 @@
 """Mesh convergence of the solid-sector compliance (issue 16): gear set A, pinion and gear.
 
-Levels r = 1, 2, 3 refine every cell count of the sector by r (stations 4 r + 1, profile rows
-2 r + 1, 2 r cells across a tooth and a space, r fillet and rim layers), the load patches fixed
-(2 x 2 per flank). Measured: the mean work-conjugate compliance of the centre tooth's patches
-(C_FE diagonal) per level, the observed order p from the three levels (refinement ratios 2 and
-3/2: (C1 - C2) / (C2 - C3) = (1 - 2^-p) / (2^-p - 3^-p), solved for p) and the extrapolated
-limit. Members from the command line (default both); writes
-benchmarks/results/bench_solid_convergence_<member>.json.
+Levels r = 1, 2, 3 refine every cell count of the sector by r (stations 4 r + 1, profile rows 2
+r + 1, 2 r cells across a tooth and a space, r fillet and rim layers), the load patches fixed
+(2 x 2 per flank). Member ``gear_web``: the gear with the production web/blank (1.5 m_n below
+the rim to the back face, clamped there; r web layers) and cyclic cut faces. Measured: the mean
+work-conjugate compliance of the centre tooth's patches (C_FE diagonal) per level, the observed
+order p from the three levels (refinement ratios 2 and 3/2: (C1 - C2) / (C2 - C3) = (1 - 2^-p)
+/ (2^-p - 3^-p), solved for p) and the extrapolated limit. Members from the command line
+(default all three); writes benchmarks/results/bench_solid_convergence_<member>.json.
 """
 
+import dataclasses
 import resource
 import sys
 import time
@@ -22,8 +24,8 @@ from scipy.optimize import brentq
 from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.gears.gear_flank import gear_flank_grid
 from axlewhine.gears.pinion_flank import E_Y, pinion_flank_grid
-from axlewhine.gears.solid_compliance import solid_compliance
-from axlewhine.gears.solid_sector import SectorLayout
+from axlewhine.gears.solid_compliance import MOUNT_NORMAL, solid_compliance
+from axlewhine.gears.solid_sector import SectorLayout, mount_offset, tooth_boundaries
 
 ROOT = Path(__file__).resolve().parents[1]
 E, NU = 2.06e11, 0.3
@@ -38,6 +40,15 @@ def observed_order(c: np.ndarray) -> float:
     return brentq(lambda p: (1 - 2.0**-p) / (2.0**-p - 3.0**-p) - ratio, 1e-6, 12.0)
 
 
+def with_web(layout: SectorLayout, grid, cone, teeth: int, layers: int, depth: float):
+    """``layout`` with a web of ``layers`` to the back face ``depth`` [m] below the rim (at its
+    shallowest station) and cyclic cut faces."""
+    layout = dataclasses.replace(layout, web=layers, cyclic=True)
+    height = tooth_boundaries(grid, cone, teeth, layout)[0]
+    return dataclasses.replace(layout, mount_normal=MOUNT_NORMAL[1], mount_offset=mount_offset(
+        cone, grid.cone_distance[:, 0], height[:, 0] - layout.rim_depth, MOUNT_NORMAL[1], depth))
+
+
 def main(names: list[str]):
     cfg = yaml.safe_load((ROOT / "config/config.yaml").read_text())
     blank = hypoid_blank(cfg["gear_sets"]["A"])
@@ -49,6 +60,7 @@ def main(names: list[str]):
         "gear": (lambda n_l, n_h: gear_flank_grid(blank, "convex", n_l, n_h), blank.gear_cone(),
                  blank.gear_teeth, -blank.gear_axis, 0.25 * mn, 0.39),
     }
+    members["gear_web"] = members["gear"]
     result = {"note": "shared 2-core machine; patches 2 x 2 per flank"}
     for name in names:
         grid, cone, teeth, spin, root, thick = members[name]
@@ -57,8 +69,10 @@ def main(names: list[str]):
             start = time.perf_counter()
             layout = SectorLayout(across=2 * r, gap=2 * r, fillet=r, rim=r, rim_depth=2.5 * mn,
                                   root_depth=root, thickness=thick)
-            c = solid_compliance(grid(4 * r + 1, 2 * r + 1), cone, teeth, spin, layout, 2, 2, E,
-                                 NU)
+            flank = grid(4 * r + 1, 2 * r + 1)
+            if name == "gear_web":
+                layout = with_web(layout, flank, cone, teeth, r, 1.5 * mn)
+            c = solid_compliance(flank, cone, teeth, spin, layout, 2, 2, E, NU)
             centre = np.diag(c.fe)[2 * 4:3 * 4]
             levels.append({"level": r, "dofs": c.n_dofs, "mean_compliance_m_per_N":
                            float(centre.mean()), "s": time.perf_counter() - start,
@@ -74,4 +88,4 @@ def main(names: list[str]):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:] or ["pinion", "gear"])
+    main(sys.argv[1:] or ["pinion", "gear", "gear_web"])

@@ -215,8 +215,10 @@ loaded_contact:
     # rim's deformation relative to that core, so nothing is counted twice; 0 = no web
     # (a web to a core cylinder: pinion_web_depth > 0) [normal modules]
     pinion_web_depth: 0.0
-    # chosen: the sector's cut faces tied cyclically (the body continued past them; measured
-    # against free cuts on set A's gear, see solid_compliance) or free
+    # chosen from a measurement (gears/solid_compliance.py, rule fixed before it): the sector's
+    # cut faces tied cyclically (the body continued past them) rather than free; on set A's gear
+    # with its web the central three teeth are 2.1 % softer with free cuts, the outer ones 25-31 %,
+    # and a periodic image five pitches away couples < 0.54 % of the diagonal
     cuts: cyclic
     flare: 0.5                   # chosen: fillet flare at the root [fraction of the half tooth space]
     n_arc: 4                     # load patches per flank along the profile

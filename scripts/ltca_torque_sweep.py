@@ -2,8 +2,8 @@
 
 Writes one row per torque: mean mesh stiffness, its first harmonic, loaded TE peak-to-peak,
 tooth pairs in contact (min, mean, max over the cycle), mean contact area, the compliance
-split over the cycle (``split_<share>``: contact, each body's teeth and rim/blank, of the mesh
-compliance; :func:`axlewhine.gears.ltca.cycle_split`) and the solve time (the influence matrices
+split over the cycle (``split_<share>``: contact, each body's teeth, rim and web/blank, of the
+mesh compliance; :func:`axlewhine.gears.ltca.cycle_split`) and the solve time (the influence matrices
 come from the shared cache); and the loaded pattern at every torque:
 the largest contact pressure of each cell over the mesh cycle (figure, one panel per torque),
 and the cells of every roll angle on the pinion at rest with one pressure field per torque (VTU).

@@ -1,5 +1,5 @@
 """Torque-sweep figures of one study: mean mesh stiffness and pairs in contact vs pinion torque,
-and where the mesh compliance is stored (contact, teeth, rim/blank) vs torque, from the loaded
+and where the mesh compliance is stored (contact, teeth, rim, web/blank) vs torque, from the loaded
 TCA sweep of the study's first loaded-TCA case."""
 
 import logging

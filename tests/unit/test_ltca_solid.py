@@ -102,7 +102,8 @@ def test_mean_stiffness_against_virtual_spur_and_iso(model, sweep, tmp_path_fact
     # a virtual spur tooth is one FE body: its whole share is the teeth share, no rim/blank share
     r = spur_sweep[350.0][1]
     split = compliance_split(r.cells, r.solution.forces, *spur, E_STAR)
-    assert np.isnan(split["pinion_rim_blank"]) and np.isnan(split["gear_rim_blank"])
+    assert all(np.isnan(split[f"{body}_{region}"]) for body in ("pinion", "gear")
+               for region in ("rim", "web"))
     shares = [split[k] for k in ("contact", "pinion_teeth", "gear_teeth")]
     assert all(v > 0.0 for v in shares)
     assert sum(shares) == pytest.approx(1.0, abs=1e-12)
@@ -163,7 +164,10 @@ def test_region_energies_sum_to_the_fe_compliance_and_split_the_work(model, swee
                                    atol=1e-9 * np.abs(body.fe).max())
     r = sweep[350.0][1]
     split = compliance_split(r.cells, r.solution.forces, *teeth, E_STAR)
-    shares = [split[k] for k in SPLIT_SHARES]
+    # (this sector has no web: its rim's bottom is the clamp, the web shares are NaN)
+    finite = [k for k in SPLIT_SHARES if not k.endswith("_web")]
+    assert all(np.isnan(split[k]) for k in SPLIT_SHARES if k not in finite)
+    shares = [split[k] for k in finite]
     assert all(v > 0.0 for v in shares)
     assert sum(shares) == pytest.approx(1.0, abs=1e-12)
     assert split["work_N_m"] == pytest.approx(r.solution.forces @ cell_compliance(
@@ -171,8 +175,8 @@ def test_region_energies_sum_to_the_fe_compliance_and_split_the_work(model, swee
     # over the cycle: a work-weighted mean of the roll angles' shares, so between their extremes
     per_angle = [compliance_split(q.cells, q.solution.forces, *teeth, E_STAR) for q in sweep[350.0]]
     cycle = cycle_split(sweep[350.0], *teeth, E_STAR)
-    assert sum(cycle[k] for k in SPLIT_SHARES) == pytest.approx(1.0, abs=1e-12)
-    for k in SPLIT_SHARES:
+    assert sum(cycle[k] for k in finite) == pytest.approx(1.0, abs=1e-12)
+    for k in finite:
         values = [s[k] for s in per_angle]
         assert min(values) - 1e-12 <= cycle[k] <= max(values) + 1e-12
 

@@ -22,11 +22,12 @@ def _script():
 def sweep(rim: bool) -> pd.DataFrame:
     t = np.array([50.0, 350.0, 2000.0])
     contact = np.array([0.6, 0.45, 0.3])
-    rest = (1.0 - contact) / (4.0 if rim else 2.0)
+    rest = (1.0 - contact) / (6.0 if rim else 2.0)
     shares = {"contact": contact}
     for body in ("pinion", "gear"):
         shares[f"{body}_teeth"] = rest
-        shares[f"{body}_rim_blank"] = rest if rim else np.full(3, np.nan)
+        for region in ("rim", "web"):
+            shares[f"{body}_{region}"] = rest if rim else np.full(3, np.nan)
     return pd.DataFrame({"torque_N_m": t, "mean_mesh_stiffness_N_per_m": [3e8, 5e8, 9e8],
                          "pairs_min": [1, 2, 3], "pairs_mean": [1.5, 2.5, 3.2], "pairs_max": [2, 3, 4],
                          **{f"split_{k}": v for k, v in shares.items()}})
@@ -44,7 +45,7 @@ def test_both_figures_from_the_sweep_table(tmp_path):
         split = pd.read_csv(Path(out["compliance_split"]).with_suffix(".csv"))
         stacked = [c for c in split.columns if c.startswith("split_")]
         assert stacked == [f"split_{k}" for k in SPLIT_SHARES
-                           if rim or not k.endswith("rim_blank")]
+                           if rim or not k.endswith(("_rim", "_web"))]
         np.testing.assert_allclose(split[stacked].sum(axis=1), 1.0, atol=1e-12)
         k = pd.read_csv(Path(out["stiffness_torque"]).with_suffix(".csv"))
         np.testing.assert_allclose(k["mean_mesh_stiffness_N_per_m"], [3e8, 5e8, 9e8])

@@ -1,15 +1,18 @@
 """Solid-sector influence coefficients against an independent FE program: CalculiX (ccx) with
 C3D10 elements on the same sector mesh (the gmsh mesh, curved quadratic tetrahedra, which C3D10
 maps isoparametrically; gear of set A, coarse layout, teeth between its generated convex and
-concave flanks), mounting clamped (its every node).
+concave flanks, the rim and the web down to the back face), mounting clamped (its every node),
+the cut faces tied cyclically (as in production: u = R u' between each node of the second cut
+face and its first-face image, three *EQUATION lines per node, the dependent DOF first).
 
 Five unit normal loads, each spread over one flank patch (the nodal forces of the project's
 patch loads, applied as *CLOAD), at five flank points (three teeth, root to tip, toe to heel);
-the work-conjugate displacement f_k . u at all five patches from ccx against
-:func:`axlewhine.fem.elasticity.solve_static` on the project's assembly. Reference: G. Dhondt,
+the work-conjugate displacement f_k . u at all five patches from ccx against the project's
+assembly and its cyclic reduction (:func:`axlewhine.gears.solid_compliance.cyclic_map`). Reference: G. Dhondt,
 CalculiX CrunchiX User's Manual, *STATIC step, C3D10. Tolerance: 2 % (the issue's criterion).
 """
 
+import dataclasses
 import re
 import shutil
 import subprocess
@@ -20,10 +23,9 @@ import pytest
 import yaml
 
 from axlewhine.case.gear_set import hypoid_blank
-from axlewhine.fem.elasticity import solve_static
 from axlewhine.gears.gear_flank import gear_flank_grid
-from axlewhine.gears.solid_compliance import sector_load_cases
-from axlewhine.gears.solid_sector import SectorLayout
+from axlewhine.gears.solid_compliance import MOUNT_NORMAL, sector_displacements, sector_load_cases
+from axlewhine.gears.solid_sector import SectorLayout, mount_offset, tooth_boundaries
 
 CCX = shutil.which("ccx")
 pytestmark = pytest.mark.skipif(
@@ -53,6 +55,14 @@ def write_inp(path, case, columns):
     lines += ["*NSET, NSET=NALL, GENERATE", f"1, {len(mesh.points)}, 1",
               "*MATERIAL, NAME=STEEL", "*ELASTIC", f"{E}, {NU}",
               "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL", "*BOUNDARY", "FIXED, 1, 3"]
+    held = np.isin(mesh.cuts[:, 1], mesh.mount)
+    if np.any(~held):
+        lines.append("*EQUATION")
+    for first, second in mesh.cuts[~held] + 1:
+        for i in range(3):
+            terms = [(second, i + 1, 1.0)] + [(first, j + 1, -case.turn[i, j]) for j in range(3)
+                                               if abs(case.turn[i, j]) > 1e-14]
+            lines += [str(len(terms)), ", ".join(f"{n}, {d}, {c:.15e}" for n, d, c in terms)]
     for j in columns:
         load = case.loads[:, j].copy()
         lines += ["*STEP", "*STATIC", "*CLOAD, OP=NEW"]
@@ -82,10 +92,16 @@ def test_sector_compliance_matches_calculix(tmp_path):
     blank = hypoid_blank(CFG["gear_sets"]["A"])
     mn = blank.mean_normal_module
     layout = SectorLayout(across=2, gap=2, fillet=1, rim=2, rim_depth=2.5 * mn,
-                          root_depth=0.25 * mn, thickness=0.4)
+                          root_depth=0.25 * mn, thickness=0.4, web=2, cyclic=True)
     grid = gear_flank_grid(blank, "convex", 7, 4)
-    case = sector_load_cases(grid, blank.gear_cone(), blank.gear_teeth, -blank.gear_axis,
-                             layout, N_ARC, N_FACE, E, NU, gear_flank_grid(blank, "concave", 7, 4))
+    opposite = gear_flank_grid(blank, "concave", 7, 4)
+    cone = blank.gear_cone()
+    height = tooth_boundaries(grid, cone, blank.gear_teeth, layout, opposite)[0]
+    layout = dataclasses.replace(layout, mount_normal=MOUNT_NORMAL[1], mount_offset=mount_offset(
+        cone, grid.cone_distance[:, 0], height[:, 0] - layout.rim_depth, MOUNT_NORMAL[1],
+        1.5 * mn))
+    case = sector_load_cases(grid, cone, blank.gear_teeth, -blank.gear_axis, layout, N_ARC,
+                             N_FACE, E, NU, opposite)
     n_p = N_ARC * N_FACE
     columns = [t * n_p + i * N_FACE + j for t, i, j in POINTS]
     write_inp(tmp_path / "sector.inp", case, columns)
@@ -100,7 +116,7 @@ def test_sector_compliance_matches_calculix(tmp_path):
             u_ccx[case.model.point_dofs[:, c], s] = disp[s][:, c]
     f = case.loads[:, columns]
     c_ccx = f.T @ u_ccx
-    c_own = f.T @ solve_static(case.model.K, f, case.fixed)
+    c_own = f.T @ sector_displacements(dataclasses.replace(case, loads=f), True)
     print("diagonal compliance own [m/N]", np.diag(c_own))
     print("relative difference diagonal", np.diag(c_ccx) / np.diag(c_own) - 1.0)
     np.testing.assert_allclose(np.diag(c_ccx), np.diag(c_own), rtol=0.02)

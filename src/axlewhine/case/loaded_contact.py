@@ -74,7 +74,8 @@ class LtcaCase:
 
 def sector_layout(solid: dict, blank: HypoidBlank, pairs: tuple[int, ...]) -> SectorLayout:
     """The solid sectors' layout from ``loaded_contact.solid`` (``solid``): enough teeth for
-    the tooth pairs ``pairs`` of the TCA, the rim depth in normal modules of the blank."""
+    the tooth pairs ``pairs`` of the TCA, the rim depth in normal modules of the blank, the
+    web's layers and the cut faces (the members' mounting surfaces: :func:`web_depths`)."""
     return SectorLayout(teeth=max(solid["teeth"], 2 * max(abs(k) for k in pairs) + 1),
                         across=solid["across"], gap=solid["gap"], fillet=solid["fillet"],
                         rim=solid["rim"], rim_depth=solid["rim_depth"] * blank.mean_normal_module,

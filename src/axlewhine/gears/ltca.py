@@ -449,7 +449,8 @@ class RollAngleCompliance:
 
 
 #: Shares of :func:`compliance_split`, in the order the figures stack them.
-SPLIT_SHARES = ("contact", "pinion_teeth", "pinion_rim_blank", "gear_teeth", "gear_rim_blank")
+SPLIT_SHARES = ("contact", "pinion_teeth", "pinion_rim", "pinion_web", "gear_teeth", "gear_rim",
+                "gear_web")
 
 
 def compliance_split(cells, forces: np.ndarray, pinion, gear, contact_modulus: float,
@@ -457,14 +458,15 @@ def compliance_split(cells, forces: np.ndarray, pinion, gear, contact_modulus: f
     """Shares of the elastic work f^T C f of a contact solution by where it is stored.
 
     f^T C f is the mesh's compliance along the line of action times the square of its load
-    (F delta = F^2 / k), so the shares are those of the mesh compliance. The teeth and rim/blank
+    (F delta = F^2 / k), so the shares are those of the mesh compliance. The teeth, rim and web
     shares of a solid sector are the strain energies of its FE solution under the patch forces
-    W^T f (teeth: bending, shear and the tooth's own foundation above the root cone; rim and
-    blank: below the root, to the clamped mounting); a virtual spur tooth is one FE body, so its
-    whole share (its rim segment included) is the teeth share and the rim/blank share is NaN.
-    The contact share is the rest: the half-space near field of the cells less the patch-scale
-    local part the FE already holds (B_patch, removed from the far field). The clamped mounting
-    stores nothing: it belongs to K_SB, not to the mesh.
+    W^T f (teeth: bending, shear and the tooth's own foundation above the root cone; rim: below
+    the root to the sector's ``rim_depth``; web/blank: below the rim to the clamped mounting,
+    NaN for a sector without a web, whose rim's bottom is the clamp); a virtual spur tooth is one
+    FE body, so its whole share (its rim segment included) is the teeth share and its rim and
+    web shares are NaN. The contact share is the rest: the half-space near field of the cells
+    less the patch-scale local part the FE already holds (B_patch, removed from the far field).
+    The clamped mounting stores nothing: it belongs to K_SB, not to the mesh.
 
     Parameters
     ----------
@@ -494,7 +496,9 @@ def compliance_split(cells, forces: np.ndarray, pinion, gear, contact_modulus: f
         if isinstance(body, SolidCompliance):
             p = body.weights(cells.tooth[loaded], cells.positions[loaded]).T @ f
             out[f"{name}_teeth"] = float(p @ body.region_energy[1] @ p) / total
-            out[f"{name}_rim_blank"] = float(p @ body.region_energy[0] @ p) / total
+            out[f"{name}_rim"] = float(p @ body.region_energy[0] @ p) / total
+            out[f"{name}_web"] = (float(p @ body.region_energy[2] @ p) / total
+                                  if np.any(body.region_energy[2]) else float("nan"))
             continue
         w = body.weights(radius[loaded], cells.face[loaded])
         fe = 0.5 * (body.fe + body.fe.T)
@@ -503,7 +507,8 @@ def compliance_split(cells, forces: np.ndarray, pinion, gear, contact_modulus: f
             mine = cells.pair[loaded] == pair
             p = w[mine].T @ f[mine]
             work += float(p @ fe @ p)
-        out[f"{name}_teeth"], out[f"{name}_rim_blank"] = work / total, float("nan")
+        out[f"{name}_teeth"] = work / total
+        out[f"{name}_rim"] = out[f"{name}_web"] = float("nan")
     # the rest: f^T B f - sum P^T B_patch P (total = f^T B f + sum P^T (C_FE - B_patch) P)
     out["contact"] = 1.0 - sum(v for v in out.values() if np.isfinite(v))
     out = {k: out[k] for k in SPLIT_SHARES}

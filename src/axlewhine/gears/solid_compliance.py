@@ -21,9 +21,22 @@ distances L; contact points are interpolated bilinearly in (eta, L), so only the
 coordinates of a point, which do not change as the body turns, are needed. Cached as NPZ keyed
 by a hash of every input (:mod:`axlewhine.cache`).
 
-The mesh stiffness from these bodies holds the contact, the teeth and their rim and blank down
-to the clamped mounting; the shafts, bearings and housing beyond the mounting are in K_SB of the
-lumped model and not counted again.
+The cut faces of the sector are free or tied cyclically (``SectorLayout.cyclic``: the
+reduction u = T q of :func:`cyclic_map`, the second face's nodes the first's turned by the
+sector angle, K_q = T^T K T, one factorisation as before). Choice, measured on gear set A's
+gear (ch2 face milled, production layout, web 1.5 m_n to the back face; decision rule stated
+before the run in commit 1e8a507): the mean diagonal compliance of the central three teeth is
+1.519e-9 m/N with free cuts (outer two teeth 1.862e-9 and 1.943e-9: soft next to a free cut),
+1.488e-9 with cyclic ties (every tooth alike), 2.1 % apart, above the rule's 2 %; the coupling
+four pitches away in the free sector (an upper bound for a periodic image's at five) is 0.54 %
+of the diagonal, below the rule's 2 %: cyclic. Without a web (the rim clamped over its whole
+bottom) the cuts do not matter: free and cyclic agree to round-off.
+
+The mesh stiffness from these bodies holds the contact, the teeth, their rim and their web/blank
+down to the clamped mounting (the ring gear's back face on the case flange; the pinion's rim
+bottom, or its core cylinder); the shafts, bearings, case and housing beyond the mounting are
+in K_SB of the lumped model and not counted again. Strain energies per region (rim, teeth,
+web/blank: :data:`REGIONS`) split the FE compliance.
 """
 
 from __future__ import annotations
@@ -98,9 +111,9 @@ class SolidCompliance:
     far_field, fe : numpy.ndarray
         (T n_p, T n_p) C_FE - B_patch and C_FE [m/N], index t n_p + i_arc n_face + i_face.
     region_energy : numpy.ndarray
-        (2, T n_p, T n_p) U^T K_r U of the patch load cases for the regions r = rim and blank,
-        teeth (:attr:`SectorMesh.region`): twice the strain energy in each region, summing to
-        C_FE [m/N].
+        (3, T n_p, T n_p) U^T K_r U of the patch load cases for the regions r = rim, teeth,
+        web/blank (:attr:`SectorMesh.region`; zero for a sector without a web): twice the
+        strain energy in each region, summing to C_FE [m/N].
     n_dofs : int
         FE displacement DOFs.
     min_quality : float
@@ -283,7 +296,7 @@ def solid_compliance(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
         start = time.perf_counter()
         case = sector_load_cases(grid, cone, teeth, spin, layout, n_arc, n_face, youngs_modulus,
                                  poisson_ratio, opposite)
-        u = _solve(case, layout.cyclic)
+        u = sector_displacements(case, layout.cyclic)
         c_fe = case.loads.T @ u
         c_fe = 0.5 * (c_fe + c_fe.T)
         stations, low, high, eta, lengthwise = _patch_grid(grid, n_arc, n_face)
@@ -349,7 +362,7 @@ def cyclic_map(model: elasticity.ElasticModel, pairs: np.ndarray, rotation: np.n
     return T, index[fixed[~slave[fixed]]]
 
 
-def _solve(case: SectorLoadCases, cyclic: bool) -> np.ndarray:
+def sector_displacements(case: SectorLoadCases, cyclic: bool) -> np.ndarray:
     """Displacements (all DOFs, one column per load case) of the clamped sector, its cut
     faces free or tied cyclically (:func:`cyclic_map`), from one factorisation [m/N]."""
     n = case.model.n_dofs
@@ -360,14 +373,20 @@ def _solve(case: SectorLoadCases, cyclic: bool) -> np.ndarray:
     T, fixed = cyclic_map(case.model, case.mesh.cuts, case.turn, case.fixed)
     free = free_dofs(T.shape[1], fixed)
     Tf = T[:, free].tocsc()
-    q = eigen.superlu_spd((Tf.T @ case.model.K @ Tf).tocsc()).solve(Tf.T @ case.loads)
+    # (PARDISO's METIS ordering where installed: the ties close the sector into a ring, on
+    # which SuperLU's minimum degree ordering fills in; set A's gear with its web, 126 225
+    # DOFs: 19 s against 511 s, compliances equal to 2e-14)
+    q = eigen.spd_solver((Tf.T @ case.model.K @ Tf).tocsc())(Tf.T @ case.loads)
     return Tf @ q
 
 
 def _region_energy(case: SectorLoadCases, u: np.ndarray, region: int, youngs_modulus: float,
                    poisson_ratio: float) -> np.ndarray:
-    """U^T K_r U of the load cases' displacements ``u`` over one region of the mesh [m/N]."""
+    """U^T K_r U of the load cases' displacements ``u`` over one region of the mesh [m/N]
+    (zero for a region without elements: a sector without a web)."""
     part = case.mesh.tetra10[case.mesh.region == region]
+    if not len(part):
+        return np.zeros((u.shape[1], u.shape[1]))
     sub = assemble_elasticity(case.mesh.points, part, youngs_modulus, poisson_ratio, 7850.0)
     used = np.flatnonzero(sub.point_dofs[:, 0] >= 0)
     u_sub = np.zeros((sub.n_dofs, u.shape[1]))

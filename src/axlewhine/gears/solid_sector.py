@@ -11,10 +11,14 @@ loaded flank's mirror image about the tooth centre line of every station. Furthe
 at the tip row, toe and heel faces at the first and last stations (surfaces of constant cone
 distance), and below the active flanks fillets that flare the tooth into the root land (each
 flank's tangent extrapolation plus a quadratic flare to a fraction of the half tooth space).
-Below the root cone the rim/blank runs over the whole sector angle down to the mounting surface,
-``rim_depth`` under the root, which is clamped (the pinion's shaft seats, the gear's bolt flange
-face, taken as rigid); the sector's cuts through the middle of its outer tooth spaces, and the
-toe and heel faces, are free.
+Below the root cone the rim runs over the whole sector angle down to ``rim_depth`` under the
+root; below it, with ``web`` layers, the web/blank runs down to the mounting surface (a plane
+normal to the member axis: the ring gear's back face on the differential case flange; or a
+cylinder about the axis: a pinion's core; :func:`mount_heights`), which is clamped (taken as
+rigid: the case and the shaft beyond it are K_SB's); without a web the rim's bottom is the
+clamped mounting. The sector's cuts through the middle of its outer tooth spaces are free or
+tied cyclically (``cyclic``: the second cut face's displacements the first's turned by the
+sector angle, :func:`cut_pairs`); the toe and heel faces are free.
 
 The mesh is gmsh's (:mod:`axlewhine.gears.sector_gmsh`): per lengthwise station a section of
 quadrilateral cells in (height, angle) coordinates about the member axis (tooth blocks on a rim
@@ -57,7 +61,8 @@ class SectorLayout:
     fillet, rim : int
         Cell layers of the fillet (root to the active flank) and of the rim.
     rim_depth : float
-        Depth of the rim/blank below the root cone down to the mounting surface [m].
+        Depth of the rim below the root cone [m] (the rim region; the mounting surface when
+        there is no web).
     root_depth : float
         Root below the lowest active flank point at the mean section [m] (scaled with the
         tooth depth along the face).
@@ -284,7 +289,8 @@ class SectorGrid:
     flank : dict of int to numpy.ndarray
         (rows,) section node ids of the loaded active flank of each tooth, root to tip.
     mount : numpy.ndarray
-        Section node ids of the mounting row (rim row 0).
+        Section node ids of the mounting row (rim block row 0: the web's bottom, or the rim's
+        without a web).
     root : numpy.ndarray
         (n_l,) root height of every station [m] (the root cone).
     cone_distance : numpy.ndarray
@@ -307,8 +313,9 @@ def sector_grid(grid: FlankGrid, cone: Cone, teeth: int, spin: np.ndarray,
                 layout: SectorLayout, opposite: FlankGrid | None = None) -> SectorGrid:
     """Section nodes of the sector at every flank grid station (rim block, tooth blocks).
 
-    Per station a section in (height, angle) about the member axis: the rim from the
-    mounting (``rim_depth`` below the root) up to the root over the whole sector angle, its
+    Per station a section in (height, angle) about the member axis: the web's ``web`` rows
+    from the mounting surface up to the rim (none without a web), the rim's ``rim`` rows from
+    ``rim_depth`` below the root up to the root, over the whole sector angle, its
     columns the teeth's root nodes and ``gap`` cells across each tooth space (half spaces at
     the sector's cuts), and on it each tooth's rows (fillet, then the flank grid's rows) of
     ``across`` cells between its flanks. Parameters as :func:`sector_mesh`.

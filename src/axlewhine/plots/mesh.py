@@ -101,7 +101,7 @@ def stiffness_torque(sweep: pd.DataFrame, path: str) -> None:
 
 
 def compliance_split(sweep: pd.DataFrame, path: str) -> None:
-    """Shares of the mesh compliance (contact, each body's teeth and rim/blank; the
+    """Shares of the mesh compliance (contact, each body's teeth, rim and web/blank; the
     ``split_<share>`` columns of the loaded TCA sweep) vs pinion torque, stacked to 1; a share
     the compliance model does not separate (NaN: a virtual spur tooth's rim) is left out."""
     shares = [s for s in SPLIT_SHARES if sweep[f"split_{s}"].notna().all()]
@@ -113,7 +113,7 @@ def compliance_split(sweep: pd.DataFrame, path: str) -> None:
     for i, share in enumerate(shares):
         v = sweep[f"split_{share}"].to_numpy()
         ax.bar(ticks, v, bottom=bottom, color=f"C{i}", width=0.8,
-               label=share.replace("_", " ").replace("rim blank", "rim/blank"))
+               label=share.replace("_", " ").replace("web", "web/blank"))
         bottom += v
     ax.set_xticks(ticks, [f"{x:g}" for x in t], rotation=45)
     ax.set_xlabel("pinion torque [N m]")

@@ -62,7 +62,8 @@ def write_inp(path, case, columns):
         for i in range(3):
             terms = [(second, i + 1, 1.0)] + [(first, j + 1, -case.turn[i, j]) for j in range(3)
                                                if abs(case.turn[i, j]) > 1e-14]
-            lines += [str(len(terms)), ", ".join(f"{n}, {d}, {c:.15e}" for n, d, c in terms)]
+            # (ccx reads a real from at most 20 characters)
+            lines += [str(len(terms)), ", ".join(f"{n}, {d}, {c:.12e}" for n, d, c in terms)]
     for j in columns:
         load = case.loads[:, j].copy()
         lines += ["*STEP", "*STATIC", "*CLOAD, OP=NEW"]

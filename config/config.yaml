@@ -182,9 +182,11 @@ loaded_contact:
     flank_mesh_size: 2.0e-3      # element size on the loaded flank [m]
     rim_depth: 2.5               # chosen: rim depth below the root circle [normal modules]
     clearance: 0.25              # chosen: root clearance of the virtual teeth [normal modules]
-  # Tooth compliance: solid (the generated flanks on a solid sector of teeth, rim and blank,
-  # teeth coupled through the rim; gears/solid_compliance.py) or virtual_spur (one virtual spur
-  # tooth of the mean normal section per pair, fe above).
+  # Tooth compliance: solid (the generated flanks on a solid sector of teeth, rim and web/blank
+  # down to the clamped mounting, teeth coupled through the rim; gears/solid_compliance.py) or
+  # virtual_spur (one virtual spur tooth of the mean normal section per pair, fe above). The
+  # mesh stiffness holds the contact, both bodies' teeth, rims and webs to their mountings, and
+  # nothing beyond (case, shafts, bearings, housing: K_SB).
   compliance: solid
   solid:
     teeth: 5                     # sector teeth (odd, >= 5 and covering tooth_contact.pairs)

@@ -29,8 +29,8 @@ before the run in commit 1e8a507): the mean diagonal compliance of the central t
 1.519e-9 m/N with free cuts (outer two teeth 1.862e-9 and 1.943e-9: soft next to a free cut),
 1.488e-9 with cyclic ties (every tooth alike), 2.1 % apart, above the rule's 2 %; the coupling
 four pitches away in the free sector (an upper bound for a periodic image's at five) is 0.54 %
-of the diagonal, below the rule's 2 %: cyclic. Without a web (the rim clamped over its whole
-bottom) the cuts do not matter: free and cyclic agree to round-off.
+of the diagonal, below the rule's 2 %: cyclic (for the pinions too, whose sectors have no web:
+the same reasoning, not measured separately).
 
 The mesh stiffness from these bodies holds the contact, the teeth, their rim and their web/blank
 down to the clamped mounting (the ring gear's back face on the case flange; the pinion's rim

@@ -215,7 +215,9 @@ loaded_contact:
     # beam element in shaft_bearing.pinion_shaft): K_SB's beam carries the head's bending, shear
     # and torsion as plane sections, the rigid clamp leaves the sector only the teeth's and
     # rim's deformation relative to that core, so nothing is counted twice; 0 = no web
-    # (a web to a core cylinder: pinion_web_depth > 0) [normal modules]
+    # (a web to a core cylinder: pinion_web_depth > 0). Sensitivity measured on set A's pinion:
+    # a 0.5 m_n web to the core cylinder r = 19.0 mm raises its patch compliance by 7.9 % (the
+    # web 6 % of the energy), so the clamp's depth is a choice that matters [normal modules]
     pinion_web_depth: 0.0
     # chosen from a measurement (gears/solid_compliance.py, rule fixed before it): the sector's
     # cut faces tied cyclically (the body continued past them) rather than free; on set A's gear

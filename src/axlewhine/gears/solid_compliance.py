@@ -5,7 +5,9 @@ The sector (:mod:`axlewhine.gears.solid_sector`) is assembled once by
 (:func:`axlewhine.fem.eigen.superlu_spd`, SuperLU in its symmetric mode: on set A's 5-tooth
 pinion sector, 83 700 free DOFs, 95 M factor entries against 126 M with SuperLU's default
 column ordering, factorization 10.7-14.1 s against 15.2-17.8 s on one thread at load 3-3.6,
-the 160 load cases' solves alike, 6-11 s; PARDISO: 15 + 10 s); a unit normal force
+the 160 load cases' solves alike, 6-11 s; PARDISO: 15 + 10 s; with cyclic cut faces the
+reduced matrix by :func:`axlewhine.fem.eigen.spd_solver`, PARDISO where installed); a unit
+normal force
 spread uniformly over each patch of a (profile x face) grid on the loaded active flank of every
 tooth of the sector gives one right-hand side, all solved against the one factorisation. The
 work-conjugate FE compliance C_FE[k, j] = f_k^T K^-1 f_j is the pressure-weighted mean normal

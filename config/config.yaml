@@ -208,7 +208,10 @@ loaded_contact:
     # rigid here, K_SB carries it on its bearings); the smallest web below the rim 1.5 m_n, so
     # the metal under the root is >= 4 m_n (2 whole depths; Crosher: at least one whole depth,
     # more for highly stressed gears, and a tapped hole's bottom >= h_t / 3 below the root: an
-    # M12 hole's 18 mm engagement + 4 mm on set A's 6.5 mm module is 3.4 m_n) [normal modules]
+    # M12 hole's 18 mm engagement + 4 mm on set A's 6.5 mm module is 3.4 m_n). The body is
+    # modelled between the toe and heel sections only: the ring's part inside the toe section
+    # (to its bore and pilot) is left out, and the clamp is the back face under the teeth
+    # [normal modules]
     gear_web_depth: 1.5
     # chosen: the pinion (integral with its shaft) clamped at the rim's bottom, 2.5 m_n under
     # the root (r = 20-37 mm on sets A and B, inside the 37.5 mm radius of the pinion head's

@@ -6,7 +6,8 @@ below the rim at the shallowest station; with every node of the web clamped (the
 back to the rim's bottom) the compliance is today's rim-clamped sector's on the same stations
 (limit, 1e-8 relative); the cyclic tie's map carries the rigid turn about the member axis (which
 the ties admit) and not a translation across it (which they do not); the regions' strain
-energies add up to the FE compliance, and the web holds a positive share.
+energies add up to the FE compliance, and the web holds a positive share; a mounting surface
+above the rim's bottom is refused, naming the station.
 """
 
 import dataclasses
@@ -130,3 +131,14 @@ def test_region_energies_add_up_with_a_web_share(gear_case):
     free = sc.solid_compliance(grid, cone, teeth, spin, dataclasses.replace(layout, cyclic=False),
                                N_ARC, N_FACE, E, NU, opposite=opposite)
     assert np.linalg.eigvalsh(free.fe - body.fe).min() > -1e-9 * np.abs(free.fe).max()
+
+
+def test_mounting_surface_above_the_rim_is_refused():
+    grid, cone, teeth, spin, layout, opposite = gear_member()
+    # the back face moved up by twice the web depth: above the rim's bottom at some station
+    shifted = dataclasses.replace(layout, mount_offset=layout.mount_offset
+                                  + 2.0 * WEB * np.sin(sc.MOUNT_NORMAL[1] - cone.angle))
+    with pytest.raises(ValueError, match=r"flank grid station \d+ .*above the rim's bottom"):
+        sector_grid(grid, cone, teeth, spin, shifted, opposite)
+    with pytest.raises(ValueError, match="web = -1"):
+        dataclasses.replace(layout, web=-1)

@@ -3,11 +3,12 @@
 Levels r = 1, 2, 3 refine every cell count of the sector by r (stations 4 r + 1, profile rows 2
 r + 1, 2 r cells across a tooth and a space, r fillet and rim layers), the load patches fixed
 (2 x 2 per flank). Member ``gear_web``: the gear with the production web/blank (1.5 m_n below
-the rim to the back face, clamped there; r web layers) and cyclic cut faces. Measured: the mean
+the rim to the back face, clamped there; r web layers) and cyclic cut faces;
+``gear_web_layers``: the same at level 2 with only the web refined (2 r layers). Measured: the mean
 work-conjugate compliance of the centre tooth's patches (C_FE diagonal) per level, the observed
 order p from the three levels (refinement ratios 2 and 3/2: (C1 - C2) / (C2 - C3) = (1 - 2^-p)
 / (2^-p - 3^-p), solved for p) and the extrapolated limit. Members from the command line
-(default all three); writes benchmarks/results/bench_solid_convergence_<member>.json.
+(default all); writes benchmarks/results/bench_solid_convergence_<member>.json.
 """
 
 import dataclasses
@@ -60,18 +61,21 @@ def main(names: list[str]):
         "gear": (lambda n_l, n_h: gear_flank_grid(blank, "convex", n_l, n_h), blank.gear_cone(),
                  blank.gear_teeth, -blank.gear_axis, 0.25 * mn, 0.39),
     }
-    members["gear_web"] = members["gear"]
+    members["gear_web"] = members["gear_web_layers"] = members["gear"]
     result = {"note": "shared 2-core machine; patches 2 x 2 per flank"}
     for name in names:
         grid, cone, teeth, spin, root, thick = members[name]
         levels = []
         for r in (1, 2, 3):
             start = time.perf_counter()
-            layout = SectorLayout(across=2 * r, gap=2 * r, fillet=r, rim=r, rim_depth=2.5 * mn,
-                                  root_depth=root, thickness=thick)
-            flank = grid(4 * r + 1, 2 * r + 1)
-            if name == "gear_web":
-                layout = with_web(layout, flank, cone, teeth, r, 1.5 * mn)
+            # (gear_web_layers: the level-2 sector, only its web refined, 2 r layers)
+            rest = 2 if name == "gear_web_layers" else r
+            layout = SectorLayout(across=2 * rest, gap=2 * rest, fillet=rest, rim=rest,
+                                  rim_depth=2.5 * mn, root_depth=root, thickness=thick)
+            flank = grid(4 * rest + 1, 2 * rest + 1)
+            if name.startswith("gear_web"):
+                layers = 2 * r if name == "gear_web_layers" else r
+                layout = with_web(layout, flank, cone, teeth, layers, 1.5 * mn)
             c = solid_compliance(flank, cone, teeth, spin, layout, 2, 2, E, NU)
             centre = np.diag(c.fe)[2 * 4:3 * 4]
             levels.append({"level": r, "dofs": c.n_dofs, "mean_compliance_m_per_N":
@@ -88,4 +92,4 @@ def main(names: list[str]):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:] or ["pinion", "gear", "gear_web"])
+    main(sys.argv[1:] or ["pinion", "gear", "gear_web", "gear_web_layers"])

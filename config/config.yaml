@@ -185,9 +185,11 @@ loaded_contact:
     flank_mesh_size: 2.0e-3      # element size on the loaded flank [m]
     rim_depth: 2.5               # chosen: rim depth below the root circle [normal modules]
     clearance: 0.25              # chosen: root clearance of the virtual teeth [normal modules]
-  # Tooth compliance: solid (the generated flanks on a solid sector of teeth, rim and blank,
-  # teeth coupled through the rim; gears/solid_compliance.py) or virtual_spur (one virtual spur
-  # tooth of the mean normal section per pair, fe above).
+  # Tooth compliance: solid (the generated flanks on a solid sector of teeth, rim and web/blank
+  # down to the clamped mounting, teeth coupled through the rim; gears/solid_compliance.py) or
+  # virtual_spur (one virtual spur tooth of the mean normal section per pair, fe above). The
+  # mesh stiffness holds the contact, both bodies' teeth, rims and webs to their mountings, and
+  # nothing beyond (case, shafts, bearings, housing: K_SB).
   compliance: solid
   solid:
     teeth: 5                     # sector teeth (odd, >= 5 and covering tooth_contact.pairs)
@@ -196,8 +198,38 @@ loaded_contact:
     across: 4                    # cells across a tooth
     gap: 4                       # cells across a tooth space
     fillet: 2                    # cell layers from the root to the active flank
-    rim: 3                       # cell layers of the rim/blank
-    rim_depth: 2.5               # chosen: rim/blank below the root to the clamped mounting [normal modules]
+    rim: 3                       # cell layers of the rim
+    # chosen: the rim region under the teeth [normal modules]: ISO 6336-3's rim thickness s_R >=
+    # 1.2 h_t (rim factor Y_B = 1, the tooth root stress unaffected by the rim) with h_t = 1.95
+    # m_n (working depth 1.7 + clearance 0.25): 2.34, rounded up; below it the web/blank
+    rim_depth: 2.5
+    web: 3                       # cell layers of the web/blank (rim bottom to the mounting)
+    # chosen: the ring gear's back face (a plane normal to its axis, "machined square with the
+    # bore", W. Crosher, Gear Solutions "Tooth Tips" on bevel gear blanks) bolted to the
+    # differential case flange and clamped over the back face under the teeth (a web-less ring
+    # gear, its bolts in tapped holes under the teeth, the preloaded joint closed: the case is
+    # rigid here, K_SB carries it on its bearings); the smallest web below the rim 1.5 m_n, so
+    # the metal under the root is >= 4 m_n (2 whole depths; Crosher: at least one whole depth,
+    # more for highly stressed gears, and a tapped hole's bottom >= h_t / 3 below the root: an
+    # M12 hole's 18 mm engagement + 4 mm on set A's 6.5 mm module is 3.4 m_n). The body is
+    # modelled between the toe and heel sections only: the ring's part inside the toe section
+    # (to its bore and pilot) is left out, and the clamp is the back face under the teeth
+    # [normal modules]
+    gear_web_depth: 1.5
+    # chosen: the pinion (integral with its shaft) clamped at the rim's bottom, 2.5 m_n under
+    # the root (r = 20-37 mm on sets A and B, inside the 37.5 mm radius of the pinion head's
+    # beam element in shaft_bearing.pinion_shaft): K_SB's beam carries the head's bending, shear
+    # and torsion as plane sections, the rigid clamp leaves the sector only the teeth's and
+    # rim's deformation relative to that core, so nothing is counted twice; 0 = no web
+    # (a web to a core cylinder: pinion_web_depth > 0). Sensitivity measured on set A's pinion:
+    # a 0.5 m_n web to the core cylinder r = 19.0 mm raises its patch compliance by 7.9 % (the
+    # web 6 % of the energy), so the clamp's depth is a choice that matters [normal modules]
+    pinion_web_depth: 0.0
+    # chosen from a measurement (gears/solid_compliance.py, rule fixed before it): the sector's
+    # cut faces tied cyclically (the body continued past them) rather than free; on set A's gear
+    # with its web the central three teeth are 2.1 % softer with free cuts, the outer ones 25-31 %,
+    # and a periodic image five pitches away couples < 0.54 % of the diagonal
+    cuts: cyclic
     flare: 0.5                   # chosen: fillet flare at the root [fraction of the half tooth space]
     n_arc: 4                     # load patches per flank along the profile
     n_face: 8                    # load patches per flank along the face

@@ -68,8 +68,6 @@ rule loaded_tca:
         res("{study}/{case}/logs/loaded_tca_{method}.log"),
     benchmark:
         res("{study}/{case}/benchmarks/loaded_tca_{method}.tsv")
-    # before the other jobs of priority 0: most of the run's jobs wait on a contact table
-    priority: 1
     container:
         CONTAINERS["fem"]
     # one thread: the 31 jobs of the full reproduction kept 0.77 cores busy on average with two

@@ -1,11 +1,9 @@
 # Design studies (config/studies/<study>.yaml with a `sensitivity:` or `robustness:` entry):
 # one job per study perturbs the study's first case in-process (axlewhine.case.evaluate) on
 # the cached results of its expensive stages (contact table, housing modal inputs, band ATVs);
-# the functions are in design_common.smk. Sensitivity and robustness are among the run's
-# longest jobs and need little memory: priority 1 starts them as soon as their inputs are made,
-# beside the short jobs, rather than last. The housing reanalysis (6.5 GB) is not raised: started
-# early, it kept the loaded-contact jobs (4 GB each, priority 1), on which most of the run waits,
-# off the run's 8 GB for 403 s with the other core idle (session 12's full reproduction).
+# the functions are in design_common.smk. The three are among the run's longest jobs and need
+# only a housing's modes (and a few bands, a contact table): priority 1 starts them as soon as
+# those are made, beside the short jobs, rather than last.
 
 
 rule design_sensitivity:
@@ -48,6 +46,7 @@ rule design_housing_reanalysis:
         res("{study}/logs/design_housing_reanalysis.log"),
     benchmark:
         res("{study}/benchmarks/design_housing_reanalysis.tsv")
+    priority: 1
     container:
         CONTAINERS["fem"]
     # one thread: 421 s of wall and 387 s of CPU on one (beside another job), peak 6.0 GB; on

@@ -3,7 +3,10 @@
 # the cached results of its expensive stages (contact table, housing modal inputs, band ATVs);
 # the functions are in design_common.smk. The three are among the run's longest jobs and need
 # only a housing's modes (and a few bands, a contact table): priority 1 starts them as soon as
-# those are made, beside the short jobs, rather than last.
+# those are made, beside the short jobs, rather than last. For the reanalysis (6.5 GB) this kept
+# the 4 GB loaded-contact jobs off the run's 8 GB for 403 s with a core idle (session 12's full
+# reproduction); loaded_tca at priority 1 and the reanalysis at 0 instead only moved the idle
+# core to the end (35:21 against 35:02), so this stays until the reanalysis needs less memory.
 
 
 rule design_sensitivity:

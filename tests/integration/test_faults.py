@@ -192,7 +192,10 @@ def test_unwritable_results_folder_is_named(tiny_copy):
 def test_second_instance_refuses_and_the_first_finishes(tiny_copy):
     """On the finished test run, the first instance reruns the dynamics_lti and
     dynamics_nonlinear jobs and all made from them (13 jobs, 4 deep: a few times the second's DAG
-    build); a second one started once the first holds the lock refuses, and the first finishes."""
+    build); a second one started once the first holds the lock refuses, and the first finishes.
+    Snakemake takes its lock after building the DAG, so the second refuses at the lock or, when
+    the first has meanwhile removed an output it is about to remake (a loaded machine), at the
+    DAG build, naming a concurrent process (seen once in session 13's test run)."""
     wd = tiny_copy
     rerun = ("--forcerun", "dynamics_lti", "dynamics_nonlinear")
     first = subprocess.Popen(snakemake(wd, "--cores", "2", *rerun, *CONFIG),
@@ -204,7 +207,8 @@ def test_second_instance_refuses_and_the_first_finishes(tiny_copy):
     second = run(wd, "--cores", "2", *CONFIG)
     out, _ = first.communicate(timeout=600)
     assert second.returncode != 0
-    assert "Directory cannot be locked" in second.stdout + second.stderr
+    said = second.stdout + second.stderr
+    assert "Directory cannot be locked" in said or "a concurrent process has deleted it" in said, said[-3000:]
     assert first.returncode == 0, out[-3000:]
     assert "Nothing to be done" in run(wd, "-n", *CONFIG).stdout
     for npz in (wd / "results_test").rglob("*.npz"):

@@ -85,9 +85,14 @@ def count_modes_below(K: sp.spmatrix, M: sp.spmatrix, cutoff_hz: float) -> int |
     return count
 
 
-#: Below this size SuperLU's single solves are faster than PARDISO's; above it PARDISO's
-#: nested-dissection fill and factorization time win by far (3-D meshes of 1e5+ DOF).
-PARDISO_MIN_DOFS = 50000
+#: Below this size SuperLU's factorization is faster than PARDISO's (whose first call also pays
+#: ~0.3 s of MKL start-up); above it PARDISO's nested-dissection fill wins. Measured on one
+#: thread (session 13): on the housing's quadratic tets PARDISO took 1.9 / 2.3 / 3.8 / 4.8 s for
+#: the first ten modes at 20 / 25 / 35 / 48 thousand DOFs against SuperLU's 4.0 / 7.4 / 9.8 /
+#: 20.7 s; on a sparser 3-D lattice (7-point stencil, 3 DOFs a node) the factorizations break
+#: even near 12 thousand DOFs (0.42 against 0.34 s) and SuperLU wins below (0.08 against 0.34 s
+#: at 5 thousand).
+PARDISO_MIN_DOFS = 15000
 
 
 def superlu_spd(A: sp.spmatrix) -> spla.SuperLU:

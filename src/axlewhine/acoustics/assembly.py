@@ -12,7 +12,10 @@ of elements sharing no vertex) of V, K and W in one pass, sharing r and e^{ikr} 
 with G = e^{ikr} / (4 pi r) (bempp-cl's operator definitions, e^{-i w t}). With identical P1
 trial and test spaces the adjoint double layer is K' = K^T (swap x and y), so it is not
 assembled. For P1 the surface curls are constant per element, so W costs one extra product per
-element pair. The singular part (pairs sharing a vertex: coincident, edge and vertex adjacent)
+element pair. With the same space and rule on both sides each unordered element pair is
+integrated once (issue 22): V and W are symmetric (V = A + A^T with A the pairs' blocks in one
+order), and the pair's K block in the other order uses the same r and e^{ikr} with the normal of
+the other element and d = x - y, added to K transposed. The singular part (pairs sharing a vertex: coincident, edge and vertex adjacent)
 uses bempp-cl's Duffy quadrature rules with the kernels evaluated here. All kernels are plain-array
 numba functions with ``cache=True``: compiled once per machine (NUMBA_CACHE_DIR), then loaded.
 
@@ -35,6 +38,9 @@ import scipy.sparse
 NEAR_ORDER = 4
 FAR_ORDER = 2
 NEAR_FACTOR = 3.0
+#: Rows, as a fraction of the matrix size, of the buffer that holds the swapped element pairs'
+#: double-layer blocks of one run of elements (see `regular_part`).
+SWAP_ROWS_FRACTION = 0.125
 
 
 @dataclass(frozen=True)
@@ -196,19 +202,36 @@ def _rule(order: int) -> tuple[np.ndarray, np.ndarray]:
 @numba.njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
 def _regular_kernel(
     test_elements, near_x, near_jw, far_x, far_jw, near_phi, far_phi, normals, curls, centroids,
-    near_dist2, elements, k, single, double, hyper,
+    near_dist2, elements, k, swap_rows, single, double, double_swapped, hyper,
 ):  # pragma: no cover - compiled
-    """Add the regular part of V, K, W for one colour of test elements (no shared rows)."""
+    """Add the regular part of V, K, W of each unordered pair {i, j} once, i from one colour.
+
+    Element i pairs with j = i + 1 ... i + m/2 (mod m; the pairs at exactly m/2 only from the
+    lower i), so every unordered pair is visited once and every i does the same work. Only
+    element i's rows are written (no two elements of a colour share one): the pair's blocks of
+    V and W go to (rows of i, columns of j), to be completed by V = A + A^T; K's block with the
+    normal of j to ``double``, and the swapped pair's K block (normal of i, d = x - y) to
+    ``double_swapped[swap_rows[row of i], column of j]``, to be added to K transposed.
+    """
     n_elem = normals.shape[0]
+    half = n_elem // 2
     inv4pi = 1.0 / (4.0 * np.pi)
     k2 = k * k
     for it in numba.prange(test_elements.shape[0]):
         i = test_elements[it]
         sl = np.zeros((3, 3), dtype=np.complex128)
         dl = np.zeros((3, 3), dtype=np.complex128)
+        ds = np.zeros((3, 3), dtype=np.complex128)
         ub = np.zeros(3, dtype=np.complex128)
         vb = np.zeros(3, dtype=np.complex128)
-        for j in range(n_elem):
+        wb = np.zeros(3, dtype=np.complex128)
+        ni0, ni1, ni2 = normals[i, 0], normals[i, 1], normals[i, 2]
+        for offset in range(1, half + 1):
+            if 2 * offset == n_elem and i >= half:
+                continue
+            j = i + offset
+            if j >= n_elem:
+                j -= n_elem
             if (elements[i, 0] == elements[j, 0] or elements[i, 0] == elements[j, 1] or elements[i, 0] == elements[j, 2]
                     or elements[i, 1] == elements[j, 0] or elements[i, 1] == elements[j, 1]
                     or elements[i, 1] == elements[j, 2]
@@ -229,10 +252,12 @@ def _regular_kernel(
                 for b in range(3):
                     sl[a, b] = 0.0
                     dl[a, b] = 0.0
+                    ds[a, b] = 0.0
             for p in range(nq):
                 for b in range(3):
                     ub[b] = 0.0
                     vb[b] = 0.0
+                    wb[b] = 0.0
                 x0, x1, x2 = xs[i, p, 0], xs[i, p, 1], xs[i, p, 2]
                 wp = jws[i, p]
                 for q in range(nq):
@@ -243,26 +268,79 @@ def _regular_kernel(
                     r = np.sqrt(r2)
                     kr = k * r
                     g = (np.cos(kr) + 1j * np.sin(kr)) * (wp * jws[j, q] * inv4pi / r)
-                    dn = (d0 * nj0 + d1 * nj1 + d2 * nj2) / r2
-                    d = g * (1j * kr - 1.0) * dn
+                    e = g * (1j * kr - 1.0) / r2
+                    d = e * (d0 * nj0 + d1 * nj1 + d2 * nj2)
+                    dsw = -e * (d0 * ni0 + d1 * ni1 + d2 * ni2)
                     gsum += g
                     for b in range(3):
                         ub[b] += phis[q, b] * g
                         vb[b] += phis[q, b] * d
+                        wb[b] += phis[q, b] * dsw
                 for a in range(3):
                     for b in range(3):
                         sl[a, b] += phis[p, a] * ub[b]
                         dl[a, b] += phis[p, a] * vb[b]
-            nn = normals[i, 0] * nj0 + normals[i, 1] * nj1 + normals[i, 2] * nj2
+                        ds[a, b] += phis[p, a] * wb[b]
+            nn = ni0 * nj0 + ni1 * nj1 + ni2 * nj2
             for a in range(3):
+                row = elements[i, a]
+                srow = swap_rows[row]
                 for b in range(3):
                     cc = (curls[i, a, 0] * curls[j, b, 0] + curls[i, a, 1] * curls[j, b, 1]
                           + curls[i, a, 2] * curls[j, b, 2])
-                    row = elements[i, a]
                     col = elements[j, b]
                     single[row, col] += sl[a, b]
                     double[row, col] += dl[a, b]
+                    double_swapped[srow, col] += ds[a, b]
                     hyper[row, col] += cc * gsum - k2 * nn * sl[a, b]
+
+
+@numba.njit(cache=True)
+def _add_own_transpose(matrix, block=64):  # pragma: no cover - compiled
+    """matrix <- matrix + matrix^T in place, block by block (no n x n temporary)."""
+    n = matrix.shape[0]
+    for r0 in range(0, n, block):
+        for c0 in range(r0, n, block):
+            for r in range(r0, min(r0 + block, n)):
+                for c in range(max(c0, r), min(c0 + block, n)):
+                    s = matrix[r, c] + matrix[c, r]
+                    matrix[r, c] = s
+                    matrix[c, r] = s
+
+
+@numba.njit(cache=True)
+def _add_transposed_rows(matrix, rows, columns):  # pragma: no cover - compiled
+    """matrix[:, columns[l]] += rows[l, :] for each l (the rows added as columns)."""
+    for r in range(matrix.shape[0]):
+        for row in range(columns.shape[0]):
+            matrix[r, columns[row]] += rows[row, r]
+
+
+def element_chunks(triangles: np.ndarray, max_vertices: int) -> list[np.ndarray]:
+    """Consecutive runs of elements, each touching at most ``max_vertices`` distinct vertices.
+
+    Parameters
+    ----------
+    triangles : numpy.ndarray
+        Shape (m, 3), vertex indices.
+    max_vertices : int
+        Cap on the distinct vertices of a run (>= 3).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        Element indices of each run (int64), covering every element once, in order.
+    """
+    tri = np.asarray(triangles, dtype=np.int64)
+    chunks, start, seen = [], 0, set()
+    for e, corners in enumerate(tri.tolist()):
+        new = seen.union(corners)
+        if len(new) > max_vertices:
+            chunks.append(np.arange(start, e))
+            start, new = e, set(corners)
+        seen = new
+    chunks.append(np.arange(start, len(tri)))
+    return chunks
 
 
 def _quadrature_points(corners: np.ndarray, areas: np.ndarray, phi: np.ndarray, weights: np.ndarray):
@@ -292,6 +370,13 @@ def regular_part(
     -------
     single, double, hypersingular : numpy.ndarray
         Dense complex (n, n) matrices, bempp-cl conventions.
+
+    Notes
+    -----
+    Each unordered pair is integrated once (`_regular_kernel`). The swapped pairs' K blocks of a
+    run of elements (`element_chunks`, at most ``SWAP_ROWS_FRACTION`` n vertices) are held in a
+    buffer of that many rows and added to K transposed after the run, so the peak is the three
+    matrices plus that fraction of one.
     """
     geo = geometry
     near_phi, near_w = _rule(near_order)
@@ -301,13 +386,33 @@ def regular_part(
     centroids = geo["corners"].mean(axis=1)
     # near if |c_i - c_j|^2 < f^2 (d_i^2 + d_j^2) / 2: a symmetric criterion on both diameters
     near_dist2 = np.ascontiguousarray(0.5 * near_factor**2 * geo["diameters"] ** 2)
-    n = int(geo["elements"].max()) + 1
+    elements = geo["elements"]
+    n = int(elements.max()) + 1
     single, double, hyper = (np.zeros((n, n), dtype=np.complex128) for _ in range(3))
-    for colour in element_colours(geo["elements"]):
-        _regular_kernel(
-            colour, near_x, near_jw, far_x, far_jw, near_phi, far_phi, geo["normals"], geo["curls"], centroids,
-            near_dist2, geo["elements"], float(wavenumber), single, double, hyper,
-        )
+    colour_of = np.empty(len(elements), dtype=np.int64)
+    for c, members in enumerate(element_colours(elements)):
+        colour_of[members] = c
+    # the swapped pairs' K blocks of one run of elements at a time: at most SWAP_ROWS_FRACTION of
+    # a matrix beside the three, added to K transposed after each run
+    cap = max(3, int(np.ceil(SWAP_ROWS_FRACTION * n)))
+    swapped = np.empty((cap, n), dtype=np.complex128)
+    swap_rows = np.full(n, -1, dtype=np.int64)
+    for chunk in element_chunks(elements, cap):
+        vertices = np.unique(elements[chunk])
+        swap_rows[vertices] = np.arange(len(vertices))
+        block = swapped[: len(vertices)]
+        block[:] = 0.0
+        for c in np.unique(colour_of[chunk]):
+            _regular_kernel(
+                chunk[colour_of[chunk] == c], near_x, near_jw, far_x, far_jw, near_phi, far_phi, geo["normals"],
+                geo["curls"], centroids, near_dist2, elements, float(wavenumber), swap_rows, single, double, block,
+                hyper,
+            )
+        _add_transposed_rows(double, block, vertices)
+        swap_rows[vertices] = -1
+    del swapped
+    _add_own_transpose(single)
+    _add_own_transpose(hyper)
     return single, double, hyper
 
 

@@ -63,3 +63,32 @@ def test_colours_share_no_vertex(ref):
     for c in colours:
         used = t[c].ravel()
         assert len(np.unique(used)) == len(used)
+
+
+def test_element_chunks_cover_every_element_once_within_the_vertex_cap(ref):
+    t = ref["triangles"]
+    chunks = assembly.element_chunks(t, 20)
+    assert np.array_equal(np.concatenate(chunks), np.arange(len(t)))
+    assert all(len(np.unique(t[c])) <= 20 for c in chunks)
+    # greedy: each run but the last would exceed the cap with the next element
+    assert all(len(np.unique(t[np.append(c, c[-1] + 1)])) > 20 for c in chunks[:-1])
+
+
+def test_regular_part_is_independent_of_element_order_and_swap_buffer(ref, monkeypatch):
+    # each unordered pair is integrated once in one orientation that depends on the element
+    # numbering; a pair missed or counted twice would change the matrices under a renumbering
+    v, t, k = ref["vertices"], ref["triangles"], float(ref["wavenumber"])
+    base = assembly.regular_part(assembly.p1_geometry(v, t), k)
+    # an odd element count (no pair at exactly m/2): drop one triangle, then renumber
+    for tri in (t, t[:-1]):
+        first = assembly.regular_part(assembly.p1_geometry(v, tri), k) if tri is not t else base
+        monkeypatch.setattr(assembly, "SWAP_ROWS_FRACTION", 0.02)  # many runs of elements
+        perm = np.random.default_rng(1).permutation(len(tri))
+        other = assembly.regular_part(assembly.p1_geometry(v, tri[perm]), k)
+        monkeypatch.undo()
+        for a, b in zip(first, other):
+            assert np.linalg.norm(a - b) / np.linalg.norm(a) < 1e-13
+    # V and W are symmetric by construction; K is not (its normal is the trial element's)
+    single, double, hyper = base
+    assert np.array_equal(single, single.T) and np.array_equal(hyper, hyper.T)
+    assert np.linalg.norm(double - double.T) > 1e-3 * np.linalg.norm(double)

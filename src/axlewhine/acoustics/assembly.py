@@ -15,9 +15,10 @@ assembled. For P1 the surface curls are constant per element, so W costs one ext
 element pair. With the same space and rule on both sides each unordered element pair is
 integrated once (issue 22): V and W are symmetric (V = A + A^T with A the pairs' blocks in one
 order), and the pair's K block in the other order uses the same r and e^{ikr} with the normal of
-the other element and d = x - y, added to K transposed. The singular part (pairs sharing a vertex: coincident, edge and vertex adjacent)
-uses bempp-cl's Duffy quadrature rules with the kernels evaluated here. All kernels are plain-array
-numba functions with ``cache=True``: compiled once per machine (NUMBA_CACHE_DIR), then loaded.
+the other element and d = x - y, added to K transposed. The singular part (pairs sharing a
+vertex: coincident, edge and vertex adjacent) uses bempp-cl's Duffy quadrature rules with the
+kernels evaluated here. All kernels are plain-array numba functions with ``cache=True``:
+compiled once per machine (NUMBA_CACHE_DIR), then loaded.
 
 Quadrature: bempp-cl's Gauss rule of order ``near_order`` (its default, 4: six points) for pairs
 whose centroids are closer than ``near_factor`` element diameters, and of order ``far_order``

@@ -1,5 +1,6 @@
-"""Benchmark of issue 22: the regular BEM assembly over unordered element pairs against the
-assembly of ordered pairs it replaced (src/axlewhine/acoustics/assembly.py at BASELINE).
+"""Benchmark of issue 22: the BEM assembly over unordered element pairs (all regular pairs and
+the vertex-adjacent singular ones) against the assembly of ordered pairs it replaced
+(src/axlewhine/acoustics/assembly.py at BASELINE).
 
 Criteria (fixed before measuring, issue 22): V, K, W equal to the baseline's within 1e-12
 relative (Frobenius) on a sphere and a housing skin at two wavenumbers; one node solve
@@ -21,7 +22,6 @@ import argparse
 import importlib.util
 import json
 import os
-import resource
 import subprocess
 import sys
 import tempfile
@@ -72,6 +72,12 @@ def load_skin(source: str) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(data["vertices"], dtype=float), np.asarray(data["triangles"], dtype=np.int64)
 
 
+def peak_rss_mb() -> float:
+    """This process's peak resident memory [MB] (VmHWM: unlike ru_maxrss, not inherited over exec)."""
+    with open("/proc/self/status") as status:
+        return next(float(line.split()[1]) / 1024.0 for line in status if line.startswith("VmHWM:"))
+
+
 def solve_once(variant: str, source: str) -> dict:
     """One node solve of a skin with the ``new`` or ``baseline`` assembly: time, peak RSS."""
     import numba
@@ -81,13 +87,13 @@ def solve_once(variant: str, source: str) -> dict:
     vertices, triangles = load_skin(source)
     with mock.patch.object(bem, "helmholtz_matrices", matrices):
         bem.assemble_exterior_problem(*sphere_mesh(0.1, 0.05), FREQUENCY, RHO, C)  # numba cache load
-        rss_before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+        rss_before = peak_rss_mb()
         t0 = time.perf_counter()
         bem.assemble_exterior_problem(vertices, triangles, FREQUENCY, RHO, C)
         seconds = time.perf_counter() - t0
     return {
         "solve_s": seconds,
-        "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+        "peak_rss_mb": peak_rss_mb(),
         "rss_before_solve_mb": rss_before,
     }
 

@@ -92,3 +92,39 @@ def test_regular_part_is_independent_of_element_order_and_swap_buffer(ref, monke
     single, double, hyper = base
     assert np.array_equal(single, single.T) and np.array_equal(hyper, hyper.T)
     assert np.linalg.norm(double - double.T) > 1e-3 * np.linalg.norm(double)
+
+
+def _rule_points(rule_arrays, geo, entry):
+    """Physical (test, trial) points and weights of one entry of bempp-cl's singular rule."""
+    test_pts, trial_pts, weights, test_el, trial_el, test_off, trial_off, w_off, n_pts = rule_arrays
+    n = n_pts[entry]
+    out = []
+    for pts, el, off in ((test_pts, test_el, test_off), (trial_pts, trial_el, trial_off)):
+        c = geo["corners"][el[entry]]
+        s, t = pts[:, off[entry] : off[entry] + n]
+        out.append(c[0] + s[:, None] * (c[1] - c[0]) + t[:, None] * (c[2] - c[0]))
+    return out[0], out[1], weights[w_off[entry] : w_off[entry] + n]
+
+
+def test_vertex_adjacent_rule_of_the_swapped_pair_is_the_swapped_rule(ref):
+    # the premise of integrating vertex-adjacent pairs once (singular_part); edge-adjacent rules
+    # do not have it, so both their orders are integrated
+    v, t = ref["vertices"], ref["triangles"]
+    geo = assembly.p1_geometry(v, t)
+    rule = assembly.singular_rule(t)
+    arrays = rule.get_arrays()
+    test_el, trial_el = arrays[3].astype(int), arrays[4].astype(int)
+    entry_of = {(a, b): e for e, (a, b) in enumerate(zip(test_el, trial_el))}
+    first_edge = rule.index_count["coincident"]
+    first_vertex = first_edge + rule.index_count["edge_adjacent"]
+
+    def swapped_is_mirror(entry):
+        x, y, w = _rule_points(arrays, geo, entry)
+        y2, x2, w2 = _rule_points(arrays, geo, entry_of[(trial_el[entry], test_el[entry])])
+        key = [np.round(np.column_stack([p, q, u]), 12) for p, q, u in ((x, y, w), (x2, y2, w2))]
+        return np.array_equal(*(k[np.lexsort(k.T[::-1])] for k in key))
+
+    vertex = [e for e in range(first_vertex, len(test_el)) if test_el[e] < trial_el[e]]
+    edge = [e for e in range(first_edge, first_vertex) if test_el[e] < trial_el[e]]
+    assert len(vertex) > 100 and all(swapped_is_mirror(e) for e in vertex)
+    assert not any(swapped_is_mirror(e) for e in edge)

@@ -420,40 +420,77 @@ def regular_part(
 @numba.njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
 def _singular_kernel(
     test_points, trial_points, weights, test_elements, trial_elements, test_offsets, trial_offsets,
-    weights_offsets, n_points, corners, normals, curls, areas, k, single, double, hyper,
+    weights_offsets, n_points, corners, normals, curls, areas, k, mirror, single, double, double_swapped, hyper,
 ):  # pragma: no cover - compiled
-    """V, K, W of each singular element pair (Duffy points given), one (3, 3) block per pair."""
+    """V, K, W of each singular element pair (Duffy points given), one (3, 3) block per pair.
+
+    With ``mirror`` each pair (i, j) also stands for (j, i), whose rule is (i, j)'s with test and
+    trial swapped: ``double_swapped`` gets that pair's K block (normal of i, d = x - y) indexed
+    like (i, j)'s; its V and W blocks are the transposes of (i, j)'s.
+    """
     inv4pi = 1.0 / (4.0 * np.pi)
     k2 = k * k
     for index in numba.prange(test_elements.shape[0]):
         i, j = test_elements[index], trial_elements[index]
         jac = 4.0 * areas[i] * areas[j]
-        nn = normals[i, 0] * normals[j, 0] + normals[i, 1] * normals[j, 1] + normals[i, 2] * normals[j, 2]
+        ni0, ni1, ni2 = normals[i, 0], normals[i, 1], normals[i, 2]
+        nj0, nj1, nj2 = normals[j, 0], normals[j, 1], normals[j, 2]
+        gsum = 0.0 + 0.0j
         for p in range(n_points[index]):
             s_x, t_x = test_points[0, test_offsets[index] + p], test_points[1, test_offsets[index] + p]
             s_y, t_y = trial_points[0, trial_offsets[index] + p], trial_points[1, trial_offsets[index] + p]
             phi_x = (1.0 - s_x - t_x, s_x, t_x)
             phi_y = (1.0 - s_y - t_y, s_y, t_y)
-            d = np.zeros(3)
-            for c in range(3):
-                x = (corners[i, 0, c] + s_x * (corners[i, 1, c] - corners[i, 0, c])
-                     + t_x * (corners[i, 2, c] - corners[i, 0, c]))
-                y = (corners[j, 0, c] + s_y * (corners[j, 1, c] - corners[j, 0, c])
-                     + t_y * (corners[j, 2, c] - corners[j, 0, c]))
-                d[c] = y - x
-            r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
+            d0 = (corners[j, 0, 0] + s_y * (corners[j, 1, 0] - corners[j, 0, 0])
+                  + t_y * (corners[j, 2, 0] - corners[j, 0, 0])
+                  - corners[i, 0, 0] - s_x * (corners[i, 1, 0] - corners[i, 0, 0])
+                  - t_x * (corners[i, 2, 0] - corners[i, 0, 0]))
+            d1 = (corners[j, 0, 1] + s_y * (corners[j, 1, 1] - corners[j, 0, 1])
+                  + t_y * (corners[j, 2, 1] - corners[j, 0, 1])
+                  - corners[i, 0, 1] - s_x * (corners[i, 1, 1] - corners[i, 0, 1])
+                  - t_x * (corners[i, 2, 1] - corners[i, 0, 1]))
+            d2 = (corners[j, 0, 2] + s_y * (corners[j, 1, 2] - corners[j, 0, 2])
+                  + t_y * (corners[j, 2, 2] - corners[j, 0, 2])
+                  - corners[i, 0, 2] - s_x * (corners[i, 1, 2] - corners[i, 0, 2])
+                  - t_x * (corners[i, 2, 2] - corners[i, 0, 2]))
+            r2 = d0 * d0 + d1 * d1 + d2 * d2
             r = np.sqrt(r2)
             kr = k * r
             g = (np.cos(kr) + 1j * np.sin(kr)) * (weights[weights_offsets[index] + p] * jac * inv4pi / r)
-            dg = g * (1j * kr - 1.0) * (d[0] * normals[j, 0] + d[1] * normals[j, 1] + d[2] * normals[j, 2]) / r2
+            e = g * (1j * kr - 1.0) / r2
+            dg = e * (d0 * nj0 + d1 * nj1 + d2 * nj2)
+            gsum += g
             for a in range(3):
                 for b in range(3):
-                    cc = (curls[i, a, 0] * curls[j, b, 0] + curls[i, a, 1] * curls[j, b, 1]
-                          + curls[i, a, 2] * curls[j, b, 2])
                     pp = phi_x[a] * phi_y[b]
                     single[index, a, b] += g * pp
                     double[index, a, b] += dg * pp
-                    hyper[index, a, b] += g * (cc - k2 * nn * pp)
+            if mirror:
+                ds = -e * (d0 * ni0 + d1 * ni1 + d2 * ni2)
+                for a in range(3):
+                    for b in range(3):
+                        double_swapped[index, a, b] += ds * (phi_x[a] * phi_y[b])
+        nn = ni0 * nj0 + ni1 * nj1 + ni2 * nj2
+        for a in range(3):
+            for b in range(3):
+                cc = (curls[i, a, 0] * curls[j, b, 0] + curls[i, a, 1] * curls[j, b, 1]
+                      + curls[i, a, 2] * curls[j, b, 2])
+                hyper[index, a, b] = cc * gsum - k2 * nn * single[index, a, b]
+
+
+def _singular_blocks(rule_arrays, entries, geometry, wavenumber, mirror):
+    """`_singular_kernel` on the given entries of bempp-cl's rule arrays: V, K, W (and K swapped)."""
+    test_pts, trial_pts, weights, test_el, trial_el, test_off, trial_off, w_off, n_pts = rule_arrays
+    blocks = [np.zeros((len(entries) if b < 3 or mirror else 0, 3, 3), dtype=np.complex128) for b in range(4)]
+    _singular_kernel(
+        np.ascontiguousarray(test_pts, dtype=float), np.ascontiguousarray(trial_pts, dtype=float),
+        np.ascontiguousarray(weights, dtype=float),
+        *(np.ascontiguousarray(a[entries], dtype=np.int64) for a in (test_el, trial_el, test_off, trial_off, w_off,
+                                                                    n_pts)),
+        geometry["corners"], geometry["normals"], geometry["curls"], geometry["areas"], float(wavenumber), mirror,
+        blocks[0], blocks[1], blocks[3], blocks[2],
+    )
+    return blocks
 
 
 def singular_part(geometry: dict, wavenumber: float, order: int = NEAR_ORDER) -> tuple[scipy.sparse.csr_matrix, ...]:
@@ -461,6 +498,10 @@ def singular_part(geometry: dict, wavenumber: float, order: int = NEAR_ORDER) ->
 
     The rules (coincident, edge- and vertex-adjacent pairs, remapped to each pair's shared
     vertices) come from bempp-cl's singular assembler; the kernels are evaluated here.
+    bempp-cl's vertex-adjacent rule of (j, i) is its rule of (i, j) with test and trial swapped
+    (both remapped to the shared vertex alike; tested), so of those pairs only i < j are
+    integrated, for both orders. Its edge-adjacent rules are not (the trial element's shared
+    vertices are remapped in ascending order, the test element's not): both orders are integrated.
 
     Parameters
     ----------
@@ -476,28 +517,44 @@ def singular_part(geometry: dict, wavenumber: float, order: int = NEAR_ORDER) ->
     single, double, hypersingular : scipy.sparse.csr_matrix
         Sparse complex (n, n) matrices.
     """
+    geo = geometry
+    tri = geo["elements"]
+    rule = singular_rule(tri, order)
+    arrays = rule.get_arrays()
+    test_el, trial_el = (np.asarray(a, dtype=np.int64) for a in arrays[3:5])
+    first_vertex = rule.index_count["coincident"] + rule.index_count["edge_adjacent"]
+    entries = np.arange(len(test_el))
+    own = entries[:first_vertex]
+    mirrored = entries[first_vertex:][test_el[first_vertex:] < trial_el[first_vertex:]]
+    v, k, w, _ = _singular_blocks(arrays, own, geo, wavenumber, False)
+    mv, mk, mw, mks = _singular_blocks(arrays, mirrored, geo, wavenumber, True)
+    rows_of, cols_of = tri[test_el], tri[trial_el]
+
+    def coo(own_blocks, mirrored_blocks, swapped_blocks):
+        """(values, rows, cols) of the own pairs, the mirrored pairs and their swapped order."""
+        parts = [(own_blocks, rows_of[own], cols_of[own]), (mirrored_blocks, rows_of[mirrored], cols_of[mirrored]),
+                 (swapped_blocks.transpose(0, 2, 1), cols_of[mirrored], rows_of[mirrored])]
+        values = np.concatenate([b.ravel() for b, _, _ in parts])
+        rows = np.concatenate([np.broadcast_to(r[:, :, None], b.shape).ravel() for b, r, _ in parts])
+        cols = np.concatenate([np.broadcast_to(c[:, None, :], b.shape).ravel() for b, _, c in parts])
+        return values, (rows, cols)
+
+    n = int(tri.max()) + 1
+    return tuple(
+        scipy.sparse.csr_matrix(coo(*blocks), shape=(n, n)) for blocks in ((v, mv, mv), (k, mk, mks), (w, mw, mw))
+    )
+
+
+def singular_rule(triangles: np.ndarray, order: int = NEAR_ORDER):
+    """bempp-cl's singular Galerkin quadrature rule object of a mesh (all pairs sharing a vertex)."""
     from types import SimpleNamespace
 
     from bempp_cl.core.singular_assembler import _SingularQuadratureRuleInterfaceGalerkin
 
-    geo = geometry
-    tri = geo["elements"]
-    edge, vertex = element_adjacency(tri)
-    support = np.ones(len(tri), dtype=bool)
-    grid = SimpleNamespace(edge_adjacency=edge, vertex_adjacency=vertex, number_of_elements=len(tri))
-    rule = _SingularQuadratureRuleInterfaceGalerkin(grid, order, support, support)
-    test_pts, trial_pts, weights, test_el, trial_el, test_off, trial_off, w_off, n_pts = rule.get_arrays()
-    blocks = [np.zeros((len(test_el), 3, 3), dtype=np.complex128) for _ in range(3)]
-    _singular_kernel(
-        np.ascontiguousarray(test_pts, dtype=float), np.ascontiguousarray(trial_pts, dtype=float),
-        np.ascontiguousarray(weights, dtype=float),
-        *(np.ascontiguousarray(a, dtype=np.int64) for a in (test_el, trial_el, test_off, trial_off, w_off, n_pts)),
-        geo["corners"], geo["normals"], geo["curls"], geo["areas"], float(wavenumber), *blocks,
-    )
-    rows = np.broadcast_to(tri[test_el][:, :, None], (len(test_el), 3, 3)).ravel()
-    cols = np.broadcast_to(tri[trial_el][:, None, :], (len(test_el), 3, 3)).ravel()
-    n = int(tri.max()) + 1
-    return tuple(scipy.sparse.csr_matrix((b.ravel(), (rows, cols)), shape=(n, n)) for b in blocks)
+    edge, vertex = element_adjacency(triangles)
+    support = np.ones(len(triangles), dtype=bool)
+    grid = SimpleNamespace(edge_adjacency=edge, vertex_adjacency=vertex, number_of_elements=len(triangles))
+    return _SingularQuadratureRuleInterfaceGalerkin(grid, order, support, support)
 
 
 def helmholtz_matrices(

@@ -335,11 +335,10 @@ def element_chunks(triangles: np.ndarray, max_vertices: int) -> list[np.ndarray]
     tri = np.asarray(triangles, dtype=np.int64)
     chunks, start, seen = [], 0, set()
     for e, corners in enumerate(tri.tolist()):
-        new = seen.union(corners)
-        if len(new) > max_vertices:
+        if len(seen) + sum(v not in seen for v in corners) > max_vertices:
             chunks.append(np.arange(start, e))
-            start, new = e, set(corners)
-        seen = new
+            start, seen = e, set()
+        seen.update(corners)
     chunks.append(np.arange(start, len(tri)))
     return chunks
 

@@ -52,9 +52,11 @@ rule design_housing_reanalysis:
     priority: 1
     container:
         CONTAINERS["fem"]
-    # one thread: 421 s of wall and 387 s of CPU on one (beside another job), peak 6.0 GB; on
-    # two, 472 s in session 11's full reproduction, which held 944 core-s
-    threads: 1
+    # two threads: alone, 341 s of wall and 407 s of CPU, peak 5.6 GB (one thread: 421 s alone,
+    # 442 s in session 13's full reproduction). Its 6.5 GB keeps the loaded-contact jobs (4 GB),
+    # on which most of the DAG waits, off the 8 GB cap, so a second core beside it had nothing to
+    # run: session 13's full reproduction ran it alone on one core for 442 s (minutes 19-26).
+    threads: 2
     resources:
         mem_mb=6500,
     params:

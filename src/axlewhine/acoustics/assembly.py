@@ -416,6 +416,14 @@ def regular_part(
     return single, double, hyper
 
 
+@numba.njit(cache=True, inline="always")
+def _point(corners, element, c, s, t):  # pragma: no cover - compiled
+    """Coordinate c [m] of the point (s, t) of the element's reference triangle (no allocation
+    per quadrature point)."""
+    return (corners[element, 0, c] + s * (corners[element, 1, c] - corners[element, 0, c])
+            + t * (corners[element, 2, c] - corners[element, 0, c]))
+
+
 @numba.njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
 def _singular_kernel(
     test_points, trial_points, weights, test_elements, trial_elements, test_offsets, trial_offsets,
@@ -440,18 +448,9 @@ def _singular_kernel(
             s_y, t_y = trial_points[0, trial_offsets[index] + p], trial_points[1, trial_offsets[index] + p]
             phi_x = (1.0 - s_x - t_x, s_x, t_x)
             phi_y = (1.0 - s_y - t_y, s_y, t_y)
-            d0 = (corners[j, 0, 0] + s_y * (corners[j, 1, 0] - corners[j, 0, 0])
-                  + t_y * (corners[j, 2, 0] - corners[j, 0, 0])
-                  - corners[i, 0, 0] - s_x * (corners[i, 1, 0] - corners[i, 0, 0])
-                  - t_x * (corners[i, 2, 0] - corners[i, 0, 0]))
-            d1 = (corners[j, 0, 1] + s_y * (corners[j, 1, 1] - corners[j, 0, 1])
-                  + t_y * (corners[j, 2, 1] - corners[j, 0, 1])
-                  - corners[i, 0, 1] - s_x * (corners[i, 1, 1] - corners[i, 0, 1])
-                  - t_x * (corners[i, 2, 1] - corners[i, 0, 1]))
-            d2 = (corners[j, 0, 2] + s_y * (corners[j, 1, 2] - corners[j, 0, 2])
-                  + t_y * (corners[j, 2, 2] - corners[j, 0, 2])
-                  - corners[i, 0, 2] - s_x * (corners[i, 1, 2] - corners[i, 0, 2])
-                  - t_x * (corners[i, 2, 2] - corners[i, 0, 2]))
+            d0 = _point(corners, j, 0, s_y, t_y) - _point(corners, i, 0, s_x, t_x)
+            d1 = _point(corners, j, 1, s_y, t_y) - _point(corners, i, 1, s_x, t_x)
+            d2 = _point(corners, j, 2, s_y, t_y) - _point(corners, i, 2, s_x, t_x)
             r2 = d0 * d0 + d1 * d1 + d2 * d2
             r = np.sqrt(r2)
             kr = k * r

@@ -32,6 +32,9 @@ def save(fig, png_path: str | Path, data: pd.DataFrame) -> None:
     for path in (png, png.with_suffix(".pdf")):
         with io.atomic_path(path) as tmp:
             fig.savefig(tmp, format=path.suffix[1:])
+        # the PDF keeps the PNG's constrained layout (the most expensive part of a draw; the
+        # two renderers measure the same text to within a point fraction)
+        fig.set_layout_engine("none")
     io.write_csv(png.with_suffix(".csv"), data)
     plt.close(fig)
 

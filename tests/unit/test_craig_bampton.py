@@ -104,6 +104,30 @@ def test_dense_and_sparse_paths_agree():
     assert np.abs(cb_sp.K[:nb, nb:]).max() < 1e-7 * abs(cb_sp.K).max()
 
 
+def test_sparse_path_factorizes_the_interior_once(monkeypatch):
+    """The constraint modes' factorization of K_II also drives the Lanczos (shift 0), and the
+    fixed-interface modes it gives are the dense generalized eigenpairs of (K_II, M_II)."""
+    from axlewhine.fem import craig_bampton as cb_module
+
+    nx, ny = 30, 80  # interior 2369 DOF: sparse path
+    M, K = grid_model(nx, ny, ground=1e5, seed=11)
+    b = edge_boundary(nx, ny)
+    factorized, original = [], cb_module.spd_solver
+
+    def counted(A):
+        factorized.append(A.shape[0])
+        return original(A)
+
+    monkeypatch.setattr(cb_module, "spd_solver", counted)
+    monkeypatch.setattr("axlewhine.fem.eigen.spd_solver", counted)
+    cb = craig_bampton(M, K, b, n_modes=12)
+    i = np.setdiff1d(np.arange(K.shape[0]), b)
+    assert factorized == [i.size]
+    Kd, Md = K.toarray(), M.toarray()
+    lam = sla.eigh(Kd[np.ix_(i, i)], Md[np.ix_(i, i)], eigvals_only=True, subset_by_index=[0, 11])
+    np.testing.assert_allclose((2 * np.pi * cb.modal_frequencies_hz) ** 2, lam, rtol=1e-9)
+
+
 @pytest.mark.parametrize("sparse_input", [False, True])
 def test_static_interface_loads_exact(sparse_input):
     nx, ny = 15, 15

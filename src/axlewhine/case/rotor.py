@@ -16,7 +16,7 @@ from ..dynamics.axle_substructures import (
 )
 from ..dynamics.lumped import Body, GearedRotor, build_rotor, diagonal_support, scaled_support
 from ..dynamics.substructures import attach
-from ..fem.craig_bampton import CraigBamptonModel
+from ..fem.reduced_model import CraigBamptonModel
 from ..frames import GEAR_AXES, BodyMesh, mesh_vector, to_body_frames
 from ..gears.excitation import N_HARMONICS, MeshExcitation
 from ..gears.mesh_table import MeshTable, excitation_from_table, pitch_cone_table

@@ -16,8 +16,8 @@ from typing import Sequence
 
 import numpy as np
 
-from ..fem.craig_bampton import CraigBamptonModel
 from ..fem.modal_damping import modal_damping_matrix
+from ..fem.reduced_model import CraigBamptonModel
 from ..frames import frame_rotation_map, rigid_point_map
 from ..shafts.ujoint import ujoint_stiffness
 from .lumped import GEAR_SUPPORT, LABELS, N_DOF, PINION_SUPPORT, SUPPORTED, critical_damping

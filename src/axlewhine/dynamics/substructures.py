@@ -23,7 +23,6 @@ from dataclasses import dataclass, replace
 from typing import Sequence
 
 import numpy as np
-import scipy.linalg as sla
 
 from .lumped import GearedRotor, SupportLink
 
@@ -173,6 +172,8 @@ def attach(model: GearedRotor, sub: Substructure) -> GearedRotor:
         appended to ``support_links`` (earlier ones padded with zeros); labels and whirl pairs
         appended.
     """
+    import scipy.linalg as sla  # here: cases without substructures never pay its 0.3 s import
+
     n_x, n_q = model.M.shape[0], sub.M.shape[0]
     if any(a.shape != (n_x, n_x) for a in (model.K_structure, model.C_structure, model.G)) or (
             model.h.shape != (n_x,) or len(model.labels) != n_x):

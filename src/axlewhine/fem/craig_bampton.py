@@ -7,20 +7,19 @@ motion is the static constraint modes plus fixed-interface normal modes kept up 
 
 so u = T [x_B; η] and the reduced matrices are Tᵀ M T, Tᵀ K T, Tᵀ G T. The same function
 serves the propeller shaft (a few hundred DOF, dense LAPACK) and the housing (1e5-3e5 DOF,
-sparse: one factorization of K_II for the constraint modes, PARDISO when installed, and the
-shift-invert Lanczos of :func:`axlewhine.fem.eigen.modes_to_cutoff` for the normal modes).
+sparse: one factorization of K_II, PARDISO when installed, for both the constraint modes and
+the shift-invert Lanczos of :func:`axlewhine.fem.eigen.modes_to_cutoff` for the normal modes).
 """
 
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sp
 
 from axlewhine.fem.eigen import modes_to_cutoff, spd_solver
+from axlewhine.fem.reduced_model import CraigBamptonModel
 
 __all__ = ["CraigBamptonModel", "craig_bampton"]
 
@@ -29,40 +28,6 @@ _log = logging.getLogger(__name__)
 #: Interior sizes up to this use dense LAPACK (Cholesky, eigh); larger ones the sparse
 #: factorization and shift-invert Lanczos of :mod:`axlewhine.fem.eigen`.
 DENSE_INTERIOR_LIMIT = 2000
-
-
-@dataclass(frozen=True)
-class CraigBamptonModel:
-    """Craig-Bampton reduced model, coordinates ordered [boundary DOFs, modal DOFs].
-
-    Attributes
-    ----------
-    M, K : numpy.ndarray
-        Reduced mass [kg-based] and stiffness matrices, (n_boundary + n_modes) square, symmetric.
-    G : numpy.ndarray or None
-        Reduced gyroscopic (or any third) matrix, skew-symmetry preserved; None if not given.
-    T : numpy.ndarray
-        Transformation Φ, full DOF x reduced DOF: u_full = T q.
-    boundary_dofs : numpy.ndarray
-        Indices of the retained DOFs in the full model, in the order of the reduced coordinates.
-    n_boundary : int
-        Number of boundary DOFs (the first n_boundary reduced coordinates).
-    modal_frequencies_hz : numpy.ndarray
-        Natural frequencies [Hz] of the kept fixed-interface modes, ascending.
-    """
-
-    M: np.ndarray
-    K: np.ndarray
-    G: np.ndarray | None
-    T: np.ndarray
-    boundary_dofs: np.ndarray
-    n_boundary: int
-    modal_frequencies_hz: np.ndarray
-
-    @property
-    def n_modes(self) -> int:
-        """Number of kept fixed-interface modes."""
-        return int(self.modal_frequencies_hz.size)
 
 
 def _check_square(name: str, A, n: int | None) -> int:
@@ -86,6 +51,8 @@ def _check_symmetry(name: str, A, sign: int) -> None:
 
 def _dense_interior(K_II, M_II, K_IB, omega_c2: float, n_max: int | None):
     """Static constraint modes and fixed-interface modes by dense LAPACK."""
+    import scipy.linalg as sla  # here: the lumped chain's jobs import this module for its types
+
     try:
         cho = sla.cho_factor(K_II)
     except np.linalg.LinAlgError as exc:
@@ -112,7 +79,8 @@ def _sparse_interior(K_II, M_II, K_IB, cutoff_hz: float | None, n_max: int | Non
     _log.info("Craig-Bampton: constraint modes of %d interior DOF", n_i)
     K_IB = np.asarray(K_IB.toarray(), dtype=float)
     try:
-        phi_c = -spd_solver(K_II)(K_IB)
+        solve = spd_solver(K_II)
+        phi_c = -solve(K_IB)
     except RuntimeError as exc:
         raise RuntimeError(f"factorization of K_II failed ({exc}): the boundary DOFs must "
                            "restrain all rigid-body motion") from exc
@@ -123,7 +91,9 @@ def _sparse_interior(K_II, M_II, K_IB, cutoff_hz: float | None, n_max: int | Non
                            "restrain all rigid-body motion")
     if n_max == 0:
         return phi_c, np.zeros(0), np.zeros((n_i, 0))
-    modes = modes_to_cutoff(K_II, M_II, cutoff_hz=cutoff_hz, n_modes=n_max)
+    # the constraint modes' factorization of K_II serves the Lanczos too (shift 0: K_II is
+    # positive definite once the boundary is fixed)
+    modes = modes_to_cutoff(K_II, M_II, cutoff_hz=cutoff_hz, n_modes=n_max, shift_hz=0.0, solve=solve)
     return phi_c, modes.omega_squared, modes.shapes
 
 

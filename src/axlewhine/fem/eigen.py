@@ -236,6 +236,7 @@ def modes_to_cutoff(
     n_modes: int | None = None,
     shift_hz: float | None = None,
     initial_modes: int = 20,
+    solve=None,
 ) -> Modes:
     """Lowest normal modes of (K, M): all modes up to ``cutoff_hz``, or the first ``n_modes``.
 
@@ -253,6 +254,10 @@ def modes_to_cutoff(
     initial_modes : int, optional
         First number of modes requested when searching a cut-off without an inertia count
         (no ``pypardiso``); doubled until passed.
+    solve : callable, optional
+        ``solve(B)`` = (K - sigma M)^-1 B [m/N] for the shift of ``shift_hz``, factorized
+        already: a structure held against rigid-body motion shares one factorization of K
+        (``shift_hz=0``) between its modes and its static solves. Factorized here if None.
 
     Returns
     -------
@@ -272,7 +277,8 @@ def modes_to_cutoff(
     sigma = -(2.0 * np.pi * shift_hz) ** 2
     K = sp.csr_matrix(K)
     M = sp.csr_matrix(M)
-    solve = spd_solver(K - sigma * M)
+    if solve is None:
+        solve = spd_solver(K - sigma * M)
     k = n_modes if cutoff_hz is None else min(n_modes or initial_modes, initial_modes, n - 1)
     below = None if cutoff_hz is None else count_modes_below(K, M, cutoff_hz)
     if below is not None:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg as sla
 
 __all__ = ["modal_damping_matrix"]
 
@@ -27,6 +26,8 @@ def modal_damping_matrix(M: np.ndarray, K: np.ndarray, damping_ratio: float) -> 
     """
     if not damping_ratio >= 0:
         raise ValueError(f"modal damping_ratio: expected >= 0, got {damping_ratio}")
+    import scipy.linalg as sla  # here: most lumped-chain jobs never call this (0.3 s import)
+
     lam, psi = sla.eigh(K, M)
     if lam.min() <= 0:
         raise ValueError("K: expected positive definite (a constrained model)")

@@ -108,9 +108,12 @@ def housing_model(
                         M=rc.reduce(fe.M))
 
 
-def housing_modes(model: HousingModel, cutoff_hz: float) -> Modes:
-    """Normal modes of the coupled housing (sleeve centres free) up to ``cutoff_hz`` [Hz]."""
-    return modes_to_cutoff(model.K, model.M, cutoff_hz=cutoff_hz)
+def housing_modes(model: HousingModel, cutoff_hz: float, solve=None) -> Modes:
+    """Normal modes of the coupled housing (sleeve centres free) up to ``cutoff_hz`` [Hz], by
+    the shift-invert Lanczos on ``solve`` (K^-1 [m/N], factorized here if None): the housing is
+    held at its mounting, so K itself is positive definite and the shift is 0."""
+    return modes_to_cutoff(model.K, model.M, cutoff_hz=cutoff_hz, shift_hz=0.0,
+                           solve=solve or spd_solver(model.K))
 
 
 def housing_craig_bampton(model: HousingModel, cutoff_hz: float) -> CraigBamptonModel:
@@ -178,9 +181,10 @@ def response_basis(model: HousingModel, cutoff_hz: float, damping_ratio: float) 
     -------
     ResponseBasis
     """
-    modes = housing_modes(model, cutoff_hz)
+    solve = spd_solver(model.K)  # one factorization for the modes and the residual shapes
+    modes = housing_modes(model, cutoff_hz, solve)
     transfer = modal_transfer(modes, model.master_dofs.ravel(), damping_ratio, K=model.K,
-                              solve=spd_solver(model.K))
+                              solve=solve)
     return ResponseBasis(modes=modes, transfer=transfer)
 
 

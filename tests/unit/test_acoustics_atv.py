@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import axlewhine.acoustics.atv as atv
+import axlewhine.acoustics.modal_response as modal_response
 from axlewhine.acoustics.bem import assemble_exterior_problem, solve_radiation
 from axlewhine.acoustics.iso3745 import microphone_positions
 from axlewhine.acoustics.meshes import sphere_mesh
@@ -46,8 +47,8 @@ def test_modal_atvs_equal_direct_solves_of_each_case(problem):
         atol=1e-10 * np.abs(modal.field[0]).max(),
     )
     qdot = random_complex((2, 1, 4), seed=5)  # two cases, one frequency
-    p = atv.modal_pressure(modal.field[0][None], qdot)
-    w = atv.modal_power(modal.power[None], qdot)
+    p = modal_response.modal_pressure(modal.field[0][None], qdot)
+    w = modal_response.modal_power(modal.power[None], qdot)
     for case in range(2):
         direct = solve_radiation(problem, shapes @ qdot[case, 0], mics)
         assert np.max(np.abs(p[case, 0] - direct.field_pressure)) / np.max(np.abs(direct.field_pressure)) < 1e-8
@@ -62,4 +63,4 @@ def test_shapes_are_checked(problem):
     with pytest.raises(ValueError, match="shapes"):
         atv.acoustic_transfer(problem, np.ones((problem.n_vertices + 1, 2)), [microphone_positions()])
     with pytest.raises(ValueError, match="modal_velocity"):
-        atv.modal_pressure(np.zeros((1, 20, 3), complex), np.ones((2, 3)))
+        modal_response.modal_pressure(np.zeros((1, 20, 3), complex), np.ones((2, 3)))

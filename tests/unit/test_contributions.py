@@ -2,7 +2,6 @@
 
 import numpy as np
 
-from axlewhine.acoustics.atv import modal_pressure
 from axlewhine.acoustics.contributions import (
     complex_projections,
     modal_parts,
@@ -10,6 +9,7 @@ from axlewhine.acoustics.contributions import (
     quadratic_shares,
     vertex_areas,
 )
+from axlewhine.acoustics.modal_response import modal_pressure
 from axlewhine.housing.forced_response import basis_coordinates, basis_output, basis_transfer, housing_loads
 from axlewhine.housing.panels import PANELS, skin_panels
 from axlewhine.housing.transfer_paths import PATHS, path_forces

@@ -15,8 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from axlewhine.acoustics.atv import modal_pressure
 from axlewhine.acoustics.contributions import modal_parts, panel_powers, quadratic_shares, vertex_areas
+from axlewhine.acoustics.modal_response import modal_pressure
 from axlewhine.housing.forced_response import basis_coordinates, basis_output, basis_transfer, housing_loads
 from axlewhine.housing.transfer_paths import path_forces
 

@@ -250,7 +250,7 @@ def case_sound_power(
         ``grid_pressure`` (n_g,), ``surface_pressure`` (n_v,), ``vertices``, ``triangles``,
         ``lw_intensity_db``, ``lw_far_field_db``, ``lw_iso_db``.
     """
-    from axlewhine.acoustics.atv import modal_power, modal_pressure
+    from axlewhine.acoustics.modal_response import modal_power, modal_pressure
     from axlewhine.acoustics.sound_power import iso3745_sound_power_level, power_level_db
     from axlewhine.acoustics.sphere_grid import far_field_power
 

@@ -6,12 +6,16 @@ import os
 from snakemake.utils import min_version
 
 from axlewhine.case.loading import load_yaml, validate
+from axlewhine.param_serialization import lazy_pandas
 from axlewhine.scheduler_wakeups import coalesce
 
 min_version("9.0")
 # Snakemake 9's scheduler starts a 1 s wake-up timer chain per finished job while jobs wait for
 # cores (40 % of a core in the full reproduction): keep one pending wake-up (scheduler_wakeups).
 coalesce()
+# Its params check imports pandas (0.3 s a run) though no param here is a pandas object: only
+# when pandas is imported (param_serialization).
+lazy_pandas()
 
 
 configfile: os.path.join(workflow.current_basedir, "config", "config.yaml")

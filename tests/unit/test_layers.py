@@ -14,7 +14,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[2] / "src" / "axlewhine"
 #: Top-level module or sub-package -> layer.
 LAYERS = {"frames": 0, "fem": 0, "io": 0, "runlog": 0, "jobthreads": 0, "cache": 0, "sources": 0,
-          "scheduler_wakeups": 0,
+          "scheduler_wakeups": 0, "param_serialization": 0,
           "gears": 1, "bearings": 1, "shafts": 1, "housing": 1, "acoustics": 1,
           "dynamics": 2, "plots": 2, "verify": 2, "findings": 2,
           "case": 3}

@@ -22,7 +22,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from axlewhine.bearings.axle_layout import (
     ShaftLayout,
@@ -299,6 +298,8 @@ def fit_layout(problem: FitProblem, targets: Mapping[str, np.ndarray],
     -------
     FitResult
     """
+    from scipy.optimize import least_squares  # here: the shaft-bearing jobs import this module, never fit
+
     missing = sorted(set(PARAMETERS) - set(bounds))
     if missing:
         raise ValueError(f"layout fit bounds lack {missing}: expected one (lower, upper) for "

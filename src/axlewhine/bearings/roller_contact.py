@@ -17,7 +17,6 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 #: Palmgren's line-contact constant [mm N^-0.9 mm^0.8] for steel.
 PALMGREN_CONSTANT = 3.84e-5
@@ -163,6 +162,8 @@ def von_mises_peak(poisson_ratio: float) -> tuple[float, float]:
     depth : float
         Depth of the maximum over the half-width, z/b [-] (about 0.70 at nu = 0.3).
     """
+    from scipy.optimize import minimize_scalar  # here: the shaft-bearing jobs never call this
+
     res = minimize_scalar(lambda z: -_axis_von_mises(z, poisson_ratio), bounds=(0.05, 3.0),
                           method="bounded", options={"xatol": 1e-10})
     return float(-res.fun), float(res.x)

@@ -20,11 +20,13 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 from tqdm import tqdm
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
 
 from axlewhine.frames import GEAR_AXES
 
@@ -94,6 +96,9 @@ def modal_transfer(
             raise ValueError("modes: the residual flexibility needs a constrained model "
                              "(no rigid-body modes)")
         if solve is None:
+            import scipy.sparse as sp  # here: the per-case response jobs never factorize
+            import scipy.sparse.linalg as spla
+
             solve = spla.splu(sp.csc_matrix(K), permc_spec="MMD_AT_PLUS_A",
                               options={"SymmetricMode": True}).solve
         unit = np.zeros((K.shape[0], inputs.size))
@@ -198,6 +203,9 @@ def direct_response(
     ndarray, shape (n_freq, n)
         Complex displacements [m].
     """
+    import scipy.sparse as sp  # here: a check on moderate models, not the per-case jobs
+    import scipy.sparse.linalg as spla
+
     K, M = sp.csr_matrix(K), sp.csr_matrix(M)
     C = None if C is None else sp.csr_matrix(C)
     out = np.empty((len(frequencies_hz), K.shape[0]), dtype=complex)

@@ -9,12 +9,16 @@ advance by eps0 > 0 along L before the flanks touch (delta_d = eps0 at zero forc
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pandas as pd
 
 from axlewhine.frames import to_body_frames
 from axlewhine.gears.mesh_table import SINGLE_POINT, MeshTable, mesh_table_frame
 from axlewhine.gears.tca import TcaResult
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 
 def mesh_cycle_roll_angles(pinion_teeth: int, n: int) -> np.ndarray:

@@ -18,6 +18,9 @@ from axlewhine.gears.blank import Cone
 
 #: Finite-difference steps for the surface parameters (blade height [m], cutter angle [rad]).
 PARAM_STEPS = np.array([1e-6, 1e-7])
+#: Parameter offsets of the Newton solve's difference stencil: the point, +-step 0, +-step 1.
+STENCIL = np.array([[0.0, 0.0], [PARAM_STEPS[0], 0.0], [-PARAM_STEPS[0], 0.0],
+                    [0.0, PARAM_STEPS[1]], [0.0, -PARAM_STEPS[1]]])
 
 
 @dataclass(frozen=True)
@@ -173,12 +176,9 @@ def _unfolded(height: np.ndarray, start: int) -> np.ndarray:
 
 
 def _residual_and_jacobian(surface, cone, x, target):
-    lh = np.stack(cone.blank_coordinates(surface(x)), axis=-1)
+    # the point and its four central-difference neighbours in one surface call
+    lh = np.stack(cone.blank_coordinates(surface(x[None] + STENCIL[:, None])), axis=-1)
     jac = np.empty(x.shape + (2,))
     for k in range(2):
-        dx = np.zeros(2)
-        dx[k] = PARAM_STEPS[k]
-        lp = np.stack(cone.blank_coordinates(surface(x + dx)), axis=-1)
-        lm = np.stack(cone.blank_coordinates(surface(x - dx)), axis=-1)
-        jac[..., k] = (lp - lm) / (2.0 * PARAM_STEPS[k])
-    return lh - target, jac
+        jac[..., k] = (lh[1 + 2 * k] - lh[2 + 2 * k]) / (2.0 * PARAM_STEPS[k])
+    return lh[0] - target, jac

@@ -26,31 +26,11 @@ import numpy as np
 
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid, blank_targets, solve_blank_points
+from axlewhine.gears.vectors import cross, rotate, rotate_coordinate
 
 #: Spiral direction of a right-hand gear in the machine frame (chosen so that the left-hand
 #: pinion / right-hand gear pair reproduces the pitch-cone line of action, eq 2.4).
 RIGHT_HAND = -1.0
-
-
-def rotate(v: np.ndarray, axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Rotate vectors about a unit axis through the origin (Rodrigues).
-
-    Parameters
-    ----------
-    v : ndarray, shape (..., 3)
-        Vectors.
-    axis : ndarray, shape (3,) or (..., 3)
-        Unit rotation axis.
-    angle : ndarray, shape (...)
-        Right-handed rotation angle [rad].
-    """
-    c, s = np.cos(angle), np.sin(angle)
-    ax, ay, az = (np.asarray(axis)[..., k] for k in range(3))
-    vx, vy, vz = v[..., 0], v[..., 1], v[..., 2]
-    dot = (ax * vx + ay * vy + az * vz) * (1.0 - c)
-    return np.stack([vx * c + (ay * vz - az * vy) * s + ax * dot,
-                     vy * c + (az * vx - ax * vz) * s + ay * dot,
-                     vz * c + (ax * vy - ay * vx) * s + az * dot], axis=-1)
 
 
 @dataclass(frozen=True)
@@ -94,16 +74,16 @@ class GearGenerator:
         z, th = params[..., 0], params[..., 1]
         # blade point and blade direction turned together (one cos/sin of theta for both)
         base = self.radius_vector + z[..., None] * self.blade
-        local, d_z = rotate(np.stack([base, np.broadcast_to(self.blade, base.shape)]), E_Z, th)
+        local, d_z = rotate_coordinate(np.stack([base, np.broadcast_to(self.blade, base.shape)]), 2, th)
         carried = self.centre + local
-        d_t = np.cross(E_Z, local) - self.hob_ratio * np.cross(E_Z, carried)
+        d_t = cross(E_Z, local) - self.hob_ratio * cross(E_Z, carried)
         r = carried
         if self.hob_ratio != 0.0:
             # the crown gear's turn while the cutter turns (face hobbing); face milling's is
             # zero, a rotation by 0 rad, skipped (it returns its input exactly)
             turn = -self.hob_ratio * th
-            r, d_z, d_t = (rotate(v, E_Z, turn) for v in (carried, d_z, d_t))
-        n = np.cross(d_z, d_t)
+            r, d_z, d_t = rotate_coordinate(np.stack([carried, d_z, d_t]), 2, turn)
+        n = cross(d_z, d_t)
         return r, self.orientation * n / np.linalg.norm(n, axis=-1, keepdims=True)
 
     def surface(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -113,13 +93,13 @@ class GearGenerator:
         ``Omega = roll_ratio e_z - a`` solved in closed form for the crown rotation q.
         """
         r, n = self.crown(params)
-        m = np.cross(r, n)
+        m = cross(r, n)
         om = self.roll_ratio * E_Z - self.gear_axis
         a = om[0] * m[..., 0] + om[1] * m[..., 1]
         b = om[1] * m[..., 0] - om[0] * m[..., 1]
         q = _nearest_root(a, b, om[2] * m[..., 2])
         # points and normals turned together (one cos/sin per angle for both)
-        turned = rotate(np.stack([r, n]), E_Z, q)
+        turned = rotate_coordinate(np.stack([r, n]), 2, q)
         r_g, n_g = rotate(turned, self.gear_axis, -q / self.roll_ratio)
         return self.apex + r_g @ self.frame, n_g @ self.frame
 
@@ -137,10 +117,10 @@ def _nearest_root(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     rho = np.hypot(a, b)
     with np.errstate(invalid="ignore"):
         q0, dq = np.arctan2(b, a), np.arccos(-c / rho)
-    roots = np.stack([q0 + dq, q0 - dq])
-    roots = (roots + np.pi) % (2.0 * np.pi) - np.pi
-    pick = np.argmin(np.abs(roots), axis=0)
-    return np.take_along_axis(roots, pick[None], axis=0)[0]
+    plus = (q0 + dq + np.pi) % (2.0 * np.pi) - np.pi
+    minus = (q0 - dq + np.pi) % (2.0 * np.pi) - np.pi
+    # the first of the two on a tie (both NaN together: dq and q0 enter both)
+    return np.where(np.abs(minus) < np.abs(plus), minus, plus)
 
 
 def _spiral(blank: HypoidBlank, frame: np.ndarray, hand: float) -> tuple[float, float]:

@@ -27,8 +27,8 @@ from axlewhine.gears.gear_flank import (
     gear_side_sign,
     mean_normal_basis,
     parameter_spans,
-    rotate,
 )
+from axlewhine.gears.vectors import cross, rotate, rotate_coordinate
 
 E_Y = np.array([0.0, 1.0, 0.0])
 #: Fraction of the gear addendum that reaches the pinion flank (chosen: the last 15 % of the gear
@@ -144,20 +144,20 @@ class PinionGenerator:
         rho = r - self.gear_axis_point
         u, w2 = self.spin, self.ratio
         q = np.cross(E_Y, self.gear_axis_point)
-        m0 = np.cross(rho, nu)
+        m0 = cross(rho, nu)
         u_nu, u_m0 = nu @ u, m0 @ u
-        c0 = (q @ u) * u_nu + (E_Y @ u) * u_m0 - w2 * np.sum(nu * np.cross(u, rho), axis=-1)
+        c0 = (q @ u) * u_nu + (E_Y @ u) * u_m0 - w2 * np.sum(nu * cross(u, rho), axis=-1)
         c1 = nu @ q - (q @ u) * u_nu + m0 @ E_Y - (E_Y @ u) * u_m0
-        c2 = np.cross(u, nu) @ q + np.cross(u, m0) @ E_Y
+        c2 = cross(u, nu) @ q + cross(u, m0) @ E_Y
         return c0, c1, c2, rho, nu
 
     def surface(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Pinion flank points [m] and unit normals out of the pinion, pinion at rest."""
         phi2, rho, nu = self.contact_angle(params)
-        r = self.gear_axis_point + rotate(rho, self.spin, phi2)
-        n = rotate(nu, self.spin, phi2)
-        phi1 = phi2 / self.ratio
-        return rotate(r, E_Y, -phi1), -rotate(n, E_Y, -phi1)
+        turned = rotate(np.stack([rho, nu]), self.spin, phi2)
+        turned[0] += self.gear_axis_point
+        r, n = rotate_coordinate(turned, 1, -phi2 / self.ratio)
+        return r, -n
 
     def points(self, params: np.ndarray) -> np.ndarray:
         """Pinion flank points only [m]."""
@@ -269,5 +269,5 @@ def meshing_residual(blank: HypoidBlank, points: np.ndarray, normals: np.ndarray
     phi1 : ndarray, shape (...)
         Pinion roll angle [rad].
     """
-    r, n = rotate(points, E_Y, phi1), rotate(normals, E_Y, phi1)
+    r, n = rotate_coordinate(np.stack(np.broadcast_arrays(points, normals)), 1, phi1)
     return np.sum(n * blank.sliding_velocity(r), axis=-1)

@@ -26,7 +26,7 @@ from scipy.spatial import cKDTree
 
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid, newton_blank_points
-from axlewhine.gears.gear_flank import RIGHT_HAND, gear_flank_grid, rotate
+from axlewhine.gears.gear_flank import RIGHT_HAND, gear_flank_grid
 from axlewhine.gears.pinion_flank import (
     E_Y,
     GEAR_TIP_REACH,
@@ -37,6 +37,7 @@ from axlewhine.gears.pinion_flank import (
     pinion_generator,
     pinion_side_to_gear,
 )
+from axlewhine.gears.vectors import cross, rotate, rotate_coordinate
 
 LOG = logging.getLogger(__name__)
 E_Z = np.array([0.0, 0.0, 1.0])
@@ -153,14 +154,27 @@ class _Mesh:
         """Fixed-frame points (or vectors) in the gear's rest coordinates."""
         if not vector:
             x = x - self.g0 - self.gear_shift
-        x = rotate(x, E_Z, np.full(x.shape[:-1], self.mis.shaft_angle))
+        x = rotate_coordinate(x, 2, np.full(x.shape[:-1], self.mis.shaft_angle))
         x = rotate(x, self.u, -phi2)
         return x if vector else x + self.g0
 
     def pinion_fixed(self, p: np.ndarray, phi1: np.ndarray, vector: bool) -> np.ndarray:
         """Pinion rest points (or vectors) in the fixed frame at roll angle phi1."""
-        x = rotate(p, E_Y, phi1)
+        x = rotate_coordinate(p, 1, phi1)
         return x if vector else x + self.mis.pinion_axial * E_Y
+
+    def gear_rest_rays(self, p: np.ndarray, n: np.ndarray, phi1: np.ndarray,
+                       phi2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Pinion rest points and normals at roll angle phi1 in the gear's rest coordinates at
+        gear rotation phi2 (``to_gear_rest`` of ``pinion_fixed``, both turned together)."""
+        x = self.pinion_fixed(np.stack(np.broadcast_arrays(p, n)), phi1, True)
+        x[0] += self.mis.pinion_axial * E_Y
+        x[0] -= self.g0
+        x[0] -= self.gear_shift
+        x = rotate_coordinate(x, 2, np.full(x.shape[:-1], self.mis.shaft_angle))
+        x = rotate(x, self.u, -phi2)
+        x[0] += self.g0
+        return x[0], x[1]
 
     def ease_off(self, p: np.ndarray) -> np.ndarray:
         """Pinion ease-off at rest points [m]."""
@@ -187,19 +201,18 @@ class _Mesh:
         from the nearest gear-grid point. The params returned are NaN where the ray missed.
         """
         phi2 = self.blank.ratio * phi1 + delta
-        q = self.to_gear_rest(self.pinion_fixed(p, phi1, False), phi2, False)
-        m = self.to_gear_rest(self.pinion_fixed(n, phi1, True), phi2, True)
+        q, m = self.gear_rest_rays(p, n, phi1, phi2)
         if start is None:
             near = self.tree.query(q.reshape(-1, 3))[1]
-            x, t, ok = self._ray_cast(q, m, self.tree_params[near].reshape(q.shape[:-1] + (2,)))
+            x, t, ok, hit = self._ray_cast(q, m, self.tree_params[near].reshape(q.shape[:-1] + (2,)))
         else:
             cast = np.isfinite(start).all(axis=-1)
             x, t = np.full(q.shape[:-1] + (2,), np.nan), np.full(q.shape[:-1], np.nan)
-            ok = np.zeros(q.shape[:-1], bool)
-            x[cast], t[cast], ok[cast] = self._ray_cast(q[cast], m[cast], start[cast])
+            ok, hit = np.zeros(q.shape[:-1], bool), np.full(q.shape, np.nan)
+            x[cast], t[cast], ok[cast], hit[cast] = self._ray_cast(q[cast], m[cast], start[cast])
         x = np.where(ok[..., None], x, np.nan)
-        hit = self.gear.points(x)
-        lam = self.sense * np.sum(m * np.cross(self.u, hit - self.g0), axis=-1)
+        hit = np.where(ok[..., None], hit, np.nan)
+        lam = self.sense * np.sum(m * cross(self.u, hit - self.g0), axis=-1)
         cd, h = self.gcone.blank_coordinates(hit)
         scale = self.blank.depth_scale(cd, self.gcone.mean_cone_distance)
         inside = (
@@ -213,27 +226,27 @@ class _Mesh:
 
     def _ray_cast(self, q, m, guess, max_iter: int = 12):
         """Solve gear(x) = q + t m for (x, t) by Newton with finite-difference tangents, each
-        ray iterated until its own residual is below 1e-14 m (scaled), at most ``max_iter``."""
+        ray iterated until its own residual is below 1e-14 m (scaled), at most ``max_iter``;
+        (x, t, converged, the gear point at x [m])."""
         shape = q.shape[:-1]
         q, m = q.reshape(-1, 3), m.reshape(-1, 3)
         x = np.array(guess, float).reshape(-1, 2)
-        t = np.sum((self.gear.points(x) - q) * m, axis=-1)
-        steps = (1e-7, 1e-6)
-        act = np.arange(len(t))  # rays not yet converged
-        for _ in range(max_iter):
-            r = self.gear.points(x[act])
+        steps = np.array([[0.0, 0.0], [1e-7, 0.0], [0.0, 1e-6]])
+        act = np.arange(len(x))  # rays not yet converged
+        for it in range(max_iter):
+            # the point and its two forward-difference neighbours in one surface call
+            stencil = self.gear.points(x[act][None] + steps[:, None])
+            r = stencil[0]
+            if it == 0:
+                t = np.sum((r - q) * m, axis=-1)  # the guess's distance along the ray
             res = r - q[act] - t[act, None] * m[act]
             keep = ~(np.max(np.abs(res), axis=-1) < 1e-14 * self.scale)
             if not keep.any():
                 break
             act, r, res, xa = act[keep], r[keep], res[keep], x[act[keep]]
-            jac = np.empty(res.shape + (3,))
-            for k in range(2):
-                dx = np.zeros(2)
-                dx[k] = steps[k]
-                jac[..., k] = (self.gear.points(xa + dx) - r) / steps[k]
-            jac[..., 2] = -m[act]
-            step = np.linalg.solve(jac, -res[..., None])[..., 0]
+            d_z = (stencil[1, keep] - r) / steps[1, 0]
+            d_t = (stencil[2, keep] - r) / steps[2, 1]
+            step = np.linalg.solve(np.stack([d_z, d_t, -m[act]], axis=-1), -res[..., None])[..., 0]
             step = np.where(np.isfinite(step), step, 0.0)
             step[..., 0] = np.clip(step[..., 0], -2e-3, 2e-3)
             step[..., 1] = np.clip(step[..., 1], -0.05, 0.05)
@@ -243,7 +256,7 @@ class _Mesh:
         # distance along the ray to the tangent plane at the hit: removes the in-plane residual
         t = t + np.sum(res * n_g, axis=-1) / np.sum(m * n_g, axis=-1)
         ok = np.max(np.abs(res), axis=-1) < 1e-10 * self.scale
-        return x.reshape(shape + (2,)), t.reshape(shape), ok.reshape(shape)
+        return x.reshape(shape + (2,)), t.reshape(shape), ok.reshape(shape), r.reshape(shape + (3,))
 
 
 def unloaded_tca(

@@ -1,0 +1,70 @@
+"""Vector algebra of the tooth-contact kernels on stacks of 3-vectors (last axis), without numpy's
+generic overhead (axis normalization, moveaxis, stacking): Rodrigues' rotation, the plane
+rotation about a coordinate axis and the cross product, each with the same floating-point
+operations as the general form, so that the flank grids (whose bytes key the solid-compliance
+cache) and the TCA stay bitwise equal."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def rotate(v: np.ndarray, axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Rotate vectors about a unit axis through the origin (Rodrigues).
+
+    Parameters
+    ----------
+    v : ndarray, shape (..., 3)
+        Vectors.
+    axis : ndarray, shape (3,) or (..., 3)
+        Unit rotation axis.
+    angle : ndarray, shape (...)
+        Right-handed rotation angle [rad].
+    """
+    c, s = np.cos(angle), np.sin(angle)
+    axis = np.asarray(axis)
+    ax, ay, az = axis[..., 0], axis[..., 1], axis[..., 2]
+    vx, vy, vz = v[..., 0], v[..., 1], v[..., 2]
+    dot = (ax * vx + ay * vy + az * vz) * (1.0 - c)
+    out = np.empty(np.broadcast_shapes(v.shape, axis.shape, np.shape(c) + (3,)))
+    out[..., 0] = vx * c + (ay * vz - az * vy) * s + ax * dot
+    out[..., 1] = vy * c + (az * vx - ax * vz) * s + ay * dot
+    out[..., 2] = vz * c + (ax * vy - ay * vx) * s + az * dot
+    return out
+
+
+def rotate_coordinate(v: np.ndarray, k: int, angle: np.ndarray) -> np.ndarray:
+    """``rotate(v, e_k, angle)`` about the coordinate axis k (0, 1, 2: x, y, z) as a plane
+    rotation of the other two components: the same arithmetic as Rodrigues' formula without
+    its zero terms (equal to it bitwise, but for the sign of an exact zero).
+
+    Parameters
+    ----------
+    v : ndarray, shape (..., 3)
+        Vectors.
+    k : int
+        Index of the rotation axis.
+    angle : ndarray, shape (...)
+        Right-handed rotation angle [rad].
+    """
+    c, s = np.cos(angle), np.sin(angle)
+    i, j = (k + 1) % 3, (k + 2) % 3
+    vi, vj, vk = v[..., i], v[..., j], v[..., k]
+    out = np.empty(np.broadcast_shapes(v.shape, np.shape(c) + (3,)))
+    out[..., i] = vi * c - vj * s
+    out[..., j] = vj * c + vi * s
+    out[..., k] = vk * c + vk * (1.0 - c)
+    return out
+
+
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``numpy.cross`` of 3-vectors on the last axis (broadcast), without its axis handling
+    (the same products and differences: equal bitwise)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a1 * b2 - a2 * b1
+    out[..., 1] = a2 * b0 - a0 * b2
+    out[..., 2] = a0 * b1 - a1 * b0
+    return out

@@ -163,7 +163,7 @@ def main(before: str, after: str, runs: int, cache_dir: str, inputs: str, work: 
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--before", required=True, help="sources of the reference code (e.g. main's src)")
+    ap.add_argument("--before", help="sources of the reference code (e.g. an archive of main's src)")
     ap.add_argument("--after", default=str(ROOT / "src"), help="sources of the code under test")
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--cache", default=str(ROOT / "results/cache/tooth_compliance"))
@@ -177,5 +177,7 @@ if __name__ == "__main__":
         Path(a.inputs).write_bytes(pickle.dumps(prepare(a.cache)))
     elif a.child:
         child(a.inputs, a.child, a.cache, a.out)
+    elif a.before is None:
+        ap.error("--before: expected the reference sources (e.g. `git archive d8539e5 src`)")
     else:
         write_result("bench_contact_kernels", main(a.before, a.after, a.runs, a.cache, a.inputs, a.work))

@@ -26,7 +26,7 @@ import numpy as np
 
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid, blank_targets, solve_blank_points
-from axlewhine.gears.vectors import cross, rotate, rotate_coordinate
+from axlewhine.gears.vectors import cross, norm, rotate, rotate_coordinate
 
 #: Spiral direction of a right-hand gear in the machine frame (chosen so that the left-hand
 #: pinion / right-hand gear pair reproduces the pitch-cone line of action, eq 2.4).
@@ -76,7 +76,11 @@ class GearGenerator:
         base = self.radius_vector + z[..., None] * self.blade
         local, d_z = rotate_coordinate(np.stack([base, np.broadcast_to(self.blade, base.shape)]), 2, th)
         carried = self.centre + local
-        d_t = cross(E_Z, local) - self.hob_ratio * cross(E_Z, carried)
+        # e_z x local - k e_z x carried, e_z x v = (-v_y, v_x, 0) written out
+        d_t = np.empty_like(local)
+        d_t[..., 0] = -local[..., 1] - self.hob_ratio * -carried[..., 1]
+        d_t[..., 1] = local[..., 0] - self.hob_ratio * carried[..., 0]
+        d_t[..., 2] = 0.0
         r = carried
         if self.hob_ratio != 0.0:
             # the crown gear's turn while the cutter turns (face hobbing); face milling's is
@@ -84,7 +88,7 @@ class GearGenerator:
             turn = -self.hob_ratio * th
             r, d_z, d_t = rotate_coordinate(np.stack([carried, d_z, d_t]), 2, turn)
         n = cross(d_z, d_t)
-        return r, self.orientation * n / np.linalg.norm(n, axis=-1, keepdims=True)
+        return r, self.orientation * n / norm(n)[..., None]
 
     def surface(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Generated gear flank points [m] and outward unit normals, fixed frame, gear at rest.
@@ -117,10 +121,17 @@ def _nearest_root(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     rho = np.hypot(a, b)
     with np.errstate(invalid="ignore"):
         q0, dq = np.arctan2(b, a), np.arccos(-c / rho)
-    plus = (q0 + dq + np.pi) % (2.0 * np.pi) - np.pi
-    minus = (q0 - dq + np.pi) % (2.0 * np.pi) - np.pi
+    plus, minus = _wrap(q0 + dq), _wrap(q0 - dq)
     # the first of the two on a tie (both NaN together: dq and q0 enter both)
     return np.where(np.abs(minus) < np.abs(plus), minus, plus)
+
+
+def _wrap(q: np.ndarray) -> np.ndarray:
+    """``(q + pi) % (2 pi) - pi`` for q in [-2 pi, 2 pi] (the roots above), equal bitwise: in
+    that range the remainder shifts ``q + pi`` by at most one period (exactly, by Sterbenz'
+    lemma, above the period), without the remainder's floor division."""
+    y = q + np.pi
+    return ((y + (y < 0.0) * (2.0 * np.pi)) - (y >= 2.0 * np.pi) * (2.0 * np.pi)) - np.pi
 
 
 def _spiral(blank: HypoidBlank, frame: np.ndarray, hand: float) -> tuple[float, float]:

@@ -28,6 +28,7 @@ import logging
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from scipy.interpolate import RectBivariateSpline
@@ -38,11 +39,12 @@ from tqdm import tqdm
 
 from axlewhine.gears.condensation import MeshState, condense
 from axlewhine.gears.contact_solver import ContactSolution, solve_contact
-from axlewhine.gears.gear_flank import rotate
+from axlewhine.gears.flank_grid import FlankGrid
 from axlewhine.gears.hertz import halfspace_compliance
 from axlewhine.gears.pinion_flank import E_Y
 from axlewhine.gears.solid_compliance import SolidCompliance
 from axlewhine.gears.tca import TcaResult
+from axlewhine.gears.vectors import cross, rotate_coordinate
 
 LOG = logging.getLogger(__name__)
 
@@ -108,8 +110,7 @@ class ContactCells:
         """Rigid normal approach per radian of pinion rotation in the closing sense,
         sense n_i . (Y x r_i) [m/rad] (positive on the loaded flank: the pinion turns by
         sense dtheta for a rigid approach dtheta)."""
-        return self.sense * np.einsum("ij,ij->i", self.normals,
-                                      np.cross([0.0, 1.0, 0.0], self.positions))
+        return self.sense * np.einsum("ij,ij->i", self.normals, cross(E_Y, self.positions))
 
 
 @dataclass(frozen=True)
@@ -157,6 +158,37 @@ def _refine(values: np.ndarray, factor: tuple[int, int]) -> np.ndarray:
     return out.reshape(out.shape[:2] + values.shape[2:])
 
 
+class RefinedGrid(NamedTuple):
+    """The pinion flank grid of a TCA refined for the contact cells (:func:`refined_grid`)."""
+
+    #: Refined points [m] and unit normals, (n_l, n_h, 3), pinion at rest.
+    points: np.ndarray
+    normals: np.ndarray
+    #: Heights above the pinion pitch cone [m], (n_l, n_h).
+    height: np.ndarray
+    #: Arc lengths along the lengthwise grid lines from mid-face, and along the profile lines
+    #: from the first row [m], (n_l, n_h).
+    face: np.ndarray
+    across: np.ndarray
+    #: Half cell size (profile, lengthwise) [m], (2,).
+    half_size: np.ndarray
+
+
+def refined_grid(grid: FlankGrid, refine: tuple[int, int]) -> RefinedGrid:
+    """The pinion flank grid refined by bicubic splines by the factors ``refine`` (lengthwise,
+    profile), with its arc-length coordinates and half cell size (see :func:`hypoid_cells`)."""
+    points, normals = _refine(grid.points, refine), _refine(grid.normals, refine)
+    normals /= np.linalg.norm(normals, axis=-1, keepdims=True)
+    height = _refine(grid.height, refine)
+    n_l, n_h = height.shape
+    d_l = np.linalg.norm(np.diff(points, axis=0), axis=-1)
+    d_h = np.linalg.norm(np.diff(points, axis=1), axis=-1)
+    s_l = np.concatenate([np.zeros((1, n_h)), np.cumsum(d_l, axis=0)], axis=0)
+    s_l = s_l - s_l[n_l // 2]
+    s_h = np.concatenate([np.zeros((n_l, 1)), np.cumsum(d_h, axis=1)], axis=1)
+    return RefinedGrid(points, normals, height, s_l, s_h, np.array([d_h.mean(), d_l.mean()]) / 2.0)
+
+
 def hypoid_cells(
     tca: TcaResult,
     index: int,
@@ -165,6 +197,7 @@ def hypoid_cells(
     gear_reference_radius: float,
     reach: float = 50e-6,
     refine: tuple[int, int] = (2, 3),
+    fine: RefinedGrid | None = None,
 ) -> ContactCells:
     """Potential contact cells of a hypoid pair at one roll angle of an unloaded TCA.
 
@@ -210,6 +243,8 @@ def hypoid_cells(
         cell could close).
     refine : tuple of int, optional
         Refinement factors of the TCA grid (lengthwise, profile).
+    fine : RefinedGrid, optional
+        ``refined_grid(tca.pinion, refine)``, the same at every roll angle (made here if None).
 
     Returns
     -------
@@ -224,16 +259,7 @@ def hypoid_cells(
         if valid[j].any():
             near = distance_transform_edt(~valid[j], return_distances=False, return_indices=True)
             fill[j] = sep[j][tuple(near)]
-    points, normals = _refine(grid.points, refine), _refine(grid.normals, refine)
-    normals /= np.linalg.norm(normals, axis=-1, keepdims=True)
-    height = _refine(grid.height, refine)
-    n_l, n_h = height.shape
-    d_l = np.linalg.norm(np.diff(points, axis=0), axis=-1)
-    d_h = np.linalg.norm(np.diff(points, axis=1), axis=-1)
-    s_l = np.concatenate([np.zeros((1, n_h)), np.cumsum(d_l, axis=0)], axis=0)
-    s_l = s_l - s_l[n_l // 2]
-    s_h = np.concatenate([np.zeros((n_l, 1)), np.cumsum(d_h, axis=1)], axis=1)
-    half = np.array([d_h.mean(), d_l.mean()]) / 2.0
+    points, normals, height, s_l, s_h, half = fine or refined_grid(grid, refine)
     blocks = []
     for j, k in enumerate(tca.pairs):
         if not valid[j].any():
@@ -250,8 +276,9 @@ def hypoid_cells(
         if not keep.any():
             continue
         phi = np.full(keep.sum(), tca.roll_angle[index] + 2.0 * np.pi * k / pinion_teeth)
+        positions, turned = rotate_coordinate(np.stack([points[keep], normals[keep]]), 1, phi)
         blocks.append(dict(
-            positions=rotate(points[keep], E_Y, phi), normals=rotate(normals[keep], E_Y, phi),
+            positions=positions, normals=turned,
             separation=s[keep], pair=np.full(keep.sum(), j), tooth=np.full(keep.sum(), k),
             pinion_radius=pinion_reference_radius + height[keep],
             gear_radius=gear_reference_radius - height[keep], face=s_l[keep], across=s_h[keep],
@@ -263,7 +290,7 @@ def hypoid_cells(
     # The TCA's gear arm is signed: positive where the pinion drives (drive flank), negative
     # where the gear drives (coast flank); the pinion arms of conjugate action share its sign.
     sense = float(np.sign(tca.gear_arm[index]))
-    arms = sense * np.einsum("ij,ij->i", cat["normals"], np.cross(E_Y, cat["positions"]))
+    arms = sense * np.einsum("ij,ij->i", cat["normals"], cross(E_Y, cat["positions"]))
     cat["separation"] = cat["separation"] - arms * np.min(cat["separation"] / arms)
     # closing approach of the gear's TCA position, in both senses (gear arm and TE signed)
     eps0 = -float(tca.gear_arm[index] * tca.transmission_error[index])
@@ -278,12 +305,15 @@ def roll_angle_cells(tca: TcaResult, pinion_teeth: int, pinion_reference_radius:
     they do not depend on the torque."""
     index = {float(p): i for i, p in enumerate(tca.roll_angle)}
     built: dict[float, ContactCells] = {}
+    fine: list[RefinedGrid] = []  # the refined grid, made with the first cells
 
     def cells(phi: float) -> ContactCells:
         if float(phi) not in built:
+            if not fine:
+                fine.append(refined_grid(tca.pinion, refine))
             built[float(phi)] = hypoid_cells(tca, index[float(phi)], pinion_teeth,
                                              pinion_reference_radius, gear_reference_radius,
-                                             reach, refine)
+                                             reach, refine, fine[0])
         return built[float(phi)]
 
     return cells

@@ -37,7 +37,7 @@ from axlewhine.gears.pinion_flank import (
     pinion_generator,
     pinion_side_to_gear,
 )
-from axlewhine.gears.vectors import cross, rotate, rotate_coordinate
+from axlewhine.gears.vectors import cross, dot, max_abs, rotate, rotate_coordinate
 
 LOG = logging.getLogger(__name__)
 E_Z = np.array([0.0, 0.0, 1.0])
@@ -154,7 +154,7 @@ class _Mesh:
         """Fixed-frame points (or vectors) in the gear's rest coordinates."""
         if not vector:
             x = x - self.g0 - self.gear_shift
-        x = rotate_coordinate(x, 2, np.full(x.shape[:-1], self.mis.shaft_angle))
+        x = rotate_coordinate(x, 2, self.mis.shaft_angle)
         x = rotate(x, self.u, -phi2)
         return x if vector else x + self.g0
 
@@ -171,7 +171,7 @@ class _Mesh:
         x[0] += self.mis.pinion_axial * E_Y
         x[0] -= self.g0
         x[0] -= self.gear_shift
-        x = rotate_coordinate(x, 2, np.full(x.shape[:-1], self.mis.shaft_angle))
+        x = rotate_coordinate(x, 2, self.mis.shaft_angle)
         x = rotate(x, self.u, -phi2)
         x[0] += self.g0
         return x[0], x[1]
@@ -212,7 +212,7 @@ class _Mesh:
             x[cast], t[cast], ok[cast], hit[cast] = self._ray_cast(q[cast], m[cast], start[cast])
         x = np.where(ok[..., None], x, np.nan)
         hit = np.where(ok[..., None], hit, np.nan)
-        lam = self.sense * np.sum(m * cross(self.u, hit - self.g0), axis=-1)
+        lam = self.sense * dot(m, cross(self.u, hit - self.g0))
         cd, h = self.gcone.blank_coordinates(hit)
         scale = self.blank.depth_scale(cd, self.gcone.mean_cone_distance)
         inside = (
@@ -238,9 +238,9 @@ class _Mesh:
             stencil = self.gear.points(x[act][None] + steps[:, None])
             r = stencil[0]
             if it == 0:
-                t = np.sum((r - q) * m, axis=-1)  # the guess's distance along the ray
+                t = dot(r - q, m)  # the guess's distance along the ray
             res = r - q[act] - t[act, None] * m[act]
-            keep = ~(np.max(np.abs(res), axis=-1) < 1e-14 * self.scale)
+            keep = ~(max_abs(res) < 1e-14 * self.scale)
             if not keep.any():
                 break
             act, r, res, xa = act[keep], r[keep], res[keep], x[act[keep]]
@@ -254,8 +254,8 @@ class _Mesh:
         r, n_g = self.gear.surface(x)
         res = r - q - t[..., None] * m
         # distance along the ray to the tangent plane at the hit: removes the in-plane residual
-        t = t + np.sum(res * n_g, axis=-1) / np.sum(m * n_g, axis=-1)
-        ok = np.max(np.abs(res), axis=-1) < 1e-10 * self.scale
+        t = t + dot(res, n_g) / dot(m, n_g)
+        ok = max_abs(res) < 1e-10 * self.scale
         return x.reshape(shape + (2,)), t.reshape(shape), ok.reshape(shape), r.reshape(shape + (3,))
 
 

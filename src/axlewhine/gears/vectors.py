@@ -68,3 +68,20 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     out[..., 1] = a2 * b0 - a0 * b2
     out[..., 2] = a0 * b1 - a1 * b0
     return out
+
+
+def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``numpy.sum(a * b, axis=-1)`` of 3-vectors, the products summed in its order (equal
+    bitwise) without the reduction's per-row overhead."""
+    return (a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1]) + a[..., 2] * b[..., 2]
+
+
+def norm(v: np.ndarray) -> np.ndarray:
+    """``numpy.linalg.norm(v, axis=-1)`` of 3-vectors (equal bitwise: the squares summed in
+    its order)."""
+    return np.sqrt(dot(v, v))
+
+
+def max_abs(v: np.ndarray) -> np.ndarray:
+    """``numpy.max(numpy.abs(v), axis=-1)`` of 3-vectors (NaN where a component is NaN)."""
+    return np.maximum(np.maximum(np.abs(v[..., 0]), np.abs(v[..., 1])), np.abs(v[..., 2]))

@@ -26,7 +26,8 @@ import numpy as np
 
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid, blank_targets, solve_blank_points
-from axlewhine.gears.vectors import cross, norm, rotate, rotate_coordinate
+from axlewhine.gears.vectors import cross_components, turn_axis, turn_z
+from axlewhine.gears.vectors import rotate as rotate  # re-exported: its home before vectors
 
 #: Spiral direction of a right-hand gear in the machine frame (chosen so that the left-hand
 #: pinion / right-hand gear pair reproduces the pitch-cone line of action, eq 2.4).
@@ -71,40 +72,51 @@ class GearGenerator:
 
     def crown(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Crown-gear surface points [m] and unit normals (machine frame) at (z [m], theta [rad])."""
+        r, n = self._crown(params)
+        return np.stack(r, axis=-1), np.stack(n, axis=-1)
+
+    def _crown(self, params: np.ndarray) -> tuple[tuple, tuple]:
+        """``crown`` as component arrays (x, y, z) of the points and normals."""
         z, th = params[..., 0], params[..., 1]
+        c, s = np.cos(th), np.sin(th)
         # blade point and blade direction turned together (one cos/sin of theta for both)
-        base = self.radius_vector + z[..., None] * self.blade
-        local, d_z = rotate_coordinate(np.stack([base, np.broadcast_to(self.blade, base.shape)]), 2, th)
-        carried = self.centre + local
+        base = tuple(self.radius_vector[k] + z * self.blade[k] for k in range(3))
+        local = turn_z(base, c, s)
+        d_z = turn_z(tuple(self.blade), c, s)
+        carried = tuple(self.centre[k] + local[k] for k in range(3))
         # e_z x local - k e_z x carried, e_z x v = (-v_y, v_x, 0) written out
-        d_t = np.empty_like(local)
-        d_t[..., 0] = -local[..., 1] - self.hob_ratio * -carried[..., 1]
-        d_t[..., 1] = local[..., 0] - self.hob_ratio * carried[..., 0]
-        d_t[..., 2] = 0.0
+        k = self.hob_ratio
+        d_t = (-local[1] - k * -carried[1], local[0] - k * carried[0], np.zeros_like(z))
         r = carried
-        if self.hob_ratio != 0.0:
+        if k != 0.0:
             # the crown gear's turn while the cutter turns (face hobbing); face milling's is
             # zero, a rotation by 0 rad, skipped (it returns its input exactly)
-            turn = -self.hob_ratio * th
-            r, d_z, d_t = rotate_coordinate(np.stack([carried, d_z, d_t]), 2, turn)
-        n = cross(d_z, d_t)
-        return r, self.orientation * n / norm(n)[..., None]
+            turn = -k * th
+            c, s = np.cos(turn), np.sin(turn)
+            r, d_z, d_t = (turn_z(v, c, s) for v in (carried, d_z, d_t))
+        n = cross_components(d_z, d_t)
+        size = np.sqrt((n[0] * n[0] + n[1] * n[1]) + n[2] * n[2])
+        return r, tuple(self.orientation * n[k] / size for k in range(3))
 
     def surface(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Generated gear flank points [m] and outward unit normals, fixed frame, gear at rest.
 
         Equation of meshing ``Omega . R_z(q) (r x n) = 0`` with the relative angular velocity
-        ``Omega = roll_ratio e_z - a`` solved in closed form for the crown rotation q.
+        ``Omega = roll_ratio e_z - a`` solved in closed form for the crown rotation q. The
+        arithmetic runs on component arrays (contiguous, no stacking of 3-vectors).
         """
-        r, n = self.crown(params)
-        m = cross(r, n)
+        r, n = self._crown(params)
+        m = cross_components(r, n)
         om = self.roll_ratio * E_Z - self.gear_axis
-        a = om[0] * m[..., 0] + om[1] * m[..., 1]
-        b = om[1] * m[..., 0] - om[0] * m[..., 1]
-        q = _nearest_root(a, b, om[2] * m[..., 2])
+        a = om[0] * m[0] + om[1] * m[1]
+        b = om[1] * m[0] - om[0] * m[1]
+        q = _nearest_root(a, b, om[2] * m[2])
         # points and normals turned together (one cos/sin per angle for both)
-        turned = rotate_coordinate(np.stack([r, n]), 2, q)
-        r_g, n_g = rotate(turned, self.gear_axis, -q / self.roll_ratio)
+        c, s = np.cos(q), np.sin(q)
+        r, n = turn_z(r, c, s), turn_z(n, c, s)
+        psi = -q / self.roll_ratio
+        c, s = np.cos(psi), np.sin(psi)
+        r_g, n_g = (np.stack(turn_axis(v, self.gear_axis, c, s), axis=-1) for v in (r, n))
         return self.apex + r_g @ self.frame, n_g @ self.frame
 
     def points(self, params: np.ndarray) -> np.ndarray:

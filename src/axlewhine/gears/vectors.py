@@ -85,3 +85,29 @@ def norm(v: np.ndarray) -> np.ndarray:
 def max_abs(v: np.ndarray) -> np.ndarray:
     """``numpy.max(numpy.abs(v), axis=-1)`` of 3-vectors (NaN where a component is NaN)."""
     return np.maximum(np.maximum(np.abs(v[..., 0]), np.abs(v[..., 1])), np.abs(v[..., 2]))
+
+
+# Component forms: a vector field as its (x, y, z) arrays, each contiguous, the cosine and sine
+# of the angle given (shared by the vectors turned together); the arithmetic of the forms above.
+
+
+def turn_z(v: tuple, c: np.ndarray, s: np.ndarray) -> tuple:
+    """``rotate_coordinate(v, 2, angle)`` of the components v = (x, y, z), c and s the cosine
+    and sine of the angle."""
+    return v[0] * c - v[1] * s, v[1] * c + v[0] * s, v[2] * c + v[2] * (1.0 - c)
+
+
+def turn_axis(v: tuple, axis: np.ndarray, c: np.ndarray, s: np.ndarray) -> tuple:
+    """``rotate(v, axis, angle)`` of the components v = (x, y, z) about a fixed unit axis (3,),
+    c and s the cosine and sine of the angle."""
+    ax, ay, az = axis[0], axis[1], axis[2]
+    vx, vy, vz = v
+    dot = (ax * vx + ay * vy + az * vz) * (1.0 - c)
+    return (vx * c + (ay * vz - az * vy) * s + ax * dot,
+            vy * c + (az * vx - ax * vz) * s + ay * dot,
+            vz * c + (ax * vy - ay * vx) * s + az * dot)
+
+
+def cross_components(a: tuple, b: tuple) -> tuple:
+    """``cross(a, b)`` of the components a = (x, y, z), b = (x, y, z)."""
+    return a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]

@@ -37,7 +37,7 @@ from axlewhine.gears.pinion_flank import (
     pinion_generator,
     pinion_side_to_gear,
 )
-from axlewhine.gears.vectors import cross, dot, max_abs, rotate, rotate_coordinate
+from axlewhine.gears.vectors import cross, dot, max_abs, rotate, rotate_coordinate, turn_axis, turn_z
 
 LOG = logging.getLogger(__name__)
 E_Z = np.array([0.0, 0.0, 1.0])
@@ -150,14 +150,6 @@ class _Mesh:
         self.sense = float(np.sign(n0[0] @ np.cross(self.u, p0[0] - self.g0)))
         self.gear_shift = mis.offset * E_Z + mis.gear_axial * rotate(blank.gear_axis, E_Z, rot)
 
-    def to_gear_rest(self, x: np.ndarray, phi2: np.ndarray, vector: bool) -> np.ndarray:
-        """Fixed-frame points (or vectors) in the gear's rest coordinates."""
-        if not vector:
-            x = x - self.g0 - self.gear_shift
-        x = rotate_coordinate(x, 2, self.mis.shaft_angle)
-        x = rotate(x, self.u, -phi2)
-        return x if vector else x + self.g0
-
     def pinion_fixed(self, p: np.ndarray, phi1: np.ndarray, vector: bool) -> np.ndarray:
         """Pinion rest points (or vectors) in the fixed frame at roll angle phi1."""
         x = rotate_coordinate(p, 1, phi1)
@@ -166,15 +158,24 @@ class _Mesh:
     def gear_rest_rays(self, p: np.ndarray, n: np.ndarray, phi1: np.ndarray,
                        phi2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Pinion rest points and normals at roll angle phi1 in the gear's rest coordinates at
-        gear rotation phi2 (``to_gear_rest`` of ``pinion_fixed``, both turned together)."""
-        x = self.pinion_fixed(np.stack(np.broadcast_arrays(p, n)), phi1, True)
-        x[0] += self.mis.pinion_axial * E_Y
-        x[0] -= self.g0
-        x[0] -= self.gear_shift
-        x = rotate_coordinate(x, 2, self.mis.shaft_angle)
-        x = rotate(x, self.u, -phi2)
-        x[0] += self.g0
-        return x[0], x[1]
+        gear rotation phi2 [rad]: turned to the fixed frame (``pinion_fixed``), less the gear's
+        displacement, turned back by the shaft-angle error and by phi2 about the gear axis; on
+        component arrays, the cosines and sines shared by points and normals."""
+        c, s = np.cos(phi1), np.sin(phi1)
+        c_sa, s_sa = np.cos(self.mis.shaft_angle), np.sin(self.mis.shaft_angle)
+        c_2, s_2 = np.cos(-phi2), np.sin(-phi2)
+        shift = self.mis.pinion_axial * E_Y
+        out = []
+        for v, point in ((p, True), (n, False)):
+            x = tuple(np.moveaxis(np.asarray(v), -1, 0))
+            x = (x[0] * c + x[2] * s, x[1] * c + x[1] * (1.0 - c), x[2] * c - x[0] * s)  # about e_y
+            if point:
+                x = tuple((x[k] + shift[k]) - self.g0[k] - self.gear_shift[k] for k in range(3))
+            x = turn_axis(turn_z(x, c_sa, s_sa), self.u, c_2, s_2)
+            if point:
+                x = tuple(x[k] + self.g0[k] for k in range(3))
+            out.append(np.stack(np.broadcast_arrays(*x), axis=-1))
+        return out[0], out[1]
 
     def ease_off(self, p: np.ndarray) -> np.ndarray:
         """Pinion ease-off at rest points [m]."""

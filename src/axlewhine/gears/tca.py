@@ -229,15 +229,17 @@ class _Mesh:
         """Solve gear(x) = q + t m for (x, t) by Newton with finite-difference tangents, each
         ray iterated until its own residual is below 1e-14 m (scaled), at most ``max_iter``;
         (x, t, converged, the gear point at x [m])."""
+        if max_iter < 1:
+            raise ValueError(f"ray cast max_iter = {max_iter}: expected at least 1 Newton step")
         shape = q.shape[:-1]
         q, m = q.reshape(-1, 3), m.reshape(-1, 3)
         x = np.array(guess, float).reshape(-1, 2)
-        steps = np.array([[0.0, 0.0], [1e-7, 0.0], [0.0, 1e-6]])
+        steps = np.array([[1e-7, 0.0], [0.0, 1e-6]])
         act = np.arange(len(x))  # rays not yet converged
+        r_all, n_all = np.empty(q.shape), np.empty(q.shape)  # the surface at every ray's x
         for it in range(max_iter):
-            # the point and its two forward-difference neighbours in one surface call
-            stencil = self.gear.points(x[act][None] + steps[:, None])
-            r = stencil[0]
+            r, n = self.gear.surface(x[act])
+            r_all[act], n_all[act] = r, n
             if it == 0:
                 t = dot(r - q, m)  # the guess's distance along the ray
             res = r - q[act] - t[act, None] * m[act]
@@ -245,14 +247,18 @@ class _Mesh:
             if not keep.any():
                 break
             act, r, res, xa = act[keep], r[keep], res[keep], x[act[keep]]
-            d_z = (stencil[1, keep] - r) / steps[1, 0]
-            d_t = (stencil[2, keep] - r) / steps[2, 1]
+            # the two forward-difference neighbours of the rays still moving, in one call
+            near = self.gear.points(xa[None] + steps[:, None])
+            d_z = (near[0] - r) / steps[0, 0]
+            d_t = (near[1] - r) / steps[1, 1]
             step = np.linalg.solve(np.stack([d_z, d_t, -m[act]], axis=-1), -res[..., None])[..., 0]
             step = np.where(np.isfinite(step), step, 0.0)
             step[..., 0] = np.clip(step[..., 0], -2e-3, 2e-3)
             step[..., 1] = np.clip(step[..., 1], -0.05, 0.05)
             x[act], t[act] = xa + step[..., :2], t[act] + step[..., 2]
-        r, n_g = self.gear.surface(x)
+        else:  # the last steps moved the rays still active
+            r_all[act], n_all[act] = self.gear.surface(x[act])
+        r, n_g = r_all, n_all
         res = r - q - t[..., None] * m
         # distance along the ray to the tangent plane at the hit: removes the in-plane residual
         t = t + dot(res, n_g) / dot(m, n_g)

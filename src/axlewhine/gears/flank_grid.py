@@ -18,8 +18,8 @@ from axlewhine.gears.blank import Cone
 
 #: Finite-difference steps for the surface parameters (blade height [m], cutter angle [rad]).
 PARAM_STEPS = np.array([1e-6, 1e-7])
-#: Parameter offsets of the Newton solve's difference stencil: the point, +-step 0, +-step 1.
-STENCIL = np.array([[0.0, 0.0], [PARAM_STEPS[0], 0.0], [-PARAM_STEPS[0], 0.0],
+#: Parameter offsets of the Newton solve's difference stencil: +-step 0, +-step 1.
+STENCIL = np.array([[PARAM_STEPS[0], 0.0], [-PARAM_STEPS[0], 0.0],
                     [0.0, PARAM_STEPS[1]], [0.0, -PARAM_STEPS[1]]])
 
 
@@ -146,13 +146,13 @@ def newton_blank_points(surface: Callable[[np.ndarray], np.ndarray], cone: Cone,
     """
     x = np.array(guess, float)
     for _ in range(max_iter):
-        res, jac = _residual_and_jacobian(surface, cone, x, target)
+        res = np.stack(cone.blank_coordinates(surface(x)), axis=-1) - target
         if not np.isfinite(res).all():
             raise RuntimeError("flank grid Newton left the generated surface (no contact "
                                "solution); expected the active flank inside the cutter's reach")
         if np.max(np.abs(res)) < tol:
             return x
-        x = x - np.linalg.solve(jac, res[..., None])[..., 0]
+        x = x - np.linalg.solve(_jacobian(surface, cone, x), res[..., None])[..., 0]
     raise RuntimeError(f"flank grid Newton did not converge: residual {np.max(np.abs(res)):.3e} m "
                        f"after {max_iter} iterations, expected < {tol} m")
 
@@ -175,10 +175,11 @@ def _unfolded(height: np.ndarray, start: int) -> np.ndarray:
     return keep
 
 
-def _residual_and_jacobian(surface, cone, x, target):
-    # the point and its four central-difference neighbours in one surface call
+def _jacobian(surface, cone, x):
+    """d(blank coordinates) / d(params) by central differences, the four neighbours of every
+    point in one surface call."""
     lh = np.stack(cone.blank_coordinates(surface(x[None] + STENCIL[:, None])), axis=-1)
     jac = np.empty(x.shape + (2,))
     for k in range(2):
-        jac[..., k] = (lh[1 + 2 * k] - lh[2 + 2 * k]) / (2.0 * PARAM_STEPS[k])
-    return lh[0] - target, jac
+        jac[..., k] = (lh[2 * k] - lh[2 * k + 1]) / (2.0 * PARAM_STEPS[k])
+    return jac

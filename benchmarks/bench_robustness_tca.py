@@ -73,7 +73,7 @@ def slow_cast(self, q, m, guess, max_iter: int = 12):
     r, n_g = self.gear.surface(x)
     res = r - q - t[..., None] * m
     t = t + np.sum(res * n_g, axis=-1) / np.sum(m * n_g, axis=-1)
-    return x, t, np.max(np.abs(res), axis=-1) < 1e-10 * self.scale
+    return x, t, np.max(np.abs(res), axis=-1) < 1e-10 * self.scale, r
 
 
 def slow_gap(self, p, n, phi1, delta, inside_only=True, start=None):

@@ -11,7 +11,9 @@ Two cases, production settings:
 The inputs (the sample's displaced parameters and starts) are prepared once with the ``before``
 code and pickled; every timed run is a fresh process on ``--before`` or ``--after`` sources
 (``PYTHONPATH``), alternating, and records the process CPU seconds of the unloaded TCA and of
-the loaded TCA (the tooth compliance read from ``--cache`` is not timed) and its results.
+the loaded TCA (the tooth compliance read from ``--cache`` is not timed) and its results, then
+both again in the same process (``warm_*``: a robustness job's further samples, without the
+first-use costs such as numba's import for the separation extension).
 
 Criterion, stated before measuring (brief s14/tca): unloaded TE and contact points equal to
 the before code's within 1e-12 (rad, m) absolute, the loaded TE within 1e-9 relative; the
@@ -110,6 +112,13 @@ def child(inputs: str, name: str, cache_dir: str, out: str) -> None:
     res = case.solve(torque, False, loaded_start)
     times["ltca_cpu_s"] = time.process_time() - t0
     tca = case.tca
+    # the same again in this process (a robustness job's further samples: no first-use costs)
+    first = dict(times)
+    again = lc.ltca_case(params, method, cache_dir, tca_start)
+    t0 = time.process_time()
+    again.solve(torque, False, loaded_start)
+    times = {**first, "warm_unloaded_tca_cpu_s": times["unloaded_tca_cpu_s"],
+             "warm_ltca_cpu_s": time.process_time() - t0}
     np.savez(out, te=tca.transmission_error, point=tca.contact_point, normal=tca.contact_normal,
              loaded_te=np.array([r.solution.rotation for r in res]),
              load=np.array([np.sum(r.solution.forces) for r in res]),
@@ -138,15 +147,19 @@ def main(before: str, after: str, runs: int, cache_dir: str, inputs: str, work: 
                 src = before if label == "before" else after
                 got[label].append(run(src, inputs, name, cache_dir, f"{work}/{name}_{label}_{i}.npz"))
         b, a = got["before"][0], got["after"][0]
-        med = {lab: {k: float(np.median([r[k] for r in got[lab]])) for k in ("unloaded_tca_cpu_s", "ltca_cpu_s")}
-               for lab in got}
+        keys = ("unloaded_tca_cpu_s", "ltca_cpu_s", "warm_unloaded_tca_cpu_s", "warm_ltca_cpu_s")
+        med = {lab: {k: float(np.median([r[k] for r in got[lab]])) for k in keys} for lab in got}
         total = {lab: med[lab]["unloaded_tca_cpu_s"] + med[lab]["ltca_cpu_s"] for lab in med}
+        warm = {lab: med[lab]["warm_unloaded_tca_cpu_s"] + med[lab]["warm_ltca_cpu_s"] for lab in med}
         out[name] = {
             "median_cpu_s": med,
             "all_cpu_s": {lab: [[float(r["unloaded_tca_cpu_s"]), float(r["ltca_cpu_s"])] for r in got[lab]]
                           for lab in got},
             "total_cpu_s": total,
             "ratio_after_before": total["after"] / total["before"],
+            "warm_total_cpu_s": warm,
+            "warm_ratio_after_before": warm["after"] / warm["before"],
+            "ratio_per_kernel": {k: med["after"][k] / med["before"][k] for k in keys},
             "max_abs_te_difference_rad": float(np.max(np.abs(a["te"] - b["te"]))),
             "max_abs_contact_point_difference_m": float(np.max(np.abs(a["point"] - b["point"]))),
             "max_rel_loaded_te_difference": float(np.max(np.abs(a["loaded_te"] - b["loaded_te"]))

@@ -418,17 +418,26 @@ class ComplianceColumns:
                 self.spur.append((model.weights(radius, cells.face), far))
         self.plane = np.column_stack([cells.across, cells.face])
         self.members = {int(p): np.flatnonzero(cells.pair == p) for p in np.unique(cells.pair)}
-        self.kept = np.empty((n, n), order="F")  # columns stored contiguously, filled on use
-        self.have = np.zeros(n, bool)
+        # the columns evaluated so far, stored contiguously in the order of evaluation (only
+        # those: a fresh process pays for every page of memory it first touches)
+        self.kept = np.empty((n, 0), order="F")
+        self.slot = np.full(n, -1)  # column j's place in kept (-1: not evaluated)
+        self.count = 0
 
     def __call__(self, columns: np.ndarray) -> np.ndarray:
         """(N, len(columns)) compliance C[:, columns] [m/N]."""
         columns = np.asarray(columns, dtype=int)
-        new = np.unique(columns[~self.have[columns]])
+        new = np.unique(columns[self.slot[columns] < 0])
         if new.size:
-            self.kept[:, new] = self._evaluate(new)
-            self.have[new] = True
-        return self.kept[:, columns]
+            k, end = self.count, self.count + new.size
+            if end > self.kept.shape[1]:  # room for twice as many (amortized growth)
+                grown = np.empty((self.kept.shape[0], max(2 * self.kept.shape[1], end)), order="F")
+                grown[:, :k] = self.kept[:, :k]
+                self.kept = grown
+            self.kept[:, k:end] = self._evaluate(new)
+            self.slot[new] = np.arange(k, end)
+            self.count = end
+        return self.kept[:, self.slot[columns]]
 
     def _evaluate(self, new: np.ndarray) -> np.ndarray:
         out = np.zeros((self.cells.separation.size, new.size))

@@ -45,6 +45,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from axlewhine.gears.pitch_cone import mesh_point
+from axlewhine.gears.vectors import norm
 
 METHODS = ("face_milled", "face_hobbed")
 #: Tangency branches of the pitch cones of an offset pair (see the module docstring).
@@ -363,6 +364,6 @@ class Cone:
         """Cone distance L and height h above the pitch cone of points [m] (body at rest)."""
         d = np.asarray(points) - self.apex
         axial = d @ self.axis
-        radial = np.linalg.norm(d - axial[..., None] * self.axis, axis=-1) - self.apex_radius
+        radial = norm(d - axial[..., None] * self.axis) - self.apex_radius
         c, s = np.cos(self.angle), np.sin(self.angle)
         return axial * c + radial * s, radial * c - axial * s

@@ -28,7 +28,7 @@ from axlewhine.gears.gear_flank import (
     mean_normal_basis,
     parameter_spans,
 )
-from axlewhine.gears.vectors import cross, rotate, rotate_coordinate
+from axlewhine.gears.vectors import cross, dot, rotate, rotate_coordinate
 
 E_Y = np.array([0.0, 1.0, 0.0])
 #: Fraction of the gear addendum that reaches the pinion flank (chosen: the last 15 % of the gear
@@ -146,7 +146,7 @@ class PinionGenerator:
         q = np.cross(E_Y, self.gear_axis_point)
         m0 = cross(rho, nu)
         u_nu, u_m0 = nu @ u, m0 @ u
-        c0 = (q @ u) * u_nu + (E_Y @ u) * u_m0 - w2 * np.sum(nu * cross(u, rho), axis=-1)
+        c0 = (q @ u) * u_nu + (E_Y @ u) * u_m0 - w2 * dot(nu, cross(u, rho))
         c1 = nu @ q - (q @ u) * u_nu + m0 @ E_Y - (E_Y @ u) * u_m0
         c2 = cross(u, nu) @ q + cross(u, m0) @ E_Y
         return c0, c1, c2, rho, nu

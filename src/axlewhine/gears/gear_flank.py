@@ -26,31 +26,12 @@ import numpy as np
 
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid, blank_targets, solve_blank_points
+from axlewhine.gears.vectors import cross_components, turn_axis, turn_z
+from axlewhine.gears.vectors import rotate as rotate  # re-exported: its home before vectors
 
 #: Spiral direction of a right-hand gear in the machine frame (chosen so that the left-hand
 #: pinion / right-hand gear pair reproduces the pitch-cone line of action, eq 2.4).
 RIGHT_HAND = -1.0
-
-
-def rotate(v: np.ndarray, axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Rotate vectors about a unit axis through the origin (Rodrigues).
-
-    Parameters
-    ----------
-    v : ndarray, shape (..., 3)
-        Vectors.
-    axis : ndarray, shape (3,) or (..., 3)
-        Unit rotation axis.
-    angle : ndarray, shape (...)
-        Right-handed rotation angle [rad].
-    """
-    c, s = np.cos(angle), np.sin(angle)
-    ax, ay, az = (np.asarray(axis)[..., k] for k in range(3))
-    vx, vy, vz = v[..., 0], v[..., 1], v[..., 2]
-    dot = (ax * vx + ay * vy + az * vz) * (1.0 - c)
-    return np.stack([vx * c + (ay * vz - az * vy) * s + ax * dot,
-                     vy * c + (az * vx - ax * vz) * s + ay * dot,
-                     vz * c + (ax * vy - ay * vx) * s + az * dot], axis=-1)
 
 
 @dataclass(frozen=True)
@@ -91,36 +72,51 @@ class GearGenerator:
 
     def crown(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Crown-gear surface points [m] and unit normals (machine frame) at (z [m], theta [rad])."""
+        r, n = self._crown(params)
+        return np.stack(r, axis=-1), np.stack(n, axis=-1)
+
+    def _crown(self, params: np.ndarray) -> tuple[tuple, tuple]:
+        """``crown`` as component arrays (x, y, z) of the points and normals."""
         z, th = params[..., 0], params[..., 1]
+        c, s = np.cos(th), np.sin(th)
         # blade point and blade direction turned together (one cos/sin of theta for both)
-        base = self.radius_vector + z[..., None] * self.blade
-        local, d_z = rotate(np.stack([base, np.broadcast_to(self.blade, base.shape)]), E_Z, th)
-        carried = self.centre + local
-        d_t = np.cross(E_Z, local) - self.hob_ratio * np.cross(E_Z, carried)
+        base = tuple(self.radius_vector[k] + z * self.blade[k] for k in range(3))
+        local = turn_z(base, c, s)
+        d_z = turn_z(tuple(self.blade), c, s)
+        carried = tuple(self.centre[k] + local[k] for k in range(3))
+        # e_z x local - k e_z x carried, e_z x v = (-v_y, v_x, 0) written out
+        k = self.hob_ratio
+        d_t = (-local[1] - k * -carried[1], local[0] - k * carried[0], np.zeros_like(z))
         r = carried
-        if self.hob_ratio != 0.0:
+        if k != 0.0:
             # the crown gear's turn while the cutter turns (face hobbing); face milling's is
             # zero, a rotation by 0 rad, skipped (it returns its input exactly)
-            turn = -self.hob_ratio * th
-            r, d_z, d_t = (rotate(v, E_Z, turn) for v in (carried, d_z, d_t))
-        n = np.cross(d_z, d_t)
-        return r, self.orientation * n / np.linalg.norm(n, axis=-1, keepdims=True)
+            turn = -k * th
+            c, s = np.cos(turn), np.sin(turn)
+            r, d_z, d_t = (turn_z(v, c, s) for v in (carried, d_z, d_t))
+        n = cross_components(d_z, d_t)
+        size = np.sqrt((n[0] * n[0] + n[1] * n[1]) + n[2] * n[2])
+        return r, tuple(self.orientation * n[k] / size for k in range(3))
 
     def surface(self, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Generated gear flank points [m] and outward unit normals, fixed frame, gear at rest.
 
         Equation of meshing ``Omega . R_z(q) (r x n) = 0`` with the relative angular velocity
-        ``Omega = roll_ratio e_z - a`` solved in closed form for the crown rotation q.
+        ``Omega = roll_ratio e_z - a`` solved in closed form for the crown rotation q. The
+        arithmetic runs on component arrays (contiguous, no stacking of 3-vectors).
         """
-        r, n = self.crown(params)
-        m = np.cross(r, n)
+        r, n = self._crown(params)
+        m = cross_components(r, n)
         om = self.roll_ratio * E_Z - self.gear_axis
-        a = om[0] * m[..., 0] + om[1] * m[..., 1]
-        b = om[1] * m[..., 0] - om[0] * m[..., 1]
-        q = _nearest_root(a, b, om[2] * m[..., 2])
+        a = om[0] * m[0] + om[1] * m[1]
+        b = om[1] * m[0] - om[0] * m[1]
+        q = _nearest_root(a, b, om[2] * m[2])
         # points and normals turned together (one cos/sin per angle for both)
-        turned = rotate(np.stack([r, n]), E_Z, q)
-        r_g, n_g = rotate(turned, self.gear_axis, -q / self.roll_ratio)
+        c, s = np.cos(q), np.sin(q)
+        r, n = turn_z(r, c, s), turn_z(n, c, s)
+        psi = -q / self.roll_ratio
+        c, s = np.cos(psi), np.sin(psi)
+        r_g, n_g = (np.stack(turn_axis(v, self.gear_axis, c, s), axis=-1) for v in (r, n))
         return self.apex + r_g @ self.frame, n_g @ self.frame
 
     def points(self, params: np.ndarray) -> np.ndarray:
@@ -137,10 +133,17 @@ def _nearest_root(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     rho = np.hypot(a, b)
     with np.errstate(invalid="ignore"):
         q0, dq = np.arctan2(b, a), np.arccos(-c / rho)
-    roots = np.stack([q0 + dq, q0 - dq])
-    roots = (roots + np.pi) % (2.0 * np.pi) - np.pi
-    pick = np.argmin(np.abs(roots), axis=0)
-    return np.take_along_axis(roots, pick[None], axis=0)[0]
+    plus, minus = _wrap(q0 + dq), _wrap(q0 - dq)
+    # the first of the two on a tie (both NaN together: dq and q0 enter both)
+    return np.where(np.abs(minus) < np.abs(plus), minus, plus)
+
+
+def _wrap(q: np.ndarray) -> np.ndarray:
+    """``(q + pi) % (2 pi) - pi`` for q in [-2 pi, 2 pi] (the roots above), equal bitwise: in
+    that range the remainder shifts ``q + pi`` by at most one period (exactly, by Sterbenz'
+    lemma, above the period), without the remainder's floor division."""
+    y = q + np.pi
+    return ((y + (y < 0.0) * (2.0 * np.pi)) - (y >= 2.0 * np.pi) * (2.0 * np.pi)) - np.pi
 
 
 def _spiral(blank: HypoidBlank, frame: np.ndarray, hand: float) -> tuple[float, float]:

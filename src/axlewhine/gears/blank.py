@@ -42,7 +42,6 @@ import functools
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from axlewhine.gears.pitch_cone import mesh_point
 from axlewhine.gears.vectors import norm
@@ -302,6 +301,8 @@ def crossing_mean_point(offset: float, gear_radius: float, pinion_radius: float,
     pinion_pitch_angle : float
         Pinion pitch angle [rad].
     """
+    from scipy.optimize import brentq  # here: most jobs read blanks but never solve for a mesh point
+
     e_y, e_x, g0 = np.array([0.0, 1.0, 0.0]), np.array([1.0, 0.0, 0.0]), np.array([0, 0, offset])
 
     def point(psi):

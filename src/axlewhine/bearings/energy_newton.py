@@ -13,6 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg as la
 
 
 class NotConverged(RuntimeError):
@@ -53,10 +54,10 @@ def _newton_direction(hessian: np.ndarray, gradient: np.ndarray) -> np.ndarray:
     diag[diag < floor] = max(diag.max(), 1.0)
     shift = 0.0
     for _ in range(30):
-        try:  # Cholesky by numpy: a few DOFs, and no scipy.linalg import (0.2 s) in the jobs
-            lower = np.linalg.cholesky(hessian + shift * np.diag(diag))
-            return -np.linalg.solve(lower.T, np.linalg.solve(lower, gradient))
-        except np.linalg.LinAlgError:
+        try:
+            factor = la.cho_factor(hessian + shift * np.diag(diag), check_finite=False)
+            return -la.cho_solve(factor, gradient, check_finite=False)
+        except la.LinAlgError:
             shift = 1e-8 if shift == 0.0 else shift * 10.0
     raise RuntimeError("minimise_energy: tangent stiffness not positive definite after shifts")
 

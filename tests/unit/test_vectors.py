@@ -64,7 +64,9 @@ def test_component_forms_equal_the_array_forms_bitwise():
     comps = tuple(np.moveaxis(V, -1, 0))
     c, s = np.cos(ANGLE), np.sin(ANGLE)
     axis = np.array([0.6, 0.0, -0.8])
-    assert np.array_equal(np.stack(vec.turn_z(comps, c, s), -1), vec.rotate_coordinate(V, 2, ANGLE))
+    for k in range(3):
+        assert np.array_equal(np.stack(vec.turn_coordinate(comps, k, c, s), -1),
+                              reference_rotate(V, np.eye(3)[k], ANGLE))
     assert np.array_equal(np.stack(vec.turn_axis(comps, axis, c, s), -1), reference_rotate(V, axis, ANGLE))
     assert np.array_equal(np.stack(vec.cross_components(comps, tuple(np.moveaxis(W, -1, 0))), -1),
                           np.cross(V, W))

@@ -10,7 +10,6 @@ from dataclasses import dataclass, fields, replace
 import numpy as np
 
 from axlewhine.gears.blank import HypoidBlank
-from axlewhine.gears.gear_flank import rotate
 from axlewhine.gears.hertz import contact_modulus
 from axlewhine.gears.ltca import (
     ContactCells,
@@ -26,6 +25,7 @@ from axlewhine.gears.spur_limit import virtual_pair
 from axlewhine.gears.tca import TcaResult, unloaded_tca
 from axlewhine.gears.tca_mesh import mesh_cycle_roll_angles
 from axlewhine.gears.tooth_compliance import ToothCompliance, tooth_compliance
+from axlewhine.gears.vectors import rotate
 
 from .tooth_contact import tca_case
 

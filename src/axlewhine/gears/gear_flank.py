@@ -26,8 +26,7 @@ import numpy as np
 
 from axlewhine.gears.blank import HypoidBlank
 from axlewhine.gears.flank_grid import FlankGrid, blank_targets, solve_blank_points
-from axlewhine.gears.vectors import cross_components, turn_axis, turn_z
-from axlewhine.gears.vectors import rotate as rotate  # re-exported: its home before vectors
+from axlewhine.gears.vectors import cross_components, turn_axis, turn_coordinate
 
 #: Spiral direction of a right-hand gear in the machine frame (chosen so that the left-hand
 #: pinion / right-hand gear pair reproduces the pitch-cone line of action, eq 2.4).
@@ -81,8 +80,8 @@ class GearGenerator:
         c, s = np.cos(th), np.sin(th)
         # blade point and blade direction turned together (one cos/sin of theta for both)
         base = tuple(self.radius_vector[k] + z * self.blade[k] for k in range(3))
-        local = turn_z(base, c, s)
-        d_z = turn_z(tuple(self.blade), c, s)
+        local = turn_coordinate(base, 2, c, s)
+        d_z = turn_coordinate(tuple(self.blade), 2, c, s)
         carried = tuple(self.centre[k] + local[k] for k in range(3))
         # e_z x local - k e_z x carried, e_z x v = (-v_y, v_x, 0) written out
         k = self.hob_ratio
@@ -93,7 +92,7 @@ class GearGenerator:
             # zero, a rotation by 0 rad, skipped (it returns its input exactly)
             turn = -k * th
             c, s = np.cos(turn), np.sin(turn)
-            r, d_z, d_t = (turn_z(v, c, s) for v in (carried, d_z, d_t))
+            r, d_z, d_t = (turn_coordinate(v, 2, c, s) for v in (carried, d_z, d_t))
         n = cross_components(d_z, d_t)
         size = np.sqrt((n[0] * n[0] + n[1] * n[1]) + n[2] * n[2])
         return r, tuple(self.orientation * n[k] / size for k in range(3))
@@ -113,7 +112,7 @@ class GearGenerator:
         q = _nearest_root(a, b, om[2] * m[2])
         # points and normals turned together (one cos/sin per angle for both)
         c, s = np.cos(q), np.sin(q)
-        r, n = turn_z(r, c, s), turn_z(n, c, s)
+        r, n = turn_coordinate(r, 2, c, s), turn_coordinate(n, 2, c, s)
         psi = -q / self.roll_ratio
         c, s = np.cos(psi), np.sin(psi)
         r_g, n_g = (np.stack(turn_axis(v, self.gear_axis, c, s), axis=-1) for v in (r, n))

@@ -37,7 +37,7 @@ from axlewhine.gears.pinion_flank import (
     pinion_generator,
     pinion_side_to_gear,
 )
-from axlewhine.gears.vectors import cross, dot, max_abs, rotate, rotate_coordinate, turn_axis, turn_z
+from axlewhine.gears.vectors import cross, dot, max_abs, rotate, rotate_coordinate, turn_axis, turn_coordinate
 
 LOG = logging.getLogger(__name__)
 E_Z = np.array([0.0, 0.0, 1.0])
@@ -168,10 +168,10 @@ class _Mesh:
         out = []
         for v, point in ((p, True), (n, False)):
             x = tuple(np.moveaxis(np.asarray(v), -1, 0))
-            x = (x[0] * c + x[2] * s, x[1] * c + x[1] * (1.0 - c), x[2] * c - x[0] * s)  # about e_y
+            x = turn_coordinate(x, 1, c, s)  # about e_y
             if point:
                 x = tuple((x[k] + shift[k]) - self.g0[k] - self.gear_shift[k] for k in range(3))
-            x = turn_axis(turn_z(x, c_sa, s_sa), self.u, c_2, s_2)
+            x = turn_axis(turn_coordinate(x, 2, c_sa, s_sa), self.u, c_2, s_2)
             if point:
                 x = tuple(x[k] + self.g0[k] for k in range(3))
             out.append(np.stack(np.broadcast_arrays(*x), axis=-1))

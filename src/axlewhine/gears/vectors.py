@@ -23,13 +23,8 @@ def rotate(v: np.ndarray, axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
     """
     c, s = np.cos(angle), np.sin(angle)
     axis = np.asarray(axis)
-    ax, ay, az = axis[..., 0], axis[..., 1], axis[..., 2]
-    vx, vy, vz = v[..., 0], v[..., 1], v[..., 2]
-    dot = (ax * vx + ay * vy + az * vz) * (1.0 - c)
     out = np.empty(np.broadcast_shapes(v.shape, axis.shape, np.shape(c) + (3,)))
-    out[..., 0] = vx * c + (ay * vz - az * vy) * s + ax * dot
-    out[..., 1] = vy * c + (az * vx - ax * vz) * s + ay * dot
-    out[..., 2] = vz * c + (ax * vy - ay * vx) * s + az * dot
+    out[..., 0], out[..., 1], out[..., 2] = turn_axis((v[..., 0], v[..., 1], v[..., 2]), axis, c, s)
     return out
 
 
@@ -48,12 +43,8 @@ def rotate_coordinate(v: np.ndarray, k: int, angle: np.ndarray) -> np.ndarray:
         Right-handed rotation angle [rad].
     """
     c, s = np.cos(angle), np.sin(angle)
-    i, j = (k + 1) % 3, (k + 2) % 3
-    vi, vj, vk = v[..., i], v[..., j], v[..., k]
     out = np.empty(np.broadcast_shapes(v.shape, np.shape(c) + (3,)))
-    out[..., i] = vi * c - vj * s
-    out[..., j] = vj * c + vi * s
-    out[..., k] = vk * c + vk * (1.0 - c)
+    out[..., 0], out[..., 1], out[..., 2] = turn_coordinate((v[..., 0], v[..., 1], v[..., 2]), k, c, s)
     return out
 
 
@@ -91,16 +82,22 @@ def max_abs(v: np.ndarray) -> np.ndarray:
 # of the angle given (shared by the vectors turned together); the arithmetic of the forms above.
 
 
-def turn_z(v: tuple, c: np.ndarray, s: np.ndarray) -> tuple:
-    """``rotate_coordinate(v, 2, angle)`` of the components v = (x, y, z), c and s the cosine
-    and sine of the angle."""
-    return v[0] * c - v[1] * s, v[1] * c + v[0] * s, v[2] * c + v[2] * (1.0 - c)
+def turn_coordinate(v: tuple, k: int, c: np.ndarray, s: np.ndarray) -> tuple:
+    """The plane rotation of the components v = (x, y, z) about the coordinate axis k (0, 1,
+    2: x, y, z), c and s the cosine and sine of the angle (the arithmetic of
+    :func:`rotate_coordinate`)."""
+    i, j = (k + 1) % 3, (k + 2) % 3
+    out = [None] * 3
+    out[i] = v[i] * c - v[j] * s
+    out[j] = v[j] * c + v[i] * s
+    out[k] = v[k] * c + v[k] * (1.0 - c)
+    return tuple(out)
 
 
 def turn_axis(v: tuple, axis: np.ndarray, c: np.ndarray, s: np.ndarray) -> tuple:
-    """``rotate(v, axis, angle)`` of the components v = (x, y, z) about a fixed unit axis (3,),
-    c and s the cosine and sine of the angle."""
-    ax, ay, az = axis[0], axis[1], axis[2]
+    """The rotation of the components v = (x, y, z) about a unit axis (3,) or (..., 3), c and s
+    the cosine and sine of the angle (Rodrigues, the arithmetic of :func:`rotate`)."""
+    ax, ay, az = axis[..., 0], axis[..., 1], axis[..., 2]
     vx, vy, vz = v
     dot = (ax * vx + ay * vy + az * vz) * (1.0 - c)
     return (vx * c + (ay * vz - az * vy) * s + ax * dot,

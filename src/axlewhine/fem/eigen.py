@@ -106,7 +106,7 @@ def spd_solver(A: sp.spmatrix):
     """Factorize a sparse symmetric positive definite matrix once; return ``solve(b)``.
 
     Uses Intel MKL PARDISO through ``pypardiso`` (symmetric positive definite mode, METIS
-    ordering; threads from MKL_NUM_THREADS) for matrices of PARDISO_MIN_DOFS or more when it is
+    ordering, no iterative refinement; threads from MKL_NUM_THREADS) for matrices of PARDISO_MIN_DOFS or more when it is
     installed, else SuperLU with a symmetric ordering.
 
     Parameters
@@ -126,6 +126,12 @@ def spd_solver(A: sp.spmatrix):
         upper.sort_indices()
         pardiso = pypardiso.PyPardisoSolver(mtype=2)
         pardiso.factorize(upper)
+        # No iterative refinement (iparm 8; the default does two steps on every solve): a
+        # Cholesky factor needs no pivot perturbation, so a step cannot lower the residual below
+        # round-off of the product it computes. On the 278k-DOF housing one step-free solve took
+        # 0.15 s against 0.46 s (4.8 against 18.1 s for 135 right-hand sides), with relative
+        # residuals 9.0e-10 against 6.4e-10 and solutions 1.0e-11 apart (session 15).
+        pardiso.set_iparm(8, 0)
 
         def solve(b):
             x = pardiso.solve(upper, np.asarray(b, dtype=float))

@@ -25,6 +25,7 @@ import scipy.sparse as sp
 from axlewhine.acoustics.contributions import vertex_areas
 from axlewhine.fem.eigen import spd_solver
 from axlewhine.fem.reanalysis import enrichment, off_basis, output_fit, reanalysed_basis
+from axlewhine.fem.sparse_dense import times
 from axlewhine.housing.modes import HousingModel
 from axlewhine.housing.morph import morph_field, morphed, volume_ratios
 from axlewhine.housing.skin import fe_skin
@@ -61,7 +62,7 @@ def check_stored_basis(P: sp.csr_matrix, T: np.ndarray, stored: dict) -> None:
             f"housing reanalysis: the reduced basis {T.shape} and the skin basis {ref.shape} do "
             f"not fit the mesh ({P.shape[1]} DOF, {P.shape[0] // 3} skin points): rerun rule housing_modes"
         )
-    own = P @ T
+    own = times(P, T)
     scale = np.linalg.norm(ref, axis=0)
     error = (np.linalg.norm(own - ref, axis=0) / scale).max()
     if not error <= BASIS_TOLERANCE:
@@ -123,7 +124,7 @@ def reanalyse(
     masters = model.master_dofs.ravel()
     n_modes = np.asarray(eigenvalues).size
     _, N, areas = skin_operators(model)
-    N_T = N @ T
+    N_T = times(N, T)
     solve = spd_solver(model.K)
     off = off_basis(T, model.M)
     fields = {k: morph_field(mesh, g, k) for k in keys}
@@ -141,7 +142,7 @@ def reanalyse(
             )
         m = housing_fe_model(moved, params)
         E = enrichment(solve, T, n_modes, eigenvalues, masters, model.M, m.K - model.K, m.M - model.M, off)
-        N_E = N @ E
+        N_E = times(N, E)
         A, left = output_fit(N_T, N_E, areas)
         r = reanalysed_basis(np.hstack([T, E]), masters, m.K, m.M, cutoff, np.hstack([np.eye(T.shape[1]), A]))
         n_k = r.frequencies_hz.size

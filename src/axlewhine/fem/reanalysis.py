@@ -33,6 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
+from .sparse_dense import times
+
 #: Drop limit of an enrichment vector: its mass norm left after the projection off the basis,
 #: relative to its generating vector's (a mode, or a unit load's static shape) [-]. Far above
 #: round-off of the projection (1e-16 of a vector of norm ~1), far below any perturbation that
@@ -45,7 +47,7 @@ DEPENDENCE = 1e-10
 
 def project(T: np.ndarray, A) -> np.ndarray:
     """T^T A T, symmetrised (A sparse or dense, symmetric) [A's unit]."""
-    R = T.T @ (A @ T)
+    R = T.T @ times(A, T)
     return 0.5 * (R + R.T)
 
 
@@ -73,7 +75,7 @@ def eigenvalue_derivatives(shapes: np.ndarray, eigenvalues: np.ndarray, dK, dM) 
     [rad^2/s^2 per unit parameter], for mass-normalised ``shapes`` (n, k) and the derivatives
     dK, dM of the matrices [N/m, kg per unit parameter]."""
     phi = np.asarray(shapes)
-    return np.einsum("ik,ik->k", phi, dK @ phi) - eigenvalues * np.einsum("ik,ik->k", phi, dM @ phi)
+    return np.einsum("ik,ik->k", phi, times(dK, phi)) - eigenvalues * np.einsum("ik,ik->k", phi, times(dM, phi))
 
 
 def off_basis(T: np.ndarray, M):
@@ -85,7 +87,7 @@ def off_basis(T: np.ndarray, M):
 
     def off(V):
         for _ in range(2):
-            V = V - T @ (d[:, None] * sla.cho_solve(factor, d[:, None] * (T.T @ (M @ V))))
+            V = V - T @ (d[:, None] * sla.cho_solve(factor, d[:, None] * (T.T @ times(M, V))))
         return V
 
     return off
@@ -102,7 +104,7 @@ def mass_orthonormal_complement(T: np.ndarray, V: np.ndarray, M, scale: np.ndarr
     """
     off = off_basis(T, M) if off is None else off
     V = off(np.asarray(V, dtype=float))
-    norms = np.sqrt(np.maximum(np.einsum("ik,ik->k", V, M @ V), 0.0))
+    norms = np.sqrt(np.maximum(np.einsum("ik,ik->k", V, times(M, V)), 0.0))
     kept = norms > DROP * np.asarray(scale)
     V = V[:, kept] / norms[kept]
     if V.shape[1] == 0:
@@ -145,11 +147,11 @@ def enrichment(solve, T: np.ndarray, n_modes: int, eigenvalues: np.ndarray, load
     phi = T[:, :n_modes]
     lam = np.asarray(eigenvalues, dtype=float)
     static = static_shapes(T, n_modes, lam, loaded)
-    rhs = np.hstack([dK @ phi - (dM @ phi) * lam, dK @ static])
+    rhs = np.hstack([times(dK, phi) - times(dM, phi) * lam, times(dK, static)])
     if not np.any(rhs):
         return np.zeros((T.shape[0], 0))
     V = np.asarray(solve(rhs)).reshape(rhs.shape)
-    scale = np.r_[np.ones(n_modes), np.sqrt(np.einsum("ik,ik->k", static, M0 @ static))]
+    scale = np.r_[np.ones(n_modes), np.sqrt(np.einsum("ik,ik->k", static, times(M0, static)))]
     return mass_orthonormal_complement(T, V, M0, scale, off)
 
 

@@ -52,10 +52,11 @@ rule design_housing_reanalysis:
     priority: 1
     container:
         CONTAINERS["fem"]
-    # two threads: alone, 341 s of wall and 407 s of CPU, peak 5.6 GB (one thread: 421 s alone,
-    # 442 s in session 13's full reproduction). Its 6.5 GB keeps the loaded-contact jobs (4 GB),
-    # on which most of the DAG waits, off the 8 GB cap, so a second core beside it had nothing to
-    # run: session 13's full reproduction ran it alone on one core for 442 s (minutes 19-26).
+    # two threads: 262 s of wall and 350 s of CPU, peak 5.3 GB in session 15's full reproduction
+    # (441 s in session 14's, before PARDISO's refinement steps were dropped). On one thread its
+    # 6.5 GB kept the loaded-contact jobs (4 GB), on which most of the DAG waits, off the 8 GB
+    # cap, so a second core beside it had nothing to run: session 13's full reproduction ran it
+    # alone on one core for 442 s (minutes 19-26).
     threads: 2
     resources:
         mem_mb=6500,

@@ -219,3 +219,16 @@ def test_the_stored_basis_reanalysis_is_within_half_a_percent(tiny_basis, tmp_pa
         full = modes_to_cutoff(moved.K, moved.M, n_modes=10).frequencies_hz
         error = np.abs(arrays[f"frequencies_hz_{e}"][:10] / full - 1).max()
         assert error <= 5e-3, (row["key"], row["factor"], error)
+
+
+@pytest.mark.slow
+def test_a_morph_that_inverts_an_element_stops_the_reanalysis(tiny_basis, tmp_path):
+    """A step whose morph turns an element inside out stops the job with the key, the factor and
+    the volume ratio, also when its model is assembled on the second thread beside the entry
+    before (the third entry here)."""
+    model, basis = tiny_basis
+    write_reduced_basis(tmp_path / "basis.npy", basis)
+    T = read_reduced_basis(tmp_path / "basis.npy")
+    params = {**CONFIG, "housing": {**CONFIG["housing"], "response_cutoff_hz": 3000.0}}
+    with pytest.raises(ValueError, match=r"housing.wall_thickness x -0.5: the morph inverts an element"):
+        reanalyse(params, model, T, basis.modes.omega_squared, ("housing.wall_thickness",), [0.1, 1.5])

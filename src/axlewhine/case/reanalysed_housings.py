@@ -18,6 +18,9 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
@@ -116,67 +119,112 @@ def reanalyse(
         Per entry: key, factor, the first ten frequencies [Hz], the number of enrichment
         vectors, the skin fit's error (largest and median over the modes, largest over the
         residual shapes) [-], the smallest element volume ratio of the morphed mesh [-] and the
-        time [s].
+        time [s] from its morphed model's readiness (each model but the first is assembled on a
+        second thread during the entry before).
     """
     mesh = model.mesh
     g = housing_geometry(params)
     cutoff = params["housing"]["response_cutoff_hz"]
     masters = model.master_dofs.ravel()
-    n_modes = np.asarray(eigenvalues).size
     _, N, areas = skin_operators(model)
-    N_T = times(N, T)
-    solve = spd_solver(model.K)
-    off = off_basis(T, model.M)
+    baseline = _Baseline(model, T, np.asarray(eigenvalues), masters, spd_solver(model.K), off_basis(T, model.M), N,
+                         times(N, T), areas)
     fields = {k: morph_field(mesh, g, k) for k in keys}
     todo = entries(keys, steps)
     arrays = {"keys": np.array([k for k, _ in todo]), "factors": np.array([f for _, f in todo])}
     summary = []
-    for e, (key, factor) in enumerate(todo):
-        t0 = time.perf_counter()
-        moved = morphed(mesh, fields[key], factor - 1.0)
-        quality = float(volume_ratios(mesh, moved).min())
-        if not quality > 0.0:
-            raise ValueError(
-                f"housing reanalysis: {key} x {factor}: the morph inverts an element "
-                f"(volume ratio {quality:.3f}); expected smaller steps"
-            )
-        m = housing_fe_model(moved, params)
-        E = enrichment(solve, T, n_modes, eigenvalues, masters, model.M, m.K - model.K, m.M - model.M, off)
-        N_E = times(N, E)
-        A, left = output_fit(N_T, N_E, areas)
-        r = reanalysed_basis(np.hstack([T, E]), masters, m.K, m.M, cutoff, np.hstack([np.eye(T.shape[1]), A]))
-        n_k = r.frequencies_hz.size
-        errors = skin_fit_errors(N_T, N_E, left, r.coordinates, areas)
-        arrays |= {
-            f"frequencies_hz_{e}": r.frequencies_hz,
-            f"master_shapes_{e}": r.master_shapes,
-            f"basis_map_{e}": r.basis_map,
-        }
-        summary.append(
-            {
-                "key": key,
-                "factor": factor,
-                "first_ten_hz": r.frequencies_hz[:10],
-                "n_enrichment": E.shape[1],
-                "skin_fit_error_max": float(errors[:n_k].max()),
-                "skin_fit_error_median": float(np.median(errors[:n_k])),
-                "skin_fit_error_residual_max": float(errors[n_k:].max()),
-                "min_volume_ratio": quality,
-                "seconds": time.perf_counter() - t0,
+
+    def assemble(e: int):
+        key, factor = todo[e]
+        return _morphed_model(params, mesh, fields[key], key, factor)
+
+    # the next entry's morphed model is assembled on a second thread while this one is
+    # reanalysed: the assembly (scikit-fem, scipy.sparse) runs on one core, the solve and the
+    # products on both
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        pending = pool.submit(assemble, 0)
+        for e, (key, factor) in enumerate(todo):
+            t0 = time.perf_counter()
+            m, quality = pending.result()
+            if e + 1 < len(todo):
+                pending = pool.submit(assemble, e + 1)
+            r, n_enrichment, errors = _reanalysed(baseline, m, cutoff)
+            del m
+            n_k = r.frequencies_hz.size
+            arrays |= {
+                f"frequencies_hz_{e}": r.frequencies_hz,
+                f"master_shapes_{e}": r.master_shapes,
+                f"basis_map_{e}": r.basis_map,
             }
-        )
-        log.info(
-            "%s x %.3f: %d Ritz modes to %.0f Hz on %d + %d vectors, skin fit %.2e (median %.2e), "
-            "min volume ratio %.3f, %.1f s",
-            key,
-            factor,
-            n_k,
-            cutoff,
-            T.shape[1],
-            E.shape[1],
-            summary[-1]["skin_fit_error_max"],
-            summary[-1]["skin_fit_error_median"],
-            quality,
-            summary[-1]["seconds"],
-        )
+            summary.append(
+                {
+                    "key": key,
+                    "factor": factor,
+                    "first_ten_hz": r.frequencies_hz[:10],
+                    "n_enrichment": n_enrichment,
+                    "skin_fit_error_max": float(errors[:n_k].max()),
+                    "skin_fit_error_median": float(np.median(errors[:n_k])),
+                    "skin_fit_error_residual_max": float(errors[n_k:].max()),
+                    "min_volume_ratio": quality,
+                    "seconds": time.perf_counter() - t0,
+                }
+            )
+            log.info(
+                "%s x %.3f: %d Ritz modes to %.0f Hz on %d + %d vectors, skin fit %.2e (median %.2e), "
+                "min volume ratio %.3f, %.1f s (its model assembled beside the entry before)",
+                key,
+                factor,
+                n_k,
+                cutoff,
+                T.shape[1],
+                n_enrichment,
+                summary[-1]["skin_fit_error_max"],
+                summary[-1]["skin_fit_error_median"],
+                quality,
+                summary[-1]["seconds"],
+            )
     return arrays, summary
+
+
+@dataclass(frozen=True, eq=False)
+class _Baseline:
+    """What every entry of :func:`reanalyse` shares: the baseline model, its basis ``T`` and
+    modes' ``eigenvalues`` [rad^2/s^2], the loaded DOFs, ``solve`` (K0^-1), ``off`` (the
+    projection off the basis), the skin normal operator ``N``, ``N_T`` = N T and the skin's
+    vertex ``areas`` [m^2]."""
+
+    model: HousingModel
+    T: np.ndarray
+    eigenvalues: np.ndarray
+    masters: np.ndarray
+    solve: Callable
+    off: Callable
+    N: sp.csr_matrix
+    N_T: np.ndarray
+    areas: np.ndarray
+
+
+def _morphed_model(params: dict, mesh, field: np.ndarray, key: str, factor: float) -> tuple[HousingModel, float]:
+    """The FE model of the mesh morphed by ``field`` x (``factor`` - 1) [m] and its smallest
+    element volume ratio [-]; raises when the morph inverts an element."""
+    moved = morphed(mesh, field, factor - 1.0)
+    quality = float(volume_ratios(mesh, moved).min())
+    if not quality > 0.0:
+        raise ValueError(
+            f"housing reanalysis: {key} x {factor}: the morph inverts an element "
+            f"(volume ratio {quality:.3f}); expected smaller steps"
+        )
+    return housing_fe_model(moved, params), quality
+
+
+def _reanalysed(b: _Baseline, m: HousingModel, cutoff: float):
+    """One morphed model ``m`` reanalysed on the enriched baseline basis: the
+    :class:`~axlewhine.fem.reanalysis.ReanalysedBasis` (its map in the stored basis through the
+    skin fit), the number of enrichment vectors and each new vector's skin fit error."""
+    T = b.T
+    E = enrichment(b.solve, T, b.eigenvalues.size, b.eigenvalues, b.masters, b.model.M, m.K - b.model.K,
+                   m.M - b.model.M, b.off)
+    N_E = times(b.N, E)
+    A, left = output_fit(b.N_T, N_E, b.areas)
+    r = reanalysed_basis(np.hstack([T, E]), b.masters, m.K, m.M, cutoff, np.hstack([np.eye(T.shape[1]), A]))
+    return r, E.shape[1], skin_fit_errors(b.N_T, N_E, left, r.coordinates, b.areas)

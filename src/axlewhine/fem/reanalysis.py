@@ -151,6 +151,7 @@ def enrichment(solve, T: np.ndarray, n_modes: int, eigenvalues: np.ndarray, load
     if not np.any(rhs):
         return np.zeros((T.shape[0], 0))
     V = np.asarray(solve(rhs)).reshape(rhs.shape)
+    del rhs  # its memory (n x n_modes + n_in) is free for the orthonormalisation
     scale = np.r_[np.ones(n_modes), np.sqrt(np.einsum("ik,ik->k", static, times(M0, static)))]
     return mass_orthonormal_complement(T, V, M0, scale, off)
 

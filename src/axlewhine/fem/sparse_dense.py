@@ -1,7 +1,8 @@
 """Sparse matrix times dense block on every thread: scipy's ``A @ X`` for a CSR ``A`` runs on
 one thread, and in the housing reanalysis these products (K, M and their perturbations times
 the 135- and 270-column bases) took half of each entry's time. The rows are split over numba's
-threads; each row is accumulated in scipy's order, so the product is bitwise scipy's."""
+threads; each row is accumulated in scipy's order, so the product is bitwise scipy's. The
+kernel releases the GIL, so a Python thread beside it (the reanalysis' next assembly) runs."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import numpy as np
 import scipy.sparse as sp
 
 
-@numba.njit(parallel=True, cache=True)
+@numba.njit(parallel=True, cache=True, nogil=True)
 def _csr_rows_times(indptr, indices, data, X, Y):  # pragma: no cover - compiled
     """Y[i] = sum over row i's entries, in their order, of data * X[column] (Y zeroed)."""
     m = Y.shape[1]

@@ -52,7 +52,7 @@ rule design_housing_reanalysis:
     priority: 1
     container:
         CONTAINERS["fem"]
-    # two threads: 262 s of wall and 350 s of CPU, peak 5.3 GB in session 15's full reproduction
+    # two threads: 262 s of wall and 428 s of CPU, peak 4.9 GB in session 15's full reproduction
     # (441 s in session 14's, before PARDISO's refinement steps were dropped). On one thread its
     # 6.5 GB kept the loaded-contact jobs (4 GB), on which most of the DAG waits, off the 8 GB
     # cap, so a second core beside it had nothing to run: session 13's full reproduction ran it

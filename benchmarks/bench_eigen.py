@@ -7,31 +7,21 @@ Writes benchmarks/results/bench_eigen.json and prints it.
 Usage: .venv/bin/python benchmarks/bench_eigen.py
 """
 
-import logging
 import os
 import time
-from pathlib import Path
 
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-import yaml
 from bench_record import write_result
+from default_housing import default_housing_model
 
-from axlewhine.case.housing import housing_geometry
-from axlewhine.case.housing_fe import housing_fe_model
 from axlewhine.fem.eigen import block_lanczos, count_modes_below, spd_solver
-from axlewhine.housing.geometry import mesh_housing
-
-ROOT = Path(__file__).resolve().parents[1]
 
 
 def main() -> dict:
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
-    logging.getLogger("skfem").setLevel(logging.WARNING)
-    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    config, model = default_housing_model()
     cutoff = config["housing"]["response_cutoff_hz"]
-    model = housing_fe_model(mesh_housing(housing_geometry(config), config["housing"]["mesh_size"]), config)
     K, M = sp.csr_matrix(model.K), sp.csr_matrix(model.M)
     sigma = -(2.0 * np.pi * 0.1 * cutoff) ** 2  # the shift of modes_to_cutoff
     n_below = count_modes_below(K, M, cutoff)

@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from bench_record import write_result
+from bench_record import timed, write_result
 
 from axlewhine.case.loading import load_yaml
 from axlewhine.case.tooth_contact import tca_case
@@ -25,12 +25,6 @@ from axlewhine.gears.tooth_compliance import tooth_compliance
 
 ROOT = Path(__file__).resolve().parents[1]
 E, NU = 2.06e11, 0.3
-
-
-def timed(fn):
-    start = time.perf_counter()
-    out = fn()
-    return out, time.perf_counter() - start
 
 
 def hypoid_a(cache):

@@ -1,6 +1,7 @@
-"""Where and how every benchmark records its result: benchmarks/results/<name>.json."""
+"""How every benchmark times a call and where it records its result: benchmarks/results/<name>.json."""
 
 import json
+import time
 from pathlib import Path
 
 RESULTS = Path(__file__).resolve().parent / "results"
@@ -16,3 +17,10 @@ def write_result(name: str, result, echo: bool = True) -> Path:
     if echo:
         print(text)
     return path
+
+
+def timed(fn):
+    """``fn()`` and its wall time [s]."""
+    start = time.perf_counter()
+    out = fn()
+    return out, time.perf_counter() - start

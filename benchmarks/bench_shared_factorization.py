@@ -11,30 +11,16 @@ Writes benchmarks/results/bench_shared_factorization.json and prints it.
 Usage: .venv/bin/python benchmarks/bench_shared_factorization.py
 """
 
-import logging
 import os
-import time
-from pathlib import Path
 
 import numpy as np
 import scipy.sparse as sp
-import yaml
-from bench_record import write_result
+from bench_record import timed, write_result
+from default_housing import default_housing_model
 
-from axlewhine.case.housing import housing_geometry
-from axlewhine.case.housing_fe import housing_fe_model
 from axlewhine.fem.craig_bampton import craig_bampton
 from axlewhine.fem.eigen import modes_to_cutoff, spd_solver
-from axlewhine.housing.geometry import mesh_housing
 from axlewhine.housing.modes import response_basis
-
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def _timed(fn):
-    t0 = time.perf_counter()
-    out = fn()
-    return out, time.perf_counter() - t0
 
 
 def _relative(a: np.ndarray, b: np.ndarray) -> float:
@@ -66,15 +52,12 @@ def cb_separate(model, cutoff: float):
 
 
 def main() -> dict:
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
-    logging.getLogger("skfem").setLevel(logging.WARNING)
-    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    config, model = default_housing_model()
     h = config["housing"]
-    model = housing_fe_model(mesh_housing(housing_geometry(config), h["mesh_size"]), config)
-    (f_a, res_a), t_resp_a = _timed(lambda: response_separate(model, h["response_cutoff_hz"]))
-    basis, t_resp_b = _timed(lambda: response_basis(model, h["response_cutoff_hz"], h["modal_damping_ratio"]))
-    (f_ca, phi_ca), t_cb_a = _timed(lambda: cb_separate(model, h["cutoff_hz"]))
-    cb, t_cb_b = _timed(lambda: craig_bampton(model.M, model.K, model.master_dofs.ravel(), cutoff_hz=h["cutoff_hz"]))
+    (f_a, res_a), t_resp_a = timed(lambda: response_separate(model, h["response_cutoff_hz"]))
+    basis, t_resp_b = timed(lambda: response_basis(model, h["response_cutoff_hz"], h["modal_damping_ratio"]))
+    (f_ca, phi_ca), t_cb_a = timed(lambda: cb_separate(model, h["cutoff_hz"]))
+    cb, t_cb_b = timed(lambda: craig_bampton(model.M, model.K, model.master_dofs.ravel(), cutoff_hz=h["cutoff_hz"]))
     interior = np.setdiff1d(np.arange(model.K.shape[0]), model.master_dofs.ravel())
     n_b = cb.n_boundary
     result = {

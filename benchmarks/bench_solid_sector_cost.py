@@ -16,12 +16,11 @@ benchmarks/results/bench_solid_sector_cost[_gear].json.
 import os
 import resource
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 import yaml
-from bench_record import write_result
+from bench_record import timed, write_result
 
 from axlewhine.case.gear_set import hypoid_blank
 from axlewhine.case.loaded_contact import sector_layout
@@ -30,13 +29,6 @@ from axlewhine.fem.elasticity import expand, free_dofs, solve_static
 from axlewhine.gears.solid_compliance import hypoid_members, sector_load_cases, solid_compliance
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def timed(fn):
-    """``fn()`` and its wall time [s]."""
-    start = time.perf_counter()
-    out = fn()
-    return out, time.perf_counter() - start
 
 
 def main(member: str = "pinion") -> dict:

@@ -9,32 +9,19 @@ Writes benchmarks/results/bench_spd_refinement.json and prints it.
 Usage: .venv/bin/python benchmarks/bench_spd_refinement.py
 """
 
-import logging
 import os
 import statistics
-import time
-from pathlib import Path
 
 import numpy as np
 import pypardiso
 import scipy.sparse as sp
-import yaml
-from bench_record import write_result
+from bench_record import timed, write_result
+from default_housing import default_housing_model
 
-from axlewhine.case.housing import housing_geometry
-from axlewhine.case.housing_fe import housing_fe_model
-from axlewhine.housing.geometry import mesh_housing
 from axlewhine.housing.modes import response_basis
 
-ROOT = Path(__file__).resolve().parents[1]
 #: PARDISO's iterative refinement parameter (1-based iparm index)
 REFINEMENT = 8
-
-
-def _timed(fn):
-    t0 = time.perf_counter()
-    out = fn()
-    return out, time.perf_counter() - t0
 
 
 def _residual(K, x, b) -> float:
@@ -57,8 +44,8 @@ def solves(K, b: np.ndarray, refine: bool) -> dict:
     solver.factorize(upper)
     if not refine:
         solver.set_iparm(REFINEMENT, 0)
-    times = [_timed(lambda: solver.solve(upper, b[:, 0]))[1] for _ in range(5)]
-    x, t_block = _timed(lambda: solver.solve(upper, b))
+    times = [timed(lambda: solver.solve(upper, b[:, 0]))[1] for _ in range(5)]
+    x, t_block = timed(lambda: solver.solve(upper, b))
     steps = int(solver.get_iparm(7))
     solver.free_memory(everything=True)
     return {"one_rhs_s": statistics.median(times), "block_s": t_block, "refinement_steps": steps,
@@ -66,20 +53,17 @@ def solves(K, b: np.ndarray, refine: bool) -> dict:
 
 
 def main() -> dict:
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(message)s")
-    logging.getLogger("skfem").setLevel(logging.WARNING)
-    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    config, model = default_housing_model()
     h = config["housing"]
-    model = housing_fe_model(mesh_housing(housing_geometry(config), h["mesh_size"]), config)
     b = np.random.default_rng(0).standard_normal((model.K.shape[0], 135))
     default = solves(model.K, b, refine=True)
     chosen = solves(model.K, b, refine=False)
     x_a, x_b = default.pop("x"), chosen.pop("x")
     keep = pypardiso.PyPardisoSolver.set_iparm
     pypardiso.PyPardisoSolver.set_iparm = lambda self, i, v: None if i == REFINEMENT else keep(self, i, v)
-    basis_a, t_a = _timed(lambda: response_basis(model, h["response_cutoff_hz"], h["modal_damping_ratio"]))
+    basis_a, t_a = timed(lambda: response_basis(model, h["response_cutoff_hz"], h["modal_damping_ratio"]))
     pypardiso.PyPardisoSolver.set_iparm = keep
-    basis_b, t_b = _timed(lambda: response_basis(model, h["response_cutoff_hz"], h["modal_damping_ratio"]))
+    basis_b, t_b = timed(lambda: response_basis(model, h["response_cutoff_hz"], h["modal_damping_ratio"]))
     f_a, f_b = basis_a.modes.frequencies_hz, basis_b.modes.frequencies_hz
     r_a, r_b = basis_a.transfer.residual, basis_b.transfer.residual
     result = {

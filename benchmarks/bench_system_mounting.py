@@ -10,10 +10,9 @@ benchmarks/results/bench_system_mounting.json.
 
 import copy
 import tempfile
-import time
 from pathlib import Path
 
-from bench_record import write_result
+from bench_record import timed, write_result
 
 from axlewhine.case.loaded_contact import ltca_case
 from axlewhine.case.loading import load_yaml
@@ -21,12 +20,6 @@ from axlewhine.case.system_contact import system_contact
 
 ROOT = Path(__file__).resolve().parents[1]
 TORQUE = 320.0
-
-
-def timed(fn):
-    start = time.perf_counter()
-    out = fn()
-    return out, time.perf_counter() - start
 
 
 def main() -> dict:

@@ -106,8 +106,8 @@ def spd_solver(A: sp.spmatrix):
     """Factorize a sparse symmetric positive definite matrix once; return ``solve(b)``.
 
     Uses Intel MKL PARDISO through ``pypardiso`` (symmetric positive definite mode, METIS
-    ordering, no iterative refinement; threads from MKL_NUM_THREADS) for matrices of PARDISO_MIN_DOFS or more when it is
-    installed, else SuperLU with a symmetric ordering.
+    ordering, no iterative refinement; threads from MKL_NUM_THREADS) for matrices of
+    PARDISO_MIN_DOFS or more when it is installed, else SuperLU with a symmetric ordering.
 
     Parameters
     ----------
